@@ -1,0 +1,386 @@
+"""Typed configuration: every assumption of the paper (Tables 1-4) and of this model, with units.
+
+One place holds the numbers a component may use. Components never carry physical literals; groups
+read values from a :class:`Config` and feed them to components as inputs (so that optimizers can
+differentiate with respect to them) or as options.
+
+Each field is a plain ``float`` (or ``str``/``bool`` for choices) expressed in the units stored in its
+metadata; ``Config.units(path)`` returns them. Override from Python with ``cfg.replace(...)`` /
+``cfg.with_overrides({...})`` or from a TOML file with :func:`load_config`::
+
+    [electrical]
+    battery_specific_energy = 500            # in the field's own units (W*h/kg)
+    motor_specific_power = {value = 7.9, units = "hp/lbm"}   # or any compatible units
+
+    [tms]
+    battery_design_limit = "continuous"
+
+Unknown keys, incompatible units and impossible values raise :class:`ConfigError` naming the key.
+"""
+from __future__ import annotations
+
+import dataclasses
+import math
+import tomllib
+from dataclasses import dataclass, field, fields
+from pathlib import Path
+from typing import Any, Mapping
+
+from openmdao.utils.units import convert_units, is_compatible, valid_units
+
+__all__ = ["Config", "ConfigError", "load_config", "q", "choice", "flag"]
+
+
+class ConfigError(ValueError):
+    """A configuration key is unknown, has wrong units, or an impossible value."""
+
+
+# --------------------------------------------------------------------------------------------------
+# field helpers
+# --------------------------------------------------------------------------------------------------
+# kinds: "positive" (> 0), "nonnegative" (>= 0), "efficiency" (0 < x <= 1), "fraction" (0 <= x <= 1),
+#        "real" (any finite number)
+_KINDS = ("positive", "nonnegative", "efficiency", "fraction", "real")
+
+
+def q(default: float, units: str | None, doc: str, kind: str = "positive", lo: float | None = None,
+      hi: float | None = None, source: str = "") -> Any:
+    """A physical quantity field: ``default`` in ``units``, validated by ``kind`` and bounds
+    (``lo``/``hi`` inclusive, in the field's units). ``source`` cites where the number comes from."""
+    if kind not in _KINDS:
+        raise ValueError(f"unknown kind {kind!r}")
+    if units is not None and not valid_units(units):
+        raise ValueError(f"invalid units {units!r}")
+    return field(default=float(default), metadata=dict(units=units, doc=doc, kind=kind, lo=lo, hi=hi,
+                                                       source=source))
+
+
+def choice(default: str, choices: tuple[str, ...], doc: str, source: str = "") -> Any:
+    """A string field restricted to ``choices``."""
+    return field(default=default, metadata=dict(units=None, doc=doc, kind="choice", choices=choices,
+                                                source=source))
+
+
+def flag(default: bool, doc: str, source: str = "") -> Any:
+    """A boolean switch."""
+    return field(default=bool(default), metadata=dict(units=None, doc=doc, kind="flag", source=source))
+
+
+T1 = "paper Table 1"
+T2 = "paper Table 2"
+T3 = "paper Table 3"
+T4 = "paper Table 4"
+NOTES = "MODEL_NOTES.md"
+
+
+# --------------------------------------------------------------------------------------------------
+# sections
+# --------------------------------------------------------------------------------------------------
+@dataclass(frozen=True)
+class MissionConfig:
+    """Mission profile (paper Table 1, MODEL_NOTES.md section 2). Segments 1-9 form one flight; the
+    vehicle flies ``n_flights`` identical flights, then holds the reserve (segment 10)."""
+    taxi_time: float = q(15.0, "s", "segments 1 and 9: taxi time (each)", source=T1)
+    takeoff_time: float = q(30.0, "s", "segment 2: hover climb 6,000 -> 6,050 ft at 100 ft/min", source=T1)
+    hover_time_departure: float = q(10.0, "s", "segment 3: hover at 6,050 ft before the climb", source=T1)
+    hover_time_arrival: float = q(10.0, "s", "segment 6: hover at 6,050 ft after the descent", source=T1)
+    hover_time_arrival_2: float = q(30.0, "s", "segment 7: hover at 6,050 ft", source=T1)
+    landing_time: float = q(30.0, "s", "segment 8: hover descent 6,050 -> 6,000 ft at -100 ft/min", source=T1)
+    reserve_time: float = q(1200.0, "s", "segment 10: reserve at cruise power", source=T1)
+    n_flights: float = q(2.0, None, "identical flights before the reserve", source="paper Sec. III")
+    taxi_power_fraction: float = q(0.10, None, "taxi power as a fraction of hover power",
+                                   kind="fraction", source=T1 + " (10%)")
+    ground_altitude: float = q(6000.0, "ft", "ground (taxi) altitude, MSL ISA", kind="nonnegative", source=T1)
+    climb_start_altitude: float = q(6050.0, "ft", "start of the climb (segment 4)", kind="nonnegative", source=T1)
+    cruise_altitude: float = q(10000.0, "ft", "top of climb and cruise altitude", kind="nonnegative", source=T1)
+    climb_rate: float = q(900.0, "ft/min", "rate of climb in segment 4", source=T1)
+    headwind: float = q(10.0, "kn", "headwind on climb and cruise (ground speed = airspeed - headwind)",
+                        kind="nonnegative", source="paper Sec. III, " + NOTES)
+    delta_isa: float = q(27.0, "degR", "mission points fly at ISA + this (temperature difference)",
+                         kind="real", source=NOTES + " sec. 3")
+    ndarc_flight_distance: float = q(37.5, "nmi", "NDARC design flight distance (reference only)",
+                                     source="paper Sec. III")
+
+
+@dataclass(frozen=True)
+class PowerConfig:
+    """Power demands and speeds of the main mission point types (paper Tables 2 and 3)."""
+    hover_power: float = q(432.0, "hp", "total shaft power demand in hover", source=T2)
+    climb_power: float = q(607.0, "hp", "total shaft power demand in climb (design power)", source=T2)
+    cruise_power: float = q(325.4, "hp", "total shaft power demand in cruise", source=T2)
+    hover_speed: float = q(0.0, "kn", "hover airspeed", kind="nonnegative", source=T2)
+    climb_speed: float = q(111.4, "kn", "climb airspeed", source=T2)
+    cruise_speed: float = q(92.2, "kn", "cruise (best range) airspeed", source=T2)
+    hover_thrust: float = q(1462.0, "lbf", "hover thrust (per rotor)", source=T3)
+    climb_thrust: float = q(1564.0, "lbf", "climb thrust (per rotor)", source=T3)
+    design_thrust: float = q(1564.0, "lbf", "design thrust (per rotor)", source=T3)
+    power_scale: float = q(1.0, None, "multiplies every power demand (sensitivity study: 0.9-1.1)",
+                           lo=0.1, hi=3.0, source="paper Table 5")
+    n_rotors: float = q(4.0, None, "rotors (each with a motor, a driver and a motor cooling loop)",
+                        source="paper Sec. III")
+
+
+@dataclass(frozen=True)
+class DesignConfig:
+    """Design (sizing) conditions (paper Sec. III, MODEL_NOTES.md section 3)."""
+    altitude: float = q(10000.0, "ft", "design point: top of climb", kind="nonnegative", source="paper Sec. III")
+    speed: float = q(111.4, "kn", "design point airspeed (climb speed)", source=T2)
+    powertrain_delta_isa: float = q(27.0, "degR", "powertrain sizing day: ISA + this", kind="real",
+                                    source="paper Sec. III")
+    tms_delta_isa: float = q(49.0, "degR", "TMS sizing day: ISA + this", kind="real", source="paper Sec. III")
+
+
+@dataclass(frozen=True)
+class ElectricalConfig:
+    """Electrical power system (paper Table 3). Loss heat of each element goes to its cooling loop."""
+    bus_voltage: float = q(1000.0, "V", "battery / DC bus voltage", source=T3)
+    battery_efficiency: float = q(0.944, None, "battery efficiency at the design discharge", kind="efficiency",
+                                  source=T3)
+    battery_specific_energy: float = q(400.0, "W*h/kg", "battery pack specific energy", source=T3)
+    battery_specific_power: float = q(2.0, "kW/kg", "battery pack specific power (power-limited mass); "
+                                      "not in the paper: a stated assumption", source="assumption")
+    motor_specific_power: float = q(13.0, "kW/kg", "electric machine specific power", source=T3)
+    motor_efficiency: float = q(0.96, None, "electric machine efficiency at its rating", kind="efficiency",
+                                source=T3)
+    driver_specific_power: float = q(9.0, "kW/kg", "power electronics (motor driver) specific power", source=T3)
+    driver_efficiency: float = q(0.95, None, "motor driver efficiency at its rating", kind="efficiency", source=T3)
+    breaker_specific_power: float = q(250.0, "kW/kg", "breaker specific power", source=T3)
+    breaker_efficiency: float = q(0.995, None, "breaker efficiency", kind="efficiency", source=T3)
+    cable_length: float = q(5.0, "m", "cable length per rotor pylon", source=T3)
+
+
+@dataclass(frozen=True)
+class LimitsConfig:
+    """Temperature limits on the coolant leaving each load (paper Table 4)."""
+    motor: float = q(300.0, "degF", "electric motor", kind="real", source=T4)
+    driver: float = q(140.0, "degF", "electric motor driver", kind="real", source=T4)
+    battery_continuous: float = q(113.0, "degF", "battery, maximum continuous power", kind="real", source=T4)
+    battery_short_term: float = q(140.0, "degF", "battery, short term (< 10 minutes)", kind="real", source=T4)
+    coolant: float = q(223.0, "degF", "propylene glycol / water 30%", kind="real", source=T4)
+
+
+@dataclass(frozen=True)
+class TMSConfig:
+    """Thermal management system (paper Sec. II and III.B; MODEL_NOTES.md sections 1 and 3)."""
+    hx_map: str = field(default="hx_air_pgw30.map", metadata=dict(
+        units=None, kind="str", doc="heat-exchanger map file (in maps/ or a path)", source="paper appendix"))
+    exhaust_delta_t: float = q(30.0, "degR", "design exhaust air temperature above ambient",
+                               source="paper Sec. III.B")
+    battery_design_limit: str = choice("short_term", ("short_term", "continuous"),
+                                       "battery limit used to size the battery loop at top of climb",
+                                       source=NOTES + " sec. 3")
+
+
+@dataclass(frozen=True)
+class EngineConfig:
+    """Turboshaft engine (paper Sec. III.A)."""
+    pressure_ratio: float = q(8.5, None, "compressor pressure ratio (single-stage radial)", lo=1.0,
+                              source="paper Sec. III.A")
+    t4_design: float = q(2200.0, "degR", "design turbine inlet temperature", source="paper Sec. III.A")
+
+
+@dataclass(frozen=True)
+class DrivetrainConfig:
+    """Drive shaft, gearboxes and the fixed powertrain weight."""
+    fixed_powertrain_weight: float = q(2524.0, "lbm", "gearboxes + electrical + TMS + engine + fuel + battery",
+                                       source="paper Sec. IV.B")
+
+
+@dataclass(frozen=True)
+class RotorConfig:
+    """Rotor (momentum theory with an efficiency factor calibrated to the NDARC powers)."""
+
+
+SECTIONS: dict[str, type] = {
+    "mission": MissionConfig,
+    "power": PowerConfig,
+    "design": DesignConfig,
+    "electrical": ElectricalConfig,
+    "limits": LimitsConfig,
+    "tms": TMSConfig,
+    "engine": EngineConfig,
+    "drivetrain": DrivetrainConfig,
+    "rotor": RotorConfig,
+}
+
+
+def _check_value(path: str, f: dataclasses.Field, value: Any) -> Any:
+    """Validate (and convert) one value for field ``f``; ``path`` names it in errors."""
+    md = f.metadata
+    kind = md.get("kind", "real")
+    if kind == "choice":
+        if not isinstance(value, str) or value not in md["choices"]:
+            raise ConfigError(f"{path}: {value!r} is not one of {', '.join(md['choices'])}")
+        return value
+    if kind == "flag":
+        if not isinstance(value, bool):
+            raise ConfigError(f"{path}: expected true or false, got {value!r}")
+        return value
+    if kind == "str":
+        if not isinstance(value, str) or not value:
+            raise ConfigError(f"{path}: expected a non-empty string, got {value!r}")
+        return value
+    units = md.get("units")
+    if isinstance(value, Mapping):
+        extra = set(value) - {"value", "units"}
+        if extra or "value" not in value:
+            raise ConfigError(f"{path}: a table value needs 'value' and optionally 'units' (got keys "
+                              f"{sorted(value)})")
+        given = value.get("units")
+        value = value["value"]
+        if given is not None:
+            if units is None:
+                if given not in ("", "unitless", None):
+                    raise ConfigError(f"{path}: is dimensionless, got units {given!r}")
+            else:
+                if not isinstance(given, str) or not valid_units(given):
+                    raise ConfigError(f"{path}: invalid units {given!r}")
+                if not is_compatible(given, units):
+                    raise ConfigError(f"{path}: units {given!r} are not compatible with {units!r}")
+                if isinstance(value, bool) or not isinstance(value, (int, float)):
+                    raise ConfigError(f"{path}: expected a number, got {value!r}")
+                value = convert_units(float(value), given, units)
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise ConfigError(f"{path}: expected a number (in {units or 'no units'}), got {value!r}")
+    value = float(value)
+    if not math.isfinite(value):
+        raise ConfigError(f"{path}: must be finite, got {value}")
+    u = f" {units}" if units else ""
+    if kind == "positive" and not value > 0.0:
+        raise ConfigError(f"{path}: must be > 0{u}, got {value:g}")
+    if kind == "nonnegative" and not value >= 0.0:
+        raise ConfigError(f"{path}: must be >= 0{u}, got {value:g}")
+    if kind == "efficiency" and not 0.0 < value <= 1.0:
+        raise ConfigError(f"{path}: an efficiency must be in (0, 1], got {value:g}")
+    if kind == "fraction" and not 0.0 <= value <= 1.0:
+        raise ConfigError(f"{path}: must be in [0, 1], got {value:g}")
+    lo, hi = md.get("lo"), md.get("hi")
+    if lo is not None and value < lo:
+        raise ConfigError(f"{path}: must be >= {lo:g}{u}, got {value:g}")
+    if hi is not None and value > hi:
+        raise ConfigError(f"{path}: must be <= {hi:g}{u}, got {value:g}")
+    return value
+
+
+def _build_section(name: str, cls: type, values: Mapping[str, Any], base: Any = None) -> Any:
+    known = {f.name: f for f in fields(cls)}
+    for key in values:
+        if key not in known:
+            raise ConfigError(f"{name}.{key}: unknown key (known: {', '.join(sorted(known)) or 'none'})")
+    kw = {k: _check_value(f"{name}.{k}", known[k], v) for k, v in values.items()}
+    if base is None:
+        # also validate defaults (a developer adding a bad default learns at import/test time)
+        obj = cls(**kw)
+    else:
+        obj = dataclasses.replace(base, **kw)
+    return obj
+
+
+@dataclass(frozen=True)
+class Config:
+    """All assumptions. ``Config()`` is the paper's baseline."""
+    mission: MissionConfig = field(default_factory=MissionConfig)
+    power: PowerConfig = field(default_factory=PowerConfig)
+    design: DesignConfig = field(default_factory=DesignConfig)
+    electrical: ElectricalConfig = field(default_factory=ElectricalConfig)
+    limits: LimitsConfig = field(default_factory=LimitsConfig)
+    tms: TMSConfig = field(default_factory=TMSConfig)
+    engine: EngineConfig = field(default_factory=EngineConfig)
+    drivetrain: DrivetrainConfig = field(default_factory=DrivetrainConfig)
+    rotor: RotorConfig = field(default_factory=RotorConfig)
+
+    # ---- construction ----------------------------------------------------------------------------
+    @classmethod
+    def from_dict(cls, data: Mapping[str, Any], base: "Config | None" = None) -> "Config":
+        """Overrides as ``{section: {key: value}}`` (or flat ``{"section.key": value}``)."""
+        base = base if base is not None else cls()
+        nested: dict[str, dict[str, Any]] = {}
+        for key, val in data.items():
+            if "." in key:
+                sec, k = key.split(".", 1)
+                nested.setdefault(sec, {})[k] = val
+            else:
+                if not isinstance(val, Mapping):
+                    raise ConfigError(f"{key}: expected a section (table) of keys, got {val!r}")
+                nested.setdefault(key, {}).update(val)
+        kw = {}
+        for sec, vals in nested.items():
+            if sec not in SECTIONS:
+                raise ConfigError(f"{sec}: unknown section (known: {', '.join(SECTIONS)})")
+            kw[sec] = _build_section(sec, SECTIONS[sec], vals, getattr(base, sec))
+        return dataclasses.replace(base, **kw)
+
+    def with_overrides(self, data: Mapping[str, Any]) -> "Config":
+        """A copy with overrides applied (same forms as :meth:`from_dict`)."""
+        return Config.from_dict(data, base=self)
+
+    # ---- access ----------------------------------------------------------------------------------
+    def get(self, path: str) -> Any:
+        """Value of ``"section.key"`` in its own units."""
+        sec, key = self._split(path)
+        return getattr(getattr(self, sec), key)
+
+    def units(self, path: str) -> str | None:
+        """Units of ``"section.key"``."""
+        return self._field(path).metadata.get("units")
+
+    def value(self, path: str, units: str | None = None) -> float:
+        """Value of ``"section.key"`` converted to ``units`` (default: its own)."""
+        v = self.get(path)
+        own = self.units(path)
+        if units is None or own is None:
+            return v
+        return float(convert_units(v, own, units))
+
+    def _split(self, path: str) -> tuple[str, str]:
+        if "." not in path:
+            raise ConfigError(f"{path}: expected 'section.key'")
+        sec, key = path.split(".", 1)
+        if sec not in SECTIONS:
+            raise ConfigError(f"{sec}: unknown section (known: {', '.join(SECTIONS)})")
+        return sec, key
+
+    def _field(self, path: str) -> dataclasses.Field:
+        sec, key = self._split(path)
+        for f in fields(SECTIONS[sec]):
+            if f.name == key:
+                return f
+        raise ConfigError(f"{path}: unknown key")
+
+    def rows(self):
+        """``(path, value, units, doc, source)`` for every field, for listings and the README."""
+        for sec, cls in SECTIONS.items():
+            obj = getattr(self, sec)
+            for f in fields(cls):
+                md = f.metadata
+                yield (f"{sec}.{f.name}", getattr(obj, f.name), md.get("units"), md.get("doc", ""),
+                       md.get("source", ""))
+
+    def to_dict(self) -> dict[str, dict[str, Any]]:
+        """Nested plain dict (values in each field's own units)."""
+        return {sec: dataclasses.asdict(getattr(self, sec)) for sec in SECTIONS}
+
+
+def _validate_defaults() -> None:
+    for sec, cls in SECTIONS.items():
+        obj = cls()
+        for f in fields(cls):
+            _check_value(f"{sec}.{f.name} (default)", f, getattr(obj, f.name))
+
+
+def load_config(path: str | Path | None = None, base: Config | None = None) -> Config:
+    """Read overrides from a TOML file (``None`` gives the baseline)."""
+    base = base if base is not None else Config()
+    if path is None:
+        return base
+    p = Path(path)
+    if not p.is_file():
+        raise ConfigError(f"{p}: configuration file not found")
+    try:
+        data = tomllib.loads(p.read_text())
+    except tomllib.TOMLDecodeError as exc:
+        raise ConfigError(f"{p}: not valid TOML ({exc})") from None
+    return Config.from_dict(data, base=base)
+
+
+_validate_defaults()
