@@ -1,0 +1,188 @@
+"""Coolant (propylene glycol / water 30 % by mass, PGW30) liquid properties from a table in ``maps/``.
+
+The table ``maps/pgw30_properties.csv`` (made by ``maps/make_pgw30_properties.py`` from CoolProp
+``INCOMP::MPG[0.3]``, Melinder 2010; rows past CoolProp's 212 degF limit are CoolProp's own
+polynomial evaluated past its range, see the CSV header) is read at run time; CoolProp is not needed.
+
+Interpolation: a not-a-knot cubic spline in T for cp, rho and k, and in T for ln(mu) (viscosity
+varies nearly exponentially with temperature); mu = exp(spline). C2-smooth everywhere inside the
+table, with analytic derivatives; evaluation is complex-step safe (the interval is picked from the
+real part). Outside the table the properties are extrapolated **linearly** (in ln(mu) for mu) from
+the end value and slope, and a ``UserWarning`` naming the component and the table range is issued
+once per component instance (once per process for :func:`coolant_props`).
+"""
+from __future__ import annotations
+
+import functools
+import warnings
+
+import numpy as np
+import openmdao.api as om
+from scipy.interpolate import CubicSpline
+
+__all__ = ["CoolantProperties", "coolant_props", "CoolantTable", "load_table"]
+
+_DEGF_OFFSET = 459.67  # T[degF] = T[degR] - 459.67
+
+# output name -> (CSV column, OpenMDAO units, interpolate the log?)
+_COLUMNS = {
+    "cp": ("cp_Btu_per_lbm_R", "Btu/(lbm*degR)", False),
+    "rho": ("rho_lbm_per_ft3", "lbm/ft**3", False),
+    "mu": ("mu_lbm_per_ft_s", "lbm/(ft*s)", True),
+    "k": ("k_Btu_per_s_ft_R", "Btu/(s*ft*degR)", False),
+}
+_DESC = {"cp": "specific heat", "rho": "density", "mu": "dynamic viscosity", "k": "thermal conductivity"}
+
+
+class CoolantTable:
+    """Cubic-spline interpolant of a coolant property CSV (columns ``T_degF`` and those of
+    ``_COLUMNS``; ``#`` lines are comments). ``evaluate(T_degR)`` returns values and dvalue/dT."""
+
+    def __init__(self, path):
+        self.path = str(path)
+        with open(self.path) as f:
+            lines = [ln for ln in f if ln.strip() and not ln.lstrip().startswith("#")]
+        names = [c.strip() for c in lines[0].split(",")]
+        try:
+            data = np.array([[float(x) for x in ln.split(",")] for ln in lines[1:]])
+        except ValueError as err:
+            raise ValueError(f"coolant table {self.path}: bad number ({err})") from None
+        if "T_degF" not in names:
+            raise ValueError(f"coolant table {self.path}: no T_degF column (columns {names})")
+        self.T_F = data[:, names.index("T_degF")]
+        if len(self.T_F) < 4 or np.any(np.diff(self.T_F) <= 0):
+            raise ValueError(f"coolant table {self.path}: T_degF must be strictly increasing, >= 4 rows")
+        self.T_lo, self.T_hi = float(self.T_F[0]), float(self.T_F[-1])
+        self._spl = {}
+        for out, (col, _units, use_log) in _COLUMNS.items():
+            if col not in names:
+                raise ValueError(f"coolant table {self.path}: missing column {col!r}")
+            y = data[:, names.index(col)]
+            if np.any(y <= 0):
+                raise ValueError(f"coolant table {self.path}: column {col} must be positive")
+            self._spl[out] = (CubicSpline(self.T_F, np.log(y) if use_log else y, bc_type="not-a-knot"), use_log)
+
+    def out_of_range(self, T_degR) -> bool:
+        tf = np.real(T_degR) - _DEGF_OFFSET
+        tol = 1e-9 * (self.T_hi - self.T_lo)  # degR <-> degF round-off at the table ends
+        return bool(np.any(tf < self.T_lo - tol) or np.any(tf > self.T_hi + tol))
+
+    def evaluate(self, T_degR):
+        """Dict ``name -> (value, d value / d T[degR])`` for cp, rho, mu, k (arrays like T_degR)."""
+        T = np.asarray(T_degR)
+        tf = T - _DEGF_OFFSET
+        tr = np.real(tf)
+        res = {}
+        for out, (spl, use_log) in self._spl.items():
+            x, c = spl.x, spl.c  # c[m, i]: coefficient of (t - x_i)^(3-m) on interval i
+            i = np.clip(np.searchsorted(x, tr, side="right") - 1, 0, len(x) - 2)
+            dx = tf - x[i]
+            inside = (tr >= x[0]) & (tr <= x[-1])
+            val = ((c[0, i] * dx + c[1, i]) * dx + c[2, i]) * dx + c[3, i]
+            der = (3.0 * c[0, i] * dx + 2.0 * c[1, i]) * dx + c[2, i]
+            if not np.all(inside):
+                # linear extrapolation from the end value and slope
+                lo = tr < x[0]
+                end = np.where(lo, 0, len(x) - 1)
+                y_end = spl(x[end])
+                s_end = spl(x[end], 1)
+                lin = y_end + s_end * (tf - x[end])
+                val = np.where(inside, val, lin)
+                der = np.where(inside, der, s_end + 0.0 * tf)
+            if use_log:
+                val = np.exp(val)
+                der = val * der
+            res[out] = (val, der)
+        return res
+
+
+@functools.lru_cache(maxsize=8)
+def load_table(table: str = "pgw30_properties.csv") -> CoolantTable:
+    """Cached :class:`CoolantTable` for a file name in ``maps/`` or a path."""
+    from quadrotor_eap import maps_path
+
+    return CoolantTable(maps_path(table))
+
+
+_warned_tables: set = set()
+
+
+def coolant_props(T_degR, table: str = "pgw30_properties.csv") -> dict:
+    """Plain-function coolant properties at ``T_degR`` (degR), for initial guesses:
+    ``dict(cp=Btu/(lbm*degR), rho=lbm/ft**3, mu=lbm/(ft*s), k=Btu/(s*ft*degR))``."""
+    tab = load_table(table)
+    if tab.out_of_range(T_degR) and table not in _warned_tables:
+        _warned_tables.add(table)
+        warnings.warn(f"coolant_props: temperature outside the table range {tab.T_lo:g}-{tab.T_hi:g} degF "
+                      f"of {table}; properties extrapolated linearly", UserWarning, stacklevel=2)
+    return {k: v for k, (v, _d) in tab.evaluate(T_degR).items()}
+
+
+class CoolantProperties(om.ExplicitComponent):
+    """Liquid coolant properties versus temperature from a table in ``maps/`` (default PGW30, the
+    paper's propylene glycol / water 30 % coolant, Table 4). No paper equation: the paper's NPSS
+    thermodynamic package supplies these.
+
+    Inputs
+    ------
+    T : float
+        Coolant temperature (vector, degR).
+
+    Outputs
+    -------
+    cp : float
+        Specific heat (vector, Btu/(lbm*degR)).
+    rho : float
+        Density (vector, lbm/ft**3).
+    mu : float
+        Dynamic viscosity (vector, lbm/(ft*s)).
+    k : float
+        Thermal conductivity (vector, Btu/(s*ft*degR)).
+
+    Options
+    -------
+    num_nodes : int
+        Number of analysis points (default 1).
+    table : str
+        Property CSV in ``maps/`` or a path (default ``'pgw30_properties.csv'``).
+
+    Outside the table range (0-300 degF for PGW30) properties are extrapolated linearly (ln(mu)
+    for viscosity) and a warning naming the component and the range is issued once. A non-finite
+    temperature or one at or below 0 degR raises ``om.AnalysisError``.
+    """
+
+    def initialize(self):
+        self.options.declare("num_nodes", default=1, types=int, lower=1, desc="number of analysis points")
+        self.options.declare("table", default="pgw30_properties.csv", types=str,
+                             desc="coolant property CSV (file in maps/ or path)")
+
+    def setup(self):
+        nn = self.options["num_nodes"]
+        self._table = load_table(self.options["table"])
+        self._warned = False
+        self.add_input("T", val=np.full(nn, 559.67), units="degR", desc="coolant temperature")
+        ar = np.arange(nn)
+        guess = {k: v for k, (v, _d) in self._table.evaluate(np.full(nn, 559.67)).items()}
+        for out, (_col, units, _log) in _COLUMNS.items():
+            self.add_output(out, val=guess[out], units=units, desc=_DESC[out])
+            self.declare_partials(out, "T", rows=ar, cols=ar)
+
+    def _props(self, T):
+        tr = np.real(T)
+        if np.any(~np.isfinite(tr)) or np.any(tr <= 0.0):
+            raise om.AnalysisError(f"{self.msginfo}: input 'T' = {tr} degR must be finite and > 0 degR")
+        if not self._warned and self._table.out_of_range(T):
+            self._warned = True
+            warnings.warn(f"{self.msginfo}: input 'T' (min {tr.min() - _DEGF_OFFSET:.1f}, max "
+                          f"{tr.max() - _DEGF_OFFSET:.1f} degF) outside the coolant table range "
+                          f"{self._table.T_lo:g}-{self._table.T_hi:g} degF ({self.options['table']}); "
+                          "properties extrapolated linearly", UserWarning, stacklevel=2)
+        return self._table.evaluate(T)
+
+    def compute(self, inputs, outputs):
+        for out, (val, _der) in self._props(inputs["T"]).items():
+            outputs[out] = val
+
+    def compute_partials(self, inputs, J):
+        for out, (_val, der) in self._props(inputs["T"]).items():
+            J[out, "T"] = der

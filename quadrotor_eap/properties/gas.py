@@ -1,0 +1,270 @@
+"""Ideal-gas thermodynamic properties of dry air and of the combustion products of Jet-A in air.
+
+Source: P. P. Walsh and P. Fletcher, *Gas Turbine Performance*, 2nd ed., Blackwell, 2004, Chapter 3,
+formulae F3.23-F3.26 (polynomials for dry air and for the products of kerosene combustion)::
+
+    cp(T, far) = sum_{i=0..8} A_i TZ^i  +  far/(1+far) * sum_{i=0..7} B_i TZ^i     [kJ/(kg K)]
+    TZ = T[K] / 1000
+
+with A = (0.992313, 0.236688, -1.852148, 6.083152, -8.893933, 7.097112, -3.234725, 0.794571,
+-0.081873) and B = (-0.718874, 8.747481, -15.863157, 17.254096, -10.233795, 3.081778, -0.361112,
+-0.003919). (Coefficients cross-checked against an independent transcription, pyavia
+``ImperfectGas`` ``F3.23_A_Air``/``F3.24_B``, and tested against CoolProp air within 0.5 %.)
+Walsh & Fletcher state validity 200-2000 K (360-3600 degR); this module accepts 360-4000 degR
+(200-2222 K) so solver iterates near the top are not rejected, but 3600-4000 degR is an
+extrapolation of the polynomial: it stays smooth, yet cp of the products flattens and falls by up
+to ~0.6 % there instead of rising, so results above 3600 degR are less accurate (the turboshaft
+cycle stays well below). Compared with CoolProp dry air (Lemmon) cp is within 0.4 % over
+400-1200 degR (tested).
+
+Enthalpy and the entropy function are the closed-form integrals of that polynomial (the ln term
+appears in ``phi``). **Reference state** (our choice, not W&F's integration constants A9/A10, B8/B9):
+``h(T_ref, far) = 0`` and ``phi(T_ref, far) = 0`` for every ``far``, with ``T_ref = 518.67 degR``
+(288.15 K, the ISA sea-level temperature at which W&F quote the fuel heating value). A combustor
+energy balance with fuel entering at ``T_ref`` is then simply
+``(1 + far) * h(T4, far) = h(T3, 0) + far * eta * LHV``.
+
+Gas constant: Jet-A is taken as CH_1.9 burned completely (CO2 + H2O), so per unit mass of air the
+mole number grows by ``far * y / (4 M_fuel)``::
+
+    R(far) = Ru * (1/M_air + far * y / (4 M_fuel)) / (1 + far),   y = 1.9
+
+(a very weak dependence, as in Walsh & Fletcher's own gas-constant fit: R falls by 0.02 % at far = 0.02.)
+
+Units: T in degR, far dimensionless (fuel mass / air mass; 0 for air), cp and phi and R in
+Btu/(lbm*degR), h in Btu/lbm. Every function is vectorized (numpy broadcasting) and complex-step
+safe; range checks are done on real inputs only and raise :class:`PropertyRangeError` (a
+``ValueError``) naming the range. Isentropic relation: ``ln(P2/P1) = (phi(T2) - phi(T1)) / R``.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+__all__ = [
+    "PropertyRangeError", "T_MIN", "T_MAX", "FAR_MAX", "T_REF",
+    "cp", "dcp_dT", "dcp_dfar", "h", "dh_dT", "dh_dfar", "phi", "dphi_dT", "dphi_dfar",
+    "R_gas", "dR_dfar", "gamma", "dgamma_dT", "dgamma_dfar", "T_from_h", "T_from_phi",
+]
+
+
+class PropertyRangeError(ValueError):
+    """A property function was called outside its valid range."""
+
+
+# --- coefficients (Walsh & Fletcher F3.23 / F3.24), kJ/(kg K) with TZ = T[K]/1000 -------------
+_A = np.array([0.992313, 0.236688, -1.852148, 6.083152, -8.893933, 7.097112, -3.234725, 0.794571,
+               -0.081873])
+_B = np.array([-0.718874, 8.747481, -15.863157, 17.254096, -10.233795, 3.081778, -0.361112,
+               -0.003919])
+
+# --- unit conversions (exact, International Table Btu) ----------------------------------------
+_KJKGK_PER_BTULBMR = 4.1868      # 1 Btu/(lbm R) = 4.1868 kJ/(kg K)
+_KJKG_PER_BTULBM = 2.326         # 1 Btu/lbm = 2.326 kJ/kg
+_K_PER_R = 1.0 / 1.8
+
+# --- gas constant ---------------------------------------------------------------------------
+_M_AIR = 28.9647                            # g/mol, dry air
+_Y_FUEL = 1.9                               # Jet-A as CH_1.9
+_M_FUEL = 12.011 + 1.008 * _Y_FUEL          # g/mol of CH_1.9
+_N_AIR = 1.0 / _M_AIR                       # mol per g of air
+_DN_FAR = _Y_FUEL / (4.0 * _M_FUEL)         # extra product moles per g of fuel
+
+T_MIN = 360.0      # degR
+T_MAX = 4000.0     # degR
+FAR_MAX = 0.068    # about stoichiometric for CH_1.9 in air
+T_REF = 518.67     # degR, h = phi = 0 here
+
+
+def _check(T=None, far=None):
+    """Range checks on real inputs only (complex-step perturbations are not range-checked)."""
+    if T is not None and not np.iscomplexobj(T):
+        Ta = np.asarray(T, dtype=float)
+        if np.any(~np.isfinite(Ta)) or np.any(Ta < T_MIN) or np.any(Ta > T_MAX):
+            bad = Ta[~((Ta >= T_MIN) & (Ta <= T_MAX))]
+            raise PropertyRangeError(f"gas properties: temperature {bad.ravel()[:3]} degR outside the valid "
+                                     f"range {T_MIN}-{T_MAX} degR")
+    if far is not None and not np.iscomplexobj(far):
+        fa = np.asarray(far, dtype=float)
+        if np.any(~np.isfinite(fa)) or np.any(fa < 0.0) or np.any(fa > FAR_MAX):
+            bad = fa[~((fa >= 0.0) & (fa <= FAR_MAX))]
+            raise PropertyRangeError(f"gas properties: fuel-air ratio {bad.ravel()[:3]} outside the valid "
+                                     f"range 0-{FAR_MAX}")
+
+
+def _poly(c, x):
+    """sum c_i x^i (Horner)."""
+    out = np.zeros_like(x) + c[-1]
+    for ci in c[-2::-1]:
+        out = out * x + ci
+    return out
+
+
+def _dpoly(c, x):
+    """d/dx sum c_i x^i."""
+    return _poly(c[1:] * np.arange(1, len(c)), x)
+
+
+def _ipoly(c, x):
+    """integral of sum c_i x^i dx = sum c_i/(i+1) x^(i+1)."""
+    ci = np.concatenate([[0.0], c / np.arange(1, len(c) + 1)])
+    return _poly(ci, x)
+
+
+def _ipoly_over_x(c, x):
+    """integral of sum c_i x^(i-1) dx = c_0 ln x + sum_{i>=1} c_i/i x^i."""
+    ci = np.concatenate([[0.0], c[1:] / np.arange(1, len(c))])
+    return c[0] * np.log(x) + _poly(ci, x)
+
+
+def _tz(T):
+    return T * (_K_PER_R / 1000.0)
+
+
+def _ff(far):
+    """far/(1+far) (fuel mass fraction of the products) and its derivative."""
+    return far / (1.0 + far), 1.0 / (1.0 + far) ** 2
+
+
+_TZ_REF = _tz(T_REF)
+
+
+# --- cp --------------------------------------------------------------------------------------
+def cp(T, far=0.0):
+    """Specific heat at constant pressure, Btu/(lbm*degR)."""
+    _check(T, far)
+    x = _tz(T)
+    return (_poly(_A, x) + _ff(far)[0] * _poly(_B, x)) / _KJKGK_PER_BTULBMR
+
+
+def dcp_dT(T, far=0.0):
+    """d cp / d T, Btu/(lbm*degR^2)."""
+    _check(T, far)
+    x = _tz(T)
+    return (_dpoly(_A, x) + _ff(far)[0] * _dpoly(_B, x)) * (_K_PER_R / 1000.0) / _KJKGK_PER_BTULBMR
+
+
+def dcp_dfar(T, far=0.0):
+    """d cp / d far, Btu/(lbm*degR)."""
+    _check(T, far)
+    return _ff(far)[1] * _poly(_B, _tz(T)) / _KJKGK_PER_BTULBMR + 0.0 * T
+
+
+# --- enthalpy ----------------------------------------------------------------------------------
+def _h_parts(T):
+    x = _tz(T)
+    ha = (_ipoly(_A, x) - _ipoly(_A, _TZ_REF)) * 1000.0 / _KJKG_PER_BTULBM
+    hb = (_ipoly(_B, x) - _ipoly(_B, _TZ_REF)) * 1000.0 / _KJKG_PER_BTULBM
+    return ha, hb
+
+
+def h(T, far=0.0):
+    """Specific enthalpy, Btu/lbm, zero at T_REF = 518.67 degR for every far."""
+    _check(T, far)
+    ha, hb = _h_parts(T)
+    return ha + _ff(far)[0] * hb
+
+
+def dh_dT(T, far=0.0):
+    """d h / d T = cp, Btu/(lbm*degR)."""
+    return cp(T, far)
+
+
+def dh_dfar(T, far=0.0):
+    """d h / d far, Btu/lbm."""
+    _check(T, far)
+    return _ff(far)[1] * _h_parts(T)[1]
+
+
+# --- entropy function ----------------------------------------------------------------------------
+def _phi_parts(T):
+    x = _tz(T)
+    pa = (_ipoly_over_x(_A, x) - _ipoly_over_x(_A, _TZ_REF)) / _KJKGK_PER_BTULBMR
+    pb = (_ipoly_over_x(_B, x) - _ipoly_over_x(_B, _TZ_REF)) / _KJKGK_PER_BTULBMR
+    return pa, pb
+
+
+def phi(T, far=0.0):
+    """Entropy function phi = integral_{T_REF}^{T} cp/T dT, Btu/(lbm*degR); ln(P2/P1) = dphi/R."""
+    _check(T, far)
+    pa, pb = _phi_parts(T)
+    return pa + _ff(far)[0] * pb
+
+
+def dphi_dT(T, far=0.0):
+    """d phi / d T = cp / T, Btu/(lbm*degR^2)."""
+    return cp(T, far) / T
+
+
+def dphi_dfar(T, far=0.0):
+    """d phi / d far, Btu/(lbm*degR)."""
+    _check(T, far)
+    return _ff(far)[1] * _phi_parts(T)[1]
+
+
+# --- gas constant and gamma ------------------------------------------------------------------------
+_RU_BTU = 8.314462618 / _KJKGK_PER_BTULBMR  # Btu/(lbm R) * (g/mol): R = _RU_BTU * n[mol/g]
+
+
+def R_gas(far=0.0):
+    """Specific gas constant of air (far = 0) or its Jet-A combustion products, Btu/(lbm*degR)."""
+    _check(None, far)
+    return _RU_BTU * (_N_AIR + far * _DN_FAR) / (1.0 + far)
+
+
+def dR_dfar(far=0.0):
+    """d R / d far, Btu/(lbm*degR)."""
+    _check(None, far)
+    return _RU_BTU * (_DN_FAR - _N_AIR) / (1.0 + far) ** 2
+
+
+def gamma(T, far=0.0):
+    """Ratio of specific heats cp/cv = cp/(cp - R)."""
+    c = cp(T, far)
+    return c / (c - R_gas(far))
+
+
+def dgamma_dT(T, far=0.0):
+    """d gamma / d T, 1/degR."""
+    c, r = cp(T, far), R_gas(far)
+    return -r * dcp_dT(T, far) / (c - r) ** 2
+
+
+def dgamma_dfar(T, far=0.0):
+    """d gamma / d far."""
+    c, r = cp(T, far), R_gas(far)
+    return (c * dR_dfar(far) - r * dcp_dfar(T, far)) / (c - r) ** 2
+
+
+# --- inverses (real Newton, for initial guesses and tests) -----------------------------------------
+def _newton(f, df, target, far, T0, what):
+    target = np.asarray(target, dtype=float)
+    far = np.asarray(far, dtype=float)
+    _check(None, far)
+    # h and phi increase monotonically with T (cp > 0): the target must lie between the range ends
+    f_lo, f_hi = f(T_MIN, far), f(T_MAX, far)
+    if np.any(~np.isfinite(target)) or np.any(target < f_lo) or np.any(target > f_hi):
+        raise PropertyRangeError(f"{what}: value {target.ravel()[:3]} corresponds to a temperature outside "
+                                 f"the valid range {T_MIN}-{T_MAX} degR")
+    T = np.broadcast_to(np.asarray(T0, dtype=float), np.broadcast(target, far).shape).copy()
+    for _ in range(60):
+        # keep iterates inside the polynomial range while converging
+        Tc = np.clip(T, T_MIN, T_MAX)
+        dT = (f(Tc, far) - target) / df(Tc, far)
+        T = Tc - dT
+        if np.all(np.abs(dT) < 1e-10 * Tc):
+            break
+    else:
+        raise PropertyRangeError(f"{what}: Newton inverse did not converge")
+    _check(T, far)
+    return T
+
+
+def T_from_h(h_val, far=0.0):
+    """Temperature (degR) with h(T, far) = h_val (Btu/lbm). Real inputs only."""
+    return _newton(h, cp, h_val, far, T_REF + np.asarray(h_val, dtype=float) / 0.26, "T_from_h")
+
+
+def T_from_phi(phi_val, far=0.0):
+    """Temperature (degR) with phi(T, far) = phi_val (Btu/(lbm*degR)). Real inputs only."""
+    T0 = T_REF * np.exp(np.clip(np.asarray(phi_val, dtype=float) / 0.26, -0.3, 2.0))
+    return _newton(phi, dphi_dT, phi_val, far, T0, "T_from_phi")

@@ -1,0 +1,281 @@
+"""Case sweeps on one reused Problem: an OpenMDAO DOE driver that records failures truthfully.
+
+``SweepDriver`` is an :class:`openmdao.api.DOEDriver` fed by a ``ListGenerator``. It differs from the
+stock driver in three ways that matter to users of a Newton-solved model:
+
+1. **Failures are recorded as failures.** In OpenMDAO 3.45 ``DOEDriver`` stores ``success``/``msg`` in
+   ``self._metadata`` but the recorder is handed fresh metadata (``create_local_meta``), so a case whose
+   solve raised is recorded as successful, with whatever outputs the previous case left. Here the
+   recorder metadata carries the real ``success`` flag and a one-line reason, and the CSV row of a
+   failed case has no outputs (never the previous case's numbers).
+2. **A post-solve check** (``check(prob) -> (ok, reason)``) runs after every solve: a model that
+   "converged" to NaN or with residuals above tolerance is a failure too.
+3. **Every finished case is on disk at once**: a CSV row is appended and flushed after each case, so
+   an interrupted sweep keeps its finished work, and a progress line (cases done/total, elapsed,
+   failures) is printed.
+
+The case list is a list of dicts ``{promoted input name: value}``; each case also carries ``labels``
+(e.g. the configuration name) that go to the CSV as they are.
+"""
+from __future__ import annotations
+
+import csv
+import math
+import sys
+import time
+import traceback
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Callable, Sequence
+
+import numpy as np
+import openmdao.api as om
+from openmdao.core.driver import RecordingDebugging
+from openmdao.utils.record_util import create_local_meta
+
+__all__ = ["SweepDriver", "Column", "run_sweep", "SweepResult"]
+
+
+@dataclass(frozen=True)
+class Column:
+    """A CSV column read from the problem after a case: variable ``var`` in ``units`` (scalar or
+    ``index`` into an array)."""
+    name: str
+    var: str
+    units: str | None = None
+    index: int | None = None
+
+    def read(self, prob: om.Problem) -> float:
+        v = np.asarray(prob.get_val(self.var, units=self.units)).ravel()
+        return float(v[self.index] if self.index is not None else v[0] if v.size == 1 else v.max())
+
+
+def _one_line(exc: BaseException) -> str:
+    msg = str(exc).strip().splitlines()
+    text = msg[-1] if msg else ""
+    return f"{type(exc).__name__}: {text}"[:300]
+
+
+class SweepDriver(om.DOEDriver):
+    """DOE driver with truthful failure records, post-solve checks, per-case CSV rows and progress.
+
+    Options (besides DOEDriver's)
+    -----------------------------
+    check : callable(prob) -> (bool, str) or None
+        Post-solve acceptance check; a False result marks the case failed with the reason.
+    before_case : callable(prob, index) or None
+        Called before each case (e.g. to restore the default initial guesses: a cold start).
+    row_writer : callable(index, ok, reason) or None
+        Called after each case to persist its row.
+    progress : bool
+        Print a progress line on stderr.
+    """
+
+    def _declare_options(self):
+        super()._declare_options()
+        self.options.declare("check", default=None, allow_none=True)
+        self.options.declare("before_case", default=None, allow_none=True)
+        self.options.declare("row_writer", default=None, allow_none=True)
+        self.options.declare("progress", default=True, types=bool)
+        self.options.declare("n_cases", default=0, types=int)
+        self.options.declare("case_indices", default=None, allow_none=True)
+
+    def _setup_driver(self, problem):
+        super()._setup_driver(problem)
+        self._metadata = create_local_meta("")
+        self.n_failed = 0
+        self.n_done = 0
+        self._t0 = time.perf_counter()
+
+    def run(self):
+        self.n_failed = 0
+        self.n_done = 0
+        self._t0 = time.perf_counter()
+        out = super().run()
+        if self.options["progress"]:
+            sys.stderr.write("\n")
+        return out
+
+    def _run_case(self, case):
+        prob = self._problem()
+        idx_list = self.options["case_indices"]
+        index = idx_list[self.iter_count] if idx_list is not None else self.iter_count
+        if self.options["before_case"] is not None:
+            self.options["before_case"](prob, index)
+        for dv_name, dv_val in case:
+            val = dv_val.flatten() if isinstance(dv_val, np.ndarray) else dv_val
+            self._set_design_var(dv_name, val)
+
+        ok, reason = True, ""
+        with RecordingDebugging(self._get_name(), self.iter_count, self):
+            try:
+                self._run_solve_nonlinear()
+                if self.options["check"] is not None:
+                    ok, reason = self.options["check"](prob)
+            except om.AnalysisError as exc:
+                ok, reason = False, _one_line(exc)
+            except (ValueError, ArithmeticError, RuntimeError, np.linalg.LinAlgError) as exc:
+                ok, reason = False, _one_line(exc)
+            self._metadata = create_local_meta("")
+            self._metadata["success"] = int(bool(ok))
+            self._metadata["msg"] = reason
+        self.n_done += 1
+        self.n_failed += 0 if ok else 1
+        if self.options["row_writer"] is not None:
+            self.options["row_writer"](index, ok, reason)
+        if self.options["progress"]:
+            n = self.options["n_cases"] or "?"
+            el = time.perf_counter() - self._t0
+            sys.stderr.write(f"\r  case {self.n_done}/{n}  elapsed {el:6.1f} s  failed {self.n_failed}")
+            sys.stderr.flush()
+
+    def _get_recorder_metadata(self, case_name):
+        meta = create_local_meta(case_name)
+        meta["success"] = self._metadata.get("success", 1)
+        meta["msg"] = self._metadata.get("msg", "")
+        return meta
+
+
+@dataclass
+class SweepResult:
+    """What a sweep produced: rows (dicts, in case order), the CSV and case-file paths."""
+    rows: list[dict[str, Any]]
+    csv_path: Path
+    case_file: Path | None
+    n_failed: int
+    wall_time: float
+    extra: dict = field(default_factory=dict)
+
+
+def _fmt(v: Any) -> Any:
+    if isinstance(v, float):
+        return "" if not math.isfinite(v) else repr(v)
+    return v
+
+
+def run_sweep(prob: om.Problem, cases: Sequence[dict[str, Any]], labels: Sequence[dict[str, Any]],
+              columns: Sequence[Column], csv_path: str | Path, case_file: str | Path | None = None,
+              check: Callable[[om.Problem], tuple[bool, str]] | None = None,
+              before_case: Callable[[om.Problem, int], None] | None = None,
+              progress: bool = True, resume: bool = False) -> SweepResult:
+    """Run ``cases`` on the (not yet set up) ``prob`` with a :class:`SweepDriver`.
+
+    Every key of a case must be a promoted input of the model; it is declared as a design variable so
+    the DOE driver can set it. ``labels[i]`` are written to the CSV beside case ``i``'s inputs. With
+    ``resume`` the rows already in ``csv_path`` (matched by their ``case`` index) are kept and only
+    the missing cases run.
+    """
+    if len(labels) != len(cases):
+        raise ValueError("run_sweep: labels and cases must have the same length")
+    csv_path = Path(csv_path)
+    csv_path.parent.mkdir(parents=True, exist_ok=True)
+    names = list(dict.fromkeys(k for c in cases for k in c))
+    label_names = list(dict.fromkeys(k for lab in labels for k in lab))
+    header = ["case"] + label_names + ["converged", "reason"] + [c.name for c in columns]
+
+    done: dict[int, dict[str, Any]] = {}
+    if resume and csv_path.is_file():
+        with csv_path.open(newline="") as fh:
+            for row in csv.DictReader(fh):
+                if list(row) != header:
+                    raise ValueError(f"{csv_path}: columns differ from this sweep's; cannot resume")
+                done[int(row["case"])] = row
+    todo = [i for i in range(len(cases)) if i not in done]
+
+    driver = SweepDriver()
+    prob.driver = driver
+    for n in names:
+        prob.model.add_design_var(n)
+    if case_file is not None:
+        case_file = Path(case_file)
+        if case_file.exists() and not resume:
+            case_file.unlink()
+        rec = om.SqliteRecorder(str(case_file), record_viewer_data=False)
+        driver.add_recorder(rec)
+        driver.recording_options["includes"] = [c.var for c in columns]
+    fh = csv_path.open("a" if (resume and done) else "w", newline="")
+    writer = csv.DictWriter(fh, fieldnames=header)
+    if not (resume and done):
+        writer.writeheader()
+        fh.flush()
+    new_rows: dict[int, dict[str, Any]] = {}
+
+    def write_row(index: int, ok: bool, reason: str) -> None:
+        row: dict[str, Any] = {"case": index, "converged": ok, "reason": reason}
+        row.update(labels[index])
+        for col in columns:
+            try:
+                val = col.read(prob) if ok else float("nan")
+            except Exception:  # a column that cannot be read is missing, never invented
+                val = float("nan")
+            row[col.name] = val
+        new_rows[index] = row
+        writer.writerow({k: _fmt(v) for k, v in row.items()})
+        fh.flush()
+
+    driver.options["generator"] = om.ListGenerator([[(n, cases[i][n]) for n in names if n in cases[i]]
+                                                    for i in todo])
+    driver.options["check"] = check
+    driver.options["before_case"] = before_case
+    driver.options["row_writer"] = write_row
+    driver.options["progress"] = progress
+    driver.options["n_cases"] = len(todo)
+    driver.options["case_indices"] = todo
+    t0 = time.perf_counter()
+    try:
+        if prob._metadata is None or prob._metadata.get("setup_status", 0) == 0:
+            prob.setup()
+        prob.final_setup()
+        prob.run_driver()
+    finally:
+        fh.close()
+        prob.cleanup()
+    wall = time.perf_counter() - t0
+    rows: list[dict[str, Any]] = []
+    for i in range(len(cases)):
+        if i in new_rows:
+            rows.append(new_rows[i])
+        elif i in done:
+            rows.append(_parse_row(done[i], header))
+    # rewrite the CSV in case order (resume may have appended out of order)
+    with csv_path.open("w", newline="") as out:
+        w = csv.DictWriter(out, fieldnames=header)
+        w.writeheader()
+        for r in rows:
+            w.writerow({k: _fmt(v) for k, v in r.items()})
+    n_failed = sum(1 for r in rows if not _truthy(r["converged"]))
+    return SweepResult(rows=rows, csv_path=csv_path, case_file=case_file, n_failed=n_failed, wall_time=wall)
+
+
+def _truthy(v: Any) -> bool:
+    return v is True or str(v).strip().lower() in ("true", "1")
+
+
+def _parse_row(row: dict[str, str], header: list[str]) -> dict[str, Any]:
+    out: dict[str, Any] = {}
+    for k in header:
+        v = row.get(k, "")
+        if k == "case":
+            out[k] = int(v)
+        elif k == "converged":
+            out[k] = _truthy(v)
+        else:
+            try:
+                out[k] = float(v) if v != "" else float("nan")
+            except ValueError:
+                out[k] = v
+    return out
+
+
+def read_cases(case_file: str | Path) -> list[dict[str, Any]]:
+    """Driver cases of a sweep's SQLite file as ``{"name", "success", "msg", "outputs"}`` dicts."""
+    cr = om.CaseReader(str(case_file))
+    out = []
+    for cid in cr.list_cases("driver", recurse=False, out_stream=None):
+        c = cr.get_case(cid)
+        out.append(dict(name=cid, success=bool(c.success), msg=c.msg, outputs=c.outputs))
+    return out
+
+
+def format_exception_brief() -> str:  # pragma: no cover - debugging aid
+    return traceback.format_exc(limit=2)
