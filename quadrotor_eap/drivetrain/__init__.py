@@ -1,0 +1,1 @@
+"""Drive shaft and gearboxes."""
