@@ -100,6 +100,16 @@ class MissionConfig:
                          kind="real", source=NOTES + " sec. 3")
     ndarc_flight_distance: float = q(37.5, "nmi", "NDARC design flight distance (reference only)",
                                      source="paper Sec. III")
+    hover_altitude: float = q(6025.0, "ft", "altitude of the hover mission node (segments 2, 3, 6, 7, 8 fly "
+                              "6,000-6,050 ft; one node at their mean)", kind="nonnegative",
+                              source=T1 + "; node choice: assumption")
+    battery_usable_fraction: float = q(1.0, None, "fraction of the battery capacity that may be drawn "
+                                       "(capacity = energy drawn / this)", kind="efficiency",
+                                       source="assumption: the paper states no usable window; 1.0 is "
+                                       "the convention of the MODEL_NOTES sec. 2 range arithmetic")
+    battery_efficiency_in_energy: bool = flag(True, "count the battery efficiency as an energy loss "
+                                              "(energy drawn = terminal energy / efficiency); false: "
+                                              "heat load only", source=NOTES + " sec. 2 (convention)")
 
 
 @dataclass(frozen=True)
@@ -118,6 +128,9 @@ class PowerConfig:
                            lo=0.1, hi=3.0, source="paper Table 5")
     n_rotors: float = q(4.0, None, "rotors (each with a motor, a driver and a motor cooling loop)",
                         source="paper Sec. III")
+    cruise_thrust: float = q(1462.0, "lbf", "cruise thrust (per rotor) for the rotor calibration; not in "
+                             "Table 3: taken equal to the hover thrust (level flight, thrust ~ weight)",
+                             source="assumption")
 
 
 @dataclass(frozen=True)
@@ -147,6 +160,40 @@ class ElectricalConfig:
     breaker_specific_power: float = q(250.0, "kW/kg", "breaker specific power", source=T3)
     breaker_efficiency: float = q(0.995, None, "breaker efficiency", kind="efficiency", source=T3)
     cable_length: float = q(5.0, "m", "cable length per rotor pylon", source=T3)
+    # --- loss / sizing models of the electrical elements (issue 4); not in the paper unless cited ---
+    motor_fixed_loss_fraction: float = q(
+        0.30, None, "share of the motor's rated loss that is independent of load (iron, windage, bearing: "
+        "the rotors turn at constant speed); the rest is copper loss ~ torque^2 ~ power^2",
+        kind="fraction", source="assumption: typical PM machine at rated point, 20-40% no-load loss")
+    motor_linear_loss_fraction: float = q(
+        0.0, None, "share of the motor's rated loss proportional to load (none for a machine at constant "
+        "speed)", kind="fraction", source="assumption")
+    driver_fixed_loss_fraction: float = q(
+        0.05, None, "share of the driver's rated loss independent of load (gate drives, control, auxiliaries)",
+        kind="fraction", source="assumption: small fixed loss of a power electronics converter")
+    driver_linear_loss_fraction: float = q(
+        0.60, None, "share of the driver's rated loss proportional to load current (switching loss and the "
+        "device threshold-voltage conduction loss); the rest ~ current^2 (on-resistance)",
+        kind="fraction", source="assumption: IGBT/SiC inverter loss split at rated point")
+    cable_resistivity: float = q(
+        1.995e-8, "ohm*m", "cable conductor resistivity at its operating temperature (copper at 60 degC: "
+        "1.7241e-8 at 20 degC * (1 + 0.00393*40))", source="IEC 60028 annealed copper; 60 degC: assumption")
+    cable_density: float = q(8890.0, "kg/m**3", "cable conductor density (copper)", source="IEC 60028")
+    cable_current_density: float = q(
+        4.0, "A/mm**2", "conductor current density at the design (rated) current: sets the conductor area",
+        source="assumption: bundled aerospace copper wire ampacity (AS50881-style derating), 3-6 A/mm^2")
+    cable_insulation_factor: float = q(
+        1.4, None, "cable mass / bare conductor mass (insulation, shield, jacket for 1 kV DC)", lo=1.0,
+        source="assumption: typical 1 kV aerospace cable")
+    cable_conductors: float = q(2.0, None, "conductors per DC cable run (go and return)", lo=1.0,
+                                source="assumption: two-wire DC feeder")
+    battery_mass_smoothing: float = q(
+        0.1, "kg", "width of the smooth max between energy- and power-limited battery mass (mass error "
+        "<= half of it where one limit dominates, exact at zero)", source="assumption: numerical smoothing")
+    rating_floor: float = q(
+        1.0e-6, "kW", "regularization of per-unit load ratios P*Pr/(Pr^2+floor^2): makes a zero rating "
+        "(h = 0) give zero loads and a regular Jacobian; relative error (floor/Pr)^2",
+        source="assumption: numerical regularization")
 
 
 @dataclass(frozen=True)
@@ -169,6 +216,55 @@ class TMSConfig:
     battery_design_limit: str = choice("short_term", ("short_term", "continuous"),
                                        "battery limit used to size the battery loop at top of climb",
                                        source=NOTES + " sec. 3")
+    hx_map_method: str = choice("slinear", ("slinear", "akima", "lagrange2", "lagrange3", "cubic"),
+                                "interpolation of the HX surface maps (NPSS tables interpolate linearly); "
+                                "outside the table every method extrapolates (with a warning)",
+                                source="NPSS default linear tables")
+    motor_loop_pump_inlet_temperature: float = q(
+        95.0, "degF", "design pump-inlet coolant temperature of a motor + driver loop (design variable)",
+        kind="real", source=NOTES + " sec. 3 extra DOF; assumption: near the minimum-weight design of "
+        "the motor loop at the TMS design point (HX grows as it nears the 75 degF air inlet, the pump as "
+        "it nears the 140 degF driver limit); see tms/cooling_loop.py")
+    battery_loop_pump_inlet_temperature: float = q(
+        95.0, "degF", "design pump-inlet coolant temperature of the battery loop (design variable)",
+        kind="real", source=NOTES + " sec. 3 extra DOF; assumption: same reasoning as the motor loop")
+    coolant_loop_pressure: float = q(30.0, "psi", "coolant pressure at the pump inlet (reservoir)",
+                                     source="assumption: pressurized reservoir, keeps the loop above "
+                                     "ambient; only sets the pressure level, no property depends on it")
+    pump_efficiency: float = q(1.0, None, "coolant pump efficiency (divides Eq. 1 power)",
+                               kind="efficiency", source="paper Eq. 1 (ideal pump, no efficiency)")
+    load_effectiveness: float = q(0.9, None, "cold-plate effectiveness of each coolant load (Eq. 5)",
+                                  kind="efficiency", source="assumption: paper gives none; only sets the "
+                                  "load surface temperature, not the sizing (limits apply to the coolant)")
+    load_pressure_drop: float = q(2.0, "psi", "coolant pressure drop across each load (Eq. 6)",
+                                  kind="nonnegative", source="assumption: cold plate comparable to the map's "
+                                  "design HX coolant dP (2.12 psi)")
+    coolant_duct_pressure_drop: float = q(1.0, "psi", "coolant piping pressure drop per loop",
+                                          kind="nonnegative", source="assumption: paper Sec. II 'duct "
+                                          "elements with assumed pressure drops' (value not given)")
+    air_duct_pressure_drop: float = q(0.005, "psi", "air ducting pressure drop per loop (inlet to nozzle)",
+                                      kind="nonnegative", source="assumption: ~2.5% of the design-point "
+                                      "dynamic pressure (0.2 psi at 111 kt, 10,000 ft)")
+    inlet_ram_recovery: float = q(0.9, None, "fraction of the free-stream dynamic pressure the air inlet "
+                                  "recovers: Pt = Ps + eta*(Pt0 - Ps)", kind="fraction",
+                                  source="assumption: subsonic scoop inlet (no loss at hover)")
+    fan_pressure_ratio: float = q(1.02, None, "puller fan total-pressure ratio when on", lo=1.0, hi=1.5,
+                                  source="assumption: of the order of the design ram pressure so that the "
+                                  "hover air flow is close to the design flow (paper Fig. 9)")
+    fan_efficiency: float = q(0.7, None, "puller fan isentropic efficiency (incl. motor)", kind="efficiency",
+                              source="assumption: small electric fan")
+    fan_specific_weight: float = q(0.0, "s", "puller fan weight per unit design air flow, lbm/(lbm/s)",
+                                   kind="nonnegative", source="assumption: the paper's NPSS compressor "
+                                   "element carries no weight (so 0 reproduces its scope)")
+    nozzle_discharge_coefficient: float = q(0.98, None, "exhaust nozzle discharge coefficient",
+                                            kind="efficiency", source="assumption: convergent nozzle")
+    coolant_inventory_time: float = q(0.0, "s", "coolant + piping mass per unit design coolant flow, "
+                                      "lbm/(lbm/s)", kind="nonnegative",
+                                      source="assumption: the paper's TMS weight counts HX and pump weight "
+                                      "models only (0 reproduces its scope)")
+    air_ducting_specific_weight: float = q(0.0, "s", "air ducting weight per unit design air flow, "
+                                           "lbm/(lbm/s)", kind="nonnegative",
+                                           source="assumption: no duct weight model in the paper")
 
 
 @dataclass(frozen=True)
@@ -177,6 +273,58 @@ class EngineConfig:
     pressure_ratio: float = q(8.5, None, "compressor pressure ratio (single-stage radial)", lo=1.0,
                               source="paper Sec. III.A")
     t4_design: float = q(2200.0, "degR", "design turbine inlet temperature", source="paper Sec. III.A")
+    t4_max: float = q(2200.0, "degR", "largest turbine inlet temperature allowed off design (engine.sizing_margin "
+                      "= t4_max - T4)", source="assumption: the engine is sized at its T4 rating, so = t4_design")
+    ram_recovery: float = q(0.99, None, "inlet total-pressure recovery", kind="efficiency",
+                            source="assumption: subsonic pitot inlet, 0.98-0.995 typical (Walsh & Fletcher ch. 5)")
+    compressor_efficiency: float = q(0.80, None, "compressor isentropic efficiency at the size-effect reference "
+                                     "corrected flow (= the design value when size_effects is off)",
+                                     kind="efficiency", source="assumption: single-stage radial at PR 8.5, "
+                                     "0.78-0.82 state of the art")
+    turbine_efficiency: float = q(0.88, None, "turbine isentropic efficiency at the size-effect reference "
+                                  "corrected flow (= the design value when size_effects is off)",
+                                  kind="efficiency", source="assumption: uncooled ('minimal cooling flow', "
+                                  "paper Sec. III.A) small turbine, 0.86-0.90")
+    combustor_efficiency: float = q(0.99, None, "combustion efficiency", kind="efficiency",
+                                    source="assumption: Walsh & Fletcher ch. 5, > 0.99 at high power")
+    combustor_pressure_loss: float = q(0.04, None, "combustor total-pressure loss dP/P", kind="fraction", hi=0.5,
+                                       source="assumption: Walsh & Fletcher ch. 5, 3-5 %")
+    fuel_lhv: float = q(18400.0, "Btu/lbm", "Jet-A lower heating value (at 518.67 degR, the gas-property "
+                        "reference)", source="ASTM D1655 minimum net heat of combustion 42.8 MJ/kg")
+    mechanical_efficiency: float = q(0.98, None, "spool mechanical efficiency (bearings, accessories, oil); "
+                                     "the loss is the engine heat_loss", kind="efficiency",
+                                     source="assumption: 0.98-0.99 typical")
+    exhaust_pressure_ratio: float = q(1.04, None, "turbine exit total pressure / ambient (exhaust duct loss "
+                                      "and exit dynamic head)", lo=1.0001, hi=2.0,
+                                      source="assumption: turboshaft exhaust, 1.02-1.06")
+    size_effects: bool = flag(True, "component efficiencies fall with corrected flow (SizeEffect); false = "
+                              "fixed efficiencies", source="paper Sec. IV.B (PSFC rises as the engine shrinks)")
+    size_effect_exponent: float = q(0.125, None, "exponent on corrected flow in (1-eta)/(1-eta_ref) = "
+                                    "(Wc_ref/Wc)**x", kind="nonnegative", hi=1.0,
+                                    source="Moody (1926) scale formula, exponent 1/4 on diameter, D ~ sqrt(Wc)")
+    size_effect_reference_flow: float = q(10.0, "lbm/s", "corrected flow at which the reference efficiencies "
+                                          "hold", source="assumption: ~1000 shp class turboshaft")
+    size_effect_flow_floor: float = q(0.1, "lbm/s", "smooth floor on corrected flow in the size correlation "
+                                      "(keeps h = 1 regular)", source="assumption: regularisation, << 60 hp engines")
+    corrected_flow_T_std: float = q(518.67, "degR", "standard-day temperature of corrected flow",
+                                    source="ISA sea level")
+    corrected_flow_P_std: float = q(14.696, "psi", "standard-day pressure of corrected flow", source="ISA sea level")
+    compressor_speedline_slope: float = q(0.1, None, "dWc_rel/dy along a speed line (CompressorMap)",
+                                          kind="nonnegative", source="assumption: steep radial speed line, "
+                                          "~10 % flow from design to choke")
+    compressor_speed_exponent: float = q(2.0, None, "PR - 1 ~ Nc**x on the speed-line backbone",
+                                         source="assumption: constant work coefficient (pressure rise ~ U**2)")
+    compressor_loss_flow: float = q(0.5, None, "efficiency curvature with speed-line position y",
+                                    kind="nonnegative", source="assumption: quadratic incidence loss")
+    compressor_loss_speed: float = q(0.5, None, "efficiency curvature with corrected speed departure",
+                                     kind="nonnegative", source="assumption: quadratic")
+    turbine_loss_velocity_ratio: float = q(1.0, None, "curvature of eta/eta_des vs blade speed ratio",
+                                           kind="nonnegative", source="impulse-stage parabola (Dixon & Hall)")
+    power_floor: float = q(1e-6, "hp", "regularisation of the off-design load fraction (LoadMatch)",
+                           source="assumption: keeps a zero-size engine regular; error < 1e-8 above 100 hp")
+    weight_per_airflow: float = q(60.0, "lbm*s/lbm", "engine mass per unit design air flow (linear)",
+                                  source="paper Sec. IV.B (linear, ~350 lbm all-engine); coefficient "
+                                  "calibrated to that 350 lbm")
 
 
 @dataclass(frozen=True)
@@ -189,6 +337,9 @@ class DrivetrainConfig:
 @dataclass(frozen=True)
 class RotorConfig:
     """Rotor (momentum theory with an efficiency factor calibrated to the NDARC powers)."""
+    radius: float = q(13.1, "ft", "rotor radius (disk loading ~2.9 lbf/ft^2 at the 1564 lbf design thrust)",
+                      source="assumption: NASA six-passenger quadrotor, Silva et al. 2018 / Johnson et al. "
+                      "2018 (value recalled, not verified in the stored pages)")
 
 
 SECTIONS: dict[str, type] = {
