@@ -1,5 +1,7 @@
 """vehicle: rotor power (momentum theory, calibrated efficiency factor) and the mission power demand."""
 from quadrotor_eap.vehicle.power_demand import PowerDemand
-from quadrotor_eap.vehicle.rotor import RotorCalibration, RotorPower, calibration_conditions, rotor_disk_area
+from quadrotor_eap.vehicle.rotor import RotorPower, rotor_disk_area
+from quadrotor_eap.vehicle.rotor_calibration import CALIBRATION_POINTS, RotorCalibration, calibration_conditions
 
-__all__ = ["PowerDemand", "RotorPower", "RotorCalibration", "calibration_conditions", "rotor_disk_area"]
+__all__ = ["PowerDemand", "RotorPower", "RotorCalibration", "CALIBRATION_POINTS", "calibration_conditions",
+           "rotor_disk_area"]

@@ -1,0 +1,81 @@
+"""Energy storage balance: the fixed powertrain weight left after the hardware is fuel and battery,
+sized so that both run out at the end of the reserve; the balance finds the cruise time."""
+from __future__ import annotations
+
+import openmdao.api as om
+
+from quadrotor_eap.config import Config
+from quadrotor_eap.mission.profile import MissionProfile, build_profile
+from quadrotor_eap.mission.segment_energy import SegmentEnergy
+from quadrotor_eap.mission.storage_mass import EnergyStorageMass
+
+__all__ = ["EnergyStorageBalance", "battery_accounting_efficiency"]
+
+
+def battery_accounting_efficiency(cfg: Config) -> float:
+    """Terminal / drawn battery energy: ``electrical.battery_efficiency`` when
+    ``mission.battery_efficiency_in_energy`` (loss counted as energy), else 1 (heat load only)."""
+    return cfg.electrical.battery_efficiency if cfg.mission.battery_efficiency_in_energy else 1.0
+
+
+class EnergyStorageBalance(om.Group):
+    """Cruise time such that the fuel and battery the mission needs fill the mass left by the hardware.
+
+    Paper Sec. IV.B; issue 6 ("fuel and battery run out together at the end of the reserve").
+    One unknown, one equation:
+
+        fuel_used(t_cruise) + battery_energy_used(t_cruise) / (e * u) = fixed weight - hardware mass
+
+    The split between fuel and battery is not a second unknown: the configuration fixes the battery
+    share of the power at every node, so the node fuel flows and battery powers (inputs) fix how
+    much of each the mission consumes; sizing each store to exactly its own consumption makes both
+    run out at the end of the reserve. The residual is linear in t_cruise with slope
+    n_flights * (fuel flow + battery power / (e u)) at the cruise node, positive whenever cruise
+    power is positive, so h = 0 (no battery: battery terms vanish) and h = 1 (no fuel) are regular
+    and Newton converges in one iteration from any start. A negative cruise time means the hardware
+    leaves too little mass to fly the fixed segments (an infeasible design; reported, not bounded).
+
+    Inputs (promoted; defaults from the config)
+    ------
+    fuel_flow : (num_nodes,)  [lbm/h]        engine fuel flow at each mission node
+    battery_power : (num_nodes,)  [kW]       power at the battery terminals at each node
+    hardware_mass : [lbm]                    gearboxes + electrical + TMS + engine
+    battery_specific_energy [W*h/kg], battery_usable_fraction [-], fixed_powertrain_weight [lbm],
+    battery_accounting_efficiency [-], segment_fixed_time (num_segments,) [s]
+
+    Outputs
+    -------
+    cruise_time [s] (one cruise segment), fuel_mass [lbm], battery_mass [lbm], battery_capacity [kW*h],
+    fuel_used [lbm], battery_energy_used [kW*h], segment_time / segment_fuel / segment_battery_energy,
+    storage_mass_needed / storage_mass_available [lbm]
+
+    Options
+    -------
+    config : Config (default: baseline); profile : MissionProfile (default: build_profile(config))
+    """
+
+    def initialize(self):
+        self.options.declare("config", default=None, types=(Config, type(None)))
+        self.options.declare("profile", default=None, types=(MissionProfile, type(None)))
+
+    def setup(self):
+        cfg = self.options["config"] or Config()
+        prof = self.options["profile"] or build_profile(cfg)
+        self.add_subsystem("segments", SegmentEnergy(num_nodes=prof.num_nodes, segment_nodes=prof.segment_nodes,
+                                                     cruise_segments=prof.cruise_mask),
+                           promotes=["*"])
+        self.add_subsystem("storage", EnergyStorageMass(), promotes=["*"])
+        bal = om.BalanceComp()
+        bal.add_balance("cruise_time", val=0.0, units="s", eq_units="lbm", lhs_name="storage_mass_needed",
+                        rhs_name="storage_mass_available", normalize=True)
+        self.add_subsystem("balance", bal, promotes=["*"])
+        self.set_input_defaults("segment_fixed_time", prof.segment_fixed_time, units="s")
+        self.set_input_defaults("battery_accounting_efficiency", battery_accounting_efficiency(cfg))
+        self.set_input_defaults("battery_specific_energy", cfg.value("electrical.battery_specific_energy"),
+                                units=cfg.units("electrical.battery_specific_energy"))
+        self.set_input_defaults("battery_usable_fraction", cfg.value("mission.battery_usable_fraction"))
+        self.set_input_defaults("fixed_powertrain_weight", cfg.value("drivetrain.fixed_powertrain_weight", "lbm"),
+                                units="lbm")
+        self.nonlinear_solver = om.NewtonSolver(solve_subsystems=False, maxiter=10, iprint=-1, atol=1e-10,
+                                                rtol=1e-12, err_on_non_converge=True)
+        self.linear_solver = om.DirectSolver()
