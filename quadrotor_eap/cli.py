@@ -2,8 +2,10 @@
 
 Commands
 --------
-config   print every assumption (value, units, source), after optional TOML overrides
+design   size and fly one configuration; print a summary, optionally write JSON
 study    run a study (``quadrotor-eap study --help`` lists them)
+n2       write the N2 diagram of the integrated model (HTML)
+config   print every assumption (value, units, source), after optional TOML overrides
 """
 from __future__ import annotations
 
@@ -30,6 +32,38 @@ def _cmd_config(args) -> int:
     return 0
 
 
+def _arch_arg(args) -> str:
+    if args.hybridization is not None and args.config is not None:
+        raise ConfigError("design: give --hybridization or --config, not both")
+    if args.config is not None:
+        return args.config
+    h = 1.0 if args.hybridization is None else args.hybridization
+    return f"h={h}"
+
+
+def _cmd_design(args) -> int:
+    from .model import QuadrotorModel
+    cfg = load_config(args.config_file)
+    res = QuadrotorModel(cfg).run(_arch_arg(args), power_scale=args.power_scale)
+    print(res.summary())
+    if args.json:
+        res.to_json(args.json)
+        print(f"wrote {args.json}")
+    return 0 if res.converged else 1
+
+
+def _cmd_n2(args) -> int:
+    import openmdao.api as om
+
+    from .model import QuadrotorModel
+    cfg = load_config(args.config_file)
+    m = QuadrotorModel(cfg)
+    p = m.problem(with_tms=True)
+    om.n2(p, outfile=args.out, display_in_browser=False)
+    print(f"wrote {args.out}")
+    return 0
+
+
 def _cmd_study(args) -> int:
     cfg = load_config(args.config_file)
     out = Path(args.out)
@@ -47,6 +81,22 @@ def _cmd_study(args) -> int:
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="quadrotor-eap", description=__doc__.split("\n\n")[0])
     sub = p.add_subparsers(dest="command", required=True)
+
+    d = sub.add_parser("design", help="size and fly one configuration")
+    d.add_argument("--hybridization", type=float, metavar="H",
+                   help="battery share of the power, 0 (all engine) to 1 (all electric); default 1")
+    d.add_argument("--config", metavar="NAME",
+                   help="peaker-electric, peaker-engine, backup-electric, backup-engine (or all-engine, "
+                        "all-electric, h=H)")
+    d.add_argument("--power-scale", type=float, default=None, metavar="S", help="multiplies every power demand")
+    d.add_argument("--config-file", metavar="FILE.toml", help="TOML overrides of the assumptions")
+    d.add_argument("--json", metavar="FILE", help="write the result as JSON")
+    d.set_defaults(func=_cmd_design)
+
+    n = sub.add_parser("n2", help="write the N2 diagram of the integrated model")
+    n.add_argument("--out", default="n2.html", metavar="FILE.html")
+    n.add_argument("--config-file", metavar="FILE.toml", help="TOML overrides of the assumptions")
+    n.set_defaults(func=_cmd_n2)
 
     c = sub.add_parser("config", help="print every assumption with units and source")
     c.add_argument("--config-file", metavar="FILE.toml", help="TOML overrides of the assumptions")

@@ -1,0 +1,206 @@
+"""The integrated multipoint system (paper Sec. III.C, Fig. 8): design points and mission nodes.
+
+Structure (pyCycle-style design -> off-design connections, every one explicit)::
+
+    inputs (IndepVarComp)     configuration data (sizing fractions, battery share per node),
+                              power scale, node conditions, TMS design choices
+    design_power              DesignPower: sizing power of engine / electrical chain / rotors
+    atm_design                Atmosphere, 2 points: powertrain (TOC ISA+27) and TMS (TOC ISA+49)
+    atm                       Atmosphere at the mission nodes (ISA+27)
+    split                     PowerSplit: engine and motor shaft power at every node
+    engine_design             EngineDesign (TOC ISA+27), sized for its share      -> des_* ...
+    engine                    EngineOffDesign (nodes)                             <- des_*
+    electrical                ElectricalSystem: sizing (TOC) + mission nodes (ratings connected)
+    tms                       TMS: loops sized at TOC ISA+49 with the design-point heat loads,
+                              run off design at the nodes with the node heat loads (optional)
+    aux                       AuxiliaryLoad: TMS pumps and fans drawn from the battery
+    drivetrain                Drivetrain: gearbox masses
+    hardware                  sum of the hardware masses (gearboxes + engine + electrical + TMS)
+    storage                   EnergyStorageBalance: cruise time so that fuel + battery fill the
+                              fixed powertrain weight left by the hardware (both run out at the
+                              end of the reserve)
+    c_rate                    CRate
+    range                     Range (one flight)
+
+Every sub-group carries its own Newton solver; data flows one way between them (the electrical
+losses are computed before the TMS, as the paper found most stable, and the TMS power is then drawn
+from the battery), so the top level runs once.
+
+A configuration is *data*: :func:`set_architecture` writes an :class:`Architecture`'s fractions
+into the inputs of the same Problem. The only structural choice is whether the TMS exists
+(``with_tms``): the all-engine configuration has no electrical loads and hence no cooling loops.
+"""
+from __future__ import annotations
+
+import numpy as np
+import openmdao.api as om
+
+from .atmosphere import Atmosphere
+from .config import Config
+from .configurations import Architecture
+from .drivetrain.drivetrain import Drivetrain
+from .drivetrain.power_split import DesignPower, PowerSplit
+from .electrical.auxiliary_load import AuxiliaryLoad
+from .electrical.system import ElectricalSystem
+from .engine import EngineDesign, EngineOffDesign, connect_design
+from .mission.c_rate import CRate
+from .mission.profile import MissionProfile, build_profile
+from .mission.range import Range
+from .mission.storage_balance import EnergyStorageBalance
+
+__all__ = ["QuadrotorSystem", "set_architecture", "FAN_ON_NODES"]
+
+#: puller fan on at taxi and hover, off in climb, cruise and reserve (MODEL_NOTES sec. 3)
+FAN_ON_NODES = ("taxi", "hover")
+
+
+class QuadrotorSystem(om.Group):
+    """The whole model: sizing at the design points and the mission at its nodes.
+
+    Options
+    -------
+    config : Config
+    with_tms : bool     include the cooling loops (False for a configuration without electrical loads)
+    profile : MissionProfile or None (default: build_profile(config))
+
+    Main promoted inputs (set from an Architecture by :func:`set_architecture`)
+    ------------------------------------------------------------------------
+    power_scale (-), engine_sizing_fraction (-), electrical_sizing_fraction (-),
+    battery_share (num_nodes, -), T_pump_in_motor_design, T_pump_in_battery_design (degR),
+    battery_specific_energy (W*h/kg)
+
+    Main outputs
+    ------------
+    range.range (nmi), hardware_mass (lbm), storage.fuel_mass, storage.battery_mass (lbm),
+    engine_design.psfc (lbm/h/hp), c_rate.c_rate_max (1/h), tms.mass (lbm), electrical.mass (lbm)
+    """
+
+    def initialize(self):
+        self.options.declare("config", default=None, types=(Config, type(None)))
+        self.options.declare("with_tms", default=True, types=bool)
+        self.options.declare("profile", default=None, types=(MissionProfile, type(None)))
+
+    def setup(self):
+        cfg = self.options["config"] or Config()
+        prof = self.options["profile"] or build_profile(cfg)
+        self.profile = prof
+        nn = prof.num_nodes
+        with_tms = self.options["with_tms"]
+
+        ivc = self.add_subsystem("inputs", om.IndepVarComp(), promotes=["*"])
+        ivc.add_output("power_scale", cfg.value("power.power_scale"))
+        ivc.add_output("engine_sizing_fraction", 1.0)
+        ivc.add_output("electrical_sizing_fraction", 0.0)
+        ivc.add_output("battery_share", np.zeros(nn))
+        ivc.add_output("design_power", cfg.value("power.climb_power", "hp"), units="hp")
+        ivc.add_output("base_power", prof.node_array("power_hp"), units="hp")
+        ivc.add_output("node_alt", prof.node_array("altitude_ft"), units="ft")
+        ivc.add_output("node_delta_isa", prof.node_array("delta_isa_degR"), units="degR")
+        ivc.add_output("node_V", prof.node_array("airspeed_kn"), units="kn")
+        ivc.add_output("fan_on", np.array([1.0 if n in FAN_ON_NODES else 0.0 for n in prof.node_names]))
+        ivc.add_output("design_alt", np.full(2, cfg.value("design.altitude", "ft")), units="ft")
+        ivc.add_output("design_delta_isa", np.array([cfg.value("design.powertrain_delta_isa", "degR"),
+                                                     cfg.value("design.tms_delta_isa", "degR")]), units="degR")
+        ivc.add_output("design_V", cfg.value("design.speed", "kn"), units="kn")
+        ivc.add_output("climb_time", prof.climb_time_s, units="s")
+        ivc.add_output("climb_speed", cfg.value("power.climb_speed", "kn"), units="kn")
+        ivc.add_output("cruise_speed", cfg.value("power.cruise_speed", "kn"), units="kn")
+        ivc.add_output("headwind", cfg.value("mission.headwind", "kn"), units="kn")
+
+        self.add_subsystem("design_power_split", DesignPower(),
+                           promotes_inputs=["design_power", "power_scale", "engine_sizing_fraction",
+                                            "electrical_sizing_fraction"],
+                           promotes_outputs=["engine_design_power", "electrical_design_power",
+                                             "rotor_design_power"])
+        self.add_subsystem("atm_design", Atmosphere(num_nodes=2))
+        self.connect("design_alt", "atm_design.alt")
+        self.connect("design_delta_isa", "atm_design.delta_isa")
+        self.add_subsystem("atm", Atmosphere(num_nodes=nn))
+        self.connect("node_alt", "atm.alt")
+        self.connect("node_delta_isa", "atm.delta_isa")
+        self.add_subsystem("split", PowerSplit(num_nodes=nn),
+                           promotes_inputs=["base_power", "power_scale", "battery_share"])
+
+        # ---- engine: design at TOC ISA+27, off design at the nodes ----------------------------
+        self.add_subsystem("engine_design", EngineDesign(config=cfg))
+        self.connect("engine_design_power", "engine_design.shaft_power")
+        self.connect("atm_design.T", "engine_design.T_amb", src_indices=[0])
+        self.connect("atm_design.P", "engine_design.P_amb", src_indices=[0])
+        self.connect("design_V", "engine_design.V")
+        self.add_subsystem("engine", EngineOffDesign(num_nodes=nn, config=cfg))
+        connect_design(self, "engine_design", "engine")
+        self.connect("engine_design_power", "engine.des_shaft_power")
+        self.connect("split.engine_power", "engine.shaft_power")
+        self.connect("atm.T", "engine.T_amb")
+        self.connect("atm.P", "engine.P_amb")
+        self.connect("node_V", "engine.V")
+
+        # ---- electrical: sizing at TOC, mission nodes ------------------------------------------
+        self.add_subsystem("electrical", ElectricalSystem(num_nodes=nn, config=cfg))
+        self.connect("electrical_design_power", "electrical.design_shaft_power")
+        self.connect("split.electric_power", "electrical.shaft_power")
+
+        # ---- TMS: sized at TOC ISA+49 with the design-point losses ------------------------------
+        masses = ["drivetrain", "engine", "electrical"]
+        if with_tms:
+            from .tms.tms import TMS
+            self.add_subsystem("tms", TMS(num_nodes=nn, config=cfg),
+                               promotes_inputs=["T_pump_in_motor_design", "T_pump_in_battery_design"])
+            self.connect("atm_design.T", "tms.T_amb_design", src_indices=[1])
+            self.connect("atm_design.P", "tms.P_amb_design", src_indices=[1])
+            self.connect("design_V", "tms.V_design")
+            for q in ("driver_heat", "motor_heat", "battery_heat"):
+                self.connect(f"electrical.sizing.{q}", f"tms.{q}_design", src_indices=[0])
+                self.connect(f"electrical.{q}", f"tms.{q}")
+            self.connect("atm.T", "tms.T_amb")
+            self.connect("atm.P", "tms.P_amb")
+            self.connect("node_V", "tms.V")
+            self.connect("fan_on", "tms.fan_on")
+            masses.append("tms")
+        self.add_subsystem("aux", AuxiliaryLoad(num_nodes=nn))
+        self.connect("electrical.battery_chem_power", "aux.battery_chem_power")
+        self.connect("electrical.battery_op_efficiency", "aux.battery_op_efficiency")
+        if with_tms:
+            self.connect("tms.power_draw", "aux.aux_power")
+
+        # ---- drive train and hardware mass -----------------------------------------------------
+        self.add_subsystem("drivetrain", Drivetrain(num_nodes=nn, config=cfg))
+        self.connect("engine_design_power", "drivetrain.engine_rated_power")
+        self.connect("electrical_design_power", "drivetrain.motor_rated_power")
+        self.connect("rotor_design_power", "drivetrain.rotor_rated_power")
+        self.connect("split.engine_power", "drivetrain.engine_gearbox_power_in")
+        self.connect("split.electric_power", "drivetrain.motor_gearbox_power_in")
+        self.connect("split.demand", "drivetrain.rotor_gearbox_power_in")
+        hw = om.AddSubtractComp()
+        hw.add_equation("hardware_mass", [f"{m}_mass" for m in masses], units="lbm")
+        self.add_subsystem("hardware", hw, promotes_outputs=["hardware_mass"])
+        for m in masses:
+            src = "engine_design.mass" if m == "engine" else f"{m}.mass"
+            self.connect(src, f"hardware.{m}_mass")
+
+        # ---- energy storage, C-rate, range ------------------------------------------------------
+        self.add_subsystem("storage", EnergyStorageBalance(config=cfg, profile=prof),
+                           promotes_inputs=["hardware_mass", "battery_specific_energy"])
+        self.connect("engine.fuel_flow", "storage.fuel_flow")
+        self.connect("aux.battery_power_total", "storage.battery_power")
+        self.add_subsystem("c_rate", CRate(num_nodes=nn))
+        self.connect("aux.battery_power_total", "c_rate.battery_power")
+        self.connect("storage.battery_capacity", "c_rate.battery_capacity")
+        self.add_subsystem("range", Range(), promotes_inputs=["climb_time", "climb_speed", "cruise_speed",
+                                                              "headwind"])
+        self.connect("storage.cruise_time", "range.cruise_time")
+
+        self.set_input_defaults("battery_specific_energy", cfg.value("electrical.battery_specific_energy"),
+                                units=cfg.units("electrical.battery_specific_energy"))
+        if with_tms:
+            self.set_input_defaults("T_pump_in_motor_design",
+                                    cfg.value("tms.motor_loop_pump_inlet_temperature", "degR"), units="degR")
+            self.set_input_defaults("T_pump_in_battery_design",
+                                    cfg.value("tms.battery_loop_pump_inlet_temperature", "degR"), units="degR")
+
+
+def set_architecture(prob: om.Problem, arch: Architecture, prefix: str = "") -> None:
+    """Write a configuration's data into the inputs of a set-up Problem (no rebuild)."""
+    prob.set_val(prefix + "engine_sizing_fraction", arch.engine_sizing_fraction)
+    prob.set_val(prefix + "electrical_sizing_fraction", arch.electrical_sizing_fraction)
+    prob.set_val(prefix + "battery_share", np.asarray(arch.battery_shares(), dtype=float))

@@ -1,0 +1,65 @@
+"""Small components of the integrated system: PowerSplit, DesignPower, AuxiliaryLoad, CRate."""
+import numpy as np
+import openmdao.api as om
+import pytest
+from openmdao.utils.assert_utils import assert_check_partials, assert_near_equal
+
+from quadrotor_eap.drivetrain.power_split import DesignPower, PowerSplit
+from quadrotor_eap.electrical.auxiliary_load import AuxiliaryLoad
+from quadrotor_eap.mission.c_rate import CRate
+
+
+def _prob(comp, **vals):
+    p = om.Problem(reports=False)
+    p.model.add_subsystem("c", comp, promotes=["*"])
+    p.setup(force_alloc_complex=True)
+    for k, v in vals.items():
+        p.set_val(k, v)
+    p.run_model()
+    return p
+
+
+def _partials(p):
+    assert_check_partials(p.check_partials(method="cs", compact_print=True, out_stream=None), atol=1e-10,
+                          rtol=1e-9)
+
+
+def test_power_split_conserves_power():
+    p = _prob(PowerSplit(num_nodes=5), base_power=[43.2, 432.0, 607.0, 325.4, 325.4], power_scale=1.1,
+              battery_share=[0.0, 0.25, 0.46, 1.0, 0.3])
+    assert_near_equal(p.get_val("electric_power") + p.get_val("engine_power"), p.get_val("demand"), 1e-14)
+    assert_near_equal(p.get_val("demand")[2], 607.0 * 1.1, 1e-14)
+    assert_near_equal(p.get_val("electric_power")[1], 0.25 * 432.0 * 1.1, 1e-14)
+    _partials(p)
+
+
+def test_power_split_rejects_share_outside_unit_interval():
+    with pytest.raises(om.AnalysisError, match="battery_share must be in"):
+        _prob(PowerSplit(num_nodes=2), battery_share=[0.5, 1.2])
+
+
+def test_design_power():
+    p = _prob(DesignPower(), design_power=607.0, power_scale=0.9, engine_sizing_fraction=0.536,
+              electrical_sizing_fraction=0.464)
+    assert_near_equal(p.get_val("engine_design_power"), 607.0 * 0.9 * 0.536, 1e-14)
+    assert_near_equal(p.get_val("electrical_design_power"), 607.0 * 0.9 * 0.464, 1e-14)
+    assert_near_equal(p.get_val("rotor_design_power"), 607.0 * 0.9, 1e-14)
+    _partials(p)
+    with pytest.raises(om.AnalysisError, match="engine_sizing_fraction must be in"):
+        _prob(DesignPower(), engine_sizing_fraction=-0.1)
+
+
+def test_auxiliary_load():
+    p = _prob(AuxiliaryLoad(num_nodes=3), battery_chem_power=[100.0, 0.0, 50.0],
+              battery_op_efficiency=[0.944, 1.0, 0.97], aux_power=[2.0, 1.0, 0.0])
+    assert_near_equal(p.get_val("battery_power_total"), [100.0 + 2.0 / 0.944, 1.0, 50.0], 1e-14)
+    _partials(p)
+
+
+def test_c_rate_hand_value_and_zero_battery():
+    p = _prob(CRate(num_nodes=3), battery_power=[100.0, 500.0, 200.0], battery_capacity=250.0)
+    assert_near_equal(p.get_val("c_rate"), [0.4, 2.0, 0.8], 1e-12)
+    assert_near_equal(p.get_val("c_rate_max"), 2.0, 1e-12)
+    _partials(p)
+    z = _prob(CRate(num_nodes=2), battery_power=[0.0, 0.0], battery_capacity=0.0)
+    assert np.all(z.get_val("c_rate") == 0.0)
