@@ -1,0 +1,78 @@
+"""Shared helpers of the TMS components: unit factors, the crossflow effectiveness correlation
+(paper Eq. 14), its inverse (for initial guesses) and the subsonic nozzle flow function.
+
+Every function here is vectorized and complex-step safe; derivatives are returned alongside values
+so components and group initial guesses use the same code.
+"""
+from __future__ import annotations
+
+import numpy as np
+from openmdao.utils.units import convert_units
+
+# --- unit factors (definitions, not physical parameters) --------------------------------------
+BTU_S_PER_KW = convert_units(1.0, "kW", "Btu/s")                   # 0.9478 Btu/s per kW
+KW_PER_PSI_FT3_S = convert_units(1.0, "psi*ft**3/s", "kW")         # (lbm/s)*psi/(lbm/ft**3) -> kW
+IN3_PER_FT3 = convert_units(1.0, "ft**3", "inch**3")               # 1728
+CP_FT2_PER_BTU = convert_units(1.0, "Btu/(lbm*degR)", "ft**2/(s**2*degR)")  # 25037 (g_c * J)
+P_MASS_PER_PSI = convert_units(1.0, "psi", "lbm/(ft*s**2)")         # 4633 (144 g_c)
+FT2_PER_IN2 = convert_units(1.0, "inch**2", "ft**2")                # 1/144
+
+# --- Eq. 14 exponents (empirical constants of the correlation) ---------------------------------
+_E1 = 0.22
+_E2 = 0.78
+
+
+def crossflow_effectiveness(ntu, cr):
+    """Paper Eq. 14 (crossflow, both fluids unmixed, Incropera Table 11.3 approximation):
+    ``eps = 1 - exp[(1/CR) NTU^0.22 (exp(-CR NTU^0.78) - 1)]``.
+
+    Returns ``(eps, deps_dntu, deps_dcr)``. Requires NTU > 0 and CR > 0 (real parts)."""
+    g = np.exp(-cr * ntu ** _E2)
+    E = ntu ** _E1 * (g - 1.0) / cr
+    ex = np.exp(E)
+    eps = 1.0 - ex
+    dE_dntu = _E1 * ntu ** (_E1 - 1.0) * (g - 1.0) / cr - _E2 * g
+    dE_dcr = -ntu ** _E1 * (g - 1.0) / cr ** 2 - ntu * g / cr
+    return eps, -ex * dE_dntu, -ex * dE_dcr
+
+
+def crossflow_ntu(eps, cr):
+    """Inverse of :func:`crossflow_effectiveness` in NTU (real scalars; for initial guesses).
+    Raises ``ValueError`` if ``eps`` is not in (0, 1)."""
+    from scipy.optimize import brentq
+
+    eps, cr = float(np.real(eps)), float(np.real(cr))
+    if not 0.0 < eps < 1.0:
+        raise ValueError(f"crossflow_ntu: effectiveness {eps:g} must be in (0, 1)")
+    hi = 1.0
+    while crossflow_effectiveness(hi, cr)[0] < eps:
+        hi *= 2.0
+        if hi > 1e8:
+            raise ValueError(f"crossflow_ntu: effectiveness {eps:g} not reachable")
+    return brentq(lambda n: crossflow_effectiveness(n, cr)[0] - eps, 1e-12, hi, xtol=1e-14, rtol=1e-14)
+
+
+def nozzle_flow_function(pr, gam):
+    """Subsonic isentropic flow function ``f = pr^(1/g) sqrt(2g/(g-1) (1 - pr^((g-1)/g)))`` with
+    ``pr = Ps/Pt``, so that ``W = Cd A Pt f / sqrt(R Tt)``. Returns ``(f, df_dpr, df_dgam)``.
+    Valid for the unchoked range ``pr_crit < pr < 1`` (callers check)."""
+    a = 1.0 / gam
+    b = 1.0 - a
+    pb = pr ** b
+    one = 1.0 - pb
+    f = pr ** a * np.sqrt(2.0 / b * one)
+    lnpr = np.log(pr)
+    dlnf_dpr = a / pr - 0.5 * b * pr ** (b - 1.0) / one
+    db_dg = a * a                      # d((g-1)/g)/dg = 1/g^2
+    dlnf_dg = -db_dg * lnpr - 0.5 * db_dg / b - 0.5 * pb * lnpr * db_dg / one
+    return f, f * dlnf_dpr, f * dlnf_dg
+
+
+def critical_pressure_ratio(gam):
+    """Ps/Pt at which a convergent nozzle chokes, ``(2/(g+1))^(g/(g-1))``."""
+    return (2.0 / (gam + 1.0)) ** (gam / (gam - 1.0))
+
+
+def real(x):
+    """Real part (for range checks and branch selection; complex-step safe)."""
+    return np.real(x)

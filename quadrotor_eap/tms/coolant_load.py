@@ -1,0 +1,132 @@
+"""Coolant load (cold plate of an electrical component): paper Eqs. 4-8."""
+from __future__ import annotations
+
+import numpy as np
+import openmdao.api as om
+
+from ._common import BTU_S_PER_KW, real
+
+
+class CoolantLoad(om.ExplicitComponent):
+    """Heat load cooled by the liquid loop, constant effectiveness and pressure drop (paper Eqs. 4-8).
+
+    Steady state (used by the loop groups): the coolant takes the whole electrical loss,
+    ``Q_coolant = Q_load``; Eq. 7 with ``ht = cp T`` (cp of the loop, see ``cooling_loop``) gives
+    ``T_out = T_in + Q_load/(W cp)``, Eq. 6 ``P_out = P_in - dP``, and Eqs. 4-5 inverted give the
+    steady surface temperature ``T_surface_ss = T_in + Q_load/(eps W cp)``.
+
+    Transient (for a dynamic mission): at a given component surface temperature ``T_surface``,
+    Eqs. 4-5 give ``Q_coolant = eps W cp (T_surface - T_in)`` and Eq. 8
+    ``dT_dt = (Q_load - Q_coolant)/(m cp_thermal)``; integrate ``dT_dt`` for ``T_surface``.
+    (``T_out`` stays the steady value; a dynamic model would use ``Q_coolant`` instead.)
+
+    Inputs
+    ------
+    W : coolant mass flow (vector, lbm/s), > 0
+    T_in : coolant inlet temperature (vector, degR)
+    P_in : coolant inlet total pressure (vector, psi)
+    cp : coolant specific heat (vector, Btu/(lbm*degR))
+    Q_load : heat from the electrical component (its loss) (vector, kW)
+    effectiveness : load effectiveness eps (vector, dimensionless), in (0, 1]
+    dP : pressure drop (vector, psi)
+    T_surface : component surface temperature for the transient form (vector, degR)
+    thermal_mass : component mass for Eq. 8 (vector, lbm), > 0
+    cp_thermal : component specific heat for Eq. 8 (vector, Btu/(lbm*degR)), > 0
+
+    Outputs
+    -------
+    T_out : coolant outlet temperature (vector, degR)
+    P_out : coolant outlet pressure (vector, psi)
+    T_surface_ss : steady-state component surface temperature (vector, degR)
+    Q_coolant : heat into the coolant at ``T_surface`` (Eqs. 4-5) (vector, kW)
+    dT_dt : surface temperature rate, Eq. 8 (vector, degR/s)
+    heat_loss : heat put into the coolant in steady state, = Q_load (vector, kW)
+
+    Options
+    -------
+    num_nodes : int
+    """
+
+    def initialize(self):
+        self.options.declare("num_nodes", default=1, types=int, lower=1)
+
+    def setup(self):
+        nn = self.options["num_nodes"]
+        one = np.ones(nn)
+        self.add_input("W", val=one, units="lbm/s", desc="coolant mass flow")
+        self.add_input("T_in", val=550.0 * one, units="degR", desc="coolant inlet temperature")
+        self.add_input("P_in", val=30.0 * one, units="psi", desc="coolant inlet pressure")
+        self.add_input("cp", val=0.9 * one, units="Btu/(lbm*degR)", desc="coolant specific heat")
+        self.add_input("Q_load", val=one, units="kW", desc="heat from the component (its loss)")
+        self.add_input("effectiveness", val=0.9 * one, desc="load effectiveness (Eq. 5)")
+        self.add_input("dP", val=one, units="psi", desc="load pressure drop (Eq. 6)")
+        self.add_input("T_surface", val=560.0 * one, units="degR", desc="surface temperature (Eq. 8)")
+        self.add_input("thermal_mass", val=one, units="lbm", desc="component mass (Eq. 8)")
+        self.add_input("cp_thermal", val=0.2 * one, units="Btu/(lbm*degR)", desc="component cp (Eq. 8)")
+        self.add_output("T_out", val=560.0 * one, units="degR", desc="coolant outlet temperature")
+        self.add_output("P_out", val=29.0 * one, units="psi", desc="coolant outlet pressure")
+        self.add_output("T_surface_ss", val=560.0 * one, units="degR", desc="steady surface temperature")
+        self.add_output("Q_coolant", val=one, units="kW", desc="heat into coolant at T_surface (Eqs. 4-5)")
+        self.add_output("dT_dt", val=0.0 * one, units="degR/s", desc="Eq. 8 surface temperature rate")
+        self.add_output("heat_loss", val=one, units="kW", desc="heat put into the coolant (steady)")
+        ar = np.arange(nn)
+        self.declare_partials("T_out", ["T_in", "Q_load", "W", "cp"], rows=ar, cols=ar)
+        self.declare_partials("P_out", ["P_in", "dP"], rows=ar, cols=ar)
+        self.declare_partials("T_surface_ss", ["T_in", "Q_load", "W", "cp", "effectiveness"], rows=ar, cols=ar)
+        self.declare_partials("Q_coolant", ["effectiveness", "W", "cp", "T_surface", "T_in"], rows=ar, cols=ar)
+        self.declare_partials("dT_dt", ["Q_load", "effectiveness", "W", "cp", "T_surface", "T_in",
+                                        "thermal_mass", "cp_thermal"], rows=ar, cols=ar)
+        self.declare_partials("heat_loss", "Q_load", rows=ar, cols=ar, val=1.0)
+
+    def _check(self, inputs):
+        for name in ("W", "cp", "effectiveness", "thermal_mass", "cp_thermal"):
+            if np.any(real(inputs[name]) <= 0.0):
+                raise om.AnalysisError(f"{self.msginfo}: input '{name}' = {real(inputs[name])} must be > 0")
+        if np.any(real(inputs["effectiveness"]) > 1.0):
+            raise om.AnalysisError(f"{self.msginfo}: input 'effectiveness' must be in (0, 1]")
+
+    def compute(self, inputs, outputs):
+        self._check(inputs)
+        W, cp, eps = inputs["W"], inputs["cp"], inputs["effectiveness"]
+        q = inputs["Q_load"] * BTU_S_PER_KW            # Btu/s
+        C = W * cp
+        outputs["T_out"] = inputs["T_in"] + q / C
+        outputs["P_out"] = inputs["P_in"] - inputs["dP"]
+        outputs["T_surface_ss"] = inputs["T_in"] + q / (eps * C)
+        qc = eps * C * (inputs["T_surface"] - inputs["T_in"])
+        outputs["Q_coolant"] = qc / BTU_S_PER_KW
+        outputs["dT_dt"] = (q - qc) / (inputs["thermal_mass"] * inputs["cp_thermal"])
+        outputs["heat_loss"] = inputs["Q_load"]
+
+    def compute_partials(self, inputs, J):
+        W, cp, eps = inputs["W"], inputs["cp"], inputs["effectiveness"]
+        K = BTU_S_PER_KW
+        q = inputs["Q_load"] * K
+        C = W * cp
+        dT = inputs["T_surface"] - inputs["T_in"]
+        mc = inputs["thermal_mass"] * inputs["cp_thermal"]
+        J["T_out", "T_in"] = 1.0
+        J["T_out", "Q_load"] = K / C
+        J["T_out", "W"] = -q / C ** 2 * cp
+        J["T_out", "cp"] = -q / C ** 2 * W
+        J["P_out", "P_in"] = 1.0
+        J["P_out", "dP"] = -1.0
+        J["T_surface_ss", "T_in"] = 1.0
+        J["T_surface_ss", "Q_load"] = K / (eps * C)
+        J["T_surface_ss", "W"] = -q / (eps * C ** 2) * cp
+        J["T_surface_ss", "cp"] = -q / (eps * C ** 2) * W
+        J["T_surface_ss", "effectiveness"] = -q / (eps ** 2 * C)
+        J["Q_coolant", "effectiveness"] = C * dT / K
+        J["Q_coolant", "W"] = eps * cp * dT / K
+        J["Q_coolant", "cp"] = eps * W * dT / K
+        J["Q_coolant", "T_surface"] = eps * C / K
+        J["Q_coolant", "T_in"] = -eps * C / K
+        qc = eps * C * dT
+        J["dT_dt", "Q_load"] = K / mc
+        J["dT_dt", "effectiveness"] = -C * dT / mc
+        J["dT_dt", "W"] = -eps * cp * dT / mc
+        J["dT_dt", "cp"] = -eps * W * dT / mc
+        J["dT_dt", "T_surface"] = -eps * C / mc
+        J["dT_dt", "T_in"] = eps * C / mc
+        J["dT_dt", "thermal_mass"] = -(q - qc) / mc ** 2 * inputs["cp_thermal"]
+        J["dT_dt", "cp_thermal"] = -(q - qc) / mc ** 2 * inputs["thermal_mass"]

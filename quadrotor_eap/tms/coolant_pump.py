@@ -1,0 +1,110 @@
+"""Coolant pump: paper Eqs. 1-3."""
+from __future__ import annotations
+
+import numpy as np
+import openmdao.api as om
+
+from ._common import BTU_S_PER_KW, IN3_PER_FT3, KW_PER_PSI_FT3_S, real
+
+# Empirical pump correlation constants, paper Eqs. 2-3 (mdot lbm/s, rho lbm/in^3, displacement
+# in^3/rev, weight lbm).
+DISP_COEF = 0.0092
+DISP_EXP = 1.3857
+WEIGHT_SLOPE = 8.5942
+WEIGHT_OFFSET = 2.4229
+
+
+class CoolantPump(om.ExplicitComponent):
+    """Coolant pump (paper Eqs. 1-3).
+
+    ``power_draw = W dP / (rho eta)`` (Eq. 1; eta = 1 is the paper's ideal pump). All shaft power
+    ends as heat in the coolant (friction in the loop), so it is added here:
+    ``T_out = T_in + power/(W cp)`` and ``heat_loss = power_draw``.
+    ``displacement = 0.0092 (W/rho)^1.3857`` with W in lbm/s and rho in lbm/in^3 (Eq. 2),
+    ``mass = 8.5942 displacement + 2.4229`` (Eq. 3, lbm).
+
+    Inputs
+    ------
+    W : coolant mass flow (vector, lbm/s), > 0
+    T_in : inlet temperature (vector, degR)
+    P_in : inlet pressure (vector, psi)
+    cp : coolant specific heat (vector, Btu/(lbm*degR))
+    rho : coolant density (vector, lbm/ft**3), > 0
+    dP : pressure rise (vector, psi)
+    efficiency : pump efficiency (vector), in (0, 1]
+
+    Outputs
+    -------
+    T_out : outlet temperature (vector, degR)
+    P_out : outlet pressure (vector, psi)
+    power_draw : shaft power (vector, kW)
+    heat_loss : heat put into the coolant, = power_draw (vector, kW)
+    displacement : Eq. 2 (vector, inch**3, per revolution)
+    mass : Eq. 3 (vector, lbm)
+
+    Options
+    -------
+    num_nodes : int
+    """
+
+    def initialize(self):
+        self.options.declare("num_nodes", default=1, types=int, lower=1)
+
+    def setup(self):
+        nn = self.options["num_nodes"]
+        one = np.ones(nn)
+        self.add_input("W", val=one, units="lbm/s", desc="coolant mass flow")
+        self.add_input("T_in", val=550.0 * one, units="degR", desc="inlet temperature")
+        self.add_input("P_in", val=30.0 * one, units="psi", desc="inlet pressure")
+        self.add_input("cp", val=0.9 * one, units="Btu/(lbm*degR)", desc="coolant specific heat")
+        self.add_input("rho", val=64.0 * one, units="lbm/ft**3", desc="coolant density")
+        self.add_input("dP", val=5.0 * one, units="psi", desc="pressure rise")
+        self.add_input("efficiency", val=one, desc="pump efficiency")
+        self.add_output("T_out", val=550.0 * one, units="degR", desc="outlet temperature")
+        self.add_output("P_out", val=35.0 * one, units="psi", desc="outlet pressure")
+        self.add_output("power_draw", val=0.01 * one, units="kW", desc="shaft power (Eq. 1)")
+        self.add_output("heat_loss", val=0.01 * one, units="kW", desc="heat into the coolant")
+        self.add_output("displacement", val=0.1 * one, units="inch**3", desc="displacement per rev (Eq. 2)")
+        self.add_output("mass", val=3.0 * one, units="lbm", desc="pump weight (Eq. 3)")
+        ar = np.arange(nn)
+        self.declare_partials("T_out", ["T_in", "dP", "rho", "efficiency", "cp"], rows=ar, cols=ar)
+        self.declare_partials("P_out", ["P_in", "dP"], rows=ar, cols=ar, val=1.0)
+        for out in ("power_draw", "heat_loss"):
+            self.declare_partials(out, ["W", "dP", "rho", "efficiency"], rows=ar, cols=ar)
+        for out in ("displacement", "mass"):
+            self.declare_partials(out, ["W", "rho"], rows=ar, cols=ar)
+
+    def compute(self, inputs, outputs):
+        W, rho, eta, cp = inputs["W"], inputs["rho"], inputs["efficiency"], inputs["cp"]
+        for name in ("W", "rho", "efficiency", "cp"):
+            if np.any(real(inputs[name]) <= 0.0):
+                raise om.AnalysisError(f"{self.msginfo}: input '{name}' = {real(inputs[name])} must be > 0")
+        power = W * inputs["dP"] / (rho * eta) * KW_PER_PSI_FT3_S
+        outputs["power_draw"] = power
+        outputs["heat_loss"] = power
+        outputs["T_out"] = inputs["T_in"] + inputs["dP"] * KW_PER_PSI_FT3_S * BTU_S_PER_KW / (rho * eta * cp)
+        outputs["P_out"] = inputs["P_in"] + inputs["dP"]
+        disp = DISP_COEF * (W / rho * IN3_PER_FT3) ** DISP_EXP
+        outputs["displacement"] = disp
+        outputs["mass"] = WEIGHT_SLOPE * disp + WEIGHT_OFFSET
+
+    def compute_partials(self, inputs, J):
+        W, rho, eta, cp, dP = inputs["W"], inputs["rho"], inputs["efficiency"], inputs["cp"], inputs["dP"]
+        K = KW_PER_PSI_FT3_S
+        kt = K * BTU_S_PER_KW / (rho * eta * cp)
+        J["T_out", "T_in"] = 1.0
+        J["T_out", "dP"] = kt
+        J["T_out", "rho"] = -dP * kt / rho
+        J["T_out", "efficiency"] = -dP * kt / eta
+        J["T_out", "cp"] = -dP * kt / cp
+        for out in ("power_draw", "heat_loss"):
+            J[out, "W"] = dP / (rho * eta) * K
+            J[out, "dP"] = W / (rho * eta) * K
+            J[out, "rho"] = -W * dP / (rho ** 2 * eta) * K
+            J[out, "efficiency"] = -W * dP / (rho * eta ** 2) * K
+        x = W / rho * IN3_PER_FT3
+        dd_dx = DISP_COEF * DISP_EXP * x ** (DISP_EXP - 1.0)
+        J["displacement", "W"] = dd_dx * IN3_PER_FT3 / rho
+        J["displacement", "rho"] = -dd_dx * x / rho
+        J["mass", "W"] = WEIGHT_SLOPE * dd_dx * IN3_PER_FT3 / rho
+        J["mass", "rho"] = -WEIGHT_SLOPE * dd_dx * x / rho
