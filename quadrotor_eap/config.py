@@ -162,19 +162,20 @@ class ElectricalConfig:
     cable_length: float = q(5.0, "m", "cable length per rotor pylon", source=T3)
     # --- loss / sizing models of the electrical elements (issue 4); not in the paper unless cited ---
     motor_fixed_loss_fraction: float = q(
-        0.30, None, "share of the motor's rated loss that is independent of load (iron, windage, bearing: "
+        0.0, None, "share of the motor's rated loss that is independent of load (iron, windage, bearing: "
         "the rotors turn at constant speed); the rest is copper loss ~ torque^2 ~ power^2",
-        kind="fraction", source="assumption: typical PM machine at rated point, 20-40% no-load loss")
+        kind="fraction", source="default 0 = constant Table 3 efficiency, as the paper's NPSS library "
+        "assumes; a physical PM machine has 0.2-0.4 (then idle motors on the shaft draw battery power)")
     motor_linear_loss_fraction: float = q(
-        0.0, None, "share of the motor's rated loss proportional to load (none for a machine at constant "
-        "speed)", kind="fraction", source="assumption")
+        1.0, None, "share of the motor's rated loss proportional to load (none for a machine at constant "
+        "speed)", kind="fraction", source="default 1 = constant Table 3 efficiency (paper); physical: 0")
     driver_fixed_loss_fraction: float = q(
-        0.05, None, "share of the driver's rated loss independent of load (gate drives, control, auxiliaries)",
-        kind="fraction", source="assumption: small fixed loss of a power electronics converter")
+        0.0, None, "share of the driver's rated loss independent of load (gate drives, control, auxiliaries)",
+        kind="fraction", source="default 0 = constant Table 3 efficiency (paper); physical: ~0.05")
     driver_linear_loss_fraction: float = q(
-        0.60, None, "share of the driver's rated loss proportional to load current (switching loss and the "
+        1.0, None, "share of the driver's rated loss proportional to load current (switching loss and the "
         "device threshold-voltage conduction loss); the rest ~ current^2 (on-resistance)",
-        kind="fraction", source="assumption: IGBT/SiC inverter loss split at rated point")
+        kind="fraction", source="default 1 = constant Table 3 efficiency (paper); physical IGBT/SiC: ~0.6")
     cable_resistivity: float = q(
         1.995e-8, "ohm*m", "cable conductor resistivity at its operating temperature (copper at 60 degC: "
         "1.7241e-8 at 20 degC * (1 + 0.00393*40))", source="IEC 60028 annealed copper; 60 degC: assumption")
@@ -221,13 +222,14 @@ class TMSConfig:
                                 "outside the table every method extrapolates (with a warning)",
                                 source="NPSS default linear tables")
     motor_loop_pump_inlet_temperature: float = q(
-        95.0, "degF", "design pump-inlet coolant temperature of a motor + driver loop (design variable)",
-        kind="real", source=NOTES + " sec. 3 extra DOF; assumption: near the minimum-weight design of "
-        "the motor loop at the TMS design point (HX grows as it nears the 75 degF air inlet, the pump as "
-        "it nears the 140 degF driver limit); see tms/cooling_loop.py")
+        105.0, "degF", "design pump-inlet coolant temperature of a motor + driver loop (design variable)",
+        kind="real", source=NOTES + " sec. 3 extra DOF; assumption: minimum-weight motor loop at the TMS "
+        "design point (7.2 lbm at 607 hp; 7.5 at 95 degF, 7.4 at 115 degF): the HX grows as T nears the "
+        "75 degF air inlet, the pump as T nears the 140 degF driver limit")
     battery_loop_pump_inlet_temperature: float = q(
-        95.0, "degF", "design pump-inlet coolant temperature of the battery loop (design variable)",
-        kind="real", source=NOTES + " sec. 3 extra DOF; assumption: same reasoning as the motor loop")
+        105.0, "degF", "design pump-inlet coolant temperature of the battery loop (design variable)",
+        kind="real", source=NOTES + " sec. 3 extra DOF; assumption: minimum-weight battery loop (21.8 lbm "
+        "at 27.9 kW; 23.5 at 95 degF, 23.1 at 115 degF)")
     coolant_loop_pressure: float = q(30.0, "psi", "coolant pressure at the pump inlet (reservoir)",
                                      source="assumption: pressurized reservoir, keeps the loop above "
                                      "ambient; only sets the pressure level, no property depends on it")
@@ -277,14 +279,14 @@ class EngineConfig:
                       "= t4_max - T4)", source="assumption: the engine is sized at its T4 rating, so = t4_design")
     ram_recovery: float = q(0.99, None, "inlet total-pressure recovery", kind="efficiency",
                             source="assumption: subsonic pitot inlet, 0.98-0.995 typical (Walsh & Fletcher ch. 5)")
-    compressor_efficiency: float = q(0.80, None, "compressor isentropic efficiency at the size-effect reference "
+    compressor_efficiency: float = q(0.78, None, "compressor isentropic efficiency at the size-effect reference "
                                      "corrected flow (= the design value when size_effects is off)",
-                                     kind="efficiency", source="assumption: single-stage radial at PR 8.5, "
-                                     "0.78-0.82 state of the art")
-    turbine_efficiency: float = q(0.88, None, "turbine isentropic efficiency at the size-effect reference "
+                                     kind="efficiency", source="assumption: single-stage radial at PR 8.5 "
+                                     "(high loading for one stage), 0.76-0.82")
+    turbine_efficiency: float = q(0.85, None, "turbine isentropic efficiency at the size-effect reference "
                                   "corrected flow (= the design value when size_effects is off)",
                                   kind="efficiency", source="assumption: uncooled ('minimal cooling flow', "
-                                  "paper Sec. III.A) small turbine, 0.86-0.90")
+                                  "paper Sec. III.A) small turbine, 0.84-0.90")
     combustor_efficiency: float = q(0.99, None, "combustion efficiency", kind="efficiency",
                                     source="assumption: Walsh & Fletcher ch. 5, > 0.99 at high power")
     combustor_pressure_loss: float = q(0.04, None, "combustor total-pressure loss dP/P", kind="fraction", hi=0.5,
@@ -320,6 +322,10 @@ class EngineConfig:
                                      kind="nonnegative", source="assumption: quadratic")
     turbine_loss_velocity_ratio: float = q(1.0, None, "curvature of eta/eta_des vs blade speed ratio",
                                            kind="nonnegative", source="impulse-stage parabola (Dixon & Hall)")
+    min_load: float = q(0.05, None, "smallest power fraction the off-design cycle is matched at; below it the "
+                        "engine is represented at this load with flows scaled by demand (0 demand = engine off)",
+                        kind="efficiency", hi=0.3, source="assumption: no idle model in the paper; keeps zero "
+                        "demand regular (engine-backup nodes)")
     power_floor: float = q(1e-6, "hp", "regularisation of the off-design load fraction (LoadMatch)",
                            source="assumption: keeps a zero-size engine regular; error < 1e-8 above 100 hp")
     weight_per_airflow: float = q(60.0, "lbm*s/lbm", "engine mass per unit design air flow (linear)",
@@ -332,6 +338,26 @@ class DrivetrainConfig:
     """Drive shaft, gearboxes and the fixed powertrain weight."""
     fixed_powertrain_weight: float = q(2524.0, "lbm", "gearboxes + electrical + TMS + engine + fuel + battery",
                                        source="paper Sec. IV.B")
+    rotor_speed: float = q(400.0, "rpm", "rotor (rotor-gearbox output) speed",
+                           source="assumption: ~550 ft/s tip speed at the 13.1 ft rotor radius")
+    drive_shaft_speed: float = q(6000.0, "rpm", "high-speed drive shaft speed (engine- and motor-gearbox "
+                                 "output, rotor-gearbox input)", source="assumption: paper Sec. IV.B says engine "
+                                 "and motor to drive-shaft speeds are similar; ~6000 rpm turboshaft output")
+    gearbox_weight_exponent: float = q(0.8, None, "gearbox mass ~ (output torque)**x",
+                                       source="AFDD/RTL drive-system weight trend, torque**0.8 (as in NDARC, "
+                                       "paper ref. [13])")
+    gearbox_weight_coefficient: float = q(125.07, "lbm", "gearbox mass = coefficient * (P/N in hp/rpm)**exponent, "
+                                          "per gearbox", source="calibrated: paper Sec. IV.B ~250 lbm of "
+                                          "gearboxes for the 607 hp baseline (engine + 4 rotor gearboxes)")
+    gearbox_weight_floor: float = q(1e-4, "hp/rpm", "smooth floor of the torque term (keeps zero-size "
+                                    "gearboxes regular; subtracted so zero torque weighs zero)",
+                                    source="assumption: regularisation")
+    engine_gearbox_efficiency: float = q(0.985, None, "engine-to-drive-shaft gearbox", kind="efficiency",
+                                         source="assumption: one or two spur/helical meshes, ~0.99 per mesh")
+    motor_gearbox_efficiency: float = q(0.985, None, "motor-to-drive-shaft gearbox (each)", kind="efficiency",
+                                        source="assumption: as the engine gearbox (similar speeds, paper Sec. IV.B)")
+    rotor_gearbox_efficiency: float = q(0.98, None, "drive-shaft-to-rotor gearbox (each)", kind="efficiency",
+                                        source="assumption: bevel + planetary reduction, 0.97-0.99")
 
 
 @dataclass(frozen=True)

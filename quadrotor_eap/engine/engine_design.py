@@ -1,0 +1,121 @@
+"""EngineDesign: on-design (sizing) point of the single-spool turboshaft."""
+from __future__ import annotations
+
+import numpy as np
+import openmdao.api as om
+
+from ..config import Config
+from . import _setup
+from .combustor import Combustor
+from .compressor import Compressor
+from .engine_weight import EngineWeight
+from .inlet import Inlet
+from .nozzle import Nozzle
+from .shaft import Shaft
+from .size_effect import SizeEffect
+from .turbine import Turbine
+
+
+class EngineDesign(om.Group):
+    """Design point of the turboshaft (paper Sec. III.A: single spool, single-stage radial
+    compressor PR 8.5, T4 = 2200 degR, sized at top of climb for its share of the design power).
+
+    The cycle is solved **per unit air mass flow**: station states, specific power and PSFC do not
+    depend on size; then ``W = shaft_power / specific_power`` and ``fuel_flow = psfc *
+    shaft_power`` (Shaft), so a zero design power (h = 1) gives zero flow and weight with a finite
+    PSFC. One Newton unknown, the fuel-air ratio ``far`` (BalanceComp: T4 = t4_design); the size
+    effect (efficiencies from the corrected flow, SizeEffect) closes a loop through ``W`` that the
+    same Newton converges (one Newton over the whole small, tightly coupled group, DirectSolver;
+    solve_subsystems=True with max_sub_solves=0, i.e. one forward pass through the elements in
+    flow order before the first residual so the station states are consistent (the elements reject
+    non-physical upstream states), then pure Newton; BoundsEnforceLS keeps far within (1e-5, 0.06)).
+
+    Inputs (promoted)
+    -----------------
+    shaft_power : design shaft power of this engine (hp)
+    T_amb, P_amb, V : ambient temperature (degR), pressure (psi), flight speed (kn)
+    Configuration-set inputs (defaults from ``config``): PR, T4_design, ram_recovery,
+    combustor_efficiency, combustor_pressure_loss, fuel_lhv, mechanical_efficiency,
+    exhaust_pressure_ratio, eff_c_ref, eff_t_ref, size_exponent, Wc_ref, Wc_floor, T_std, P_std,
+    weight_per_flow.
+
+    Outputs (promoted)
+    ------------------
+    W (lbm/s), fuel_flow (lbm/h), psfc (lbm/h/hp), specific_power (hp*s/lbm), far, mass (lbm),
+    heat_loss (kW), Wc (corrected flow, lbm/s), eff_c, eff_t (design efficiencies);
+    stations: inlet.Tt/Pt (2), comp.Tt_out/Pt_out (3), burner.Tt_out/Pt_out (4),
+    turb.Tt_out/Pt_out (5), turb.dh_is, nozzle.V_exit.
+
+    Design -> off-design connections (see :class:`EngineOffDesign`): inlet.Tt -> des_Tt2,
+    inlet.Pt -> des_Pt2, PR -> des_PR, burner.Tt_out -> des_T4, burner.Pt_out -> des_P4,
+    far -> des_far, turb.dh_is -> des_dh_is, specific_power -> des_specific_power,
+    eff_c -> des_eff_c, eff_t -> des_eff_t, shaft_power -> des_shaft_power.
+    (Corrected flow, turbine flow function and corrected speed enter off design as ratios to these
+    design states, so no absolute area is needed and a zero-size engine stays regular.)
+
+    Options
+    -------
+    config : Config (default: paper baseline)
+    """
+
+    def initialize(self):
+        self.options.declare("config", default=None, types=(Config, type(None)))
+
+    def setup(self):
+        cfg = self.options["config"] or Config()
+        _setup.check_config(cfg, "EngineDesign")
+        e = cfg.engine
+        self.add_subsystem("inlet", Inlet(), promotes_inputs=["T_amb", "P_amb", "V", "ram_recovery"])
+        self.add_subsystem("size", SizeEffect(),
+                           promotes_inputs=[("eff_c_ref", "eff_c_ref"), ("eff_t_ref", "eff_t_ref"),
+                                            ("exponent", "size_exponent"), "Wc_ref", "Wc_floor", "T_std",
+                                            "P_std", "W"],
+                           promotes_outputs=["Wc", "eff_c", "eff_t"])
+        self.add_subsystem("comp", Compressor(), promotes_inputs=["PR", ("eff", "eff_c")])
+        self.add_subsystem("burner", Combustor(),
+                           promotes_inputs=["far", ("eff", "combustor_efficiency"),
+                                            ("dPqP", "combustor_pressure_loss"), ("LHV", "fuel_lhv"),
+                                            ("T4_max", "T4_design")],
+                           promotes_outputs=["sizing_margin"])
+        self.add_subsystem("turb", Turbine(), promotes_inputs=["far", ("P_back", "P_amb"),
+                                                                "exhaust_pressure_ratio", ("eff", "eff_t")])
+        self.add_subsystem("nozzle", Nozzle(), promotes_inputs=["far", "P_amb"])
+        self.add_subsystem("shaft", Shaft(), promotes_inputs=["far", ("eff_mech", "mechanical_efficiency"),
+                                                               "shaft_power"],
+                           promotes_outputs=["W", "psfc", "fuel_flow", "specific_power", "heat_loss"])
+        self.add_subsystem("weight", EngineWeight(), promotes_inputs=[("W_des", "W"), ("weight_per_flow",
+                                                                                        "weight_per_flow")],
+                           promotes_outputs=["mass"])
+        bal = om.BalanceComp()
+        bal.add_balance("far", val=0.0, lower=1e-5, upper=0.06, lhs_name="T4", rhs_name="T4_target",
+                        units=None, eq_units="degR", normalize=True)
+        self.add_subsystem("balance", bal, promotes_inputs=[("T4_target", "T4_design")],
+                           promotes_outputs=["far"])
+        for a, b in (("inlet.Tt", "size.Tt_in"), ("inlet.Pt", "size.Pt_in"), ("inlet.Tt", "comp.Tt_in"),
+                     ("inlet.Pt", "comp.Pt_in"), ("comp.Tt_out", "burner.Tt_in"),
+                     ("comp.Pt_out", "burner.Pt_in"), ("burner.Tt_out", "turb.Tt_in"),
+                     ("burner.Pt_out", "turb.Pt_in"), ("turb.Tt_out", "nozzle.Tt_in"),
+                     ("turb.Pt_out", "nozzle.Pt_in"), ("comp.work", "shaft.work_c"),
+                     ("turb.work", "shaft.work_t"), ("burner.Tt_out", "balance.T4")):
+            self.connect(a, b)
+        _setup.set_defaults(self, cfg, _setup.COMMON_INPUTS + (
+            ("PR", "engine.pressure_ratio"), ("T4_design", "engine.t4_design"),
+            ("eff_c_ref", "engine.compressor_efficiency"), ("eff_t_ref", "engine.turbine_efficiency"),
+            ("Wc_ref", "engine.size_effect_reference_flow"), ("Wc_floor", "engine.size_effect_flow_floor"),
+            ("T_std", "engine.corrected_flow_T_std"), ("P_std", "engine.corrected_flow_P_std"),
+            ("weight_per_flow", "engine.weight_per_airflow")), 1)
+        self.set_input_defaults("size_exponent", val=e.size_effect_exponent if e.size_effects else 0.0)
+        self.set_input_defaults("shaft_power", val=cfg.value("power.climb_power", "hp"), units="hp")
+        self.set_input_defaults("V", val=cfg.value("design.speed", "kn"), units="kn")
+
+        newton = self.nonlinear_solver = om.NewtonSolver(solve_subsystems=True, maxiter=30, iprint=-1,
+                                                         atol=1e-10, rtol=1e-12, err_on_non_converge=True,
+                                                         max_sub_solves=0)
+        newton.linesearch = om.BoundsEnforceLS(bound_enforcement="scalar")
+        self.linear_solver = om.DirectSolver()
+
+    def guess_nonlinear(self, inputs, outputs, residuals):
+        if np.real(outputs["far"][0]) <= 1e-5:   # first solve only: reused problems start from the last solution
+            outputs["far"] = _setup.guess_far(inputs["inlet.T_amb"], inputs["comp.PR"], inputs["size.eff_c_ref"],
+                                              inputs["burner.T4_max"], inputs["burner.eff"],
+                                              inputs["burner.LHV"])

@@ -1,0 +1,219 @@
+"""Engine groups: hand-calculated Brayton cycle, energy balance, paper PSFC anchors, off design."""
+import numpy as np
+import openmdao.api as om
+import pytest
+from openmdao.utils.assert_utils import assert_check_totals
+from scipy.optimize import brentq
+
+from quadrotor_eap.config import Config
+from quadrotor_eap.engine import EngineDesign, EngineOffDesign, connect_design
+from quadrotor_eap.properties import gas
+
+# hand values from the definitions: 1 hp = 550 ft*lbf/s, 1 Btu(IT) = 778.169262 ft*lbf = 1055.05585 J,
+# 1 Btu/lbm = 2326 J/kg, 1 ft = 0.3048 m, 1 kn = 1852 m/h
+BTU_S_PER_HP = 550.0 / 778.169262
+GJ = 2326.0 / 0.3048 ** 2               # ft^2/s^2 per Btu/lbm
+FT_S_PER_KN = 1852.0 / 3600.0 / 0.3048
+
+
+def isa(alt_ft, dT):
+    """Troposphere ISA (hand formula): T (degR), P (psi) on an ISA + dT day."""
+    t_isa = 518.67 - 0.00356616 * alt_ft
+    return t_isa + dT, 14.696 * (t_isa / 518.67) ** 5.2559
+
+
+T_DES, P_DES = isa(10000.0, 27.0)
+V_DES = 111.4
+
+
+def design_problem(cfg=None, power=607.0):
+    p = om.Problem(reports=False)
+    p.model.add_subsystem("eng", EngineDesign(config=cfg), promotes=["*"])
+    p.setup(force_alloc_complex=True)
+    p.set_val("T_amb", T_DES, units="degR")
+    p.set_val("P_amb", P_DES, units="psi")
+    p.set_val("V", V_DES, units="kn")
+    p.set_val("shaft_power", power, units="hp")
+    return p
+
+
+def hand_cycle(e, T0, P0, V_kn, T4):
+    """Independent scalar Brayton cycle with the gas functions and scalar root finding."""
+    R0 = gas.R_gas(0.0)
+    V = V_kn * FT_S_PER_KN
+    ht0 = gas.h(T0) + V ** 2 / (2.0 * GJ)
+    T2 = brentq(lambda T: gas.h(T) - ht0, 400.0, 800.0, xtol=1e-13)
+    P2 = e.ram_recovery * P0 * np.exp((gas.phi(T2) - gas.phi(T0)) / R0)
+    T3s = brentq(lambda T: gas.phi(T) - gas.phi(T2) - R0 * np.log(e.pressure_ratio), 400.0, 2000.0, xtol=1e-13)
+    wc = (gas.h(T3s) - gas.h(T2)) / e.compressor_efficiency
+    T3 = brentq(lambda T: gas.h(T) - gas.h(T2) - wc, 400.0, 2000.0, xtol=1e-13)
+    P4 = P2 * e.pressure_ratio * (1.0 - e.combustor_pressure_loss)
+    f = brentq(lambda f: (1 + f) * gas.h(T4, f) - gas.h(T3) - f * e.combustor_efficiency * e.fuel_lhv,
+               1e-4, 0.06, xtol=1e-15)
+    P5 = P0 * e.exhaust_pressure_ratio
+    Rg = gas.R_gas(f)
+    T5s = brentq(lambda T: gas.phi(T, f) - gas.phi(T4, f) - Rg * np.log(P5 / P4), 500.0, 2500.0, xtol=1e-13)
+    wt = e.turbine_efficiency * (gas.h(T4, f) - gas.h(T5s, f))
+    sp = (e.mechanical_efficiency * (1 + f) * wt - wc) / BTU_S_PER_HP
+    return dict(T3=T3, sp=sp, psfc=3600.0 * f / sp, far=f)
+
+
+def test_design_matches_hand_cycle_size_effects_off():
+    cfg = Config().with_overrides({"engine.size_effects": False})
+    p = design_problem(cfg)
+    p.run_model()
+    ref = hand_cycle(cfg.engine, T_DES, P_DES, V_DES, cfg.engine.t4_design)
+    assert p.get_val("eff_c")[0] == pytest.approx(cfg.engine.compressor_efficiency, rel=1e-14)
+    assert p.get_val("comp.Tt_out", units="degR")[0] == pytest.approx(ref["T3"], rel=1e-9)
+    assert p.get_val("specific_power", units="hp*s/lbm")[0] == pytest.approx(ref["sp"], rel=1e-6)
+    assert p.get_val("psfc", units="lbm/h/hp")[0] == pytest.approx(ref["psfc"], rel=1e-6)
+    assert p.get_val("far")[0] == pytest.approx(ref["far"], rel=1e-9)
+    assert p.get_val("burner.Tt_out", units="degR")[0] == pytest.approx(2200.0, rel=1e-10)
+
+
+def _energy_terms(p, pre=""):
+    """Fuel heat, shaft power, exhaust enthalpy rise and losses (Btu/s) from a solved point."""
+    g = lambda n, u=None: p.get_val(pre + n, units=u)  # noqa: E731
+    W, f = g("W", "lbm/s"), g("far")
+    lhv, eb = g("fuel_lhv", "Btu/lbm"), g("combustor_efficiency")
+    fuel_heat = W * f * lhv
+    shaft = g("shaft_power", "Btu/s")
+    # inlet is adiabatic: ht0 = h(Tt2); exhaust total enthalpy at the turbine exit (nozzle is ideal)
+    exhaust = W * ((1 + f) * gas.h(g("turb.Tt_out", "degR"), f) - gas.h(g("inlet.Tt", "degR"), 0.0))
+    losses = (1 - eb) * fuel_heat + g("heat_loss", "Btu/s")
+    return fuel_heat, shaft, exhaust, losses
+
+
+def test_energy_balance_design():
+    p = design_problem()
+    p.run_model()
+    q, s, x, l = _energy_terms(p)
+    assert np.all(np.abs(q - (s + x + l)) <= 1e-8 * q)
+
+
+def test_paper_psfc_anchors_size_effects_on():
+    """Paper Sec. IV.B: PSFC 0.62 (607 hp all-engine), 0.65 (cruise-sized ~325 hp), > 0.8 below ~60 hp."""
+    p = design_problem()
+    out = {}
+    for P in (607.0, 325.4, 60.0):
+        p.set_val("shaft_power", P, units="hp")
+        p.run_model()
+        out[P] = p.get_val("psfc", units="lbm/h/hp")[0]
+    assert out[607.0] == pytest.approx(0.62, rel=0.05)
+    assert out[325.4] == pytest.approx(0.65, rel=0.05)
+    assert out[60.0] > 0.8
+    assert out[607.0] < out[325.4] < out[60.0]
+
+
+def test_engine_weight_and_zero_size():
+    p = design_problem()
+    p.run_model()
+    assert p.get_val("mass", units="lbm")[0] == pytest.approx(350.0, rel=0.02)   # paper ~350 lbm
+    p.set_val("shaft_power", 0.0, units="hp")
+    p.run_model()
+    assert p.get_val("W")[0] == 0.0 and p.get_val("mass")[0] == 0.0 and p.get_val("fuel_flow")[0] == 0.0
+    assert np.isfinite(p.get_val("psfc")[0]) and p.get_val("psfc")[0] > 0.8
+
+
+def test_design_totals_complex_step():
+    p = design_problem()
+    p.run_model()
+    data = p.check_totals(of=["psfc", "W", "mass"], wrt=["shaft_power", "T_amb", "V"], method="cs",
+                          out_stream=None)
+    assert_check_totals(data, atol=1e-10, rtol=1e-6)
+
+
+def test_bad_config_raises_value_error():
+    with pytest.raises(ValueError, match="engine.pressure_ratio"):
+        design_problem(Config().with_overrides({"engine.pressure_ratio": 1.0}))
+    with pytest.raises(ValueError, match="compressor_efficiency"):
+        Config().with_overrides({"engine.compressor_efficiency": 1.2})
+
+
+# ------------------------------------------------------------------------------------------------
+# off design
+# ------------------------------------------------------------------------------------------------
+def paired_problem(nn, design_power=607.0, cfg=None):
+    p = om.Problem(reports=False)
+    m = p.model
+    m.add_subsystem("des", EngineDesign(config=cfg),
+                    promotes_inputs=[("shaft_power", "P_des"), ("PR", "PR")])
+    m.add_subsystem("off", EngineOffDesign(num_nodes=nn, config=cfg),
+                    promotes_inputs=[("des_PR", "PR"), ("des_shaft_power", "P_des")])
+    connect_design(m, "des", "off")
+    p.setup(force_alloc_complex=True)
+    p.set_val("des.T_amb", T_DES, units="degR")
+    p.set_val("des.P_amb", P_DES, units="psi")
+    p.set_val("des.V", V_DES, units="kn")
+    p.set_val("P_des", design_power, units="hp")
+    return p
+
+
+def test_off_design_at_design_reproduces_design():
+    p = paired_problem(1)
+    p.set_val("off.T_amb", T_DES, units="degR")
+    p.set_val("off.P_amb", P_DES, units="psi")
+    p.set_val("off.V", V_DES, units="kn")
+    p.set_val("off.shaft_power", 607.0, units="hp")
+    p.run_model()
+    for n in ("psfc", "W", "fuel_flow", "far", "heat_loss", "burner.Tt_out", "comp.Tt_out", "turb.Tt_out"):
+        assert p.get_val("off." + n)[0] == pytest.approx(p.get_val("des." + n)[0], rel=1e-8), n
+    assert p.get_val("off.PR")[0] == pytest.approx(8.5, rel=1e-8)
+
+
+def test_part_power_psfc_rises_and_energy_balance():
+    T6, P6 = isa(6050.0, 27.0)
+    p = paired_problem(4)
+    p.set_val("off.T_amb", [T_DES, T_DES, T_DES, T6], units="degR")
+    p.set_val("off.P_amb", [P_DES, P_DES, P_DES, P6], units="psi")
+    p.set_val("off.V", [V_DES, 92.2, 92.2, 0.0], units="kn")
+    p.set_val("off.shaft_power", [607.0, 450.0, 325.4, 432.0], units="hp")
+    p.run_model()
+    psfc = p.get_val("off.psfc")
+    assert psfc[0] < psfc[1] < psfc[2]                  # PSFC rises as power falls
+    rise = psfc[2] / psfc[0] - 1.0
+    assert 0.05 < rise < 0.6                             # measured ~ +33 % at 54 % power (see report)
+    assert np.all(p.get_val("off.sizing_margin") >= -1e-6)
+    q, s, x, l = _energy_terms(p, "off.")
+    assert np.all(np.abs(q - (s + x + l)) <= 1e-8 * q)
+    data = p.check_totals(of=["off.psfc", "off.fuel_flow"], wrt=["off.shaft_power", "P_des", "off.T_amb"],
+                          method="cs", out_stream=None)
+    assert_check_totals(data, atol=1e-9, rtol=1e-6)
+
+
+def test_power_limited_point_flagged():
+    p = paired_problem(1)
+    p.set_val("off.T_amb", T_DES, units="degR")
+    p.set_val("off.P_amb", P_DES, units="psi")
+    p.set_val("off.V", V_DES, units="kn")
+    p.set_val("off.shaft_power", 680.0, units="hp")
+    p.run_model()
+    assert p.get_val("off.sizing_margin")[0] < 0.0          # needs T4 > t4_max: power-limited
+
+
+def test_zero_size_engine_off_design_regular():
+    p = paired_problem(2, design_power=0.0)
+    p.set_val("off.T_amb", T_DES, units="degR")
+    p.set_val("off.P_amb", P_DES, units="psi")
+    p.set_val("off.V", [V_DES, 92.2], units="kn")
+    p.set_val("off.shaft_power", [0.0, 0.0], units="hp")
+    p.run_model()
+    assert np.all(p.get_val("off.fuel_flow") == 0.0) and np.all(p.get_val("off.W") == 0.0)
+    assert np.all(np.isfinite(p.get_val("off.psfc")))
+    assert p.get_val("des.mass")[0] == 0.0
+
+
+def test_zero_demand_on_real_engine_is_engine_off():
+    """Zero demand (e.g. an engine-backup node) = engine off: zero fuel, finite PSFC, no singular solve."""
+    p = paired_problem(3)
+    p.set_val("off.T_amb", T_DES, units="degR")
+    p.set_val("off.P_amb", P_DES, units="psi")
+    p.set_val("off.V", 92.2, units="kn")
+    p.set_val("off.shaft_power", [0.0, 10.0, 325.4], units="hp")
+    p.run_model()
+    ff = p.get_val("off.fuel_flow")
+    assert ff[0] == 0.0 and p.get_val("off.W")[0] == 0.0
+    assert np.all(np.isfinite(p.get_val("off.psfc")))
+    assert p.get_val("off.load_eff")[1] == pytest.approx(0.05, rel=0.01)      # held at min_load
+    assert p.get_val("off.load_eff")[2] == pytest.approx(325.4 / 607.0, rel=1e-8)
+    assert 0.0 < ff[1] < ff[2]
