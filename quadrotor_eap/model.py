@@ -175,6 +175,8 @@ class QuadrotorModel:
             p = om.Problem(QuadrotorSystem(config=self.config, with_tms=with_tms), reports=False)
             p.setup()
             p.final_setup()
+            p._qe_cold = p.model._outputs.asarray().copy()   # the default initial state
+            p._qe_last_ok = False
             self._problems[with_tms] = p
         return self._problems[with_tms]
 
@@ -191,18 +193,39 @@ class QuadrotorModel:
         if not (math.isfinite(scale) and 0.1 <= scale <= 3.0):
             raise ConfigError(f"power_scale: must be in [0.1, 3], got {power_scale!r}")
         p = self.problem(self.needs_tms(arch))
-        set_architecture(p, arch)
-        p.set_val("power_scale", scale)
-        for k, v in (inputs or {}).items():
-            p.set_val(k, v)
         t0 = time.perf_counter()
-        ok, reason = True, ""
+        # Warm start from the last converged solution; a failed attempt is retried once from the
+        # default initial state (cold), so no case inherits a previous failure's iterates.
+        attempts = (False, True) if p._qe_last_ok else (True,)
+        ok, reason = False, ""
+        for cold in attempts:
+            if cold:
+                self.reset(p)
+            set_architecture(p, arch)
+            p.set_val("power_scale", scale)
+            for k, v in (inputs or {}).items():
+                p.set_val(k, v)
+            ok, reason = self._solve(p)
+            if ok:
+                break
+        p._qe_last_ok = ok
+        return self.result(p, arch, scale, ok, reason, time.perf_counter() - t0)
+
+    @staticmethod
+    def reset(p: om.Problem) -> None:
+        """Restore the default initial state of every output (a cold start; independent variables
+        too, so callers set their inputs after this)."""
+        p.model._outputs.set_val(p._qe_cold)
+
+    @staticmethod
+    def _solve(p: om.Problem) -> tuple[bool, str]:
         try:
             p.run_model()
-            ok, reason = check_solution(p)
-        except om.AnalysisError as exc:
-            ok, reason = False, _brief(exc)
-        return self.result(p, arch, scale, ok, reason, time.perf_counter() - t0)
+            return check_solution(p)
+        except (om.AnalysisError, RuntimeError, ValueError, ArithmeticError, np.linalg.LinAlgError) as exc:
+            # a singular Jacobian (RuntimeError) or a property out of range (ValueError) is a failed
+            # case, reported with its reason, never a crash of a sweep
+            return False, _brief(exc)
 
     def result(self, p: om.Problem, arch: Architecture, scale: float, ok: bool, reason: str,
                dt: float) -> DesignResult:

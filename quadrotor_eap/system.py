@@ -158,8 +158,15 @@ class QuadrotorSystem(om.Group):
             self.connect("fan_on", "tms.fan_on")
             masses.append("tms")
         self.add_subsystem("aux", AuxiliaryLoad(num_nodes=nn))
-        self.connect("electrical.battery_chem_power", "aux.battery_chem_power")
-        self.connect("electrical.battery_op_efficiency", "aux.battery_op_efficiency")
+        # the electrical model already counts the battery loss (chemical power); the mission's
+        # accounting efficiency is therefore 1, and the convention switch picks the source
+        if cfg.mission.battery_efficiency_in_energy:
+            self.connect("electrical.battery_chem_power", "aux.chain_power")
+            self.connect("electrical.battery_op_efficiency", "aux.battery_op_efficiency")
+        else:
+            self.connect("electrical.battery_terminal_power", "aux.chain_power")
+        ivc.add_output("battery_accounting_efficiency", 1.0)
+        self.connect("battery_accounting_efficiency", "storage.battery_accounting_efficiency")
         if with_tms:
             self.connect("tms.power_draw", "aux.aux_power")
 
@@ -183,6 +190,10 @@ class QuadrotorSystem(om.Group):
                            promotes_inputs=["hardware_mass", "battery_specific_energy"])
         self.connect("engine.fuel_flow", "storage.fuel_flow")
         self.connect("aux.battery_power_total", "storage.battery_power")
+        self.connect("aux.battery_peak_power", "storage.battery_peak_power")
+        ivc.add_output("battery_specific_power", cfg.value("electrical.battery_specific_power", "kW/kg"),
+                       units="kW/kg")
+        self.connect("battery_specific_power", "storage.battery_specific_power")
         self.add_subsystem("c_rate", CRate(num_nodes=nn))
         self.connect("aux.battery_power_total", "c_rate.battery_power")
         self.connect("storage.battery_capacity", "c_rate.battery_capacity")

@@ -50,9 +50,10 @@ def test_design_power():
 
 
 def test_auxiliary_load():
-    p = _prob(AuxiliaryLoad(num_nodes=3), battery_chem_power=[100.0, 0.0, 50.0],
+    p = _prob(AuxiliaryLoad(num_nodes=3), chain_power=[100.0, 0.0, 50.0],
               battery_op_efficiency=[0.944, 1.0, 0.97], aux_power=[2.0, 1.0, 0.0])
     assert_near_equal(p.get_val("battery_power_total"), [100.0 + 2.0 / 0.944, 1.0, 50.0], 1e-14)
+    assert_near_equal(p.get_val("battery_peak_power"), 100.0 + 2.0 / 0.944, 1e-14)
     _partials(p)
 
 
@@ -63,3 +64,22 @@ def test_c_rate_hand_value_and_zero_battery():
     _partials(p)
     z = _prob(CRate(num_nodes=2), battery_power=[0.0, 0.0], battery_capacity=0.0)
     assert np.all(z.get_val("c_rate") == 0.0)
+
+
+def test_storage_mass_is_the_larger_of_energy_and_power_limited():
+    from quadrotor_eap.mission.storage_mass import EnergyStorageMass
+    # energy-limited: 100 kWh at 400 Wh/kg = 250 kg; power-limited: 300 kW at 2 kW/kg = 150 kg
+    p = _prob(EnergyStorageMass(), battery_energy_used=100.0, battery_specific_energy=400.0,
+              battery_peak_power=300.0, battery_specific_power=2.0, fuel_used=50.0, hardware_mass=600.0)
+    assert_near_equal(p.get_val("battery_mass", units="kg"), 250.0, 1e-12)
+    assert_near_equal(p.get_val("battery_capacity", units="kW*h"), 100.0, 1e-12)
+    _partials(p)
+    # power-limited: 600 kW needs 300 kg, which carries 120 kWh
+    p = _prob(EnergyStorageMass(), battery_energy_used=100.0, battery_specific_energy=400.0,
+              battery_peak_power=600.0, battery_specific_power=2.0)
+    assert_near_equal(p.get_val("battery_mass", units="kg"), 300.0, 1e-12)
+    assert_near_equal(p.get_val("battery_capacity", units="kW*h"), 120.0, 1e-12)
+    _partials(p)
+    # no battery at all
+    z = _prob(EnergyStorageMass(), battery_energy_used=0.0, battery_peak_power=0.0)
+    assert z.get_val("battery_mass")[0] == 0.0

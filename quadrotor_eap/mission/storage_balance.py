@@ -2,6 +2,7 @@
 sized so that both run out at the end of the reserve; the balance finds the cruise time."""
 from __future__ import annotations
 
+import numpy as np
 import openmdao.api as om
 
 from quadrotor_eap.config import Config
@@ -61,6 +62,7 @@ class EnergyStorageBalance(om.Group):
     def setup(self):
         cfg = self.options["config"] or Config()
         prof = self.options["profile"] or build_profile(cfg)
+        self._profile = prof
         self.add_subsystem("segments", SegmentEnergy(num_nodes=prof.num_nodes, segment_nodes=prof.segment_nodes,
                                                      cruise_segments=prof.cruise_mask),
                            promotes=["*"])
@@ -76,6 +78,31 @@ class EnergyStorageBalance(om.Group):
         self.set_input_defaults("battery_usable_fraction", cfg.value("mission.battery_usable_fraction"))
         self.set_input_defaults("fixed_powertrain_weight", cfg.value("drivetrain.fixed_powertrain_weight", "lbm"),
                                 units="lbm")
-        self.nonlinear_solver = om.NewtonSolver(solve_subsystems=False, maxiter=10, iprint=-1, atol=1e-10,
+        # solve_subsystems: the explicit chain is evaluated before each linearization, so a
+        # power-limited battery start (flat residual in an unevaluated chain) cannot arise
+        self.nonlinear_solver = om.NewtonSolver(solve_subsystems=True, maxiter=20, iprint=-1, atol=1e-10,
                                                 rtol=1e-12, err_on_non_converge=True)
         self.linear_solver = om.DirectSolver()
+
+    def guess_nonlinear(self, inputs, outputs, residuals):
+        """Start Newton at the root of the energy-limited (linear) problem, computed from the inputs:
+        needed(t) = fixed-segment fuel and energy + n_cruise * t * (cruise fuel flow + cruise battery
+        energy rate). This is the exact answer unless the battery is power-limited, and it keeps the
+        start out of the region where a power-limited battery makes the residual flat in t."""
+        if np.iscomplexobj(outputs["cruise_time"]):
+            return
+        prof = self._profile
+        seg_nodes, crz = prof.segment_nodes, prof.cruise_mask
+        ff = inputs["fuel_flow"] / 3600.0                    # lbm/s per node
+        eta = inputs["battery_accounting_efficiency"][0]
+        pb = inputs["battery_power"] / eta                  # kW per node
+        e_kJ_kg = inputs["battery_specific_energy"][0] * 3.6   # W*h/kg -> kJ/kg
+        u = inputs["battery_usable_fraction"][0]
+        t_fix = inputs["segment_fixed_time"]
+        kg_per_kJ = 1.0 / (e_kJ_kg * u)
+        lbm_per_kg = 1.0 / 0.45359237
+        fixed = np.sum((ff[seg_nodes] + pb[seg_nodes] * kg_per_kJ * lbm_per_kg) * np.where(crz, 0.0, t_fix))
+        rate = np.sum((ff[seg_nodes] + pb[seg_nodes] * kg_per_kJ * lbm_per_kg) * crz)
+        avail = inputs["fixed_powertrain_weight"][0] - inputs["hardware_mass"][0]
+        if rate > 0.0 and np.isfinite(avail):
+            outputs["cruise_time"] = (avail - fixed) / rate
