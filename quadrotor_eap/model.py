@@ -186,8 +186,10 @@ class QuadrotorModel:
 
     # ---- running -----------------------------------------------------------------------------
     def run(self, arch: Architecture | str | float = "all-electric", power_scale: float | None = None,
-            inputs: dict[str, Any] | None = None) -> DesignResult:
-        """Solve one configuration; never raises for a failed solve (the result says why)."""
+            inputs: dict[str, Any] | None = None, cold: bool = False) -> DesignResult:
+        """Solve one configuration; never raises for a failed solve (the result says why).
+
+        ``cold`` starts from the default initial state instead of the last converged solution."""
         arch = resolve_architecture(arch, self.config)
         scale = self.config.power.power_scale if power_scale is None else float(power_scale)
         if not (math.isfinite(scale) and 0.1 <= scale <= 3.0):
@@ -196,7 +198,7 @@ class QuadrotorModel:
         t0 = time.perf_counter()
         # Warm start from the last converged solution; a failed attempt is retried once from the
         # default initial state (cold), so no case inherits a previous failure's iterates.
-        attempts = (False, True) if p._qe_last_ok else (True,)
+        attempts = (False, True) if (p._qe_last_ok and not cold) else (True,)
         ok, reason = False, ""
         for cold in attempts:
             if cold:

@@ -1,0 +1,71 @@
+"""The integrated multipoint system: every configuration converges cold, energy accounting closes,
+the paper's headline ranges are reproduced within the stated tolerances."""
+import numpy as np
+import pytest
+
+from quadrotor_eap.mission.profile import build_profile
+from quadrotor_eap.model import QuadrotorModel
+from quadrotor_eap.paper import PAPER
+
+CONFIGS = ["all-engine", "all-electric", "h=0.5", "peaker-electric", "peaker-engine", "backup-electric",
+           "backup-engine"]
+
+
+@pytest.fixture(scope="module")
+def model():
+    return QuadrotorModel()
+
+
+@pytest.fixture(scope="module")
+def results(model):
+    return {c: model.run(c, cold=True) for c in CONFIGS}
+
+
+@pytest.mark.parametrize("name", CONFIGS)
+def test_every_configuration_converges_from_the_default_state(results, name):
+    r = results[name]
+    assert r.converged, r.reason
+    assert np.isfinite(r.range_nmi) and r.range_nmi > 0
+    # the fixed powertrain weight is filled exactly
+    assert r.weight_powertrain_lbm == pytest.approx(2524.0, rel=1e-9)
+
+
+@pytest.mark.parametrize("name", CONFIGS)
+def test_energy_accounting_closes(results, name):
+    """Segment fuel and battery energy summed outside the model = stored fuel and battery energy."""
+    r = results[name]
+    prof = build_profile()
+    t = prof.segment_durations(r.cruise_time_min * 60.0)
+    nodes = prof.node_names
+    ff = np.array([r.nodes[n]["fuel_flow_lbm_h"] for n in nodes])
+    pb = np.array([r.nodes[n]["battery_power_kW"] for n in nodes])
+    fuel = float(np.sum(ff[prof.segment_nodes] * t) / 3600.0)
+    energy_kwh = float(np.sum(pb[prof.segment_nodes] * t) / 3600.0)
+    assert fuel == pytest.approx(r.weight_fuel_lbm, rel=1e-8, abs=1e-9)
+    # the battery carries at least the energy drawn; exactly when it is energy-limited
+    cap = r.battery_capacity_kwh
+    if r.c_rate_max < 4.99:   # below the power limit of 2 kW/kg at 400 Wh/kg (C = 5/h)
+        assert energy_kwh == pytest.approx(cap, rel=1e-8, abs=1e-9)
+    else:
+        assert energy_kwh <= cap * (1 + 1e-12)
+
+
+def test_headline_ranges_within_ten_percent(results):
+    assert results["all-engine"].range_nmi == pytest.approx(PAPER["range_all_engine"].value, rel=0.10)
+    assert results["all-electric"].range_nmi == pytest.approx(PAPER["range_all_electric"].value, rel=0.10)
+    assert results["peaker-engine"].range_nmi == pytest.approx(PAPER["range_peaker_engine"].value, rel=0.10)
+    assert results["backup-engine"].range_nmi == pytest.approx(PAPER["range_backup_engine"].value, rel=0.10)
+
+
+def test_missing_subsystems_weigh_nothing(results):
+    e = results["all-engine"]
+    assert e.weight_electrical_lbm == 0.0 and e.weight_tms_lbm == 0.0 and e.weight_battery_lbm == 0.0
+    a = results["all-electric"]
+    assert a.weight_engine_lbm == 0.0 and a.weight_fuel_lbm == pytest.approx(0.0, abs=1e-9)
+
+
+def test_reused_problem_gives_the_same_answer_warm_and_cold(model):
+    warm = model.run("h=0.3")
+    cold = model.run("h=0.3", cold=True)
+    assert warm.converged and cold.converged
+    assert warm.range_nmi == pytest.approx(cold.range_nmi, rel=1e-8)
