@@ -4,6 +4,7 @@ Commands
 --------
 design   size and fly one configuration; print a summary, optionally write JSON
 study    run a study (``quadrotor-eap study --help`` lists them)
+report   write the comparison table with the paper (and update the README's)
 n2       write the N2 diagram of the integrated model (HTML)
 config   print every assumption (value, units, source), after optional TOML overrides
 """
@@ -12,16 +13,12 @@ from __future__ import annotations
 import argparse
 import os
 import sys
+import time
 from pathlib import Path
 
 from .config import ConfigError, load_config
 
 os.environ.setdefault("OPENMDAO_REPORTS", "0")
-
-STUDIES: dict[str, str] = {
-    "hx-sizing": "paper Fig. 3: heat-exchanger volume, AU and weight vs rejected heat (25-275 hp)",
-}
-
 
 def _cmd_config(args) -> int:
     cfg = load_config(args.config_file)
@@ -65,16 +62,22 @@ def _cmd_n2(args) -> int:
 
 
 def _cmd_study(args) -> int:
+    from .studies import run_study
     cfg = load_config(args.config_file)
     out = Path(args.out)
-    out.mkdir(parents=True, exist_ok=True)
-    name = args.name
-    if name == "hx-sizing":
-        from .tms.hx_sizing import hx_sizing_study
-        hx_sizing_study(out, cfg=cfg)
-    else:  # argparse restricts the choices; keep a clear message for API misuse
-        raise ConfigError(f"study: unknown study {name!r} (known: {', '.join(STUDIES)})")
-    print(f"study {name}: results in {out}/")
+    t0 = time.perf_counter()
+    run_study(args.name, out, cfg=cfg, progress=not args.quiet, resume=args.resume)
+    print(f"study {args.name}: results in {out}/ ({time.perf_counter() - t0:.1f} s)")
+    return 0
+
+
+def _cmd_report(args) -> int:
+    from .report import update_readme, write_comparison
+    p = write_comparison(args.out)
+    print(f"wrote {p}")
+    if args.readme:
+        update_readme(args.readme, args.out)
+        print(f"updated the comparison table in {args.readme}")
     return 0
 
 
@@ -102,13 +105,21 @@ def build_parser() -> argparse.ArgumentParser:
     c.add_argument("--config-file", metavar="FILE.toml", help="TOML overrides of the assumptions")
     c.set_defaults(func=_cmd_config)
 
-    s = sub.add_parser("study", help="run a study",
-                       description="\n".join(f"{k:<12} {v}" for k, v in STUDIES.items()),
+    from .studies import STUDIES
+    s = sub.add_parser("study", help="run a study (CSV, SQLite case file, figures)",
+                       description="\n".join(f"{k:<18} {v[1]}" for k, v in STUDIES.items()),
                        formatter_class=argparse.RawDescriptionHelpFormatter)
-    s.add_argument("name", choices=sorted(STUDIES), metavar="NAME", help=", ".join(sorted(STUDIES)))
+    s.add_argument("name", choices=list(STUDIES), metavar="NAME", help=", ".join(STUDIES))
     s.add_argument("--out", default="study_out", metavar="DIR", help="output folder (default: study_out)")
     s.add_argument("--config-file", metavar="FILE.toml", help="TOML overrides of the assumptions")
+    s.add_argument("--resume", action="store_true", help="keep finished cases in DIR and run only the missing")
+    s.add_argument("--quiet", action="store_true", help="no progress display")
     s.set_defaults(func=_cmd_study)
+
+    r = sub.add_parser("report", help="write the paper comparison table from a study folder")
+    r.add_argument("--out", default="study_out", metavar="DIR", help="folder of `study all` (default: study_out)")
+    r.add_argument("--readme", metavar="README.md", help="also replace the table in this README")
+    r.set_defaults(func=_cmd_report)
     return p
 
 

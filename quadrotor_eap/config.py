@@ -368,6 +368,49 @@ class RotorConfig:
                       "2018 (value recalled, not verified in the stored pages)")
 
 
+@dataclass(frozen=True)
+class ThermalMassConfig:
+    """Dynamic thermal mission (issue 11): thermal masses for Eq. 8, time step, cold day, control."""
+    motor_specific_heat: float = q(0.12, "Btu/(lbm*degR)", "electric machine lumped specific heat (whole "
+                                   "motor mass, one node)", source="assumption: copper 0.092, electrical "
+                                   "steel 0.11, aluminium housing 0.215 Btu/(lbm*R) (Incropera Table A.1), "
+                                   "mass-weighted for an iron/copper-dominated machine")
+    driver_specific_heat: float = q(0.2, "Btu/(lbm*degR)", "motor driver (inverter) lumped specific heat "
+                                    "(whole driver mass, one node)", source="assumption: aluminium cold "
+                                    "plate/housing 0.215, copper bus bars 0.092, film capacitors ~0.3 Btu/(lbm*R)")
+    battery_specific_heat: float = q(0.23, "Btu/(lbm*degR)", "battery pack lumped specific heat (whole pack "
+                                     "mass from the energy storage)", source="assumption: Li-ion cells "
+                                     "0.9-1.0 J/(g*K) (0.21-0.24 Btu/(lbm*R)), typical published cell values")
+    hx_specific_heat: float = q(0.215, "Btu/(lbm*degR)", "heat-exchanger core specific heat (lumped with the "
+                                "coolant inventory)", source="assumption: aluminium core, Incropera Table A.1")
+    coolant_residence_time: float = q(20.0, "s", "coolant inventory per unit design coolant flow, "
+                                      "lbm/(lbm/s): inventory = this * W_coolant (well-mixed, at the pump inlet)",
+                                      source="assumption: the paper gives no loop volume; ~20 s loop transit "
+                                      "time (e.g. 3.6 lbm = 0.4 gal for the 0.18 lbm/s motor loop)")
+    time_step: float = q(10.0, "s", "largest backward-Euler step; every segment is split into equal steps "
+                         "no longer than this", source="assumption: well below the smallest thermal time "
+                         "constant (coolant inventory, ~20 s residence) times the step-refinement test")
+    initial_temperature_offset: float = q(0.0, "degR", "initial temperature of every thermal mass above "
+                                          "the ground ambient (0: vehicle soaked at ambient)", kind="real",
+                                          source="assumption: cold start, soaked at the ground temperature")
+    cold_day_delta_isa: float = q(-40.0, "degR", "cold day: ISA + this (the same mission, hot-day TMS)",
+                                  kind="real", source="issue 11 (ISA-40 degF); paper Sec. IV asks for a "
+                                  "cold-day check")
+    coolant_min_temperature: float = q(8.98, "degF", "lowest allowed coolant temperature (PGW30 freezing "
+                                       "point)", kind="real", source="CoolProp INCOMP::MPG[0.3] lower "
+                                       "limit, maps/pgw30_properties.csv header")
+    driver_min_temperature: float = q(32.0, "degF", "lowest allowed coolant temperature leaving the motor "
+                                      "driver", kind="real", source="assumption: the paper gives none; kept "
+                                      "above freezing to avoid condensation/icing on the power electronics "
+                                      "(module datasheets allow -40 degF storage, so this is conservative)")
+    bypass_open_temperature: float = q(40.0, "degF", "thermostat: the coolant bypass opens (HX isolated) when "
+                                       "the pump-inlet coolant falls below this", kind="real",
+                                       source="assumption: on/off thermostat set point")
+    bypass_close_temperature: float = q(50.0, "degF", "thermostat: the bypass closes when the pump-inlet "
+                                        "coolant rises above this (hysteresis band)", kind="real",
+                                        source="assumption: 10 degF hysteresis")
+
+
 SECTIONS: dict[str, type] = {
     "mission": MissionConfig,
     "power": PowerConfig,
@@ -378,6 +421,7 @@ SECTIONS: dict[str, type] = {
     "engine": EngineConfig,
     "drivetrain": DrivetrainConfig,
     "rotor": RotorConfig,
+    "thermal_mass": ThermalMassConfig,
 }
 
 
@@ -465,6 +509,7 @@ class Config:
     engine: EngineConfig = field(default_factory=EngineConfig)
     drivetrain: DrivetrainConfig = field(default_factory=DrivetrainConfig)
     rotor: RotorConfig = field(default_factory=RotorConfig)
+    thermal_mass: ThermalMassConfig = field(default_factory=ThermalMassConfig)
 
     # ---- construction ----------------------------------------------------------------------------
     @classmethod

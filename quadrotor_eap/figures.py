@@ -44,3 +44,225 @@ def plot_hx_maps(out_dir: str | Path, map_name: str = "hx_air_pgw30.map") -> Pat
     fig.savefig(out, dpi=110)
     plt.close(fig)
     return out
+
+
+# ---------------------------------------------------------------------------------------------------
+# study figures (read the study CSVs in a folder)
+# ---------------------------------------------------------------------------------------------------
+def _rows(out_dir, name):
+    from .studies import read_csv
+    p = Path(out_dir) / f"{name}.csv"
+    return read_csv(p) if p.is_file() else []
+
+
+def _paper(key):
+    from .paper import PAPER
+    return PAPER[key].value
+
+
+def _save(fig, out_dir, fname):
+    out = Path(out_dir) / fname
+    fig.savefig(out, dpi=110)
+    plt.close(fig)
+    return out
+
+
+def _config_rows(out_dir):
+    """Hybridization rows then the peakers and backups, each (short label, row)."""
+    rows = []
+    for r in _rows(out_dir, "hybridization"):
+        rows.append((f"h={r['case_hybridization']:g}", r))
+    for name in ("peaker", "backup"):
+        for r in _rows(out_dir, name):
+            rows.append((r["configuration"].replace("-", "\n"), r))
+    return rows
+
+
+PAPER_CONFIG_KEYS = {"h=0": "all_engine", "h=1": "all_electric", "peaker\nelectric": "peaker_electric",
+                     "peaker\nengine": "peaker_engine", "backup\nelectric": "backup_electric",
+                     "backup\nengine": "backup_engine"}
+
+
+def plot_fig9(out_dir):
+    """Paper Fig. 9: motor-loop flows and temperatures of the all-electric design at the key points."""
+    rows = _rows(out_dir, "tms-points")
+    if not rows:
+        return None
+    pts = [r["point"] for r in rows]
+    x = np.arange(len(pts))
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(11, 4.2), constrained_layout=True)
+    a1.bar(x - 0.2, [r["air_flow_lbm_s"] for r in rows], 0.4, label="air")
+    a1.bar(x + 0.2, [r["coolant_flow_lbm_s"] for r in rows], 0.4, label="coolant (constant)")
+    a1.set_xticks(x, pts)
+    a1.set_ylabel("mass flow per motor loop (lbm/s)")
+    a1.set_title("flows (puller fan on at design and hover)")
+    a1.legend()
+    for col, lab, m in (("T_pump_in_degF", "coolant, pump inlet", "o"), ("T_driver_out_degF", "driver exit", "s"),
+                        ("T_motor_out_degF", "motor exit", "^"), ("T_air_out_degF", "air exhaust", "v")):
+        a2.plot(x, [r[col] for r in rows], marker=m, label=lab)
+    a2.axhline(140.0, color="r", ls="--", lw=0.8, label="driver limit 140 degF")
+    a2.plot([pts.index("cruise")], [_paper("tms_cruise_coolant_temperature")], "k*", ms=12,
+            label="paper: cruise coolant ~85 degF")
+    a2.set_xticks(x, pts)
+    a2.set_ylabel("temperature (degF)")
+    a2.set_title("temperatures")
+    a2.legend(fontsize=8)
+    fig.suptitle("All-electric motor + driver cooling loop at the mission points (paper Fig. 9)")
+    return _save(fig, out_dir, "fig09_tms_points.png")
+
+
+def plot_fig10(out_dir):
+    """Paper Fig. 10: powertrain component weights by configuration."""
+    rows = _config_rows(out_dir)
+    if not rows:
+        return None
+    labels = [lab for lab, _ in rows]
+    parts = (("weight_gearbox_lbm", "gearboxes"), ("weight_engine_lbm", "engine"),
+             ("weight_electrical_lbm", "electrical"), ("weight_tms_lbm", "TMS"))
+    fig, ax = plt.subplots(figsize=(12, 4.8), constrained_layout=True)
+    bottom = np.zeros(len(rows))
+    x = np.arange(len(rows))
+    for key, lab in parts:
+        v = np.nan_to_num(np.array([r[key] for _, r in rows]))
+        ax.bar(x, v, 0.7, bottom=bottom, label=lab)
+        bottom += v
+    ax.axhline(_paper("weight_gearbox"), color="C0", ls=":", lw=1, label="paper: gearboxes ~250")
+    ax.plot([0], [_paper("weight_gearbox") + _paper("weight_engine_all_engine")], "k_", ms=30, mew=2,
+            label="paper: all-engine gearbox + engine ~600")
+    i1 = labels.index("h=1") if "h=1" in labels else None
+    if i1 is not None:
+        ax.plot([i1], [_paper("weight_gearbox") + _paper("weight_electrical_all_electric")
+                       + _paper("weight_tms_all_electric")], "k_", ms=30, mew=2)
+    ib = [i for i, lab in enumerate(labels) if lab.startswith("backup")]
+    if ib:
+        ax.plot(ib, [_paper("weight_backup_full")] * len(ib), "rx", ms=10, label="paper: full backup 1020")
+    ax.set_xticks(x, labels, fontsize=8)
+    ax.set_ylabel("weight (lbm), without fuel and battery")
+    ax.set_title("Powertrain component weights (paper Fig. 10)")
+    ax.set_ylim(0, 1.25 * max(bottom.max(), _paper("weight_backup_full")))
+    ax.legend(fontsize=8, ncol=4, loc="upper center")
+    return _save(fig, out_dir, "fig10_weights.png")
+
+
+def _bar_with_paper(out_dir, key, paper_prefix, ylabel, title, fname, log=False):
+    rows = _config_rows(out_dir)
+    if not rows:
+        return None
+    labels = [lab for lab, _ in rows]
+    x = np.arange(len(rows))
+    fig, ax = plt.subplots(figsize=(12, 4.5), constrained_layout=True)
+    ax.bar(x, [r[key] for _, r in rows], 0.6, label="this model")
+    px, py = [], []
+    for i, lab in enumerate(labels):
+        k = PAPER_CONFIG_KEYS.get(lab)
+        from .paper import PAPER
+        if k and f"{paper_prefix}_{k}" in PAPER:
+            px.append(i)
+            py.append(PAPER[f"{paper_prefix}_{k}"].value)
+    ax.plot(px, py, "r*", ms=13, label="paper")
+    if log:
+        ax.set_yscale("log")
+    ax.set_xticks(x, labels, fontsize=8)
+    ax.set_ylabel(ylabel)
+    ax.set_title(title)
+    ax.legend()
+    return _save(fig, out_dir, fname), fig
+
+
+def plot_fig11(out_dir):
+    """Paper Fig. 11: range and engine design-point PSFC by configuration."""
+    rows = _config_rows(out_dir)
+    if not rows:
+        return None
+    labels = [lab for lab, _ in rows]
+    x = np.arange(len(rows))
+    fig, (a1, a2) = plt.subplots(2, 1, figsize=(12, 7), sharex=True, constrained_layout=True)
+    a1.bar(x, [r["range_nmi"] for _, r in rows], 0.6, label="this model")
+    from .paper import PAPER
+    px = [i for i, lab in enumerate(labels) if PAPER_CONFIG_KEYS.get(lab)]
+    a1.plot(px, [PAPER[f"range_{PAPER_CONFIG_KEYS[labels[i]]}"].value for i in px], "r*", ms=13, label="paper")
+    a1.set_yscale("log")
+    a1.set_ylabel("range, one flight (nmi)")
+    a1.legend()
+    a2.plot(x, [r["psfc_design_lbm_per_hp_hr"] for _, r in rows], "o-", label="this model")
+    a2.axhline(_paper("psfc_h_above_0p9"), color="grey", ls=":", label="paper: > 0.8 for h > 0.9")
+    a2.plot([0], [_paper("psfc_all_engine")], "r*", ms=13, label="paper")
+    pk = [i for i, lab in enumerate(labels) if lab.startswith("peaker")]
+    a2.plot(pk, [_paper("psfc_peaker")] * len(pk), "r*", ms=13)
+    a2.set_ylabel("design PSFC (lbm/(hp*h))")
+    a2.set_xticks(x, labels, fontsize=8)
+    a2.legend(fontsize=8)
+    fig.suptitle("Range and engine design-point PSFC (paper Fig. 11)")
+    return _save(fig, out_dir, "fig11_range_psfc.png")
+
+
+def plot_fig12(out_dir):
+    """Paper Fig. 12: battery C-rate by configuration."""
+    rows = _config_rows(out_dir)
+    if not rows:
+        return None
+    res = _bar_with_paper(out_dir, "c_rate_max", "c_rate", "maximum discharge C-rate (1/h)",
+                          "Battery C-rate: largest chemical discharge power / full capacity (paper Fig. 12)",
+                          "fig12_c_rate.png")
+    return res[0] if res else None
+
+
+def _power_rows(out_dir):
+    rows = _rows(out_dir, "power-sensitivity")
+    by = {}
+    for r in rows:
+        by.setdefault(r["case_power_scale"], []).append(r)
+    return by
+
+
+def plot_fig13_14(out_dir):
+    """Paper Figs. 13 and 14: weight without battery/fuel and range vs hybridization per power scale."""
+    by = _power_rows(out_dir)
+    if not by:
+        return None
+    paths = []
+    for fig_no, key, ylabel, paper_keys, log in (
+            (13, "weight_hardware_lbm", "weight without battery or fuel (lbm)",
+             {0.9: ("weight_all_engine_power_0p9", "weight_all_electric_power_0p9"),
+              1.1: ("weight_all_engine_power_1p1", "weight_all_electric_power_1p1")}, False),
+            (14, "range_nmi", "range, one flight (nmi)",
+             {0.9: ("range_all_engine_power_0p9", "range_all_electric_power_0p9"),
+              1.1: ("range_all_engine_power_1p1", "range_all_electric_power_1p1")}, True)):
+        fig, ax = plt.subplots(figsize=(8, 5), constrained_layout=True)
+        for i, (s, rows) in enumerate(sorted(by.items())):
+            h = [r["case_hybridization"] for r in rows]
+            ax.plot(h, [r[key] for r in rows], "o-", color=f"C{i}", label=f"power x {s:g}")
+            if s in paper_keys:
+                ax.plot([0.0, 1.0], [_paper(k) for k in paper_keys[s]], "*", color=f"C{i}", ms=14,
+                        mec="k", label=f"paper, x {s:g}")
+        if log:
+            ax.set_yscale("log")
+        ax.set_xlabel("hybridization h (battery share of the power, -)")
+        ax.set_ylabel(ylabel)
+        ax.set_title(f"{ylabel.split(' (')[0].capitalize()} vs hybridization and design power (paper Fig. {fig_no})")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8)
+        paths.append(_save(fig, out_dir, f"fig{fig_no}_power_{'weight' if fig_no == 13 else 'range'}.png"))
+    return paths
+
+
+def plot_for_study(name, out_dir):
+    """The figures a study's CSV feeds."""
+    out = []
+    if name in ("hybridization", "peaker", "backup"):
+        out += [plot_fig10(out_dir), plot_fig11(out_dir), plot_fig12(out_dir)]
+    elif name == "power-sensitivity":
+        out += plot_fig13_14(out_dir) or []
+    elif name == "tms-points":
+        out.append(plot_fig9(out_dir))
+    elif name == "hx-sizing":
+        out.append(plot_hx_maps(out_dir))
+    return [p for p in out if p is not None]
+
+
+def plot_all(out_dir):
+    """Every figure whose data is in ``out_dir``."""
+    out = [plot_fig9(out_dir), plot_fig10(out_dir), plot_fig11(out_dir), plot_fig12(out_dir),
+           plot_hx_maps(out_dir)]
+    out += plot_fig13_14(out_dir) or []
+    return [p for p in out if p is not None]

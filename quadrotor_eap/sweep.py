@@ -64,7 +64,10 @@ class SweepDriver(om.DOEDriver):
     check : callable(prob) -> (bool, str) or None
         Post-solve acceptance check; a False result marks the case failed with the reason.
     before_case : callable(prob, index) or None
-        Called before each case (e.g. to restore the default initial guesses: a cold start).
+        Called before each case.
+    reset : callable(prob) or None
+        Restores the default initial state; a failed case is retried once from it (cold), so no case
+        inherits the iterates of a failed one.
     row_writer : callable(index, ok, reason) or None
         Called after each case to persist its row.
     progress : bool
@@ -75,6 +78,7 @@ class SweepDriver(om.DOEDriver):
         super()._declare_options()
         self.options.declare("check", default=None, allow_none=True)
         self.options.declare("before_case", default=None, allow_none=True)
+        self.options.declare("reset", default=None, allow_none=True)
         self.options.declare("row_writer", default=None, allow_none=True)
         self.options.declare("progress", default=True, types=bool)
         self.options.declare("n_cases", default=0, types=int)
@@ -102,20 +106,28 @@ class SweepDriver(om.DOEDriver):
         index = idx_list[self.iter_count] if idx_list is not None else self.iter_count
         if self.options["before_case"] is not None:
             self.options["before_case"](prob, index)
-        for dv_name, dv_val in case:
-            val = dv_val.flatten() if isinstance(dv_val, np.ndarray) else dv_val
-            self._set_design_var(dv_name, val)
+        def set_case():
+            for dv_name, dv_val in case:
+                val = dv_val.flatten() if isinstance(dv_val, np.ndarray) else dv_val
+                self._set_design_var(dv_name, val)
 
-        ok, reason = True, ""
-        with RecordingDebugging(self._get_name(), self.iter_count, self):
+        def attempt():
             try:
                 self._run_solve_nonlinear()
                 if self.options["check"] is not None:
-                    ok, reason = self.options["check"](prob)
-            except om.AnalysisError as exc:
-                ok, reason = False, _one_line(exc)
-            except (ValueError, ArithmeticError, RuntimeError, np.linalg.LinAlgError) as exc:
-                ok, reason = False, _one_line(exc)
+                    return self.options["check"](prob)
+                return True, ""
+            except (om.AnalysisError, ValueError, ArithmeticError, RuntimeError, np.linalg.LinAlgError) as exc:
+                return False, _one_line(exc)
+
+        set_case()
+        with RecordingDebugging(self._get_name(), self.iter_count, self):
+            ok, reason = attempt()
+            if not ok and self.options["reset"] is not None:
+                self.options["reset"](prob)
+                set_case()
+                ok, reason2 = attempt()
+                reason = "" if ok else reason2
             self._metadata = create_local_meta("")
             self._metadata["success"] = int(bool(ok))
             self._metadata["msg"] = reason
@@ -157,13 +169,18 @@ def run_sweep(prob: om.Problem, cases: Sequence[dict[str, Any]], labels: Sequenc
               columns: Sequence[Column], csv_path: str | Path, case_file: str | Path | None = None,
               check: Callable[[om.Problem], tuple[bool, str]] | None = None,
               before_case: Callable[[om.Problem, int], None] | None = None,
-              progress: bool = True, resume: bool = False) -> SweepResult:
+              progress: bool = True, resume: bool = False,
+              row_fn: Callable[[om.Problem, int, bool, str], dict[str, Any]] | None = None,
+              reset: Callable[[om.Problem], None] | None = None,
+              record_includes: Sequence[str] | None = None,
+              after_setup: Callable[[om.Problem], None] | None = None) -> SweepResult:
     """Run ``cases`` on the (not yet set up) ``prob`` with a :class:`SweepDriver`.
 
     Every key of a case must be a promoted input of the model; it is declared as a design variable so
     the DOE driver can set it. ``labels[i]`` are written to the CSV beside case ``i``'s inputs. With
     ``resume`` the rows already in ``csv_path`` (matched by their ``case`` index) are kept and only
-    the missing cases run.
+    the missing cases run. ``row_fn(prob, index, ok, reason)``, when given, returns the values of the
+    ``columns`` names (instead of reading each Column's variable).
     """
     if len(labels) != len(cases):
         raise ValueError("run_sweep: labels and cases must have the same length")
@@ -192,7 +209,8 @@ def run_sweep(prob: om.Problem, cases: Sequence[dict[str, Any]], labels: Sequenc
             case_file.unlink()
         rec = om.SqliteRecorder(str(case_file), record_viewer_data=False)
         driver.add_recorder(rec)
-        driver.recording_options["includes"] = [c.var for c in columns]
+        driver.recording_options["includes"] = list(record_includes) if record_includes is not None else \
+            [c.var for c in columns]
     fh = csv_path.open("a" if (resume and done) else "w", newline="")
     writer = csv.DictWriter(fh, fieldnames=header)
     if not (resume and done):
@@ -203,11 +221,15 @@ def run_sweep(prob: om.Problem, cases: Sequence[dict[str, Any]], labels: Sequenc
     def write_row(index: int, ok: bool, reason: str) -> None:
         row: dict[str, Any] = {"case": index, "converged": ok, "reason": reason}
         row.update(labels[index])
+        values = row_fn(prob, index, ok, reason) if row_fn is not None else {}
         for col in columns:
-            try:
-                val = col.read(prob) if ok else float("nan")
-            except Exception:  # a column that cannot be read is missing, never invented
-                val = float("nan")
+            if row_fn is not None:
+                val = values.get(col.name, float("nan")) if ok else float("nan")
+            else:
+                try:
+                    val = col.read(prob) if ok else float("nan")
+                except Exception:  # a column that cannot be read is missing, never invented
+                    val = float("nan")
             row[col.name] = val
         new_rows[index] = row
         writer.writerow({k: _fmt(v) for k, v in row.items()})
@@ -217,6 +239,7 @@ def run_sweep(prob: om.Problem, cases: Sequence[dict[str, Any]], labels: Sequenc
                                                     for i in todo])
     driver.options["check"] = check
     driver.options["before_case"] = before_case
+    driver.options["reset"] = reset
     driver.options["row_writer"] = write_row
     driver.options["progress"] = progress
     driver.options["n_cases"] = len(todo)
@@ -226,6 +249,8 @@ def run_sweep(prob: om.Problem, cases: Sequence[dict[str, Any]], labels: Sequenc
         if prob._metadata is None or prob._metadata.get("setup_status", 0) == 0:
             prob.setup()
         prob.final_setup()
+        if after_setup is not None:
+            after_setup(prob)
         prob.run_driver()
     finally:
         fh.close()

@@ -13,6 +13,8 @@ Structure (pyCycle-style design -> off-design connections, every one explicit)::
     electrical                ElectricalSystem: sizing (TOC) + mission nodes (ratings connected)
     tms                       TMS: loops sized at TOC ISA+49 with the design-point heat loads,
                               run off design at the nodes with the node heat loads (optional)
+    tms_counted               TMSAccounting: the TMS weight and power the vehicle counts (1 and 1,
+                              or 0 for the paper's "TMS neglected" ranges)
     aux                       AuxiliaryLoad: TMS pumps and fans drawn from the battery
     drivetrain                Drivetrain: gearbox masses
     hardware                  sum of the hardware masses (gearboxes + engine + electrical + TMS)
@@ -143,6 +145,7 @@ class QuadrotorSystem(om.Group):
         # ---- TMS: sized at TOC ISA+49 with the design-point losses ------------------------------
         masses = ["drivetrain", "engine", "electrical"]
         if with_tms:
+            from .tms.accounting import TMSAccounting
             from .tms.tms import TMS
             self.add_subsystem("tms", TMS(num_nodes=nn, config=cfg),
                                promotes_inputs=["T_pump_in_motor_design", "T_pump_in_battery_design"])
@@ -156,6 +159,13 @@ class QuadrotorSystem(om.Group):
             self.connect("atm.P", "tms.P_amb")
             self.connect("node_V", "tms.V")
             self.connect("fan_on", "tms.fan_on")
+            self.add_subsystem("tms_counted", TMSAccounting(num_nodes=nn),
+                               promotes_inputs=[("weight_factor", "tms_weight_factor"),
+                                                ("power_factor", "tms_power_factor")])
+            self.connect("tms.mass", "tms_counted.mass")
+            self.connect("tms.power_draw", "tms_counted.power_draw")
+            ivc.add_output("tms_weight_factor", 1.0)
+            ivc.add_output("tms_power_factor", 1.0)
             masses.append("tms")
         self.add_subsystem("aux", AuxiliaryLoad(num_nodes=nn))
         # the electrical model already counts the battery loss (chemical power); the mission's
@@ -168,7 +178,7 @@ class QuadrotorSystem(om.Group):
         ivc.add_output("battery_accounting_efficiency", 1.0)
         self.connect("battery_accounting_efficiency", "storage.battery_accounting_efficiency")
         if with_tms:
-            self.connect("tms.power_draw", "aux.aux_power")
+            self.connect("tms_counted.power_counted", "aux.aux_power")
 
         # ---- drive train and hardware mass -----------------------------------------------------
         self.add_subsystem("drivetrain", Drivetrain(num_nodes=nn, config=cfg))
@@ -182,7 +192,7 @@ class QuadrotorSystem(om.Group):
         hw.add_equation("hardware_mass", [f"{m}_mass" for m in masses], units="lbm")
         self.add_subsystem("hardware", hw, promotes_outputs=["hardware_mass"])
         for m in masses:
-            src = "engine_design.mass" if m == "engine" else f"{m}.mass"
+            src = {"engine": "engine_design.mass", "tms": "tms_counted.mass_counted"}.get(m, f"{m}.mass")
             self.connect(src, f"hardware.{m}_mass")
 
         # ---- energy storage, C-rate, range ------------------------------------------------------

@@ -83,3 +83,14 @@ def test_storage_mass_is_the_larger_of_energy_and_power_limited():
     # no battery at all
     z = _prob(EnergyStorageMass(), battery_energy_used=0.0, battery_peak_power=0.0)
     assert z.get_val("battery_mass")[0] == 0.0
+
+
+def test_tms_accounting():
+    from quadrotor_eap.tms.accounting import TMSAccounting
+    p = _prob(TMSAccounting(num_nodes=3), mass=55.0, power_draw=[5.0, 0.1, 0.2], weight_factor=0.0,
+              power_factor=0.5)
+    assert p.get_val("mass_counted")[0] == 0.0
+    assert_near_equal(p.get_val("power_counted"), [2.5, 0.05, 0.1], 1e-14)
+    _partials(p)
+    with pytest.raises(om.AnalysisError, match="weight_factor must be in"):
+        _prob(TMSAccounting(num_nodes=1), weight_factor=2.0)

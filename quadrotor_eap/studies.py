@@ -1,0 +1,274 @@
+"""The paper's studies (Sec. IV, Table 5) as sweeps on reused Problems, with CSV, SQLite and figures.
+
+Every sweep builds **one Problem per topology** (the all-engine case has no electrical loads, so no
+cooling loops: a second, smaller Problem) and drives it with :class:`quadrotor_eap.sweep.SweepDriver`
+(an OpenMDAO DOE driver with a ListGenerator) over its case list, recording to ``DIR/NAME.db``
+(``DIR/NAME_no_tms.db`` for the all-engine cases) and writing one row per case to ``DIR/NAME.csv``:
+the case inputs, a ``converged`` column with its ``reason``, and the keys of ``quadrotor-eap design
+--json`` as columns. A failed case is recorded as failed and the sweep goes on.
+
+``run_study(name, out_dir)`` runs one study; ``STUDIES`` lists them.
+"""
+from __future__ import annotations
+
+import csv
+import math
+import sys
+import time
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Callable
+
+import numpy as np
+import openmdao.api as om
+
+from .config import Config, ConfigError
+from .configurations import Architecture, by_name, hybrid
+from .model import RESULT_KEYS, QuadrotorModel, check_solution
+from .sweep import Column, run_sweep
+from .system import QuadrotorSystem
+
+__all__ = ["STUDIES", "run_study", "sweep_designs", "Case", "read_csv"]
+
+HYBRIDIZATION_GRID = tuple(round(0.1 * i, 10) for i in range(11))
+POWER_SCALES = (0.9, 1.0, 1.1)
+CASE_INPUTS = ("engine_sizing_fraction", "electrical_sizing_fraction", "battery_share", "power_scale",
+               "tms_weight_factor", "tms_power_factor")
+#: CSV columns read from each converged case (the design JSON keys)
+RESULT_COLUMNS = tuple(k for k in RESULT_KEYS if k not in ("converged", "reason"))
+
+
+@dataclass(frozen=True)
+class Case:
+    """One design of a sweep: a configuration, a power scale and extra labelled inputs."""
+    arch: Architecture
+    power_scale: float = 1.0
+    tms_weight_factor: float = 1.0
+    tms_power_factor: float = 1.0
+    label: str = ""
+    extra: tuple = ()          # ((promoted input, value), ...) set on top of the configuration
+
+
+    def inputs(self) -> dict[str, Any]:
+        d = {"engine_sizing_fraction": self.arch.engine_sizing_fraction,
+             "electrical_sizing_fraction": self.arch.electrical_sizing_fraction,
+             "battery_share": np.asarray(self.arch.battery_shares(), dtype=float),
+             "power_scale": float(self.power_scale)}
+        if QuadrotorModel.needs_tms(self.arch):
+            d["tms_weight_factor"] = float(self.tms_weight_factor)
+            d["tms_power_factor"] = float(self.tms_power_factor)
+        d.update(dict(self.extra))
+        return d
+
+    def labels(self) -> dict[str, Any]:
+        return {"label": self.label or self.arch.name, "configuration": self.arch.name,
+                "case_hybridization": "" if self.arch.hybridization is None else self.arch.hybridization,
+                "case_power_scale": self.power_scale, "case_tms_weight_factor": self.tms_weight_factor,
+                "case_tms_power_factor": self.tms_power_factor}
+
+
+def sweep_designs(cases: list[Case], out_dir: str | Path, name: str, cfg: Config | None = None,
+                  progress: bool = True, resume: bool = False) -> list[dict[str, Any]]:
+    """Run ``cases`` (grouped by topology, one Problem each) and write ``DIR/NAME.csv``; returns the
+    rows in case order."""
+    cfg = cfg or Config()
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    model = QuadrotorModel(cfg)   # result extraction only; its own Problems are not built
+    groups: dict[bool, list[int]] = {}
+    for i, c in enumerate(cases):
+        groups.setdefault(QuadrotorModel.needs_tms(c.arch), []).append(i)
+    rows: dict[int, dict[str, Any]] = {}
+    t_start = time.perf_counter()
+    for with_tms, idx in sorted(groups.items(), reverse=True):
+        suffix = "" if with_tms else "_no_tms"
+        prob = om.Problem(QuadrotorSystem(config=cfg, with_tms=with_tms), reports=False)
+        sub = [cases[i] for i in idx]
+        t_case = {}
+
+        def row_fn(p, k, ok, reason, sub=sub, t_case=t_case):
+            c = sub[k]
+            r = model.result(p, c.arch, c.power_scale, ok, reason, time.perf_counter() - t_case.get(k, 0.0))
+            return r.flat()
+
+        def before(p, k, t_case=t_case):
+            t_case[k] = time.perf_counter()
+
+        def after_setup(p):
+            p._qe_cold = p.model._outputs.asarray().copy()
+
+        def reset(p):
+            p.model._outputs.set_val(p._qe_cold)
+
+        if progress:
+            sys.stderr.write(f"{name}{suffix}: {len(sub)} cases\n")
+        res = run_sweep(prob, [c.inputs() for c in sub], [c.labels() for c in sub],
+                        [Column(k, k) for k in RESULT_COLUMNS], out / f"{name}{suffix}.part.csv",
+                        case_file=out / f"{name}{suffix}.db", check=check_solution, before_case=before,
+                        progress=progress, resume=resume, row_fn=row_fn, reset=reset,
+                        record_includes=["range.range", "hardware_mass", "storage.*", "c_rate.c_rate_max"],
+                        after_setup=after_setup)
+        for k, row in zip(idx, res.rows):
+            row = dict(row)
+            row["case"] = k
+            rows[k] = row
+    ordered = [rows[i] for i in range(len(cases))]
+    _write_csv(ordered, out / f"{name}.csv")
+    for with_tms in groups:
+        part = out / f"{name}{'' if with_tms else '_no_tms'}.part.csv"
+        if part.exists() and not resume:
+            part.unlink()
+    if progress:
+        nf = sum(1 for r in ordered if not _truthy(r["converged"]))
+        sys.stderr.write(f"{name}: {len(ordered)} cases in {time.perf_counter() - t_start:.1f} s, {nf} failed"
+                         f" -> {out / (name + '.csv')}\n")
+    return ordered
+
+
+def _truthy(v) -> bool:
+    return v is True or str(v).strip().lower() in ("true", "1")
+
+
+def _fmt(v):
+    if isinstance(v, float):
+        return "" if not math.isfinite(v) else repr(v)
+    return v
+
+
+def _write_csv(rows: list[dict[str, Any]], path: Path) -> None:
+    header = list(rows[0].keys()) if rows else []
+    with path.open("w", newline="") as fh:
+        w = csv.DictWriter(fh, fieldnames=header)
+        w.writeheader()
+        for r in rows:
+            w.writerow({k: _fmt(v) for k, v in r.items()})
+
+
+def read_csv(path: str | Path) -> list[dict[str, Any]]:
+    """Rows of a study CSV with numbers as floats (empty -> NaN) and ``converged`` as bool."""
+    out = []
+    with Path(path).open(newline="") as fh:
+        for row in csv.DictReader(fh):
+            r: dict[str, Any] = {}
+            for k, v in row.items():
+                if k == "converged":
+                    r[k] = _truthy(v)
+                    continue
+                try:
+                    r[k] = float(v) if v != "" else float("nan")
+                except ValueError:
+                    r[k] = v
+            out.append(r)
+    return out
+
+
+# ---------------------------------------------------------------------------------------------------
+# the studies
+# ---------------------------------------------------------------------------------------------------
+def study_hybridization(out, cfg, progress=True, resume=False):
+    cases = [Case(hybrid(h, cfg), label=f"h={h:g}") for h in HYBRIDIZATION_GRID]
+    return sweep_designs(cases, out, "hybridization", cfg, progress, resume)
+
+
+def study_peaker(out, cfg, progress=True, resume=False):
+    cases = [Case(by_name(n, cfg)) for n in ("peaker-electric", "peaker-engine")]
+    return sweep_designs(cases, out, "peaker", cfg, progress, resume)
+
+
+def study_backup(out, cfg, progress=True, resume=False):
+    cases = [Case(by_name(n, cfg)) for n in ("backup-electric", "backup-engine")]
+    return sweep_designs(cases, out, "backup", cfg, progress, resume)
+
+
+def study_power_sensitivity(out, cfg, progress=True, resume=False):
+    cases = [Case(hybrid(h, cfg), power_scale=s, label=f"h={h:g} x{s:g}")
+             for s in POWER_SCALES for h in HYBRIDIZATION_GRID]
+    return sweep_designs(cases, out, "power-sensitivity", cfg, progress, resume)
+
+
+def study_tms_effect(out, cfg, progress=True, resume=False):
+    a = by_name("all-electric", cfg)
+    cases = [Case(a, label="TMS as modelled"),
+             Case(a, tms_weight_factor=0.0, label="TMS weight neglected"),
+             Case(a, tms_weight_factor=0.0, tms_power_factor=0.0, label="TMS neglected")]
+    return sweep_designs(cases, out, "tms-effect", cfg, progress, resume)
+
+
+#: Fig. 9 quantities of the all-electric motor loop: (column, variable, units)
+FIG9_VARS = (("coolant_flow_lbm_s", "W_coolant", "lbm/s"), ("air_flow_lbm_s", "W_air", "lbm/s"),
+             ("T_pump_in_degF", "T_pump_in", "degF"), ("T_driver_out_degF", "T_driver_out", "degF"),
+             ("T_motor_out_degF", "T_motor_out", "degF"), ("T_air_out_degF", "T_air_out", "degF"))
+
+
+def study_tms_points(out, cfg, progress=True, resume=False):
+    """Paper Fig. 9: the all-electric motor loop at the design point, hover, climb and cruise."""
+    m = QuadrotorModel(cfg)
+    r = m.run("all-electric")
+    if not r.converged:
+        raise ConfigError(f"tms-points: the all-electric design did not converge ({r.reason})")
+    p = m.problem(True)
+    names = p.model.profile.node_names
+    rows = []
+    row = {"point": "design", "converged": True}
+    for col, var, u in FIG9_VARS:
+        row[col] = float(np.atleast_1d(p.get_val(f"tms.motor_design.{var}", units=u))[0])
+    rows.append(row)
+    for node in ("hover", "climb", "cruise"):
+        i = names.index(node)
+        row = {"point": node, "converged": True}
+        for col, var, u in FIG9_VARS:
+            v = np.atleast_1d(p.get_val(f"tms.motor_loop.{var}", units=u))
+            row[col] = float(v[i] if v.size > 1 else v[0])
+        rows.append(row)
+    Path(out).mkdir(parents=True, exist_ok=True)
+    _write_csv(rows, Path(out) / "tms-points.csv")
+    return rows
+
+
+def study_hx_sizing(out, cfg, progress=True, resume=False):
+    from .tms.hx_sizing import hx_sizing_study
+    res = hx_sizing_study(out, cfg=cfg)
+    return res
+
+
+def study_all(out, cfg, progress=True, resume=False):
+    from . import figures
+    t0 = time.perf_counter()
+    res = {}
+    for name in ("hybridization", "peaker", "backup", "power-sensitivity", "tms-effect", "tms-points",
+                 "hx-sizing"):
+        res[name] = STUDIES[name][0](out, cfg, progress, resume)
+    figures.plot_all(out)
+    from .report import write_comparison
+    write_comparison(out)
+    if progress:
+        sys.stderr.write(f"study all: {time.perf_counter() - t0:.1f} s\n")
+    return res
+
+
+STUDIES: dict[str, tuple[Callable, str]] = {
+    "hybridization": (study_hybridization, "h = 0, 0.1, ..., 1 (Figs. 10-12)"),
+    "peaker": (study_peaker, "peaker electrical and peaker engine"),
+    "backup": (study_backup, "electrical backup and engine backup"),
+    "power-sensitivity": (study_power_sensitivity, "power scale 0.9, 1.0, 1.1 x the hybridization grid "
+                                                    "(Figs. 13-14)"),
+    "tms-points": (study_tms_points, "all-electric motor loop at design, hover, climb, cruise (Fig. 9)"),
+    "hx-sizing": (study_hx_sizing, "HX volume, AU, weight vs rejected heat 25-275 hp (Fig. 3)"),
+    "tms-effect": (study_tms_effect, "all-electric range with the TMS, without its weight, without it"),
+    "all": (study_all, "every study above, all figures and the comparison table"),
+}
+
+
+def run_study(name: str, out_dir: str | Path, cfg: Config | None = None, progress: bool = True,
+              resume: bool = False, plot: bool = True):
+    """Run study ``name`` into ``out_dir`` (and its figures)."""
+    if name not in STUDIES:
+        raise ConfigError(f"study: unknown study {name!r} (known: {', '.join(STUDIES)})")
+    cfg = cfg or Config()
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    res = STUDIES[name][0](out, cfg, progress, resume)
+    if plot and name != "all":
+        from . import figures
+        figures.plot_for_study(name, out)
+    return res
