@@ -56,7 +56,7 @@ def _cmd_n2(args) -> int:
     cfg = load_config(args.config_file)
     m = QuadrotorModel(cfg)
     p = m.problem(with_tms=True)
-    om.n2(p, outfile=args.out, display_in_browser=False)
+    om.n2(p, outfile=args.out, show_browser=False)
     print(f"wrote {args.out}")
     return 0
 

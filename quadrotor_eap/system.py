@@ -4,6 +4,9 @@ Structure (pyCycle-style design -> off-design connections, every one explicit)::
 
     inputs (IndepVarComp)     configuration data (sizing fractions, battery share per node),
                               power scale, node conditions, TMS design choices
+    rotor                     RotorCalibration: efficiency factors so that the Table 3 thrusts
+                              give the Table 2 powers (hover, climb, cruise)
+    node_demand               NodeDemand: those powers at the mission nodes (taxi 10 % of hover)
     design_power              DesignPower: sizing power of engine / electrical chain / rotors
     atm_design                Atmosphere, 2 points: powertrain (TOC ISA+27) and TMS (TOC ISA+49)
     atm                       Atmosphere at the mission nodes (ISA+27)
@@ -49,6 +52,8 @@ from .mission.c_rate import CRate
 from .mission.profile import MissionProfile, build_profile
 from .mission.range import Range
 from .mission.storage_balance import EnergyStorageBalance
+from .vehicle.node_demand import NodeDemand
+from .vehicle.rotor_calibration import RotorCalibration
 
 __all__ = ["QuadrotorSystem", "set_architecture", "FAN_ON_NODES"]
 
@@ -94,8 +99,7 @@ class QuadrotorSystem(om.Group):
         ivc.add_output("engine_sizing_fraction", 1.0)
         ivc.add_output("electrical_sizing_fraction", 0.0)
         ivc.add_output("battery_share", np.zeros(nn))
-        ivc.add_output("design_power", cfg.value("power.climb_power", "hp"), units="hp")
-        ivc.add_output("base_power", prof.node_array("power_hp"), units="hp")
+        ivc.add_output("taxi_power_fraction", cfg.value("mission.taxi_power_fraction"))
         ivc.add_output("node_alt", prof.node_array("altitude_ft"), units="ft")
         ivc.add_output("node_delta_isa", prof.node_array("delta_isa_degR"), units="degR")
         ivc.add_output("node_V", prof.node_array("airspeed_kn"), units="kn")
@@ -109,6 +113,14 @@ class QuadrotorSystem(om.Group):
         ivc.add_output("cruise_speed", cfg.value("power.cruise_speed", "kn"), units="kn")
         ivc.add_output("headwind", cfg.value("mission.headwind", "kn"), units="kn")
 
+        # ---- rotor model: efficiency factors calibrated so the Table 3 thrusts give the Table 2
+        # powers (the paper's one calibration); its powers are the mission demand ---------------
+        self.add_subsystem("rotor", RotorCalibration(config=cfg))
+        self.add_subsystem("node_demand", NodeDemand(profile=prof), promotes_inputs=["taxi_power_fraction"])
+        self.connect("rotor.shaft_power", "node_demand.point_power")
+        self.connect("node_demand.base_power", "split.base_power")
+        self.connect("rotor.shaft_power", "design_power", src_indices=[1])
+
         self.add_subsystem("design_power_split", DesignPower(),
                            promotes_inputs=["design_power", "power_scale", "engine_sizing_fraction",
                                             "electrical_sizing_fraction"],
@@ -120,8 +132,7 @@ class QuadrotorSystem(om.Group):
         self.add_subsystem("atm", Atmosphere(num_nodes=nn))
         self.connect("node_alt", "atm.alt")
         self.connect("node_delta_isa", "atm.delta_isa")
-        self.add_subsystem("split", PowerSplit(num_nodes=nn),
-                           promotes_inputs=["base_power", "power_scale", "battery_share"])
+        self.add_subsystem("split", PowerSplit(num_nodes=nn), promotes_inputs=["power_scale", "battery_share"])
 
         # ---- engine: design at TOC ISA+27, off design at the nodes ----------------------------
         self.add_subsystem("engine_design", EngineDesign(config=cfg))

@@ -94,3 +94,13 @@ def test_tms_accounting():
     _partials(p)
     with pytest.raises(om.AnalysisError, match="weight_factor must be in"):
         _prob(TMSAccounting(num_nodes=1), weight_factor=2.0)
+
+
+def test_node_demand_maps_point_powers_to_nodes():
+    from quadrotor_eap.mission.profile import build_profile
+    from quadrotor_eap.vehicle.node_demand import NodeDemand
+    prof = build_profile()
+    p = _prob(NodeDemand(profile=prof), point_power=[432.0, 607.0, 325.4], taxi_power_fraction=0.1)
+    assert_near_equal(p.get_val("base_power"), [43.2, 432.0, 607.0, 325.4, 325.4], 1e-12)
+    assert_near_equal(p.get_val("base_power"), prof.node_array("power_hp"), 1e-12)
+    _partials(p)
