@@ -28,13 +28,19 @@ CAUSES = {
                           "rated for both sources",
     "c_rate_peaker_electric": "our battery holds only the hover/climb excess energy and is power-limited "
                               "(2 kW/kg assumption = 5/h)",
-    "c_rate_all_electric": "one definition for all (chemical peak power / full capacity); the paper's 1.75 fits an "
-                           "80% usable window (MODEL_NOTES sec. 4)",
-    "c_rate_peaker_engine": "same definition as all-electric (full capacity); 80% usable would give 1.06",
+    "c_rate_all_electric": "one definition for all (chemical peak power / full capacity); per 80% usable capacity "
+                           "it would be 1.85 (MODEL_NOTES sec. 4)",
+    "c_rate_peaker_engine": "same definition as all-electric (full capacity); per 80% usable capacity it would be 1.06",
     "weight_electrical_all_electric": "cables: 4 A/mm^2 copper (36 lbm) vs NPSL's heavier rule (~69 lbm)",
     "range_all_electric_power_1p1": "the paper's -23% for +10% power is steeper than energy arithmetic allows "
                                     "(battery mass falls only by the added hardware)",
     "range_all_electric_power_0p9": "same: range scales ~1/power plus the hardware-weight change",
+    "weight_all_electric_power_1p1": "ours scale with power (+9%); the paper's Fig. 13 values are offset from its "
+                                     "own Fig. 10 weights (nominal all-electric 570 lbm)",
+    "weight_all_electric_power_0p9": "the paper's -10% value (575) exceeds its nominal all-electric hardware (570)",
+    "weight_all_engine_power_0p9": "the paper's -10% value (590) is only 2% below its nominal ~600 lbm",
+    "weight_max_power_1p1": "the paper's maximum implies a hump at intermediate h; our weights are near-linear in h",
+    "weight_min_power_0p9": "same as above, at -10% power",
     "tms_cruise_coolant_temperature": "cruise coolant depends on the design pump-inlet temperature (105 degF "
                                       "default), an input the paper does not state",
 }
