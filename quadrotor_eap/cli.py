@@ -5,18 +5,21 @@ Commands
 design   size and fly one configuration; print a summary, optionally write JSON
 study    run a study (``quadrotor-eap study --help`` lists them)
 report   write the comparison table with the paper (and update the README's)
+optimize SLSQP sizing of the hybrid system and its TMS with exact gradients
 n2       write the N2 diagram of the integrated model (HTML)
 config   print every assumption (value, units, source), after optional TOML overrides
 """
 from __future__ import annotations
 
 import argparse
+import math
 import os
 import sys
 import time
 from pathlib import Path
 
 from .config import ConfigError, load_config
+from .model import POWER_SCALE_RANGE
 
 os.environ.setdefault("OPENMDAO_REPORTS", "0")
 
@@ -47,6 +50,17 @@ def _cmd_design(args) -> int:
         res.to_json(args.json)
         print(f"wrote {args.json}")
     return 0 if res.converged else 1
+
+
+def _cmd_optimize(args) -> int:
+    from .optimize import run_optimization
+    cfg = load_config(args.config_file)
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    res = run_optimization(args.problem, cfg=cfg, json_path=args.json, out_dir=out, h=args.hybridization)
+    if args.json:
+        print(f"wrote {args.json}")
+    return 0 if res.get("success") else 1
 
 
 def _cmd_n2(args) -> int:
@@ -81,20 +95,52 @@ def _cmd_report(args) -> int:
     return 0
 
 
+class _Parser(argparse.ArgumentParser):
+    """argparse with a one-line error (the offending flag and what it accepts) and exit code 2."""
+
+    def error(self, message):
+        self.exit(2, f"{self.prog}: error: {message} (see {self.prog} --help)\n")
+
+
+def _number(lo: float | None = None, hi: float | None = None, what: str = "a number"):
+    """argparse type: a finite float, optionally in [lo, hi] (the message names the range)."""
+    def conv(text: str) -> float:
+        try:
+            v = float(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"expected {what}, got {text!r}") from None
+        if not math.isfinite(v) or (lo is not None and v < lo) or (hi is not None and v > hi):
+            rng = f" in [{lo:g}, {hi:g}]" if lo is not None and hi is not None else ""
+            raise argparse.ArgumentTypeError(f"expected {what}{rng}, got {text!r}")
+        return v
+    conv.__name__ = what
+    return conv
+
+
 def build_parser() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(prog="quadrotor-eap", description=__doc__.split("\n\n")[0])
-    sub = p.add_subparsers(dest="command", required=True)
+    p = _Parser(prog="quadrotor-eap", description=__doc__.split("\n\n")[0])
+    sub = p.add_subparsers(dest="command", required=True, parser_class=_Parser)
 
     d = sub.add_parser("design", help="size and fly one configuration")
-    d.add_argument("--hybridization", type=float, metavar="H",
+    d.add_argument("--hybridization", type=_number(0.0, 1.0, "a hybridization"), metavar="H",
                    help="battery share of the power, 0 (all engine) to 1 (all electric); default 1")
     d.add_argument("--config", metavar="NAME",
                    help="peaker-electric, peaker-engine, backup-electric, backup-engine (or all-engine, "
                         "all-electric, h=H)")
-    d.add_argument("--power-scale", type=float, default=None, metavar="S", help="multiplies every power demand")
+    d.add_argument("--power-scale", type=_number(POWER_SCALE_RANGE[0], POWER_SCALE_RANGE[1], "a power scale"),
+                   default=None, metavar="S", help="multiplies every power demand (%g to %g)" % POWER_SCALE_RANGE)
     d.add_argument("--config-file", metavar="FILE.toml", help="TOML overrides of the assumptions")
     d.add_argument("--json", metavar="FILE", help="write the result as JSON")
     d.set_defaults(func=_cmd_design)
+
+    o = sub.add_parser("optimize", help="SLSQP sizing with exact gradients (max-range or min-tms-weight)")
+    o.add_argument("--problem", choices=("max-range", "min-tms-weight"), default="max-range")
+    o.add_argument("--hybridization", type=float, default=None, metavar="H",
+                   help="start h (max-range, default 0.5) or the fixed h (min-tms-weight, default 1)")
+    o.add_argument("--json", metavar="FILE", help="write the result as JSON")
+    o.add_argument("--out", default="optimize_out", metavar="DIR", help="folder of the convergence plot")
+    o.add_argument("--config-file", metavar="FILE.toml", help="TOML overrides of the assumptions")
+    o.set_defaults(func=_cmd_optimize)
 
     n = sub.add_parser("n2", help="write the N2 diagram of the integrated model")
     n.add_argument("--out", default="n2.html", metavar="FILE.html")
@@ -124,12 +170,26 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
-    args = build_parser().parse_args(argv)
+    """Run the command line; returns the exit code (0 ok, 1 a design did not converge, 2 bad input,
+    130 interrupted)."""
+    try:
+        args = build_parser().parse_args(argv)
+    except SystemExit as exc:          # argparse: bad flag (2) or --help (0)
+        return int(exc.code or 0) if not isinstance(exc.code, str) else 2
     try:
         return args.func(args)
     except (ConfigError, FileNotFoundError) as exc:
         print(f"quadrotor-eap: error: {exc}", file=sys.stderr)
         return 2
+    except OSError as exc:             # e.g. --out names a file, a folder without write permission
+        name = f" {exc.filename}" if getattr(exc, "filename", None) else ""
+        print(f"quadrotor-eap: error:{name}: {exc.strerror or exc}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        where = f" in {args.out}" if getattr(args, "command", "") == "study" else ""
+        print(f"\nquadrotor-eap: interrupted; every finished case is kept{where} "
+              "(rerun with --resume to run only the missing ones)", file=sys.stderr)
+        return 130
 
 
 if __name__ == "__main__":  # pragma: no cover

@@ -334,6 +334,8 @@ class CoolingLoopDesign(_LoopGroup):
     def guess_nonlinear(self, inputs, outputs, residuals):
         """Explicit sizing from the inputs: at the design point the map reads its design values, so
         this is the answer up to the air-side pressure and the pump-heat details."""
+        if self.under_complex_step:   # keep the converged complex iterate (complex-step totals)
+            return
         g = {k: np.asarray(v)[..., 0] for k, v in self._common(inputs).items()}     # the one node
         Tp = float(self._val(inputs, "T_pump_in")[0])
         cp, rho = coolant_props(Tp)["cp"], coolant_props(Tp)["rho"]
@@ -403,6 +405,8 @@ class CoolingLoopOffDesign(_LoopGroup):
     def guess_nonlinear(self, inputs, outputs, residuals):
         """Air flow from the sized nozzle at the inlet + fan pressure (HX drop neglected); loop
         temperature from the design AU and Eq. 14 at that flow."""
+        if self.under_complex_step:   # keep the converged complex iterate (complex-step totals)
+            return
         g = self._common(inputs)
         A = self._val(inputs, "A_nozzle")
         pre = 1.0 + g["fan_on"] * (g["fan_pressure_ratio"] - 1.0)
