@@ -29,20 +29,22 @@ from .system import QuadrotorSystem, set_architecture
 
 os.environ.setdefault("OPENMDAO_REPORTS", "0")
 
-__all__ = ["QuadrotorModel", "DesignResult", "resolve_architecture", "RESULT_KEYS"]
+__all__ = ["QuadrotorModel", "DesignResult", "resolve_architecture", "RESULT_KEYS", "check_solution",
+           "solution_flags", "classify", "count_newton_iterations", "INFEASIBLE_MARKERS", "check_input",
+           "INPUT_RANGES", "POWER_SCALE_RANGE", "temperature_violations"]
 
 
 def resolve_architecture(arch: Architecture | str | float, cfg: Config | None = None) -> Architecture:
     """An Architecture from itself, a name (``by_name``) or a hybridization number."""
     if isinstance(arch, Architecture):
         return arch
-    if isinstance(arch, (int, float)) and not isinstance(arch, bool):
-        return by_name(f"h={arch}", cfg)
+    if isinstance(arch, (int, float, np.floating, np.integer)) and not isinstance(arch, bool):
+        arch = f"h={float(arch)!r}"
     if isinstance(arch, str):
         try:
             return by_name(arch, cfg)
         except ValueError as exc:
-            raise ConfigError(str(exc)) from None
+            raise ConfigError(f"configuration: {exc}") from None
     raise ConfigError(f"configuration: expected a name, a hybridization or an Architecture, got {arch!r}")
 
 
@@ -72,6 +74,16 @@ class DesignResult:
     tms_power_max_kw: float
     temperature_limits_ok: bool
     solve_time_s: float
+    #: "converged" (converged, feasible), "infeasible" (physically infeasible; the reason says why:
+    #: no cruise left, a temperature limit exceeded, the engine power-limited, voltage collapse, an
+    #: unsizable cooling loop) or "failed" (the solver did not converge; the reason says where)
+    status: str = "failed"
+    power_limited: bool = False            # engine_power_limited or battery_power_limited
+    engine_power_limited: bool = False     # a running engine needs T4 > T4_max (sizing_margin < 0)
+    battery_power_limited: bool = False    # the battery mass is set by its peak power, not its energy
+    engine_t4_margin_min_degR: float = float("nan")   # smallest T4_max - T4 over the nodes it runs
+    residual_norm: float = float("nan")    # 2-norm of all residuals after the solve
+    newton_iterations: int = 0             # Newton iterations of every group's solver, this case
     nodes: dict[str, dict[str, float]] = field(default_factory=dict)
     tms: dict[str, float] = field(default_factory=dict)
 
@@ -112,6 +124,10 @@ class DesignResult:
             for k in keys:
                 L.append(f"    {k:<22s}" + "".join(f"{self.nodes[n][k]:10.2f}" for n in self.nodes))
         L.append(f"  temperature limits {'met' if self.temperature_limits_ok else 'EXCEEDED'}; "
+                 f"engine {'POWER-LIMITED' if self.engine_power_limited else 'within T4_max'}; battery "
+                 f"{'power' if self.battery_power_limited else 'energy'}-sized")
+        L.append(f"  status {self.status}{': ' + self.reason if self.reason and self.converged else ''}; "
+                 f"residual norm {self.residual_norm:.2g}; {self.newton_iterations} Newton iterations; "
                  f"solve {self.solve_time_s:.2f} s")
         return "\n".join(L)
 
@@ -165,6 +181,9 @@ class QuadrotorModel:
     """
 
     def __init__(self, config: Config | None = None):
+        if config is not None and not isinstance(config, Config):
+            raise ConfigError(f"QuadrotorModel: config must be a quadrotor_eap.config.Config (or None for the "
+                              f"paper baseline), got {type(config).__name__}")
         self.config = config if config is not None else Config()
         self._problems: dict[bool, om.Problem] = {}
 
@@ -177,6 +196,7 @@ class QuadrotorModel:
             p.final_setup()
             p._qe_cold = p.model._outputs.asarray().copy()   # the default initial state
             p._qe_last_ok = False
+            count_newton_iterations(p)
             self._problems[with_tms] = p
         return self._problems[with_tms]
 
@@ -191,11 +211,19 @@ class QuadrotorModel:
 
         ``cold`` starts from the default initial state instead of the last converged solution."""
         arch = resolve_architecture(arch, self.config)
-        scale = self.config.power.power_scale if power_scale is None else float(power_scale)
-        if not (math.isfinite(scale) and 0.1 <= scale <= 3.0):
-            raise ConfigError(f"power_scale: must be in [0.1, 3], got {power_scale!r}")
+        scale = self.config.power.power_scale if power_scale is None else power_scale
+        lo, hi = POWER_SCALE_RANGE
+        if isinstance(scale, bool) or not isinstance(scale, (int, float, np.floating, np.integer)) \
+                or not (math.isfinite(scale) and lo <= scale <= hi):
+            raise ConfigError(f"power_scale: must be a number in [{lo:g}, {hi:g}], got {power_scale!r}")
+        scale = float(scale)
+        if inputs is not None and not isinstance(inputs, dict):
+            raise ConfigError(f"inputs: expected a dict {{promoted input name: value}}, got {type(inputs).__name__}")
+        for k, v in (inputs or {}).items():
+            check_input(k, v)
         p = self.problem(self.needs_tms(arch))
         t0 = time.perf_counter()
+        p._qe_newton_count = 0
         # Warm start from the last converged solution; a failed attempt is retried once from the
         # default initial state (cold), so no case inherits a previous failure's iterates.
         attempts = (False, True) if (p._qe_last_ok and not cold) else (True,)
@@ -206,7 +234,7 @@ class QuadrotorModel:
             set_architecture(p, arch)
             p.set_val("power_scale", scale)
             for k, v in (inputs or {}).items():
-                p.set_val(k, v)
+                _set_input(p, k, v)
             ok, reason = self._solve(p)
             if ok:
                 break
@@ -251,7 +279,8 @@ class QuadrotorModel:
         tms = {}
         if has_tms:
             tms = {lab: float(g(var, u)[0]) for lab, var, u in TMS_DESIGN_VARS if var in outs}
-        limits_ok = temperature_limits_ok(p, self.config) if ok and has_tms else ok
+        flags = solution_flags(p, self.config) if ok else {}
+        limits_ok = flags.get("temperature_limits_ok", False)
         fuel = float(g("storage.fuel_mass", "lbm")[0])
         batt = float(g("storage.battery_mass", "lbm")[0])
         hw = float(g("hardware_mass", "lbm")[0])
@@ -273,11 +302,21 @@ class QuadrotorModel:
             engine_design_power_hp=float(g("engine_design_power", "hp")[0]),
             electrical_design_power_hp=float(g("electrical_design_power", "hp")[0]),
             tms_power_max_kw=float(np.max(g("tms.power_draw", "kW"))) if has_tms else 0.0,
-            temperature_limits_ok=bool(limits_ok), solve_time_s=dt, nodes=nodes, tms=tms)
+            temperature_limits_ok=bool(limits_ok), solve_time_s=dt, nodes=nodes, tms=tms,
+            power_limited=bool(flags.get("power_limited", False)),
+            engine_power_limited=bool(flags.get("engine_power_limited", False)),
+            battery_power_limited=bool(flags.get("battery_power_limited", False)),
+            engine_t4_margin_min_degR=float(flags.get("engine_t4_margin_min_degR", float("nan"))),
+            residual_norm=float(getattr(p, "_qe_residual_norm", float("nan"))),
+            newton_iterations=int(getattr(p, "_qe_newton_count", 0)))
+        res.status, res.reason = classify(ok, reason, flags)
         if not ok:  # never report a failed solve's numbers as results
             for f in dataclasses.fields(res):
-                if f.type == "float" and f.name not in ("power_scale", "hybridization", "solve_time_s"):
+                if f.type == "float" and f.name not in ("power_scale", "hybridization", "solve_time_s",
+                                                        "residual_norm"):
                     setattr(res, f.name, float("nan"))
+            res.nodes = {n: {k: float("nan") for k in v} for n, v in res.nodes.items()}
+            res.tms = {k: float("nan") for k in res.tms}
         return res
 
 
@@ -300,16 +339,22 @@ def _brief(exc: BaseException) -> str:
 
 
 def check_solution(p: om.Problem) -> tuple[bool, str]:
-    """After a solve: no NaN/inf in any output, residual norm below tolerance, a feasible cruise."""
+    """After a solve: no NaN/inf in any output, residual norm below tolerance, a feasible cruise.
+
+    The residual norm is kept on the problem (``p._qe_residual_norm``) for the result flags."""
+    p._qe_residual_norm = float("nan")
     outs = p.model._outputs.asarray()
     if not np.all(np.isfinite(outs)):
         bad = [n for n, m in p.model.list_outputs(out_stream=None) if not np.all(np.isfinite(m["val"]))]
         return False, f"non-finite outputs: {', '.join(bad[:4])}"
     p.model.run_apply_nonlinear()
     res = p.model._residuals.asarray()
+    if not np.all(np.isfinite(res)):
+        return False, "non-finite residuals after the solve"
     norm = float(np.linalg.norm(res))
+    p._qe_residual_norm = norm
     scale = max(1.0, float(np.linalg.norm(outs)))
-    if norm > 1e-6 * scale:
+    if norm > RESIDUAL_RTOL * scale:
         worst = max(p.model.list_outputs(residuals=True, out_stream=None),
                     key=lambda kv: float(np.linalg.norm(kv[1]["resids"])))
         return False, f"residual norm {norm:.3g} above tolerance (worst: {worst[0]})"
@@ -320,15 +365,142 @@ def check_solution(p: om.Problem) -> tuple[bool, str]:
     return True, ""
 
 
-def temperature_limits_ok(p: om.Problem, cfg: Config) -> bool:
-    """Every load-exit temperature at every node below its Table 4 limit (continuous battery limit off
-    design, the design limit at the design point)."""
+#: residual 2-norm accepted after a solve, relative to max(1, |outputs|)
+RESIDUAL_RTOL = 1e-6
+
+#: phrases of a failure reason that mean "physically infeasible", not "the solver failed"
+INFEASIBLE_MARKERS = ("infeasible", "voltage collapse", "temperature limit", "effectiveness",
+                      "exhaust target", "must be > 0 for a sized loop")
+
+
+def classify(ok: bool, reason: str, flags: dict[str, Any]) -> tuple[str, str]:
+    """``(status, reason)`` of a case: "converged", "infeasible" or "failed" (see DesignResult)."""
+    if not ok:
+        low = reason.lower()
+        return ("infeasible" if any(m in low for m in INFEASIBLE_MARKERS) else "failed"), reason
+    why = []
+    if not flags.get("temperature_limits_ok", True):
+        why.append("temperature limits exceeded: " + flags.get("temperature_violations", ""))
+    if flags.get("engine_power_limited", False):
+        why.append(f"engine power-limited (T4 margin {flags['engine_t4_margin_min_degR']:.1f} degR < 0 at "
+                   f"{flags.get('engine_power_limited_nodes', '')})")
+    return ("infeasible" if why else "converged"), "; ".join(why)
+
+
+def solution_flags(p: om.Problem, cfg: Config) -> dict[str, Any]:
+    """Flags of a converged solution: temperature limits, engine and battery power limits."""
+    outs = _outputs(p)
+    names = p.model.profile.node_names
+    viol = temperature_violations(p, cfg)
+    f: dict[str, Any] = {"temperature_limits_ok": not viol,
+                         "temperature_violations": "; ".join(viol)}
+    # engine: T4 above T4_max at a node where a real engine delivers power (a zero-size engine is
+    # represented at its design point with zero flow: no limit applies)
+    margin = np.atleast_1d(p.get_val("engine.sizing_margin", units="degR"))
+    running = (np.atleast_1d(p.get_val("split.engine_power", units="hp")) > 0.0) & \
+        (float(p.get_val("engine_design_power", units="hp")[0]) > 0.0)
+    f["engine_t4_margin_min_degR"] = float(np.min(margin[running])) if np.any(running) else float("nan")
+    limited = running & (margin < 0.0)
+    f["engine_power_limited"] = bool(np.any(limited))
+    f["engine_power_limited_nodes"] = ", ".join(n for n, b in zip(names, limited) if b)
+    # battery: mass set by the peak power rather than the stored energy
+    bpl = False
+    if "storage.battery_mass" in outs:
+        peak = float(np.atleast_1d(p.get_val("storage.battery_peak_power", units="kW"))[0])
+        sp = float(np.atleast_1d(p.get_val("storage.battery_specific_power", units="kW/kg"))[0])
+        e = float(np.atleast_1d(p.get_val("storage.battery_energy_used", units="W*h"))[0])
+        se = float(np.atleast_1d(p.get_val("storage.battery_specific_energy", units="W*h/kg"))[0])
+        u = float(np.atleast_1d(p.get_val("storage.battery_usable_fraction"))[0])
+        bpl = peak > 0.0 and peak / sp > e / (u * se)
+    f["battery_power_limited"] = bool(bpl)
+    f["power_limited"] = f["engine_power_limited"] or f["battery_power_limited"]
+    return f
+
+
+def temperature_violations(p: om.Problem, cfg: Config) -> list[str]:
+    """Every load-exit coolant temperature above its Table 4 limit (driver, motor, battery short-term
+    limit, and the coolant limit on every exit), as "what T > limit at nodes" strings; empty = met."""
     outs = _outputs(p)
     lim = cfg.limits
-    checks = [("tms.motor_loop.T_driver_out", lim.driver), ("tms.motor_loop.T_motor_out", lim.motor),
-              ("tms.battery_loop.T_battery_out", lim.battery_short_term)]
-    ok = True
-    for var, limit in checks:
-        if var in outs:
-            ok &= bool(np.all(np.atleast_1d(p.get_val(var, units="degF")) <= limit + 1e-6))
-    return ok
+    names = p.model.profile.node_names
+    checks = [("driver", "tms.motor_loop.T_driver_out", lim.driver),
+              ("motor", "tms.motor_loop.T_motor_out", lim.motor),
+              ("battery", "tms.battery_loop.T_battery_out", lim.battery_short_term)]
+    out = []
+    for label, var, limit in checks:
+        if var not in outs:
+            continue
+        T = np.atleast_1d(p.get_val(var, units="degF"))
+        for what, lm in ((label, limit), (f"{label} coolant", lim.coolant)):
+            bad = T > lm + 1e-6
+            if np.any(bad):
+                out.append(f"{what} exit {np.max(T[bad]):.1f} degF > {lm:g} degF at "
+                           + ", ".join(n for n, b in zip(names, bad) if b))
+    return out
+
+
+def temperature_limits_ok(p: om.Problem, cfg: Config) -> bool:
+    """Every load-exit temperature at every node below its Table 4 limit (the battery's short-term
+    limit, as the battery loop is sized with by default, and the coolant limit)."""
+    return not temperature_violations(p, cfg)
+
+
+def count_newton_iterations(p: om.Problem) -> None:
+    """Count the Newton iterations of every NewtonSolver in ``p`` (set up) into
+    ``p._qe_newton_count`` (the caller zeroes it before a case)."""
+    p._qe_newton_count = 0
+    for sys_ in p.model.system_iter(include_self=True, recurse=True):
+        s = sys_.nonlinear_solver
+        if isinstance(s, om.NewtonSolver) and not getattr(s, "_qe_counted", False):
+            orig = s._single_iteration
+
+            def counted(orig=orig):
+                p._qe_newton_count = getattr(p, "_qe_newton_count", 0) + 1
+                return orig()
+            s._single_iteration = counted
+            s._qe_counted = True
+
+
+#: allowed power scale (multiplies every power demand)
+POWER_SCALE_RANGE = (0.1, 3.0)
+
+#: ranges of the model inputs users set through ``run(inputs=...)`` or a sweep's Case.extra:
+#: (low, high, units of the value given, why)
+INPUT_RANGES = {
+    "battery_specific_energy": (50.0, 2000.0, "W*h/kg", "pack specific energy"),
+    "battery_specific_power": (0.05, 50.0, "kW/kg", "pack specific power"),
+    "node_delta_isa": (-90.0, 90.0, "degR", "ISA temperature offset of the mission nodes"),
+    "design_delta_isa": (-90.0, 90.0, "degR", "ISA temperature offset of the two design points"),
+    "tms_weight_factor": (0.0, 10.0, "-", "share of the TMS weight counted"),
+    "tms_power_factor": (0.0, 10.0, "-", "share of the TMS power counted"),
+    "power_scale": POWER_SCALE_RANGE + ("-", "power scale"),
+}
+
+
+def check_input(name: str, value: Any) -> None:
+    """One-line ConfigError for a model input outside its range (INPUT_RANGES) or not finite."""
+    if not isinstance(name, str):
+        raise ConfigError(f"inputs: input names must be strings, got {name!r}")
+    try:
+        arr = np.asarray(value, dtype=float)
+    except (TypeError, ValueError):
+        raise ConfigError(f"inputs: {name} must be a number (or array of numbers), got {value!r}") from None
+    if not np.all(np.isfinite(arr)):
+        raise ConfigError(f"inputs: {name} must be finite, got {value!r}")
+    if name in INPUT_RANGES:
+        lo, hi, units, what = INPUT_RANGES[name]
+        if np.any(arr < lo) or np.any(arr > hi):
+            raise ConfigError(f"inputs: {name} ({what}) must be in [{lo:g}, {hi:g}] {units}, got {value!r}")
+
+
+def _set_input(p: om.Problem, name: str, value: Any) -> None:
+    """``p.set_val`` with a clear one-line error for an unknown input name or a non-finite value."""
+    check_input(name, value)
+    try:
+        cur = np.asarray(p.get_val(name))
+    except KeyError:
+        raise ConfigError(f"inputs: unknown model input {name!r}") from None
+    arr = np.asarray(value, dtype=float)
+    if arr.size not in (1, cur.size):
+        raise ConfigError(f"inputs: {name} takes one value or {cur.size} (shape {cur.shape}), got {arr.size}")
+    p.set_val(name, value)

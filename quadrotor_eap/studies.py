@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import csv
 import math
+import os
 import sys
 import time
 from dataclasses import dataclass
@@ -24,7 +25,7 @@ import openmdao.api as om
 
 from .config import Config, ConfigError
 from .configurations import Architecture, by_name, hybrid
-from .model import RESULT_KEYS, QuadrotorModel, check_solution
+from .model import RESULT_KEYS, QuadrotorModel, check_input, check_solution, count_newton_iterations
 from .sweep import Column, run_sweep
 from .system import QuadrotorSystem
 
@@ -61,19 +62,46 @@ class Case:
         return d
 
     def labels(self) -> dict[str, Any]:
-        return {"label": self.label or self.arch.name, "configuration": self.arch.name,
-                "case_hybridization": "" if self.arch.hybridization is None else self.arch.hybridization,
-                "case_power_scale": self.power_scale, "case_tms_weight_factor": self.tms_weight_factor,
-                "case_tms_power_factor": self.tms_power_factor}
+        lab = {"label": self.label or self.arch.name, "configuration": self.arch.name,
+               "case_hybridization": "" if self.arch.hybridization is None else self.arch.hybridization,
+               "case_power_scale": self.power_scale, "case_tms_weight_factor": self.tms_weight_factor,
+               "case_tms_power_factor": self.tms_power_factor}
+        for k, v in self.extra:      # extra inputs: the value (the first entry of a uniform array)
+            a = np.atleast_1d(np.asarray(v, dtype=float))
+            lab[f"case_{k}"] = float(a[0]) if np.all(a == a[0]) else " ".join(repr(float(x)) for x in a)
+        return lab
 
 
 def sweep_designs(cases: list[Case], out_dir: str | Path, name: str, cfg: Config | None = None,
-                  progress: bool = True, resume: bool = False) -> list[dict[str, Any]]:
+                  progress: bool = True, resume: bool = False, cold: bool = False,
+                  record: bool = True) -> list[dict[str, Any]]:
     """Run ``cases`` (grouped by topology, one Problem each) and write ``DIR/NAME.csv``; returns the
-    rows in case order."""
+    rows in case order.
+
+    Each topology's rows go to ``DIR/NAME[_no_tms].part.csv`` as they finish (flushed per case), so
+    an interrupted sweep keeps its finished cases; ``resume`` runs only the missing ones (nothing at
+    all when ``NAME.csv`` already holds these cases). After a complete run the part files are
+    removed. ``cold``: every case starts from the default initial state (otherwise from the previous
+    case's solution, with a cold retry of a failed attempt). ``record``: also write the SQLite case
+    files ``DIR/NAME[_no_tms].db``."""
     cfg = cfg or Config()
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
+    final = out / f"{name}.csv"
+    if resume and final.is_file():
+        rows = _complete_rows(final, cases)
+        if rows is not None:       # a finished sweep of these cases: nothing to do
+            _tidy(out, name)
+            if progress:
+                sys.stderr.write(f"{name}: all {len(rows)} cases already in {final}; nothing to run\n")
+            return rows
+    for c in cases:
+        if not isinstance(c, Case):
+            raise ConfigError(f"{name}: cases must be studies.Case objects, got {type(c).__name__}")
+        check_input("power_scale", c.power_scale)
+        for k, v in (("tms_weight_factor", c.tms_weight_factor), ("tms_power_factor", c.tms_power_factor),
+                     *c.extra):
+            check_input(k, v)
     model = QuadrotorModel(cfg)   # result extraction only; its own Problems are not built
     groups: dict[bool, list[int]] = {}
     for i, c in enumerate(cases):
@@ -93,9 +121,13 @@ def sweep_designs(cases: list[Case], out_dir: str | Path, name: str, cfg: Config
 
         def before(p, k, t_case=t_case):
             t_case[k] = time.perf_counter()
+            p._qe_newton_count = 0
+            if cold:
+                p.model._outputs.set_val(p._qe_cold)
 
         def after_setup(p):
             p._qe_cold = p.model._outputs.asarray().copy()
+            count_newton_iterations(p)
 
         def reset(p):
             p.model._outputs.set_val(p._qe_cold)
@@ -104,8 +136,11 @@ def sweep_designs(cases: list[Case], out_dir: str | Path, name: str, cfg: Config
             sys.stderr.write(f"{name}{suffix}: {len(sub)} cases\n")
         res = run_sweep(prob, [c.inputs() for c in sub], [c.labels() for c in sub],
                         [Column(k, k) for k in RESULT_COLUMNS], out / f"{name}{suffix}.part.csv",
-                        case_file=out / f"{name}{suffix}.db", check=check_solution, before_case=before,
-                        progress=progress, resume=resume, row_fn=row_fn, reset=reset,
+                        case_file=out / f"{name}{suffix}.db" if record else None, check=check_solution,
+                        before_case=before,
+                        progress=progress, resume=resume, row_fn=row_fn,
+                        reset=None if cold else reset,   # a cold case is not retried from the same start
+                       
                         record_includes=["range.range", "hardware_mass", "storage.*", "c_rate.c_rate_max"],
                         after_setup=after_setup)
         for k, row in zip(idx, res.rows):
@@ -113,11 +148,8 @@ def sweep_designs(cases: list[Case], out_dir: str | Path, name: str, cfg: Config
             row["case"] = k
             rows[k] = row
     ordered = [rows[i] for i in range(len(cases))]
-    _write_csv(ordered, out / f"{name}.csv")
-    for with_tms in groups:
-        part = out / f"{name}{'' if with_tms else '_no_tms'}.part.csv"
-        if part.exists() and not resume:
-            part.unlink()
+    _write_csv(ordered, final)
+    _tidy(out, name)           # every case is in NAME.csv: the per-topology part files go
     if progress:
         nf = sum(1 for r in ordered if not _truthy(r["converged"]))
         sys.stderr.write(f"{name}: {len(ordered)} cases in {time.perf_counter() - t_start:.1f} s, {nf} failed"
@@ -136,12 +168,46 @@ def _fmt(v):
 
 
 def _write_csv(rows: list[dict[str, Any]], path: Path) -> None:
-    header = list(rows[0].keys()) if rows else []
-    with path.open("w", newline="") as fh:
+    """Write rows (atomically: a temporary file renamed over ``path``)."""
+    header = list(dict.fromkeys(k for r in rows for k in r)) if rows else []
+    tmp = path.with_name(path.name + ".tmp")
+    with tmp.open("w", newline="") as fh:
         w = csv.DictWriter(fh, fieldnames=header)
         w.writeheader()
         for r in rows:
             w.writerow({k: _fmt(v) for k, v in r.items()})
+        fh.flush()
+        os.fsync(fh.fileno())
+    os.replace(tmp, path)
+
+
+def _tidy(out: Path, name: str) -> None:
+    for suffix in ("", "_no_tms"):
+        for f in (out / f"{name}{suffix}.part.csv", out / f"{name}{suffix}.part.csv.tmp"):
+            if f.exists():
+                f.unlink()
+
+
+def _complete_rows(path: Path, cases: list[Case]) -> list[dict[str, Any]] | None:
+    """The rows of ``path`` if it holds exactly these cases (same labels, in order), else None."""
+    try:
+        rows = read_csv(path)
+    except (OSError, ValueError, csv.Error):
+        return None
+    if len(rows) != len(cases):
+        return None
+    for r, c in zip(rows, cases):
+        for k, v in c.labels().items():
+            got = r.get(k)
+            if isinstance(v, str) and v == "":
+                same = isinstance(got, float) and math.isnan(got)
+            elif isinstance(v, str) or isinstance(got, str):
+                same = str(got) == str(v)
+            else:
+                same = isinstance(got, float) and got == float(v)
+            if not same:
+                return None
+    return rows
 
 
 def read_csv(path: str | Path) -> list[dict[str, Any]]:
@@ -231,6 +297,12 @@ def study_hx_sizing(out, cfg, progress=True, resume=False):
     return res
 
 
+def study_envelope(out, cfg, progress=True, resume=False):
+    """Robustness: hybridization x power scale x ISA offset x battery specific energy, each cold."""
+    from .envelope import envelope_study
+    return envelope_study(out, cfg, progress=progress, resume=resume)
+
+
 def study_all(out, cfg, progress=True, resume=False):
     from . import figures
     t0 = time.perf_counter()
@@ -255,7 +327,9 @@ STUDIES: dict[str, tuple[Callable, str]] = {
     "tms-points": (study_tms_points, "all-electric motor loop at design, hover, climb, cruise (Fig. 9)"),
     "hx-sizing": (study_hx_sizing, "HX volume, AU, weight vs rejected heat 25-275 hp (Fig. 3)"),
     "tms-effect": (study_tms_effect, "all-electric range with the TMS, without its weight, without it"),
-    "all": (study_all, "every study above, all figures and the comparison table"),
+    "envelope": (study_envelope, "robustness: h 0-1, power scale 0.7-1.3, ISA -40..+60 degF, battery "
+                                 "250-600 Wh/kg, 144 cold-started cases (convergence summary)"),
+    "all": (study_all, "every study above (but envelope), all figures and the comparison table"),
 }
 
 

@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import csv
 import math
+import os
 import sys
 import time
 import traceback
@@ -32,6 +33,8 @@ import numpy as np
 import openmdao.api as om
 from openmdao.core.driver import RecordingDebugging
 from openmdao.utils.record_util import create_local_meta
+
+from .config import ConfigError
 
 __all__ = ["SweepDriver", "Column", "run_sweep", "SweepResult"]
 
@@ -180,7 +183,9 @@ def run_sweep(prob: om.Problem, cases: Sequence[dict[str, Any]], labels: Sequenc
     the DOE driver can set it. ``labels[i]`` are written to the CSV beside case ``i``'s inputs. With
     ``resume`` the rows already in ``csv_path`` (matched by their ``case`` index) are kept and only
     the missing cases run. ``row_fn(prob, index, ok, reason)``, when given, returns the values of the
-    ``columns`` names (instead of reading each Column's variable).
+    ``columns`` names (instead of reading each Column's variable) for every case, failed ones
+    included: it must itself return NaN for a failed solve's numbers (flags such as a status or a
+    residual norm may be given); a non-empty ``"reason"`` in it replaces the driver's reason.
     """
     if len(labels) != len(cases):
         raise ValueError("run_sweep: labels and cases must have the same length")
@@ -192,11 +197,9 @@ def run_sweep(prob: om.Problem, cases: Sequence[dict[str, Any]], labels: Sequenc
 
     done: dict[int, dict[str, Any]] = {}
     if resume and csv_path.is_file():
-        with csv_path.open(newline="") as fh:
-            for row in csv.DictReader(fh):
-                if list(row) != header:
-                    raise ValueError(f"{csv_path}: columns differ from this sweep's; cannot resume")
-                done[int(row["case"])] = row
+        done = _read_finished(csv_path, header, labels)
+        # rewrite what survived (drops a row cut short by a kill) so new rows append cleanly
+        _write_rows_atomic(csv_path, header, [done[i] for i in sorted(done)])
     todo = [i for i in range(len(cases)) if i not in done]
 
     driver = SweepDriver()
@@ -207,10 +210,20 @@ def run_sweep(prob: om.Problem, cases: Sequence[dict[str, Any]], labels: Sequenc
         case_file = Path(case_file)
         if case_file.exists() and not resume:
             case_file.unlink()
+        elif case_file.exists() and resume:
+            # SqliteRecorder cannot append: a resumed run records its cases beside the first file
+            k = 1
+            while case_file.with_name(f"{case_file.stem}.resume{k}{case_file.suffix}").exists():
+                k += 1
+            case_file = case_file.with_name(f"{case_file.stem}.resume{k}{case_file.suffix}")
         rec = om.SqliteRecorder(str(case_file), record_viewer_data=False)
         driver.add_recorder(rec)
         driver.recording_options["includes"] = list(record_includes) if record_includes is not None else \
             [c.var for c in columns]
+    if not todo:   # nothing left to run
+        rows = [_parse_row(done[i], header) for i in range(len(cases))]
+        n_failed = sum(1 for r in rows if not _truthy(r["converged"]))
+        return SweepResult(rows=rows, csv_path=csv_path, case_file=None, n_failed=n_failed, wall_time=0.0)
     fh = csv_path.open("a" if (resume and done) else "w", newline="")
     writer = csv.DictWriter(fh, fieldnames=header)
     if not (resume and done):
@@ -222,9 +235,11 @@ def run_sweep(prob: om.Problem, cases: Sequence[dict[str, Any]], labels: Sequenc
         row: dict[str, Any] = {"case": index, "converged": ok, "reason": reason}
         row.update(labels[index])
         values = row_fn(prob, index, ok, reason) if row_fn is not None else {}
+        if values.get("reason"):     # row_fn's reason (e.g. why a converged case is infeasible)
+            row["reason"] = values["reason"]
         for col in columns:
-            if row_fn is not None:
-                val = values.get(col.name, float("nan")) if ok else float("nan")
+            if row_fn is not None:   # row_fn itself never reports a failed solve's numbers
+                val = values.get(col.name, float("nan"))
             else:
                 try:
                     val = col.read(prob) if ok else float("nan")
@@ -262,14 +277,59 @@ def run_sweep(prob: om.Problem, cases: Sequence[dict[str, Any]], labels: Sequenc
             rows.append(new_rows[i])
         elif i in done:
             rows.append(_parse_row(done[i], header))
-    # rewrite the CSV in case order (resume may have appended out of order)
-    with csv_path.open("w", newline="") as out:
+    # rewrite the CSV in case order (resume may have appended out of order), atomically: a kill
+    # during the rewrite leaves the complete previous file
+    _write_rows_atomic(csv_path, header, rows)
+    n_failed = sum(1 for r in rows if not _truthy(r["converged"]))
+    return SweepResult(rows=rows, csv_path=csv_path, case_file=case_file, n_failed=n_failed, wall_time=wall)
+
+
+def _write_rows_atomic(path: Path, header: list[str], rows: list[dict[str, Any]]) -> None:
+    """Write ``rows`` to ``path`` through a temporary file and an atomic rename."""
+    tmp = path.with_name(path.name + ".tmp")
+    with tmp.open("w", newline="") as out:
         w = csv.DictWriter(out, fieldnames=header)
         w.writeheader()
         for r in rows:
             w.writerow({k: _fmt(v) for k, v in r.items()})
-    n_failed = sum(1 for r in rows if not _truthy(r["converged"]))
-    return SweepResult(rows=rows, csv_path=csv_path, case_file=case_file, n_failed=n_failed, wall_time=wall)
+        out.flush()
+        os.fsync(out.fileno())
+    os.replace(tmp, path)
+
+
+def _read_finished(csv_path: Path, header: list[str], labels: Sequence[dict[str, Any]]) -> dict[int, dict]:
+    """Finished rows of an earlier (possibly killed) run of the same sweep, by case index.
+
+    Only complete lines count (a row being written when the process was killed has no final newline
+    or too few fields). A row whose labels differ from this sweep's case raises: the file belongs
+    to another sweep."""
+    text = csv_path.read_text()
+    if not text.strip():
+        return {}
+    if not text.endswith("\n"):
+        text = text[:text.rfind("\n") + 1]
+    reader = csv.reader(text.splitlines())
+    head = next(reader, None)
+    if head != header:
+        raise ConfigError(f"{csv_path}: columns differ from this sweep's; cannot resume "
+                         "(delete the file or use another --out folder)")
+    done: dict[int, dict[str, Any]] = {}
+    for fields in reader:
+        if len(fields) != len(header):
+            continue
+        row = dict(zip(header, fields))
+        try:
+            i = int(row["case"])
+        except ValueError:
+            continue
+        if not 0 <= i < len(labels):
+            raise ConfigError(f"{csv_path}: case {i} is not in this sweep; cannot resume")
+        for k, v in labels[i].items():
+            if str(_fmt(v)) != row.get(k, ""):
+                raise ConfigError(f"{csv_path}: case {i} has {k} = {row.get(k)!r}, this sweep {_fmt(v)!r}; "
+                                 "cannot resume (delete the file or use another --out folder)")
+        done[i] = row
+    return done
 
 
 def _truthy(v: Any) -> bool:
@@ -286,7 +346,7 @@ def _parse_row(row: dict[str, str], header: list[str]) -> dict[str, Any]:
             out[k] = _truthy(v)
         else:
             try:
-                out[k] = float(v) if v != "" else float("nan")
+                out[k] = int(v) if v.lstrip("-").isdigit() else float(v) if v != "" else float("nan")
             except ValueError:
                 out[k] = v
     return out

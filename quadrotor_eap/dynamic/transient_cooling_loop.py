@@ -46,7 +46,8 @@ class TransientCoolingLoop(_LoopGroup):
     Operating conditions: ``dt`` (s), ``T_amb`` (degR), ``P_amb`` (psi), ``V`` (kn), ``fan_on``
     (1/0), ``bypass`` (0 normal / 1 HX bypassed), ``<load>_loss`` (kW, the component's electrical loss).
     Thermal masses: ``<load>_thermal_mass`` (lbm), ``<load>_cp`` (Btu/(lbm*degR)), ``coolant_mass``
-    (lbm), ``hx_specific_heat`` (Btu/(lbm*degR)); ``T_init`` (scalar, degR: every state at t = 0).
+    (lbm), ``hx_specific_heat`` (Btu/(lbm*degR)); ``<state>_init`` (scalars, degR: each state at the start
+    of the first step, e.g. ``T_pump_in_init``, ``T_driver_surface_init``).
 
     Outputs (promoted)
     ------------------
@@ -67,6 +68,8 @@ class TransientCoolingLoop(_LoopGroup):
         cfg = self._cfg()
         names = [ld for ld, _p in self.options["loads"]]
         states = ("T_pump_in",) + tuple(f"T_{ld}_surface" for ld in names)
+        self.state_names = states
+        self._guessed = False
         self.add_subsystem("loop", CoolingLoop(num_nodes=nn, loads=self.options["loads"], config=cfg),
                            promotes=["*"])
         up_T = "pump.T_out"
@@ -91,7 +94,7 @@ class TransientCoolingLoop(_LoopGroup):
         self.connect("hx.mass", "reservoir.hx_mass")
         self.connect("reservoir.dT_dt", "integrator.T_pump_in_rate")
         self.add_subsystem("integrator", BackwardEulerIntegrator(num_nodes=nn, states=states),
-                           promotes_inputs=["dt"] + [(f"{s}_init", "T_init") for s in states],
+                           promotes_inputs=["dt"] + [f"{s}_init" for s in states],
                            promotes_outputs=list(states))
         self.add_subsystem("closure", LoopClosure(num_nodes=nn, pairs=(("W_air", "W_nozzle", "lbm/s", 1e-9, 1.0),)),
                            promotes=["*"])
@@ -99,7 +102,6 @@ class TransientCoolingLoop(_LoopGroup):
         tm = cfg.thermal_mass
         self.set_input_defaults("hx_specific_heat", np.full(nn, tm.hx_specific_heat),
                                 units=cfg.units("thermal_mass.hx_specific_heat"))
-        self.set_input_defaults("T_init", cfg.value("limits.driver", "degR"), units="degR")
         self.set_input_defaults("load_effectiveness", np.full(nn, cfg.value("tms.load_effectiveness")))
         # placeholders until the design sizing is connected or set (the HX map design flows)
         hx_map = load_hx_map(cfg.get("tms.hx_map"))
@@ -114,12 +116,19 @@ class TransientCoolingLoop(_LoopGroup):
         # all steps at once: an assembled sparse (CSC) Jacobian, factorized once per Newton iteration
         self.linear_solver = om.DirectSolver(assemble_jac=True)
 
+    def reset_guess(self):
+        """Use the initial guess again at the next solve (e.g. a new time window)."""
+        self._guessed = False
+
     def guess_nonlinear(self, inputs, outputs, residuals):
-        """Every state at its initial value; the air flow the sized nozzle passes at the inlet (+ fan)
-        pressure with the HX drop neglected (as ``CoolingLoopOffDesign``)."""
-        T0 = float(np.real(inputs["integrator.T_pump_in_init"]).ravel()[0])
+        """First solve only (later solves warm-start from the last solution, e.g. the passes of a
+        thermostat schedule): every state at its initial value; the air flow the sized nozzle passes
+        at the inlet (+ fan) pressure with the HX drop neglected (as ``CoolingLoopOffDesign``)."""
+        if self._guessed:
+            return
+        self._guessed = True
         for s in ["T_pump_in"] + [f"T_{ld}_surface" for ld, _p in self.options["loads"]]:
-            outputs[s] = T0
+            outputs[s] = np.real(inputs[f"integrator.{s}_init"]).ravel()[0]
         g = self._common(inputs)
         pre = 1.0 + g["fan_on"] * (g["fan_pressure_ratio"] - 1.0)
         Pn = (g["Pt"] - g["air_duct_dP"] - g["dP2_des"]) * pre

@@ -70,14 +70,20 @@ class DCBus(om.ImplicitComponent):
         return safe_ratio(inputs["load_power"], inputs["rated_load_power"], self.options["rating_floor"])
 
     def _closed_form(self, inputs):
-        """Small root of ``u (V0 - dV u) = lam V_load,r``; AnalysisError on voltage collapse."""
+        """Small root of ``u (V0 - dV u) = lam V_load,r`` and the collapse mask (disc < 0)."""
         check_positive(self, "open_circuit_voltage", inputs["open_circuit_voltage"], "V")
         check_positive(self, "rated_load_voltage", inputs["rated_load_voltage"], "V")
         lam = self._lam(inputs)[0]
         v0, dv, vr = inputs["open_circuit_voltage"], inputs["rated_series_drop"], inputs["rated_load_voltage"]
         disc = v0 * v0 - 4.0 * dv * lam * vr
         bad = np.real(disc) < 0.0
+        return 2.0 * lam * vr / (v0 + np.sqrt(np.where(bad, 0.0 * disc, disc))), bad, lam
+
+    def _check_collapse(self, inputs):
+        """AnalysisError on voltage collapse (demand above V0^2 / (4 R_total))."""
+        u, bad, lam = self._closed_form(inputs)
         if np.any(bad):
+            v0, dv, vr = inputs["open_circuit_voltage"], inputs["rated_series_drop"], inputs["rated_load_voltage"]
             k = int(np.argmax(np.where(bad, np.real(lam), -np.inf)))
             p_max = np.real(v0**2 / (4.0 * dv) / vr * inputs["rated_load_power"])[0]
             raise om.AnalysisError(
@@ -85,19 +91,28 @@ class DCBus(om.ImplicitComponent):
                 f"but the battery (open-circuit {np.real(v0[0]):.4g} V) can deliver through its internal "
                 f"resistance, the breakers and the cables at most V0^2/(4 R_total) = {p_max:.4g} kW to "
                 f"them: resize the battery (battery_rated_power) or reduce the demand")
-        return 2.0 * lam * vr / (v0 + np.sqrt(disc))
+        return u
+
+    def solve_nonlinear(self, inputs, outputs):
+        # The collapse check runs in every forward pass of the group's Newton (fresh inputs), not in
+        # apply_nonlinear: OpenMDAO also evaluates the residuals just before guess_nonlinear, with the
+        # previous case's demand still in ``load_power``, and must not reject the case for it.
+        self._check_collapse(inputs)
 
     def apply_nonlinear(self, inputs, outputs, residuals):
-        self._closed_form(inputs)
         u = outputs["current_fraction"]
         residuals["bus_voltage"] = outputs["bus_voltage"] - inputs["source_voltage"]
         residuals["current_fraction"] = (u * inputs["load_voltage"] / inputs["rated_load_voltage"]
                                          - self._lam(inputs)[0])
 
     def guess_nonlinear(self, inputs, outputs, residuals):
-        u = self._closed_form(inputs)
-        outputs["current_fraction"] = u
-        outputs["bus_voltage"] = inputs["open_circuit_voltage"] - u * inputs["rated_series_drop"]
+        # The guess runs before the group's first pass, so ``load_power`` may still be the previous
+        # case's (e.g. the h = 1 demand against an h = 0.2 rating): where the stale demand would
+        # collapse the bus, keep the current state; apply_nonlinear checks the real demand.
+        u, bad, _ = self._closed_form(inputs)
+        outputs["current_fraction"] = np.where(bad, outputs["current_fraction"], u)
+        outputs["bus_voltage"] = np.where(bad, outputs["bus_voltage"],
+                                          inputs["open_circuit_voltage"] - u * inputs["rated_series_drop"])
 
     def linearize(self, inputs, outputs, J):
         u = outputs["current_fraction"]

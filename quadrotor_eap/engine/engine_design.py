@@ -115,6 +115,13 @@ class EngineDesign(om.Group):
         self.linear_solver = om.DirectSolver()
 
     def guess_nonlinear(self, inputs, outputs, residuals):
+        # The size effect reads the air flow W before the shaft recomputes it (a feedback), so a
+        # reused Problem starts from W = shaft_power / (last specific power): the new size at the
+        # last cycle. Without it a zero-size engine (h = 1) followed by a real one starts at the
+        # tiny-engine efficiencies, and the first Newton step drives W negative.
+        sp_prev = np.real(outputs["specific_power"])
+        if np.real(outputs["far"][0]) > 1e-5 and np.all(sp_prev > 0.0):
+            outputs["W"] = np.real(inputs["shaft.shaft_power"]) / sp_prev
         if np.real(outputs["far"][0]) <= 1e-5:   # first solve only: reused problems start from the last solution
             outputs["far"] = _setup.guess_far(inputs["inlet.T_amb"], inputs["comp.PR"], inputs["size.eff_c_ref"],
                                               inputs["burner.T4_max"], inputs["burner.eff"],

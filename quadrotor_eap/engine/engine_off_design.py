@@ -15,6 +15,9 @@ from .nozzle import Nozzle
 from .shaft import Shaft
 from .turbine import Turbine
 from .turbine_map import TurbineMap
+#: bounds of the off-design unknowns (BoundsEnforceLS; also clip the computed initial guess)
+PR_BOUNDS = (1.05, 30.0)
+FAR_BOUNDS = (1e-5, 0.06)
 
 #: design quantities an off-design instance takes (promoted input name, units); connect each from the
 #: EngineDesign output named in DESIGN_SOURCES.
@@ -60,8 +63,9 @@ class EngineOffDesign(om.Group):
     and fuel flow are explicit: ``W = shaft_power / specific_power``, ``fuel_flow = psfc *
     shaft_power``. One Newton over the group (DirectSolver; solve_subsystems=True with
     max_sub_solves=0: a single forward pass in flow order before the first residual, as in
-    EngineDesign), BoundsEnforceLS (PR in (1.05, 30), far in (1e-5, 0.06)). Starting point: the
-    design PR and far (first solve only; a reused Problem starts from its last solution).
+    EngineDesign), BoundsEnforceLS (PR in (1.05, 30), far in (1e-5, 0.06)). Starting point
+    computed from the demanded load (see ``guess_nonlinear``): the design PR and far on the first
+    solve and whenever the load falls, a secant guess towards the design point when it rises.
     A zero-size engine (des_shaft_power = 0) must be given zero demand.
 
     **Power limit:** ``sizing_margin = t4_max - T4`` (degR) is an output; a negative value means
@@ -125,8 +129,10 @@ class EngineOffDesign(om.Group):
                            promotes_inputs=["W_rel", "specific_power", "shaft_power", "power_floor", "min_load"],
                            promotes_outputs=["load", "load_eff"])
         bal = om.BalanceComp()
-        bal.add_balance("PR", val=np.zeros(nn), lower=1.05, upper=30.0, lhs_name="flow_error", rhs_val=0.0)
-        bal.add_balance("far", val=np.zeros(nn), lower=1e-5, upper=0.06, lhs_name="load_error", rhs_val=0.0)
+        bal.add_balance("PR", val=np.zeros(nn), lower=PR_BOUNDS[0], upper=PR_BOUNDS[1],
+                        lhs_name="flow_error", rhs_val=0.0)
+        bal.add_balance("far", val=np.zeros(nn), lower=FAR_BOUNDS[0], upper=FAR_BOUNDS[1],
+                        lhs_name="load_error", rhs_val=0.0)
         self.add_subsystem("balance", bal, promotes_outputs=["PR", "far"])
         for a, b in (("inlet.Tt", "cmap.Tt_in"), ("inlet.Pt", "cmap.Pt_in"), ("inlet.Tt", "comp.Tt_in"),
                      ("inlet.Pt", "comp.Pt_in"), ("comp.Tt_out", "burner.Tt_in"),
@@ -169,9 +175,51 @@ class EngineOffDesign(om.Group):
         self.linear_solver = om.DirectSolver()
 
     def guess_nonlinear(self, inputs, outputs, residuals):
-        # first solve only (outputs still at their zero initial values): start from the design point;
-        # reused problems start from the previous solution.
-        first = np.real(outputs["PR"]) < 1.0
-        if np.any(first):
-            outputs["PR"] = np.where(first, np.real(inputs["cmap.PR_des"]), np.real(outputs["PR"]))
-            outputs["far"] = np.where(first, np.real(inputs["tmap.far_des"]), np.real(outputs["far"]))
+        """Starting point computed from the demanded load (real parts only).
+
+        First solve (outputs still at their zero initial values): the design PR and far. Later
+        solves (a reused Problem), per node, from the new matched load ``load_eff`` (computed from
+        the inputs as LoadMatch does) and the last converged state (load_eff_prev, PR_prev, far_prev):
+
+        - load rising: the secant guess between the last state and the design point
+          (1, PR_des, far_des'), so an unchanged load keeps its state exactly and a jump to the
+          design load (h = 0.5 -> h = 1: zero-size engine at load 1) starts at the design point;
+        - load falling: the design point, as a cold start.
+
+        ``far_des'`` is the design far corrected for the node's ambient temperature (same corrected
+        T4/T2, burner energy balance); it equals far_des at the design temperature. From a part-load state below the
+          solution, the first Newton step of the cycle can drive the turbine work under the
+          compressor work (negative specific power); from the high-power side it does not.
+        """
+        pr_des = np.real(inputs["cmap.PR_des"])
+        # design far corrected for the node's ambient (the same corrected T4 / T2, burner energy
+        # balance as EngineDesign's guess): on a hot day the load-1 point needs more fuel, and
+        # Newton must start on the high-power side of the solution (see below)
+        T = np.real(inputs["inlet.T_amb"])
+        T2d, T4d = np.real(inputs["cmap.Tt_in_des"]), np.real(inputs["tmap.Tt_in_des"])
+        if np.any(T <= 0.0) or np.any(T2d <= 0.0):
+            return   # Inlet raises the clear error
+        args = (np.real(inputs["cmap.eff_des"]), np.real(inputs["burner.eff"]), np.real(inputs["burner.LHV"]))
+        f_node = _setup.guess_far(T, pr_des, args[0], T4d * T / T2d, args[1], args[2])
+        f_des = _setup.guess_far(T2d, pr_des, args[0], T4d, args[1], args[2])
+        far_des = np.real(inputs["tmap.far_des"]) * f_node / f_des
+        pr = np.real(outputs["PR"])
+        far = np.real(outputs["far"])
+        first = pr < 1.0
+        k = self._get_subsystem("load").options["floor_sharpness"]
+        P = np.real(inputs["load.shaft_power"])
+        Pd = np.real(inputs["load.shaft_power_des"])
+        fl = np.real(inputs["load.power_floor"])
+        m = np.real(inputs["load.min_load"])
+        if np.any(P < 0.0) or np.any(Pd < 0.0) or np.any(fl <= 0.0) or np.any(m <= 0.0):
+            return   # LoadMatch raises the clear error
+        L_new = (((P + fl) / (Pd + fl)) ** k + m ** k) ** (1.0 / k)
+        L_prev = np.real(outputs["load_eff"])
+        span = 1.0 - L_prev
+        ok = np.abs(span) > 1e-9
+        w = np.where(ok, (L_new - L_prev) / np.where(ok, span, 1.0), 1.0)
+        w = np.where(w < 0.0, 1.0, w)          # load falling: start from the design point
+        pr_g = np.where(first, pr_des, pr + w * (pr_des - pr))
+        far_g = np.where(first, far_des, far + w * (far_des - far))
+        outputs["PR"] = np.clip(pr_g, *PR_BOUNDS)
+        outputs["far"] = np.clip(far_g, *FAR_BOUNDS)
