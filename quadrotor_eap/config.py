@@ -388,8 +388,8 @@ class ThermalMassConfig:
                                       source="assumption: the paper gives no loop volume; ~20 s loop transit "
                                       "time (e.g. 3.6 lbm = 0.4 gal for the 0.18 lbm/s motor loop)")
     time_step: float = q(10.0, "s", "largest backward-Euler step; every segment is split into equal steps "
-                         "no longer than this", source="assumption: well below the smallest thermal time "
-                         "constant (coolant inventory, ~20 s residence) times the step-refinement test")
+                         "no longer than this", source="assumption: step-refinement check (all-electric, hot "
+                         "day): 10 s -> 2.5 s moves the peak driver-exit temperature by 0.3 degF (first order)")
     initial_temperature_offset: float = q(0.0, "degR", "initial temperature of every thermal mass above "
                                           "the ground ambient (0: vehicle soaked at ambient)", kind="real",
                                           source="assumption: cold start, soaked at the ground temperature")

@@ -84,6 +84,7 @@ class DesignResult:
     engine_t4_margin_min_degR: float = float("nan")   # smallest T4_max - T4 over the nodes it runs
     residual_norm: float = float("nan")    # 2-norm of all residuals after the solve
     newton_iterations: int = 0             # Newton iterations of every group's solver, this case
+    attempts: int = 1                      # 2 when a failed warm start was retried cold
     nodes: dict[str, dict[str, float]] = field(default_factory=dict)
     tms: dict[str, float] = field(default_factory=dict)
 
@@ -228,7 +229,9 @@ class QuadrotorModel:
         # default initial state (cold), so no case inherits a previous failure's iterates.
         attempts = (False, True) if (p._qe_last_ok and not cold) else (True,)
         ok, reason = False, ""
+        n_attempts = 0
         for cold in attempts:
+            n_attempts += 1
             if cold:
                 self.reset(p)
             set_architecture(p, arch)
@@ -239,6 +242,7 @@ class QuadrotorModel:
             if ok:
                 break
         p._qe_last_ok = ok
+        p._qe_attempts = n_attempts
         return self.result(p, arch, scale, ok, reason, time.perf_counter() - t0)
 
     @staticmethod
@@ -308,7 +312,8 @@ class QuadrotorModel:
             battery_power_limited=bool(flags.get("battery_power_limited", False)),
             engine_t4_margin_min_degR=float(flags.get("engine_t4_margin_min_degR", float("nan"))),
             residual_norm=float(getattr(p, "_qe_residual_norm", float("nan"))),
-            newton_iterations=int(getattr(p, "_qe_newton_count", 0)))
+            newton_iterations=int(getattr(p, "_qe_newton_count", 0)),
+            attempts=int(getattr(p, "_qe_attempts", 1)))
         res.status, res.reason = classify(ok, reason, flags)
         if not ok:  # never report a failed solve's numbers as results
             for f in dataclasses.fields(res):

@@ -124,9 +124,11 @@ class SweepDriver(om.DOEDriver):
                 return False, _one_line(exc)
 
         set_case()
+        prob._qe_attempts = 1
         with RecordingDebugging(self._get_name(), self.iter_count, self):
             ok, reason = attempt()
             if not ok and self.options["reset"] is not None:
+                prob._qe_attempts = 2
                 self.options["reset"](prob)
                 set_case()
                 ok, reason2 = attempt()
@@ -149,6 +151,18 @@ class SweepDriver(om.DOEDriver):
         meta["success"] = self._metadata.get("success", 1)
         meta["msg"] = self._metadata.get("msg", "")
         return meta
+
+
+class _CaseFileRecorder(om.SqliteRecorder):
+    """SqliteRecorder without a disk sync per record (``PRAGMA synchronous = OFF``): OpenMDAO commits
+    each of the ~300 system/solver metadata records separately, which costs seconds per sweep on a
+    busy disk. The durable record of a sweep is its CSV (a row flushed per case); the case file is a
+    convenience copy."""
+
+    def _initialize_database(self, comm):
+        super()._initialize_database(comm)
+        for con in {self.connection, self.metadata_connection} - {None}:
+            con.execute("PRAGMA synchronous = OFF")
 
 
 @dataclass
@@ -216,7 +230,7 @@ def run_sweep(prob: om.Problem, cases: Sequence[dict[str, Any]], labels: Sequenc
             while case_file.with_name(f"{case_file.stem}.resume{k}{case_file.suffix}").exists():
                 k += 1
             case_file = case_file.with_name(f"{case_file.stem}.resume{k}{case_file.suffix}")
-        rec = om.SqliteRecorder(str(case_file), record_viewer_data=False)
+        rec = _CaseFileRecorder(str(case_file), record_viewer_data=False)
         driver.add_recorder(rec)
         driver.recording_options["includes"] = list(record_includes) if record_includes is not None else \
             [c.var for c in columns]

@@ -68,7 +68,6 @@ class TransientCoolingLoop(_LoopGroup):
         cfg = self._cfg()
         names = [ld for ld, _p in self.options["loads"]]
         states = ("T_pump_in",) + tuple(f"T_{ld}_surface" for ld in names)
-        self.state_names = states
         self._guessed = False
         self.add_subsystem("loop", CoolingLoop(num_nodes=nn, loads=self.options["loads"], config=cfg),
                            promotes=["*"])
