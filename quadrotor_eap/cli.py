@@ -81,7 +81,11 @@ def _cmd_study(args) -> int:
     out = Path(args.out)
     t0 = time.perf_counter()
     run_study(args.name, out, cfg=cfg, progress=not args.quiet, resume=args.resume)
-    print(f"study {args.name}: results in {out}/ ({time.perf_counter() - t0:.1f} s)")
+    from .parallel import is_root, rank_size
+    if is_root():
+        n = rank_size()[1]
+        print(f"study {args.name}: results in {out}/ ({time.perf_counter() - t0:.1f} s"
+              f"{f' on {n} MPI ranks' if n > 1 else ''})")
     return 0
 
 

@@ -253,6 +253,7 @@ class QuadrotorModel:
 
     @staticmethod
     def _solve(p: om.Problem) -> tuple[bool, str]:
+        p._qe_residual_norm = float("nan")   # never the previous solve's
         try:
             p.run_model()
             return check_solution(p)

@@ -26,6 +26,7 @@ import openmdao.api as om
 from .config import Config, ConfigError
 from .configurations import Architecture, by_name, hybrid
 from .model import RESULT_KEYS, QuadrotorModel, check_input, check_solution, count_newton_iterations
+from . import parallel
 from .sweep import Column, run_sweep
 from .system import QuadrotorSystem
 
@@ -73,17 +74,22 @@ class Case:
 
 
 def sweep_designs(cases: list[Case], out_dir: str | Path, name: str, cfg: Config | None = None,
-                  progress: bool = True, resume: bool = False, cold: bool = False,
-                  record: bool = True) -> list[dict[str, Any]]:
+                  progress: bool = True, resume: bool = False, cold: bool = True,
+                  record: bool = True) -> list[dict[str, Any]] | None:
     """Run ``cases`` (grouped by topology, one Problem each) and write ``DIR/NAME.csv``; returns the
     rows in case order.
 
     Each topology's rows go to ``DIR/NAME[_no_tms].part.csv`` as they finish (flushed per case), so
     an interrupted sweep keeps its finished cases; ``resume`` runs only the missing ones (nothing at
     all when ``NAME.csv`` already holds these cases). After a complete run the part files are
-    removed. ``cold``: every case starts from the default initial state (otherwise from the previous
-    case's solution, with a cold retry of a failed attempt). ``record``: also write the SQLite case
-    files ``DIR/NAME[_no_tms].db``."""
+    removed. ``cold`` (default): every case starts from the default initial state, so a case's
+    result does not depend on its neighbours, on the case order or on the MPI rank that runs it (9 %
+    slower than warm starts); ``cold=False`` starts from the previous case's solution, with a cold
+    retry of a failed attempt. ``record``: also write the SQLite case files ``DIR/NAME[_no_tms].db``.
+
+    Under ``mpiexec -n N`` (see :mod:`quadrotor_eap.parallel`) each rank runs the cases ``i % N ==
+    rank`` on its own serial Problem (``MPI.COMM_SELF``), with its own ``.rank<r>`` part CSV and case
+    file; rank 0 gathers the rows and writes ``NAME.csv`` (other ranks return None)."""
     cfg = cfg or Config()
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
@@ -103,14 +109,43 @@ def sweep_designs(cases: list[Case], out_dir: str | Path, name: str, cfg: Config
                      *c.extra):
             check_input(k, v)
     model = QuadrotorModel(cfg)   # result extraction only; its own Problems are not built
+    rank, size = parallel.rank_size()
+    mine = set(parallel.my_cases(len(cases)))
+    tag = f".rank{rank}" if size > 1 else ""
     groups: dict[bool, list[int]] = {}
     for i, c in enumerate(cases):
-        groups.setdefault(QuadrotorModel.needs_tms(c.arch), []).append(i)
+        if i in mine:
+            groups.setdefault(QuadrotorModel.needs_tms(c.arch), []).append(i)
     rows: dict[int, dict[str, Any]] = {}
     t_start = time.perf_counter()
+    try:
+        _run_groups(groups, cases, rows, model, cfg, out, name, tag, rank, size, progress, resume, cold, record)
+    except Exception as exc:   # never leave the other ranks waiting in the gather
+        if size == 1:
+            raise
+        sys.stderr.write(f"{name}: rank {rank} stopped: {type(exc).__name__}: {exc}\n")
+    gathered, missing = parallel.gather_rows(rows, len(cases))
+    if gathered is None:       # not rank 0
+        return None
+    if missing:
+        raise RuntimeError(f"{name}: cases {missing} produced no row (a rank stopped; see its message); the "
+                           f"finished cases are in {out}/{name}*.part.csv, rerun with --resume")
+    ordered = gathered
+    _write_csv(ordered, final)
+    _tidy(out, name)           # every case is in NAME.csv: the per-topology part files go
+    if progress:
+        nf = sum(1 for r in ordered if not _truthy(r["converged"]))
+        sys.stderr.write(f"{name}: {len(ordered)} cases in {time.perf_counter() - t_start:.1f} s, {nf} failed"
+                         f"{f' on {size} ranks' if size > 1 else ''} -> {out / (name + '.csv')}\n")
+    return ordered
+
+
+def _run_groups(groups, cases, rows, model, cfg, out, name, tag, rank, size, progress, resume, cold, record):
+    """Run this rank's cases, one Problem per topology (see :func:`sweep_designs`)."""
+    comm = parallel.self_comm() if size > 1 else None
     for with_tms, idx in sorted(groups.items(), reverse=True):
-        suffix = "" if with_tms else "_no_tms"
-        prob = om.Problem(QuadrotorSystem(config=cfg, with_tms=with_tms), reports=False)
+        suffix = ("" if with_tms else "_no_tms") + tag
+        prob = om.Problem(QuadrotorSystem(config=cfg, with_tms=with_tms), comm=comm, reports=False)
         sub = [cases[i] for i in idx]
         t_case = {}
 
@@ -122,6 +157,7 @@ def sweep_designs(cases: list[Case], out_dir: str | Path, name: str, cfg: Config
         def before(p, k, t_case=t_case):
             t_case[k] = time.perf_counter()
             p._qe_newton_count = 0
+            p._qe_residual_norm = float("nan")   # a failed case must not report the previous case's
             if cold:
                 p.model._outputs.set_val(p._qe_cold)
 
@@ -132,13 +168,14 @@ def sweep_designs(cases: list[Case], out_dir: str | Path, name: str, cfg: Config
         def reset(p):
             p.model._outputs.set_val(p._qe_cold)
 
-        if progress:
-            sys.stderr.write(f"{name}{suffix}: {len(sub)} cases\n")
+        show = progress and rank == 0
+        if show:
+            sys.stderr.write(f"{name}{suffix}: {len(sub)} cases{f' (rank 0 of {size})' if size > 1 else ''}\n")
         res = run_sweep(prob, [c.inputs() for c in sub], [c.labels() for c in sub],
                         [Column(k, k) for k in RESULT_COLUMNS], out / f"{name}{suffix}.part.csv",
                         case_file=out / f"{name}{suffix}.db" if record else None, check=check_solution,
                         before_case=before,
-                        progress=progress, resume=resume, row_fn=row_fn,
+                        progress=show, resume=resume, row_fn=row_fn,
                         reset=None if cold else reset,   # a cold case is not retried from the same start
                        
                         record_includes=["range.range", "hardware_mass", "storage.*", "c_rate.c_rate_max"],
@@ -147,14 +184,6 @@ def sweep_designs(cases: list[Case], out_dir: str | Path, name: str, cfg: Config
             row = dict(row)
             row["case"] = k
             rows[k] = row
-    ordered = [rows[i] for i in range(len(cases))]
-    _write_csv(ordered, final)
-    _tidy(out, name)           # every case is in NAME.csv: the per-topology part files go
-    if progress:
-        nf = sum(1 for r in ordered if not _truthy(r["converged"]))
-        sys.stderr.write(f"{name}: {len(ordered)} cases in {time.perf_counter() - t_start:.1f} s, {nf} failed"
-                         f" -> {out / (name + '.csv')}\n")
-    return ordered
 
 
 def _truthy(v) -> bool:
@@ -183,8 +212,9 @@ def _write_csv(rows: list[dict[str, Any]], path: Path) -> None:
 
 def _tidy(out: Path, name: str) -> None:
     for suffix in ("", "_no_tms"):
-        for f in (out / f"{name}{suffix}.part.csv", out / f"{name}{suffix}.part.csv.tmp"):
-            if f.exists():
+        for pat in (f"{name}{suffix}.part.csv", f"{name}{suffix}.part.csv.tmp", f"{name}{suffix}.rank*.part.csv",
+                    f"{name}{suffix}.rank*.part.csv.tmp"):
+            for f in out.glob(pat):
                 f.unlink()
 
 
@@ -268,6 +298,8 @@ FIG9_VARS = (("coolant_flow_lbm_s", "W_coolant", "lbm/s"), ("air_flow_lbm_s", "W
 
 def study_tms_points(out, cfg, progress=True, resume=False):
     """Paper Fig. 9: the all-electric motor loop at the design point, hover, climb and cruise."""
+    if not parallel.is_root():   # one design: rank 0 alone
+        return None
     m = QuadrotorModel(cfg)
     r = m.run("all-electric")
     if not r.converged:
@@ -292,6 +324,8 @@ def study_tms_points(out, cfg, progress=True, resume=False):
 
 
 def study_hx_sizing(out, cfg, progress=True, resume=False):
+    if not parallel.is_root():
+        return None
     from .tms.hx_sizing import hx_sizing_study
     res = hx_sizing_study(out, cfg=cfg)
     return res
@@ -303,6 +337,28 @@ def study_envelope(out, cfg, progress=True, resume=False):
     return envelope_study(out, cfg, progress=progress, resume=resume)
 
 
+def study_grid(out, cfg, progress=True, resume=False):
+    """495 designs: hybridization x power scale x mission-day ISA offset x battery specific energy."""
+    from .grid import grid_study
+    return grid_study(out, cfg, progress=progress, resume=resume)
+
+
+def study_dynamic(out, cfg, progress=True, resume=False):
+    """Time-domain thermal mission (Eq. 8 thermal masses), hot and cold day, with a coolant bypass."""
+    from .dynamic import dynamic_study
+    if not parallel.is_root():
+        return None
+    return dynamic_study(out, cfg=cfg)
+
+
+def study_conventions(out, cfg, progress=True, resume=False):
+    """Headline ranges under the conventions the paper leaves open (headwind, battery loss, usable window)."""
+    from .conventions import conventions_study
+    if not parallel.is_root():
+        return None
+    return conventions_study(out, cfg, progress=progress)
+
+
 def study_all(out, cfg, progress=True, resume=False):
     from . import figures
     t0 = time.perf_counter()
@@ -310,6 +366,8 @@ def study_all(out, cfg, progress=True, resume=False):
     for name in ("hybridization", "peaker", "backup", "power-sensitivity", "tms-effect", "tms-points",
                  "hx-sizing"):
         res[name] = STUDIES[name][0](out, cfg, progress, resume)
+    if not parallel.is_root():
+        return None
     figures.plot_all(out)
     from .report import write_comparison
     write_comparison(out)
@@ -329,7 +387,11 @@ STUDIES: dict[str, tuple[Callable, str]] = {
     "tms-effect": (study_tms_effect, "all-electric range with the TMS, without its weight, without it"),
     "envelope": (study_envelope, "robustness: h 0-1, power scale 0.7-1.3, ISA -40..+60 degF, battery "
                                  "250-600 Wh/kg, 144 cold-started cases (convergence summary)"),
-    "all": (study_all, "every study above (but envelope), all figures and the comparison table"),
+    "grid": (study_grid, "495 designs: h x power scale (0.9-1.1) x mission ISA offset (0, 27, 49 degF) x "
+                         "battery 300-500 Wh/kg, heat map of range (made for mpiexec)"),
+    "dynamic": (study_dynamic, "time-domain thermal mission, hot and cold day, thermal masses (Eq. 8)"),
+    "conventions": (study_conventions, "headline ranges under the paper's open conventions"),
+    "all": (study_all, "the paper's studies (hybridization ... tms-effect), all figures, the comparison table"),
 }
 
 
@@ -342,7 +404,7 @@ def run_study(name: str, out_dir: str | Path, cfg: Config | None = None, progres
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     res = STUDIES[name][0](out, cfg, progress, resume)
-    if plot and name != "all":
+    if plot and name != "all" and parallel.is_root():
         from . import figures
         figures.plot_for_study(name, out)
     return res
