@@ -5,7 +5,8 @@ hybridization (11: 0, 0.1, ..., 1) x power scale (5: 0.9-1.1) x mission-day ISA 
 (3: 300, 400, 500 Wh/kg) = 495 designs. The ISA offset moves the mission nodes only; the powertrain
 and the TMS stay sized on the paper's design days (TOC ISA+27 / ISA+49 degF), so the grid answers
 "how does this design fly on another day". Writes ``grid.csv`` and ``fig_grid_range.png``, a heat map
-of range per (ISA offset, specific energy) panel.
+of range per (ISA offset, specific energy) panel, infeasible designs (a temperature limit exceeded,
+engine power-limited, ...) marked with a cross.
 """
 from __future__ import annotations
 
@@ -77,6 +78,13 @@ def plot_grid(rows, out_dir) -> Path:
                     Z[ss.index(r["case_power_scale"]), hs.index(r["case_hybridization"])] = r["range_nmi"]
             ax = axes[i][j]
             im = ax.pcolormesh(hs, ss, Z, norm=norm, cmap="viridis", shading="nearest")
+            bad = [(r["case_hybridization"], r["case_power_scale"]) for r in rows
+                   if r["case_delta_isa_degF"] == dt and r["case_battery_specific_energy"] == e
+                   and r.get("status", "converged") != "converged"]
+            if bad:
+                ax.plot(*zip(*bad), "wx", ms=5, mew=1.0, label="infeasible (flagged)")
+                if i == 0 and j == 0:
+                    ax.legend(fontsize=7, loc="upper right")
             ax.set_title(f"ISA{dt:+g} degF, {e:g} Wh/kg", fontsize=9)
             ax.set_xlabel("hybridization h (-)")
             ax.set_ylabel("power scale (-)")
