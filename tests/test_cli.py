@@ -52,3 +52,18 @@ def test_hx_sizing_study(tmp_path):
     assert main(["study", "hx-sizing", "--out", str(tmp_path), "--quiet"]) == 0
     assert (tmp_path / "hx_sizing.csv").is_file() and (tmp_path / "hx_sizing.png").is_file()
     assert (tmp_path / "fig15_hx_maps.png").is_file()
+
+
+def test_thin_study_script_matches_the_cli(tmp_path):
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    from quadrotor_eap.studies import read_csv
+    root = Path(__file__).resolve().parents[1]
+    r = subprocess.run([sys.executable, str(root / "studies" / "backup.py"), str(tmp_path / "s")],
+                       capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stderr
+    assert main(["study", "backup", "--out", str(tmp_path / "c"), "--quiet"]) == 0
+    a, b = read_csv(tmp_path / "s" / "backup.csv"), read_csv(tmp_path / "c" / "backup.csv")
+    assert [x["range_nmi"] for x in a] == [x["range_nmi"] for x in b]
