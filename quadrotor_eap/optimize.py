@@ -46,7 +46,6 @@ A failed sub-solve from the warm start is retried once from the problem's initia
 from __future__ import annotations
 
 import json
-import math
 import os
 import time
 from pathlib import Path
@@ -57,6 +56,7 @@ import openmdao.api as om
 
 from .config import Config
 from .mission.profile import build_profile
+from .model import _jsonable
 from .system import QuadrotorSystem
 
 os.environ.setdefault("OPENMDAO_REPORTS", "0")
@@ -602,16 +602,3 @@ def summary(res: dict) -> str:
              f"{res['optimum']['tms_weight_cost_lbm']:.3f} lbm ({g['tms_weight_cost_lbm_vs_rule_at_optimum_h']:+.3f})")
     return "\n".join(L)
 
-
-def _jsonable(x):
-    if isinstance(x, dict):
-        return {k: _jsonable(v) for k, v in x.items()}
-    if isinstance(x, (list, tuple)):
-        return [_jsonable(v) for v in x]
-    if isinstance(x, (np.floating, float)):
-        return float(x) if math.isfinite(float(x)) else None
-    if isinstance(x, (np.integer,)):
-        return int(x)
-    if isinstance(x, (np.bool_,)):
-        return bool(x)
-    return x

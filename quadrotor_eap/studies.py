@@ -13,7 +13,6 @@ from __future__ import annotations
 
 import csv
 import math
-import os
 import sys
 import time
 from dataclasses import dataclass
@@ -27,7 +26,7 @@ from .config import Config, ConfigError
 from .configurations import Architecture, by_name, hybrid
 from .model import RESULT_KEYS, QuadrotorModel, check_input, check_solution, count_newton_iterations
 from . import parallel
-from .sweep import Column, run_sweep
+from .sweep import Column, _write_rows_atomic, run_sweep
 from .system import QuadrotorSystem
 
 __all__ = ["STUDIES", "run_study", "sweep_designs", "Case", "read_csv"]
@@ -190,24 +189,10 @@ def _truthy(v) -> bool:
     return v is True or str(v).strip().lower() in ("true", "1")
 
 
-def _fmt(v):
-    if isinstance(v, float):
-        return "" if not math.isfinite(v) else repr(v)
-    return v
-
-
 def _write_csv(rows: list[dict[str, Any]], path: Path) -> None:
     """Write rows (atomically: a temporary file renamed over ``path``)."""
     header = list(dict.fromkeys(k for r in rows for k in r)) if rows else []
-    tmp = path.with_name(path.name + ".tmp")
-    with tmp.open("w", newline="") as fh:
-        w = csv.DictWriter(fh, fieldnames=header)
-        w.writeheader()
-        for r in rows:
-            w.writerow({k: _fmt(v) for k, v in r.items()})
-        fh.flush()
-        os.fsync(fh.fileno())
-    os.replace(tmp, path)
+    _write_rows_atomic(path, header, rows)
 
 
 def _tidy(out: Path, name: str) -> None:

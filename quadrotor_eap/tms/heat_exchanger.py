@@ -145,7 +145,7 @@ class HeatExchangerSurface(om.ExplicitComponent):
 
     def compute_partials(self, inputs, J):
         wm, tm, _a, _d, dau_dtm, dau_dwm, ddp_dwm, dp_raw = self._lookup(inputs)
-        W, Wd, T, Td = inputs["W"], inputs["W_des"], inputs["T"], inputs["T_des"]
+        Wd, Td = inputs["W_des"], inputs["T_des"]
         dwm_dW, dwm_dWd = self._wmd / Wd, -wm / Wd
         dtm_dT, dtm_dTd = self._tmd / Td, -tm / Td
         J["AUqV", "W"] = dau_dwm * dwm_dW
@@ -278,7 +278,6 @@ class HeatExchangerCore(om.ExplicitComponent):
         dcmin = dict(C1=f1, C2=f2)
         dcmax = dict(C1=f2, C2=f1)
         dC = dict(W1=("C1", inputs["cp1"]), cp1=("C1", inputs["W1"]), W2=("C2", inputs["cp2"]), cp2=("C2", inputs["W2"]))
-        d = {}  # d/dx of (ntu, cr, eps, Q, T1_out, T2_out)
         for x in _CORE_IN:
             dau_x = dau.get(x, z)
             if x in dC:

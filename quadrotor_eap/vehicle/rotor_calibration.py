@@ -26,7 +26,7 @@ def calibration_conditions(cfg: Config) -> dict[str, np.ndarray]:
 
     Returns arrays (length 3) ``thrust`` (lbf), ``airspeed`` (kn), ``climb_rate`` (ft/min), ``rho``
     (slug/ft**3), ``altitude`` (ft) and ``target_power`` (hp)."""
-    m, p = cfg.mission, cfg.power
+    m = cfg.mission
     alt = np.array([m.hover_altitude, cfg.design.altitude, m.cruise_altitude])
     rho = np.array([isa(a, m.delta_isa).density_slug_ft3 for a in alt])
     return dict(
