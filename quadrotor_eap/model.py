@@ -23,6 +23,7 @@ from typing import Any
 import numpy as np
 import openmdao.api as om
 
+from ._guess import forget
 from .config import Config, ConfigError
 from .configurations import Architecture, by_name
 from .system import QuadrotorSystem, set_architecture
@@ -250,6 +251,7 @@ class QuadrotorModel:
         """Restore the default initial state of every output (a cold start; independent variables
         too, so callers set their inputs after this)."""
         p.model._outputs.set_val(p._qe_cold)
+        forget(p)
 
     @staticmethod
     def _solve(p: om.Problem) -> tuple[bool, str]:

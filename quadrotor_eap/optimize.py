@@ -303,6 +303,8 @@ class ColdRestartRunOnce(om.NonlinearRunOnce):
         out.set_val(self._cold)
         for n, v in keep.items():
             out[n] = v
+        for s in system.system_iter(recurse=True, include_self=True):   # the cold state has no recorded inputs
+            s.__dict__.pop("_qe_guess_inputs", None)
         self.restarts += 1
         super().solve()
 

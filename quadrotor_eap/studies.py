@@ -22,6 +22,7 @@ from typing import Any, Callable
 import numpy as np
 import openmdao.api as om
 
+from ._guess import forget
 from .config import Config, ConfigError
 from .configurations import Architecture, by_name, hybrid
 from .model import RESULT_KEYS, QuadrotorModel, check_input, check_solution, count_newton_iterations
@@ -159,6 +160,7 @@ def _run_groups(groups, cases, rows, model, cfg, out, name, tag, rank, size, pro
             p._qe_residual_norm = float("nan")   # a failed case must not report the previous case's
             if cold:
                 p.model._outputs.set_val(p._qe_cold)
+                forget(p)
 
         def after_setup(p):
             p._qe_cold = p.model._outputs.asarray().copy()
@@ -166,6 +168,7 @@ def _run_groups(groups, cases, rows, model, cfg, out, name, tag, rank, size, pro
 
         def reset(p):
             p.model._outputs.set_val(p._qe_cold)
+            forget(p)
 
         show = progress and rank == 0
         if show:

@@ -69,3 +69,13 @@ def test_reused_problem_gives_the_same_answer_warm_and_cold(model):
     cold = model.run("h=0.3", cold=True)
     assert warm.converged and cold.converged
     assert warm.range_nmi == pytest.approx(cold.range_nmi, rel=1e-8)
+
+
+def test_a_repeated_solve_keeps_the_converged_state(model):
+    """The computed initial guesses are not re-applied when nothing changed: re-solving the same
+    design costs far fewer Newton iterations than a cold start and gives the same numbers."""
+    cold = model.run("h=0.4", cold=True)
+    again = model.run("h=0.4")
+    assert again.converged and cold.converged
+    assert again.newton_iterations < 0.7 * cold.newton_iterations
+    assert again.range_nmi == pytest.approx(cold.range_nmi, rel=1e-9)

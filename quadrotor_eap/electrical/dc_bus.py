@@ -3,6 +3,7 @@ import numpy as np
 import openmdao.api as om
 
 from ._perunit import check_positive, safe_ratio, who
+from .._guess import inputs_unchanged
 
 
 class DCBus(om.ImplicitComponent):
@@ -106,6 +107,8 @@ class DCBus(om.ImplicitComponent):
                                          - self._lam(inputs)[0])
 
     def guess_nonlinear(self, inputs, outputs, residuals):
+        if inputs_unchanged(self, inputs):   # converged state of the same inputs: keep it
+            return
         # The guess runs before the group's first pass, so ``load_power`` may still be the previous
         # case's (e.g. the h = 1 demand against an h = 0.2 rating): where the stale demand would
         # collapse the bus, keep the current state; apply_nonlinear checks the real demand.

@@ -14,6 +14,7 @@ from .nozzle import Nozzle
 from .shaft import Shaft
 from .size_effect import SizeEffect
 from .turbine import Turbine
+from .._guess import inputs_unchanged
 
 
 class EngineDesign(om.Group):
@@ -115,6 +116,8 @@ class EngineDesign(om.Group):
         self.linear_solver = om.DirectSolver()
 
     def guess_nonlinear(self, inputs, outputs, residuals):
+        if inputs_unchanged(self, inputs):   # converged state of the same inputs: keep it
+            return
         # The size effect reads the air flow W before the shaft recomputes it (a feedback), so a
         # reused Problem starts from W = shaft_power / (last specific power): the new size at the
         # last cycle. Without it a zero-size engine (h = 1) followed by a real one starts at the

@@ -15,6 +15,7 @@ from .nozzle import Nozzle
 from .shaft import Shaft
 from .turbine import Turbine
 from .turbine_map import TurbineMap
+from .._guess import inputs_unchanged
 #: bounds of the off-design unknowns (BoundsEnforceLS; also clip the computed initial guess)
 PR_BOUNDS = (1.05, 30.0)
 FAR_BOUNDS = (1e-5, 0.06)
@@ -191,6 +192,8 @@ class EngineOffDesign(om.Group):
           solution, the first Newton step of the cycle can drive the turbine work under the
           compressor work (negative specific power); from the high-power side it does not.
         """
+        if inputs_unchanged(self, inputs):   # converged state of the same inputs: keep it
+            return
         pr_des = np.real(inputs["cmap.PR_des"])
         # design far corrected for the node's ambient (the same corrected T4 / T2, burner energy
         # balance as EngineDesign's guess): on a hot day the load-1 point needs more fuel, and

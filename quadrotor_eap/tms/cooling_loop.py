@@ -55,6 +55,7 @@ from .inlet import Inlet
 from .loop_closure import LoopClosure
 from .puller_fan import PullerFan
 from .temperature_limits import TemperatureLimits
+from .._guess import inputs_unchanged
 
 __all__ = ["CoolingLoop", "CoolingLoopDesign", "CoolingLoopOffDesign", "MOTOR_LOOP", "battery_loop_limits"]
 
@@ -334,6 +335,8 @@ class CoolingLoopDesign(_LoopGroup):
     def guess_nonlinear(self, inputs, outputs, residuals):
         """Explicit sizing from the inputs: at the design point the map reads its design values, so
         this is the answer up to the air-side pressure and the pump-heat details."""
+        if inputs_unchanged(self, inputs):   # converged state of the same inputs: keep it
+            return
         if self.under_complex_step:   # keep the converged complex iterate (complex-step totals)
             return
         g = {k: np.asarray(v)[..., 0] for k, v in self._common(inputs).items()}     # the one node
@@ -405,6 +408,8 @@ class CoolingLoopOffDesign(_LoopGroup):
     def guess_nonlinear(self, inputs, outputs, residuals):
         """Air flow from the sized nozzle at the inlet + fan pressure (HX drop neglected); loop
         temperature from the design AU and Eq. 14 at that flow."""
+        if inputs_unchanged(self, inputs):   # converged state of the same inputs: keep it
+            return
         if self.under_complex_step:   # keep the converged complex iterate (complex-step totals)
             return
         g = self._common(inputs)
