@@ -6,11 +6,9 @@ fan pressure ratio and design pump-inlet temperature of each loop) and battery s
 
 Analytic (OpenMDAO linear solve through every sub-group's Newton Jacobian) against central finite
 differences (relative step 1e-5: the sub-solvers converge to ~1e-12, so the FD truncation and
-noise errors are both ~1e-8 relative). Complex step is not used for the totals: the whole model runs
-complex (``force_alloc_complex``), but complex step through the TMS Newton loops disagrees with both
-the analytic and the FD derivatives by ~1e-3 (w.r.t. fan PR and exhaust rise), a complex-step
-artefact of the sub-solvers, not of the partials (every component's partials are checked with cs
-in its own test).
+noise errors are both ~1e-8 relative), and against complex step through the whole model
+(``test_totals_complex_step``: agreement ~1e-13; the TMS loops' computed guesses stand aside under
+complex step so the sub-solvers converge the imaginary parts too).
 
 Pairs whose derivative is zero by physics are checked as such: the TMS design is linear in the heat
 load, so the off-design temperatures and margins do not depend on h or the power scale (the loops
@@ -86,3 +84,26 @@ def test_totals_all_electric_h1():
     worst = check(p)
     assert max(worst.values()) < RTOL
     assert p.get_val("engine_design_power")[0] == pytest.approx(0.0, abs=1e-12)
+
+
+def test_totals_complex_step():
+    """The whole model is complex-step safe: totals agree with complex step to ~1e-13."""
+    dvs = ["h", "power_scale", "exhaust_delta_t_motor", "fan_pressure_ratio_motor", "T_pump_in_battery_design",
+           "battery_specific_energy"]
+    p = om.Problem(SizingModel(h=0.5), reports=False)
+    for d in dvs:
+        p.model.add_design_var(d)
+    p.model.add_objective("range.range")
+    for r in ["hardware_mass", "tms.mass", "margins.margin_driver", "margins.margin_battery"]:
+        p.model.add_constraint(r, lower=0.0)
+    p.setup(force_alloc_complex=True)
+    p.run_model()
+    data = p.check_totals(method="cs", out_stream=None)
+    for key, d in data.items():
+        J, Jcs = d["J_fwd"], d["J_fd"]
+        scale = float(np.abs(Jcs).max())
+        if scale < 1e-9:       # a physical zero (margins do not depend on h: the TMS is linear in the load)
+            assert np.abs(J).max() < 1e-9, key
+        else:
+            assert float(np.abs(J - Jcs).max()) / scale < 1e-9, key
+    assert ("range.range", "h") in data
