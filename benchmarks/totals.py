@@ -26,7 +26,7 @@ from quadrotor_eap.optimize import MARGINS, SizingModel  # noqa: E402
 DVS = ["h", "power_scale", "exhaust_delta_t_motor", "exhaust_delta_t_battery", "fan_pressure_ratio_motor",
        "fan_pressure_ratio_battery", "T_pump_in_motor_design", "T_pump_in_battery_design",
        "battery_specific_energy"]
-RESPONSES = ["hardware_mass", "tms.mass", "tms_cost.total"] + [f"margins.{m}" for m in MARGINS]
+RESPONSES = ["hardware_mass", "tms_counted.mass", "tms_cost.total"] + [f"margins.{m}" for m in MARGINS]
 
 
 def build(h: float, fd_form: str | None = None) -> om.Problem:

@@ -5,9 +5,9 @@
 >>> r = m.run("all-electric")                 # or an Architecture, "h=0.3", "peaker-engine", ...
 >>> r.range_nmi, r.weight_tms_lbm, r.converged
 
-A :class:`QuadrotorModel` keeps one set-up :class:`openmdao.api.Problem` per *topology* (with or
-without the cooling loops: the all-engine configuration has no electrical loads) and reuses it for
-every configuration and power scale: a configuration is data written into the inputs.
+A :class:`QuadrotorModel` keeps one set-up :class:`openmdao.api.Problem` and reuses it for every
+configuration and power scale: a configuration is data written into the inputs (the all-engine case
+too: the electrical chain and its loops are solved at the reference size and scaled to zero).
 """
 from __future__ import annotations
 
@@ -151,31 +151,33 @@ def _jsonable(x):
     return x
 
 
-# (label, variable, units) read at every node when the TMS exists
+# (label, variable, units, extensive) read at every node when the TMS exists; the loops are solved at
+# the reference electrical size, so extensive quantities (flows, power, mass) are scaled by the
+# electrical size fraction (quadrotor_eap.electrical.size_scaling); temperatures are not
 TMS_NODE_VARS = (
-    ("motor_coolant_T_pump_in_degF", "tms.motor_loop.T_pump_in", "degF"),
-    ("driver_out_degF", "tms.motor_loop.T_driver_out", "degF"),
-    ("motor_out_degF", "tms.motor_loop.T_motor_out", "degF"),
-    ("motor_loop_air_flow_lbm_s", "tms.motor_loop.W_air", "lbm/s"),
-    ("battery_coolant_T_pump_in_degF", "tms.battery_loop.T_pump_in", "degF"),
-    ("battery_out_degF", "tms.battery_loop.T_battery_out", "degF"),
-    ("battery_loop_air_flow_lbm_s", "tms.battery_loop.W_air", "lbm/s"),
-    ("tms_power_kW", "tms.power_draw", "kW"),
+    ("motor_coolant_T_pump_in_degF", "tms.motor_loop.T_pump_in", "degF", False),
+    ("driver_out_degF", "tms.motor_loop.T_driver_out", "degF", False),
+    ("motor_out_degF", "tms.motor_loop.T_motor_out", "degF", False),
+    ("motor_loop_air_flow_lbm_s", "tms.motor_loop.W_air", "lbm/s", True),
+    ("battery_coolant_T_pump_in_degF", "tms.battery_loop.T_pump_in", "degF", False),
+    ("battery_out_degF", "tms.battery_loop.T_battery_out", "degF", False),
+    ("battery_loop_air_flow_lbm_s", "tms.battery_loop.W_air", "lbm/s", True),
+    ("tms_power_kW", "tms.power_draw", "kW", True),
 )
 TMS_DESIGN_VARS = (
-    ("motor_loop_coolant_flow_lbm_s", "tms.motor_design.W_coolant", "lbm/s"),
-    ("motor_loop_air_flow_design_lbm_s", "tms.motor_design.W_air", "lbm/s"),
-    ("motor_loop_hx_volume_ft3", "tms.motor_design.V_hx", "ft**3"),
-    ("motor_loop_mass_lbm", "tms.motor_design.mass", "lbm"),
-    ("battery_loop_coolant_flow_lbm_s", "tms.battery_design.W_coolant", "lbm/s"),
-    ("battery_loop_air_flow_design_lbm_s", "tms.battery_design.W_air", "lbm/s"),
-    ("battery_loop_hx_volume_ft3", "tms.battery_design.V_hx", "ft**3"),
-    ("battery_loop_mass_lbm", "tms.battery_design.mass", "lbm"),
+    ("motor_loop_coolant_flow_lbm_s", "tms.motor_design.W_coolant", "lbm/s", True),
+    ("motor_loop_air_flow_design_lbm_s", "tms.motor_design.W_air", "lbm/s", True),
+    ("motor_loop_hx_volume_ft3", "tms.motor_design.V_hx", "ft**3", True),
+    ("motor_loop_pump_mass_lbm", "motor_pump.mass", "lbm", False),
+    ("battery_loop_coolant_flow_lbm_s", "tms.battery_design.W_coolant", "lbm/s", True),
+    ("battery_loop_air_flow_design_lbm_s", "tms.battery_design.W_air", "lbm/s", True),
+    ("battery_loop_hx_volume_ft3", "tms.battery_design.V_hx", "ft**3", True),
+    ("battery_loop_pump_mass_lbm", "battery_pump.mass", "lbm", False),
 )
 
 
 class QuadrotorModel:
-    """The integrated model with one reused Problem per topology.
+    """The integrated model with one reused Problem.
 
     Parameters
     ----------
@@ -191,7 +193,7 @@ class QuadrotorModel:
 
     # ---- problems ----------------------------------------------------------------------------
     def problem(self, with_tms: bool = True) -> om.Problem:
-        """The set-up Problem of this topology (built on first use)."""
+        """The set-up Problem (built on first use; ``with_tms=False`` gives one without cooling loops)."""
         if with_tms not in self._problems:
             p = om.Problem(QuadrotorSystem(config=self.config, with_tms=with_tms), reports=False)
             p.setup()
@@ -204,7 +206,9 @@ class QuadrotorModel:
 
     @staticmethod
     def needs_tms(arch: Architecture) -> bool:
-        return arch.electrical_sizing_fraction > 0.0
+        """Every configuration uses the same Problem: the electrical chain and its cooling loops are
+        solved at the reference size and scaled (an all-engine design scales them to zero)."""
+        return True
 
     # ---- running -----------------------------------------------------------------------------
     def run(self, arch: Architecture | str | float = "all-electric", power_scale: float | None = None,
@@ -267,7 +271,8 @@ class QuadrotorModel:
     def result(self, p: om.Problem, arch: Architecture, scale: float, ok: bool, reason: str,
                dt: float) -> DesignResult:
         g = _getter(p)
-        has_tms = "tms.mass" in _outputs(p)
+        size = float(g("electric_share.size_fraction")[0])
+        has_tms = "tms.mass" in _outputs(p) and size > 0.0   # no electrical system, no cooling loops
         nodes = {}
         names = p.model.profile.node_names
         per_node = [("demand_hp", "split.demand", "hp"), ("engine_power_hp", "split.engine_power", "hp"),
@@ -275,17 +280,20 @@ class QuadrotorModel:
                     ("fuel_flow_lbm_h", "engine.fuel_flow", "lbm/h"), ("psfc", "engine.psfc", "lbm/h/hp"),
                     ("battery_power_kW", "aux.battery_power_total", "kW"),
                     ("c_rate_1_h", "c_rate.c_rate", "1/h"),
-                    ("driver_heat_kW", "electrical.driver_heat", "kW"),
-                    ("motor_heat_kW", "electrical.motor_heat", "kW"),
-                    ("battery_heat_kW", "electrical.battery_heat", "kW")]
+                    ("driver_heat_kW", "electrical_actual.driver_heat", "kW"),
+                    ("motor_heat_kW", "electrical_actual.motor_heat", "kW"),
+                    ("battery_heat_kW", "electrical_actual.battery_heat", "kW")]
+        per_node = [(lab, var, u, False) for lab, var, u in per_node]
         if has_tms:
             per_node += list(TMS_NODE_VARS)
         outs = _outputs(p)
         for i, n in enumerate(names):
-            nodes[n] = {lab: float(g(var, u)[i]) for lab, var, u in per_node if var in outs}
+            nodes[n] = {lab: float(g(var, u)[i]) * (size if ext else 1.0)
+                        for lab, var, u, ext in per_node if var in outs}
         tms = {}
         if has_tms:
-            tms = {lab: float(g(var, u)[0]) for lab, var, u in TMS_DESIGN_VARS if var in outs}
+            tms = {lab: float(g(var, u)[0]) * (size if ext else 1.0)
+                   for lab, var, u, ext in TMS_DESIGN_VARS if var in outs}
         flags = solution_flags(p, self.config) if ok else {}
         limits_ok = flags.get("temperature_limits_ok", False)
         fuel = float(g("storage.fuel_mass", "lbm")[0])
@@ -297,8 +305,8 @@ class QuadrotorModel:
             range_nmi=float(g("range.range", "nmi")[0]),
             weight_gearbox_lbm=float(g("drivetrain.mass", "lbm")[0]),
             weight_engine_lbm=float(g("engine_design.mass", "lbm")[0]),
-            weight_electrical_lbm=float(g("electrical.mass", "lbm")[0]),
-            weight_tms_lbm=float(g("tms.mass", "lbm")[0]) if has_tms else 0.0,
+            weight_electrical_lbm=float(g("electrical_actual.mass", "lbm")[0]),
+            weight_tms_lbm=float(g("tms_counted.mass", "lbm")[0]) if has_tms else 0.0,
             weight_battery_lbm=batt, weight_fuel_lbm=fuel, weight_powertrain_lbm=hw + fuel + batt,
             weight_hardware_lbm=hw,
             psfc_design_lbm_per_hp_hr=float(g("engine_design.psfc", "lbm/h/hp")[0]) if arch.has_engine
@@ -308,7 +316,7 @@ class QuadrotorModel:
             battery_capacity_kwh=float(g("storage.battery_capacity", "kW*h")[0]),
             engine_design_power_hp=float(g("engine_design_power", "hp")[0]),
             electrical_design_power_hp=float(g("electrical_design_power", "hp")[0]),
-            tms_power_max_kw=float(np.max(g("tms.power_draw", "kW"))) if has_tms else 0.0,
+            tms_power_max_kw=float(np.max(g("tms_counted.power_draw", "kW"))) if has_tms else 0.0,
             temperature_limits_ok=bool(limits_ok), solve_time_s=dt, nodes=nodes, tms=tms,
             power_limited=bool(flags.get("power_limited", False)),
             engine_power_limited=bool(flags.get("engine_power_limited", False)),
@@ -425,31 +433,41 @@ def solution_flags(p: om.Problem, cfg: Config) -> dict[str, Any]:
     return f
 
 
+#: nodes flown for longer than the 10-minute short-term battery rating (Table 4 footnote)
+CONTINUOUS_NODES = ("cruise", "reserve")
+
+
 def temperature_violations(p: om.Problem, cfg: Config) -> list[str]:
-    """Every load-exit coolant temperature above its Table 4 limit (driver, motor, battery short-term
-    limit, and the coolant limit on every exit), as "what T > limit at nodes" strings; empty = met."""
+    """Every load-exit coolant temperature above its Table 4 limit, as "what T > limit at nodes"
+    strings; empty = met. Driver and motor limits everywhere; the battery is held to the continuous
+    113 degF at the continuous nodes (cruise, reserve) and to the short-term 140 degF at the short ones
+    (taxi, hover, climb: each < 10 minutes), MODEL_NOTES sec. 3; the coolant limit on every exit. A
+    design without an electrical system has no loops to check."""
     outs = _outputs(p)
+    if "electric_share.size_fraction" in outs and float(p.get_val("electric_share.size_fraction")[0]) <= 0.0:
+        return []
     lim = cfg.limits
     names = p.model.profile.node_names
-    checks = [("driver", "tms.motor_loop.T_driver_out", lim.driver),
-              ("motor", "tms.motor_loop.T_motor_out", lim.motor),
-              ("battery", "tms.battery_loop.T_battery_out", lim.battery_short_term)]
+    nn = len(names)
+    batt = np.array([lim.battery_continuous if n in CONTINUOUS_NODES else lim.battery_short_term for n in names])
+    checks = [("driver", "tms.motor_loop.T_driver_out", np.full(nn, lim.driver)),
+              ("motor", "tms.motor_loop.T_motor_out", np.full(nn, lim.motor)),
+              ("battery", "tms.battery_loop.T_battery_out", batt)]
     out = []
     for label, var, limit in checks:
         if var not in outs:
             continue
         T = np.atleast_1d(p.get_val(var, units="degF"))
-        for what, lm in ((label, limit), (f"{label} coolant", lim.coolant)):
+        for what, lm in ((label, limit), (f"{label} coolant", np.full(nn, lim.coolant))):
             bad = T > lm + 1e-6
             if np.any(bad):
-                out.append(f"{what} exit {np.max(T[bad]):.1f} degF > {lm:g} degF at "
+                out.append(f"{what} exit {np.max(T[bad]):.1f} degF > {np.max(lm[bad]):g} degF at "
                            + ", ".join(n for n, b in zip(names, bad) if b))
     return out
 
 
 def temperature_limits_ok(p: om.Problem, cfg: Config) -> bool:
-    """Every load-exit temperature at every node below its Table 4 limit (the battery's short-term
-    limit, as the battery loop is sized with by default, and the coolant limit)."""
+    """Every load-exit temperature at every node below its Table 4 limit (see temperature_violations)."""
     return not temperature_violations(p, cfg)
 
 

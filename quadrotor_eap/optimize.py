@@ -348,8 +348,8 @@ class SizingModel(om.Group):
                            ("limit_coolant", "limits.coolant")):
             self.set_input_defaults(f"margins.{name}", cfg.value(path, "degR"), units="degR")
         self.add_subsystem("tms_cost", TMSWeightCost(num_nodes=nn, segment_nodes=prof.segment_nodes))
-        self.connect("tms.mass", "tms_cost.tms_mass")
-        self.connect("tms.power_draw", "tms_cost.tms_power")
+        self.connect("tms_counted.mass", "tms_cost.tms_mass")
+        self.connect("tms_counted.power_draw", "tms_cost.tms_power")
         self.connect("storage.segment_time", "tms_cost.segment_time")
         self.connect("battery_specific_energy", "tms_cost.battery_specific_energy")
         if cfg.mission.battery_efficiency_in_energy:
@@ -419,7 +419,7 @@ def build_problem(problem: str = "max-range", cfg: Config | None = None, h: floa
         p.model.add_constraint("range.range", lower=float(range_min), units="nmi", ref=100.0)
     if recorder:
         p.driver.add_recorder(om.SqliteRecorder(recorder))
-        p.driver.recording_options["includes"] = ["range.range", "tms.mass", "tms_cost.total", "hardware_mass"]
+        p.driver.recording_options["includes"] = ["range.range", "tms_counted.mass", "tms_cost.total", "hardware_mass"]
     p.setup()
     return p
 
@@ -430,7 +430,7 @@ def _val(p, name, units=None):
 
 def _snapshot(p):
     s = {"range_nmi": float(_val(p, "range.range", "nmi")[0]),
-         "tms_mass_lbm": float(_val(p, "tms.mass", "lbm")[0]),
+         "tms_mass_lbm": float(_val(p, "tms_counted.mass", "lbm")[0]),
          "tms_energy_kWh": float(_val(p, "tms_cost.energy", "kW*h")[0]),
          "tms_weight_cost_lbm": float(_val(p, "tms_cost.total", "lbm")[0]),
          "hardware_mass_lbm": float(_val(p, "hardware_mass", "lbm")[0]),

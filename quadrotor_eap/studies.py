@@ -1,11 +1,12 @@
 """The paper's studies (Sec. IV, Table 5) as sweeps on reused Problems, with CSV, SQLite and figures.
 
-Every sweep builds **one Problem per topology** (the all-engine case has no electrical loads, so no
-cooling loops: a second, smaller Problem) and drives it with :class:`quadrotor_eap.sweep.SweepDriver`
-(an OpenMDAO DOE driver with a ListGenerator) over its case list, recording to ``DIR/NAME.db``
-(``DIR/NAME_no_tms.db`` for the all-engine cases) and writing one row per case to ``DIR/NAME.csv``:
-the case inputs, a ``converged`` column with its ``reason``, and the keys of ``quadrotor-eap design
---json`` as columns. A failed case is recorded as failed and the sweep goes on.
+Every sweep builds **one Problem** (every configuration is data written into its inputs; the
+all-engine case included: the electrical chain and its cooling loops are solved at the reference size
+and scaled to zero, ``quadrotor_eap.electrical.size_scaling``) and drives it with
+:class:`quadrotor_eap.sweep.SweepDriver` (an OpenMDAO DOE driver with a ListGenerator) over its case
+list, recording to ``DIR/NAME.db`` and writing one row per case to ``DIR/NAME.csv``: the case inputs,
+a ``converged`` column with its ``reason``, and the keys of ``quadrotor-eap design --json`` as
+columns. A failed case is recorded as failed and the sweep goes on.
 
 ``run_study(name, out_dir)`` runs one study; ``STUDIES`` lists them.
 """
@@ -76,16 +77,15 @@ class Case:
 def sweep_designs(cases: list[Case], out_dir: str | Path, name: str, cfg: Config | None = None,
                   progress: bool = True, resume: bool = False, cold: bool = True,
                   record: bool = True) -> list[dict[str, Any]] | None:
-    """Run ``cases`` (grouped by topology, one Problem each) and write ``DIR/NAME.csv``; returns the
-    rows in case order.
+    """Run ``cases`` on one reused Problem and write ``DIR/NAME.csv``; returns the rows in case order.
 
-    Each topology's rows go to ``DIR/NAME[_no_tms].part.csv`` as they finish (flushed per case), so
+    The rows go to ``DIR/NAME.part.csv`` as they finish (flushed per case), so
     an interrupted sweep keeps its finished cases; ``resume`` runs only the missing ones (nothing at
     all when ``NAME.csv`` already holds these cases). After a complete run the part files are
     removed. ``cold`` (default): every case starts from the default initial state, so a case's
     result does not depend on its neighbours, on the case order or on the MPI rank that runs it (9 %
     slower than warm starts); ``cold=False`` starts from the previous case's solution, with a cold
-    retry of a failed attempt. ``record``: also write the SQLite case files ``DIR/NAME[_no_tms].db``.
+    retry of a failed attempt. ``record``: also write the SQLite case file ``DIR/NAME.db``.
 
     Under ``mpiexec -n N`` (see :mod:`quadrotor_eap.parallel`) each rank runs the cases ``i % N ==
     rank`` on its own serial Problem (``MPI.COMM_SELF``), with its own ``.rank<r>`` part CSV and case
@@ -132,7 +132,7 @@ def sweep_designs(cases: list[Case], out_dir: str | Path, name: str, cfg: Config
                            f"finished cases are in {out}/{name}*.part.csv, rerun with --resume")
     ordered = gathered
     _write_csv(ordered, final)
-    _tidy(out, name)           # every case is in NAME.csv: the per-topology part files go
+    _tidy(out, name)           # every case is in NAME.csv: the part files go
     if progress:
         nf = sum(1 for r in ordered if not _truthy(r["converged"]))
         sys.stderr.write(f"{name}: {len(ordered)} cases in {time.perf_counter() - t_start:.1f} s, {nf} failed"
@@ -141,7 +141,7 @@ def sweep_designs(cases: list[Case], out_dir: str | Path, name: str, cfg: Config
 
 
 def _run_groups(groups, cases, rows, model, cfg, out, name, tag, rank, size, progress, resume, cold, record):
-    """Run this rank's cases, one Problem per topology (see :func:`sweep_designs`)."""
+    """Run this rank's cases on one Problem (see :func:`sweep_designs`)."""
     comm = parallel.self_comm() if size > 1 else None
     for with_tms, idx in sorted(groups.items(), reverse=True):
         suffix = ("" if with_tms else "_no_tms") + tag

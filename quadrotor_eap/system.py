@@ -32,8 +32,12 @@ losses are computed before the TMS, as the paper found most stable, and the TMS 
 from the battery), so the top level runs once.
 
 A configuration is *data*: :func:`set_architecture` writes an :class:`Architecture`'s fractions
-into the inputs of the same Problem. The only structural choice is whether the TMS exists
-(``with_tms``): the all-engine configuration has no electrical loads and hence no cooling loops.
+into the inputs of the same Problem, for every configuration including the all-engine one: the
+electrical chain (``electrical``) and the cooling loops (``tms``) are solved at the reference size
+(the full design power) and scaled to the configuration's electrical size by ``electric_share``,
+``electrical_actual``, ``tms_flow``/``*_pump`` and ``tms_counted``
+(:mod:`quadrotor_eap.electrical.size_scaling`). ``with_tms=False`` (option) leaves the cooling loops
+out altogether, e.g. for an engine-only study.
 """
 from __future__ import annotations
 
@@ -46,6 +50,7 @@ from .configurations import Architecture
 from .drivetrain.drivetrain import Drivetrain
 from .drivetrain.power_split import DesignPower, PowerSplit
 from .electrical.auxiliary_load import AuxiliaryLoad
+from .electrical.size_scaling import ElectricalLoadShare, ExtensiveScale
 from .electrical.system import ElectricalSystem
 from .engine import EngineDesign, EngineOffDesign, connect_design
 from .mission.c_rate import CRate
@@ -67,7 +72,7 @@ class QuadrotorSystem(om.Group):
     Options
     -------
     config : Config
-    with_tms : bool     include the cooling loops (False for a configuration without electrical loads)
+    with_tms : bool     include the cooling loops (default True; every configuration runs with them)
     profile : MissionProfile or None (default: build_profile(config))
 
     Main promoted inputs (set from an Architecture by :func:`set_architecture`)
@@ -148,15 +153,22 @@ class QuadrotorSystem(om.Group):
         self.connect("atm.P", "engine.P_amb")
         self.connect("node_V", "engine.V")
 
-        # ---- electrical: sizing at TOC, mission nodes ------------------------------------------
+        # ---- electrical: sized and run at the reference size (the full design power), then scaled
+        # to the configuration's electrical size (size_scaling: the chain and its TMS are homogeneous
+        # in size, so s = 0, the all-engine design, is the same Problem with a regular solve) -------
+        self.add_subsystem("electric_share", ElectricalLoadShare(num_nodes=nn))
+        self.connect("split.electric_power", "electric_share.electric_power")
+        self.connect("electrical_design_power", "electric_share.electrical_design_power")
+        self.connect("rotor_design_power", "electric_share.reference_power")
         self.add_subsystem("electrical", ElectricalSystem(num_nodes=nn, config=cfg))
-        self.connect("electrical_design_power", "electrical.design_shaft_power")
-        self.connect("split.electric_power", "electrical.shaft_power")
+        self.connect("rotor_design_power", "electrical.design_shaft_power")
+        self.connect("electric_share.reference_load", "electrical.shaft_power")
 
-        # ---- TMS: sized at TOC ISA+49 with the design-point losses ------------------------------
+        # ---- TMS: sized at TOC ISA+49 with the design-point losses (reference size) ---------------
         masses = ["drivetrain", "engine", "electrical"]
         if with_tms:
             from .tms.accounting import TMSAccounting
+            from .tms.coolant_pump import CoolantPump
             from .tms.tms import TMS
             self.add_subsystem("tms", TMS(num_nodes=nn, config=cfg),
                                promotes_inputs=["T_pump_in_motor_design", "T_pump_in_battery_design"])
@@ -170,22 +182,44 @@ class QuadrotorSystem(om.Group):
             self.connect("atm.P", "tms.P_amb")
             self.connect("node_V", "tms.V")
             self.connect("fan_on", "tms.fan_on")
-            self.add_subsystem("tms_counted", TMSAccounting(num_nodes=nn),
+            loops = (("motor", float(cfg.value("power.n_rotors"))), ("battery", 1.0))
+            # the pump weight is not homogeneous in size: evaluate it at the actual coolant flow
+            self.add_subsystem("tms_flow", ExtensiveScale(quantities=tuple((f"W_{lp}", "lbm/s", 1)
+                                                                         for lp, _ in loops)))
+            self.connect("electric_share.size_fraction", "tms_flow.size_fraction")
+            for lp, _n in loops:
+                self.connect(f"tms.{lp}_design.W_coolant", f"tms_flow.W_{lp}_ref")
+                self.add_subsystem(f"{lp}_pump", CoolantPump(num_nodes=1))
+                self.connect(f"tms_flow.W_{lp}", f"{lp}_pump.W")
+                self.connect(f"tms.{lp}_design.coolant_props.rho", f"{lp}_pump.rho")
+            self.add_subsystem("tms_counted", TMSAccounting(num_nodes=nn, loops=loops),
                                promotes_inputs=[("weight_factor", "tms_weight_factor"),
                                                 ("power_factor", "tms_power_factor")])
-            self.connect("tms.mass", "tms_counted.mass")
-            self.connect("tms.power_draw", "tms_counted.power_draw")
+            self.connect("electric_share.size_fraction", "tms_counted.size_fraction")
+            for lp, _n in loops:
+                self.connect(f"tms.{lp}_design.mass", f"tms_counted.{lp}_mass_ref")
+                self.connect(f"tms.{lp}_design.pump.mass", f"tms_counted.{lp}_pump_mass_ref")
+                self.connect(f"{lp}_pump.mass", f"tms_counted.{lp}_pump_mass")
+            self.connect("tms.power_draw", "tms_counted.power_draw_ref")
             ivc.add_output("tms_weight_factor", 1.0)
             ivc.add_output("tms_power_factor", 1.0)
             masses.append("tms")
+        # extensive electrical quantities at the actual size
+        q = (("mass", "lbm", 1), ("battery_chem_power", "kW", nn), ("battery_terminal_power", "kW", nn),
+             ("battery_heat", "kW", nn), ("motor_heat", "kW", nn), ("driver_heat", "kW", nn),
+             ("heat_loss", "kW", nn))
+        self.add_subsystem("electrical_actual", ExtensiveScale(quantities=q))
+        self.connect("electric_share.size_fraction", "electrical_actual.size_fraction")
+        for name, _u, _n in q:
+            self.connect(f"electrical.{name}", f"electrical_actual.{name}_ref")
         self.add_subsystem("aux", AuxiliaryLoad(num_nodes=nn))
         # the electrical model already counts the battery loss (chemical power); the mission's
         # accounting efficiency is therefore 1, and the convention switch picks the source
         if cfg.mission.battery_efficiency_in_energy:
-            self.connect("electrical.battery_chem_power", "aux.chain_power")
+            self.connect("electrical_actual.battery_chem_power", "aux.chain_power")
             self.connect("electrical.battery_op_efficiency", "aux.battery_op_efficiency")
         else:
-            self.connect("electrical.battery_terminal_power", "aux.chain_power")
+            self.connect("electrical_actual.battery_terminal_power", "aux.chain_power")
         ivc.add_output("battery_accounting_efficiency", 1.0)
         self.connect("battery_accounting_efficiency", "storage.battery_accounting_efficiency")
         if with_tms:
@@ -203,7 +237,8 @@ class QuadrotorSystem(om.Group):
         hw.add_equation("hardware_mass", [f"{m}_mass" for m in masses], units="lbm")
         self.add_subsystem("hardware", hw, promotes_outputs=["hardware_mass"])
         for m in masses:
-            src = {"engine": "engine_design.mass", "tms": "tms_counted.mass_counted"}.get(m, f"{m}.mass")
+            src = {"engine": "engine_design.mass", "tms": "tms_counted.mass_counted",
+                   "electrical": "electrical_actual.mass"}.get(m, f"{m}.mass")
             self.connect(src, f"hardware.{m}_mass")
 
         # ---- energy storage, C-rate, range ------------------------------------------------------

@@ -69,10 +69,10 @@ def test_sizing_model_is_the_system():
     r = QuadrotorModel().run("h=0.3")
     assert r.converged
     assert p.get_val("range.range", "nmi")[0] == pytest.approx(r.range_nmi, rel=1e-8)
-    assert p.get_val("tms.mass", "lbm")[0] == pytest.approx(r.weight_tms_lbm, rel=1e-8)
+    assert p.get_val("tms_counted.mass", "lbm")[0] == pytest.approx(r.weight_tms_lbm, rel=1e-8)
     prof = build_profile(Config())
     t = p.get_val("storage.segment_time", "h")
-    e_tms = np.sum(t * (p.get_val("tms.power_draw", "kW") / p.get_val("electrical.battery_op_efficiency"))
+    e_tms = np.sum(t * (p.get_val("tms_counted.power_draw", "kW") / p.get_val("electrical.battery_op_efficiency"))
                    [prof.segment_nodes])
     assert p.get_val("tms_cost.energy", "kW*h")[0] == pytest.approx(e_tms, rel=1e-10)
     # the margins are the load-exit temperatures against Table 4 (battery: 140 degF except cruise/reserve)

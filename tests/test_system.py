@@ -79,3 +79,24 @@ def test_a_repeated_solve_keeps_the_converged_state(model):
     assert again.converged and cold.converged
     assert again.newton_iterations < 0.7 * cold.newton_iterations
     assert again.range_nmi == pytest.approx(cold.range_nmi, rel=1e-9)
+
+
+def test_reference_size_scaling_equals_an_actual_size_electrical_system(model):
+    """The chain solved at the reference size and scaled (size_scaling) equals the same chain sized
+    and run at its actual size: battery power, every heat load, the electrical mass."""
+    import openmdao.api as om
+
+    from quadrotor_eap.electrical.system import ElectricalSystem
+    r = model.run("h=0.3")
+    sysp = model.problem()
+    nn = len(r.nodes)
+    p = om.Problem(reports=False)
+    p.model.add_subsystem("el", ElectricalSystem(num_nodes=nn), promotes=["*"])
+    p.setup()
+    p.set_val("design_shaft_power", r.electrical_design_power_hp, units="hp")
+    p.set_val("shaft_power", [r.nodes[n]["electric_power_hp"] for n in r.nodes], units="hp")
+    p.run_model()
+    for q in ("battery_chem_power", "battery_heat", "motor_heat", "driver_heat"):
+        assert p.get_val(q, units="kW") == pytest.approx(sysp.get_val(f"electrical_actual.{q}", units="kW"),
+                                                         rel=1e-8, abs=1e-10), q
+    assert p.get_val("mass", units="lbm")[0] == pytest.approx(r.weight_electrical_lbm, rel=1e-9)

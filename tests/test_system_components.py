@@ -86,14 +86,43 @@ def test_storage_mass_is_the_larger_of_energy_and_power_limited():
 
 
 def test_tms_accounting():
+    """Actual-size TMS: extensive parts scale with the electrical size, pumps at their actual flow."""
     from quadrotor_eap.tms.accounting import TMSAccounting
-    p = _prob(TMSAccounting(num_nodes=3), mass=55.0, power_draw=[5.0, 0.1, 0.2], weight_factor=0.0,
-              power_factor=0.5)
-    assert p.get_val("mass_counted")[0] == 0.0
-    assert_near_equal(p.get_val("power_counted"), [2.5, 0.05, 0.1], 1e-14)
+    loops = (("motor", 4.0), ("battery", 1.0))
+    vals = dict(size_fraction=0.5, motor_mass_ref=7.2, motor_pump_mass_ref=3.1, motor_pump_mass=2.9,
+                battery_mass_ref=24.0, battery_pump_mass_ref=8.7, battery_pump_mass=5.0,
+                power_draw_ref=[10.0, 0.2, 0.1], weight_factor=1.0, power_factor=0.5)
+    p = _prob(TMSAccounting(num_nodes=3, loops=loops), **vals)
+    hand = 4 * (0.5 * (7.2 - 3.1) + 2.9) + (0.5 * (24.0 - 8.7) + 5.0)
+    assert_near_equal(p.get_val("mass"), hand, 1e-12)
+    assert_near_equal(p.get_val("power_draw"), [5.0, 0.1, 0.05], 1e-14)
+    assert_near_equal(p.get_val("power_counted"), [2.5, 0.05, 0.025], 1e-14)
     _partials(p)
+    # no electrical system: no loop, no pump, no weight
+    z = _prob(TMSAccounting(num_nodes=3, loops=loops), **dict(vals, size_fraction=0.0, motor_pump_mass=2.42,
+                                                              battery_pump_mass=2.42))
+    assert z.get_val("mass")[0] == 0.0 and np.all(z.get_val("power_draw") == 0.0)
+    # the paper's "TMS weight neglected"
+    w = _prob(TMSAccounting(num_nodes=3, loops=loops), **dict(vals, weight_factor=0.0))
+    assert w.get_val("mass_counted")[0] == 0.0 and w.get_val("mass")[0] > 0.0
     with pytest.raises(om.AnalysisError, match="weight_factor must be in"):
-        _prob(TMSAccounting(num_nodes=1), weight_factor=2.0)
+        _prob(TMSAccounting(num_nodes=1, loops=loops), weight_factor=2.0)
+
+
+def test_electrical_load_share_and_extensive_scale():
+    from quadrotor_eap.electrical.size_scaling import ElectricalLoadShare, ExtensiveScale
+    p = _prob(ElectricalLoadShare(num_nodes=3), electric_power=[21.6, 216.0, 303.5],
+              electrical_design_power=303.5, reference_power=607.0)
+    assert_near_equal(p.get_val("size_fraction"), 0.5, 1e-14)
+    assert_near_equal(p.get_val("reference_load"), [43.2, 432.0, 607.0], 1e-9)
+    _partials(p)
+    z = _prob(ElectricalLoadShare(num_nodes=2), electric_power=[0.0, 0.0], electrical_design_power=0.0)
+    assert np.all(z.get_val("reference_load") == 0.0) and z.get_val("size_fraction")[0] == 0.0
+    q = _prob(ExtensiveScale(quantities=(("m", "lbm", 1), ("P", "kW", 3))), size_fraction=0.25, m_ref=100.0,
+              P_ref=[4.0, 8.0, 12.0])
+    assert_near_equal(q.get_val("m"), 25.0, 1e-14)
+    assert_near_equal(q.get_val("P"), [1.0, 2.0, 3.0], 1e-14)
+    _partials(q)
 
 
 def test_node_demand_maps_point_powers_to_nodes():

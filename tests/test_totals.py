@@ -28,7 +28,7 @@ from quadrotor_eap.optimize import MARGINS, SizingModel
 DVS = ["h", "power_scale", "exhaust_delta_t_motor", "exhaust_delta_t_battery", "fan_pressure_ratio_motor",
        "fan_pressure_ratio_battery", "T_pump_in_motor_design", "T_pump_in_battery_design",
        "battery_specific_energy"]
-RESPONSES = ["range.range", "hardware_mass", "tms.mass", "tms_cost.total"] + [f"margins.{m}" for m in MARGINS]
+RESPONSES = ["range.range", "hardware_mass", "tms_counted.mass", "tms_cost.total"] + [f"margins.{m}" for m in MARGINS]
 RTOL = 1e-5
 ZERO = 1e-5          # below this |J_fd| a pair is a physical zero (FD noise ~1e-7)
 
@@ -72,7 +72,7 @@ def test_totals_vs_central_fd(prob, h):
     worst = check(prob)
     assert max(worst.values()) < RTOL
     # the sizing sensitivities that matter are non-zero (the check is not vacuous)
-    for key in [("range.range", "h"), ("tms.mass", "exhaust_delta_t_motor"),
+    for key in [("range.range", "h"), ("tms_counted.mass", "exhaust_delta_t_motor"),
                 ("margins.margin_driver", "fan_pressure_ratio_motor"),
                 ("margins.margin_battery", "T_pump_in_battery_design"),
                 ("range.range", "battery_specific_energy")]:
@@ -94,7 +94,7 @@ def test_totals_complex_step():
     for d in dvs:
         p.model.add_design_var(d)
     p.model.add_objective("range.range")
-    for r in ["hardware_mass", "tms.mass", "margins.margin_driver", "margins.margin_battery"]:
+    for r in ["hardware_mass", "tms_counted.mass", "margins.margin_driver", "margins.margin_battery"]:
         p.model.add_constraint(r, lower=0.0)
     p.setup(force_alloc_complex=True)
     p.run_model()

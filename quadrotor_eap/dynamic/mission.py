@@ -20,6 +20,8 @@ well mixed at the pump inlet. Initial condition: every mass at the ground ambien
 """
 from __future__ import annotations
 
+import dataclasses
+
 import math
 from dataclasses import dataclass, field
 
@@ -95,17 +97,21 @@ class SizedDesign:
         cfg = model.config
         n_rot = cfg.value("power.n_rotors")
         get = lambda n: float(np.atleast_1d(p.get_val(n, units="lbm"))[0])  # noqa: E731
+        # the electrical chain and the loops are solved at the reference size: scale the extensive
+        # sizing quantities to the actual electrical size (quadrotor_eap.electrical.size_scaling)
+        size = float(np.atleast_1d(p.get_val("electric_share.size_fraction"))[0])
+        if size <= 0.0:
+            raise RuntimeError(f"SizedDesign: {arch!r} has no electrical system, hence no cooling loops")
         loops = {}
         for name in ("motor", "battery"):
-            try:
-                loops[name] = LoopSizing.from_problem(p, f"tms.{name}_design", LOOP_LOADS[name](cfg)[-1][0])
-            except KeyError:            # no such loop in this topology
-                continue
+            ref = LoopSizing.from_problem(p, f"tms.{name}_design", LOOP_LOADS[name](cfg)[-1][0])
+            loops[name] = dataclasses.replace(ref, W_coolant=size * ref.W_coolant, V_hx=size * ref.V_hx,
+                                              A_nozzle=size * ref.A_nozzle, W_air=size * ref.W_air)
         heat = {n: {"driver": v["driver_heat_kW"], "motor": v["motor_heat_kW"], "battery": v["battery_heat_kW"]}
                 for n, v in res.nodes.items()}
         return cls(configuration=res.configuration, cruise_time_s=60.0 * res.cruise_time_min, heat_kW=heat,
-                   motor_mass_lbm=get("electrical.points.motor.mass") / n_rot,
-                   driver_mass_lbm=get("electrical.points.driver.mass") / n_rot,
+                   motor_mass_lbm=size * get("electrical.points.motor.mass") / n_rot,
+                   driver_mass_lbm=size * get("electrical.points.driver.mass") / n_rot,
                    battery_mass_lbm=get("storage.battery_mass"), loops=loops, n_rotors=n_rot)
 
 

@@ -1,4 +1,4 @@
-"""How much of the TMS the vehicle carries and powers (paper Sec. IV.B's "TMS effect" study)."""
+"""The TMS the vehicle carries and powers: actual size, and the paper's "TMS effect" study."""
 from __future__ import annotations
 
 import numpy as np
@@ -8,8 +8,18 @@ __all__ = ["TMSAccounting"]
 
 
 class TMSAccounting(om.ExplicitComponent):
-    """TMS mass and power as counted by the vehicle: ``mass_counted = weight_factor * mass`` and
-    ``power_counted = power_factor * power_draw``.
+    """TMS mass and power at the actual electrical size, and as counted by the vehicle.
+
+    The cooling loops are solved at the reference size (``quadrotor_eap.electrical.size_scaling``);
+    at the electrical size fraction ``s`` everything scales with ``s`` except the pump weight
+    (Eqs. 2-3: an offset plus a power law of the flow), which is evaluated at the actual flow
+    (``<loop>_pump_mass``, a CoolantPump at ``s`` times the reference flow) and exists only when the
+    loop does (``ind(s) = s / sqrt(s^2 + d^2)``, d = 1e-9: 1 for any real electrical system, 0 for
+    none)::
+
+        mass        = sum_loops n * (s * (loop_mass_ref - pump_mass_ref) + ind(s) * pump_mass)
+        power_draw  = s * power_draw_ref
+        mass_counted  = weight_factor * mass,    power_counted = power_factor * power_draw
 
     Both factors are 1 for the model as built. The paper's Sec. IV.B compares the all-electric range
     with the TMS as modelled (32.5 nmi), with its weight neglected (33.7) and with the TMS neglected
@@ -18,41 +28,87 @@ class TMSAccounting(om.ExplicitComponent):
 
     Inputs
     ------
-    mass : lbm;  power_draw : (num_nodes,) kW;  weight_factor, power_factor : - in [0, 1]
+    size_fraction : -;  <loop>_mass_ref, <loop>_pump_mass_ref, <loop>_pump_mass : lbm (one loop each);
+    power_draw_ref : (num_nodes,) kW (all loops);  weight_factor, power_factor : - in [0, 1]
     Outputs
     -------
-    mass_counted : lbm;  power_counted : (num_nodes,) kW
+    mass, mass_counted : lbm;  power_draw, power_counted : (num_nodes,) kW
     Options
     -------
-    num_nodes : int
+    num_nodes : int;  loops : tuple of (loop name, number of identical loops)
     """
+
+    _D = 1e-9
 
     def initialize(self):
         self.options.declare("num_nodes", default=1, types=int, lower=1)
+        self.options.declare("loops", default=(), types=tuple)
 
     def setup(self):
         nn = self.options["num_nodes"]
-        self.add_input("mass", val=0.0, units="lbm")
-        self.add_input("power_draw", val=np.zeros(nn), units="kW")
+        self.add_input("size_fraction", val=1.0)
+        for name, _n in self.options["loops"]:
+            for q in ("mass_ref", "pump_mass_ref", "pump_mass"):
+                self.add_input(f"{name}_{q}", val=0.0, units="lbm")
+        self.add_input("power_draw_ref", val=np.zeros(nn), units="kW")
         self.add_input("weight_factor", val=1.0)
         self.add_input("power_factor", val=1.0)
+        self.add_output("mass", val=0.0, units="lbm")
         self.add_output("mass_counted", val=0.0, units="lbm")
+        self.add_output("power_draw", val=np.zeros(nn), units="kW")
         self.add_output("power_counted", val=np.zeros(nn), units="kW")
         ar = np.arange(nn)
-        self.declare_partials("mass_counted", ["mass", "weight_factor"])
-        self.declare_partials("power_counted", "power_draw", rows=ar, cols=ar)
-        self.declare_partials("power_counted", "power_factor", rows=ar, cols=np.zeros(nn, dtype=int))
+        z = np.zeros(nn, dtype=int)
+        mass_in = ["size_fraction"] + [f"{n}_{q}" for n, _ in self.options["loops"]
+                                       for q in ("mass_ref", "pump_mass_ref", "pump_mass")]
+        self.declare_partials("mass", mass_in)
+        self.declare_partials("mass_counted", mass_in + ["weight_factor"])
+        for out in ("power_draw", "power_counted"):
+            self.declare_partials(out, "power_draw_ref", rows=ar, cols=ar)
+            self.declare_partials(out, "size_fraction", rows=ar, cols=z)
+        self.declare_partials("power_counted", "power_factor", rows=ar, cols=z)
+
+    def _ind(self, s):
+        r = np.sqrt(s ** 2 + self._D ** 2)
+        return s / r, self._D ** 2 / r ** 3
 
     def compute(self, inputs, outputs):
         for f in ("weight_factor", "power_factor"):
             v = inputs[f][0]
             if not np.iscomplexobj(v) and not 0.0 <= v <= 1.0:
                 raise om.AnalysisError(f"{self.msginfo}: {f} must be in [0, 1], got {v:g}")
-        outputs["mass_counted"] = inputs["weight_factor"] * inputs["mass"]
-        outputs["power_counted"] = inputs["power_factor"] * inputs["power_draw"]
+        s = inputs["size_fraction"]
+        if not np.iscomplexobj(s) and s[0] < 0.0:
+            raise om.AnalysisError(f"{self.msginfo}: size_fraction must be >= 0, got {s[0]:g}")
+        ind, _ = self._ind(s)
+        m = 0.0
+        for name, n in self.options["loops"]:
+            m = m + n * (s * (inputs[f"{name}_mass_ref"] - inputs[f"{name}_pump_mass_ref"])
+                         + ind * inputs[f"{name}_pump_mass"])
+        p = s * inputs["power_draw_ref"]
+        outputs["mass"] = m
+        outputs["mass_counted"] = inputs["weight_factor"] * m
+        outputs["power_draw"] = p
+        outputs["power_counted"] = inputs["power_factor"] * p
 
     def compute_partials(self, inputs, J):
-        J["mass_counted", "mass"] = inputs["weight_factor"]
-        J["mass_counted", "weight_factor"] = inputs["mass"]
-        J["power_counted", "power_draw"] = inputs["power_factor"]
-        J["power_counted", "power_factor"] = inputs["power_draw"]
+        s, wf, pf = inputs["size_fraction"], inputs["weight_factor"], inputs["power_factor"]
+        ind, dind = self._ind(s)
+        dm_ds = 0.0
+        m = 0.0
+        for name, n in self.options["loops"]:
+            mr, pr, pa = inputs[f"{name}_mass_ref"], inputs[f"{name}_pump_mass_ref"], inputs[f"{name}_pump_mass"]
+            dm_ds = dm_ds + n * ((mr - pr) + dind * pa)
+            m = m + n * (s * (mr - pr) + ind * pa)
+            for q, d in (("mass_ref", n * s), ("pump_mass_ref", -n * s), ("pump_mass", n * ind)):
+                J["mass", f"{name}_{q}"] = d
+                J["mass_counted", f"{name}_{q}"] = wf * d
+        J["mass", "size_fraction"] = dm_ds
+        J["mass_counted", "size_fraction"] = wf * dm_ds
+        J["mass_counted", "weight_factor"] = m
+        pref = inputs["power_draw_ref"]
+        J["power_draw", "power_draw_ref"] = np.broadcast_to(s, pref.shape)
+        J["power_draw", "size_fraction"] = pref
+        J["power_counted", "power_draw_ref"] = np.broadcast_to(pf * s, pref.shape)
+        J["power_counted", "size_fraction"] = pf * pref
+        J["power_counted", "power_factor"] = s * pref

@@ -76,7 +76,9 @@ class CoolantPump(om.ExplicitComponent):
 
     def compute(self, inputs, outputs):
         W, rho, eta, cp = inputs["W"], inputs["rho"], inputs["efficiency"], inputs["cp"]
-        for name in ("W", "rho", "efficiency", "cp"):
+        if np.any(real(W) < 0.0):   # zero flow is a pump that does not exist (no electrical system)
+            raise om.AnalysisError(f"{self.msginfo}: input 'W' = {real(W)} must be >= 0")
+        for name in ("rho", "efficiency", "cp"):
             if np.any(real(inputs[name]) <= 0.0):
                 raise om.AnalysisError(f"{self.msginfo}: input '{name}' = {real(inputs[name])} must be > 0")
         power = W * inputs["dP"] / (rho * eta) * KW_PER_PSI_FT3_S
