@@ -278,11 +278,11 @@ class QuadrotorModel:
         per_node = [("demand_hp", "split.demand", "hp"), ("engine_power_hp", "split.engine_power", "hp"),
                     ("electric_power_hp", "split.electric_power", "hp"),
                     ("fuel_flow_lbm_h", "engine.fuel_flow", "lbm/h"), ("psfc", "engine.psfc", "lbm/h/hp"),
-                    ("battery_power_kW", "aux.battery_power_total", "kW"),
+                    ("battery_power_kW", "battery_actual.battery_power_total", "kW"),
                     ("c_rate_1_h", "c_rate.c_rate", "1/h"),
                     ("driver_heat_kW", "electrical_actual.driver_heat", "kW"),
                     ("motor_heat_kW", "electrical_actual.motor_heat", "kW"),
-                    ("battery_heat_kW", "electrical_actual.battery_heat", "kW")]
+                    ("battery_heat_kW", "battery_actual.battery_heat_total", "kW")]
         per_node = [(lab, var, u, False) for lab, var, u in per_node]
         if has_tms:
             per_node += list(TMS_NODE_VARS)

@@ -297,7 +297,8 @@ def study_tms_points(out, cfg, progress=True, resume=False):
     rows = []
     row = {"point": "design", "converged": True}
     for col, var, u in FIG9_VARS:
-        row[col] = float(np.atleast_1d(p.get_val(f"tms.motor_design.{var}", units=u))[0])
+        name = "T_pump_in_motor_design" if var == "T_pump_in" else f"tms.motor_design.{var}"   # an input
+        row[col] = float(np.atleast_1d(p.get_val(name, units=u))[0])
     rows.append(row)
     for node in ("hover", "climb", "cruise"):
         i = names.index(node)

@@ -164,19 +164,24 @@ class QuadrotorSystem(om.Group):
         self.connect("rotor_design_power", "electrical.design_shaft_power")
         self.connect("electric_share.reference_load", "electrical.shaft_power")
 
-        # ---- TMS: sized at TOC ISA+49 with the design-point losses (reference size) ---------------
+        # ---- TMS: sized at TOC ISA+49 with the design-point losses, run at the nodes; its pumps and
+        # fans are drawn from the battery, whose extra loss heats the battery loop: a coupled
+        # subsystem ("thermal", promoted so the names stay tms.*, aux.*), solved by a Newton around
+        # the loops' own Newton solvers (reference size throughout) -------------------------------
         masses = ["drivetrain", "engine", "electrical"]
+        thermal = self.add_subsystem("thermal", om.Group(), promotes=["*"])
         if with_tms:
             from .tms.accounting import TMSAccounting
             from .tms.coolant_pump import CoolantPump
             from .tms.tms import TMS
-            self.add_subsystem("tms", TMS(num_nodes=nn, config=cfg),
-                               promotes_inputs=["T_pump_in_motor_design", "T_pump_in_battery_design"])
+            thermal.add_subsystem("tms", TMS(num_nodes=nn, config=cfg),
+                                  promotes_inputs=["T_pump_in_motor_design", "T_pump_in_battery_design"])
             self.connect("atm_design.T", "tms.T_amb_design", src_indices=[1])
             self.connect("atm_design.P", "tms.P_amb_design", src_indices=[1])
             self.connect("design_V", "tms.V_design")
             for q in ("driver_heat", "motor_heat", "battery_heat"):
                 self.connect(f"electrical.sizing.{q}", f"tms.{q}_design", src_indices=[0])
+            for q in ("driver_heat", "motor_heat"):
                 self.connect(f"electrical.{q}", f"tms.{q}")
             self.connect("atm.T", "tms.T_amb")
             self.connect("atm.P", "tms.P_amb")
@@ -184,46 +189,57 @@ class QuadrotorSystem(om.Group):
             self.connect("fan_on", "tms.fan_on")
             loops = (("motor", float(cfg.value("power.n_rotors"))), ("battery", 1.0))
             # the pump weight is not homogeneous in size: evaluate it at the actual coolant flow
-            self.add_subsystem("tms_flow", ExtensiveScale(quantities=tuple((f"W_{lp}", "lbm/s", 1)
-                                                                         for lp, _ in loops)))
+            thermal.add_subsystem("tms_flow", ExtensiveScale(quantities=tuple((f"W_{lp}", "lbm/s", 1)
+                                                                            for lp, _ in loops)))
             self.connect("electric_share.size_fraction", "tms_flow.size_fraction")
             for lp, _n in loops:
-                self.connect(f"tms.{lp}_design.W_coolant", f"tms_flow.W_{lp}_ref")
-                self.add_subsystem(f"{lp}_pump", CoolantPump(num_nodes=1))
-                self.connect(f"tms_flow.W_{lp}", f"{lp}_pump.W")
-                self.connect(f"tms.{lp}_design.coolant_props.rho", f"{lp}_pump.rho")
-            self.add_subsystem("tms_counted", TMSAccounting(num_nodes=nn, loops=loops),
-                               promotes_inputs=[("weight_factor", "tms_weight_factor"),
-                                                ("power_factor", "tms_power_factor")])
+                thermal.connect(f"tms.{lp}_design.W_coolant", f"tms_flow.W_{lp}_ref")
+                thermal.add_subsystem(f"{lp}_pump", CoolantPump(num_nodes=1))
+                thermal.connect(f"tms_flow.W_{lp}", f"{lp}_pump.W")
+                thermal.connect(f"tms.{lp}_design.coolant_props.rho", f"{lp}_pump.rho")
+            thermal.add_subsystem("tms_counted", TMSAccounting(num_nodes=nn, loops=loops),
+                                  promotes_inputs=[("weight_factor", "tms_weight_factor"),
+                                                   ("power_factor", "tms_power_factor")])
             self.connect("electric_share.size_fraction", "tms_counted.size_fraction")
             for lp, _n in loops:
-                self.connect(f"tms.{lp}_design.mass", f"tms_counted.{lp}_mass_ref")
-                self.connect(f"tms.{lp}_design.pump.mass", f"tms_counted.{lp}_pump_mass_ref")
-                self.connect(f"{lp}_pump.mass", f"tms_counted.{lp}_pump_mass")
-            self.connect("tms.power_draw", "tms_counted.power_draw_ref")
+                thermal.connect(f"tms.{lp}_design.mass", f"tms_counted.{lp}_mass_ref")
+                thermal.connect(f"tms.{lp}_design.pump.mass", f"tms_counted.{lp}_pump_mass_ref")
+                thermal.connect(f"{lp}_pump.mass", f"tms_counted.{lp}_pump_mass")
+            thermal.connect("tms.power_draw", "tms_counted.power_draw_ref")
             ivc.add_output("tms_weight_factor", 1.0)
             ivc.add_output("tms_power_factor", 1.0)
             masses.append("tms")
+        # battery power and heat with the pumps and fans, at the reference size
+        thermal.add_subsystem("aux", AuxiliaryLoad(num_nodes=nn))
+        # the electrical model already counts the battery loss (chemical power); the mission's
+        # accounting efficiency is therefore 1, and the convention switch picks the source
+        if cfg.mission.battery_efficiency_in_energy:
+            self.connect("electrical.battery_chem_power", "aux.chain_power")
+            self.connect("electrical.battery_op_efficiency", "aux.battery_op_efficiency")
+        else:
+            self.connect("electrical.battery_terminal_power", "aux.chain_power")
+        self.connect("electrical.battery_heat", "aux.battery_heat")
+        if with_tms:
+            thermal.connect("tms_counted.power_counted_ref", "aux.aux_power")
+            thermal.connect("aux.battery_heat_total", "tms.battery_heat")
+            newton = thermal.nonlinear_solver = om.NewtonSolver(solve_subsystems=True, maxiter=20, atol=1e-10,
+                                                                rtol=1e-12, iprint=-1, err_on_non_converge=True)
+            newton.linesearch = om.BoundsEnforceLS()
+            thermal.linear_solver = om.DirectSolver()
+        ivc.add_output("battery_accounting_efficiency", 1.0)
+        self.connect("battery_accounting_efficiency", "storage.battery_accounting_efficiency")
         # extensive electrical quantities at the actual size
-        q = (("mass", "lbm", 1), ("battery_chem_power", "kW", nn), ("battery_terminal_power", "kW", nn),
-             ("battery_heat", "kW", nn), ("motor_heat", "kW", nn), ("driver_heat", "kW", nn),
-             ("heat_loss", "kW", nn))
+        q = (("mass", "lbm", 1), ("battery_terminal_power", "kW", nn), ("motor_heat", "kW", nn),
+             ("driver_heat", "kW", nn), ("heat_loss", "kW", nn))
         self.add_subsystem("electrical_actual", ExtensiveScale(quantities=q))
         self.connect("electric_share.size_fraction", "electrical_actual.size_fraction")
         for name, _u, _n in q:
             self.connect(f"electrical.{name}", f"electrical_actual.{name}_ref")
-        self.add_subsystem("aux", AuxiliaryLoad(num_nodes=nn))
-        # the electrical model already counts the battery loss (chemical power); the mission's
-        # accounting efficiency is therefore 1, and the convention switch picks the source
-        if cfg.mission.battery_efficiency_in_energy:
-            self.connect("electrical_actual.battery_chem_power", "aux.chain_power")
-            self.connect("electrical.battery_op_efficiency", "aux.battery_op_efficiency")
-        else:
-            self.connect("electrical_actual.battery_terminal_power", "aux.chain_power")
-        ivc.add_output("battery_accounting_efficiency", 1.0)
-        self.connect("battery_accounting_efficiency", "storage.battery_accounting_efficiency")
-        if with_tms:
-            self.connect("tms_counted.power_counted", "aux.aux_power")
+        qb = (("battery_power_total", "kW", nn), ("battery_peak_power", "kW", 1), ("battery_heat_total", "kW", nn))
+        self.add_subsystem("battery_actual", ExtensiveScale(quantities=qb))
+        self.connect("electric_share.size_fraction", "battery_actual.size_fraction")
+        for name, _u, _n in qb:
+            self.connect(f"aux.{name}", f"battery_actual.{name}_ref")
 
         # ---- drive train and hardware mass -----------------------------------------------------
         self.add_subsystem("drivetrain", Drivetrain(num_nodes=nn, config=cfg))
@@ -245,13 +261,13 @@ class QuadrotorSystem(om.Group):
         self.add_subsystem("storage", EnergyStorageBalance(config=cfg, profile=prof),
                            promotes_inputs=["hardware_mass", "battery_specific_energy"])
         self.connect("engine.fuel_flow", "storage.fuel_flow")
-        self.connect("aux.battery_power_total", "storage.battery_power")
-        self.connect("aux.battery_peak_power", "storage.battery_peak_power")
+        self.connect("battery_actual.battery_power_total", "storage.battery_power")
+        self.connect("battery_actual.battery_peak_power", "storage.battery_peak_power")
         ivc.add_output("battery_specific_power", cfg.value("electrical.battery_specific_power", "kW/kg"),
                        units="kW/kg")
         self.connect("battery_specific_power", "storage.battery_specific_power")
         self.add_subsystem("c_rate", CRate(num_nodes=nn))
-        self.connect("aux.battery_power_total", "c_rate.battery_power")
+        self.connect("battery_actual.battery_power_total", "c_rate.battery_power")
         self.connect("storage.battery_capacity", "c_rate.battery_capacity")
         self.add_subsystem("range", Range(), promotes_inputs=["climb_time", "climb_speed", "cruise_speed",
                                                               "headwind"])

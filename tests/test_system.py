@@ -96,7 +96,8 @@ def test_reference_size_scaling_equals_an_actual_size_electrical_system(model):
     p.set_val("design_shaft_power", r.electrical_design_power_hp, units="hp")
     p.set_val("shaft_power", [r.nodes[n]["electric_power_hp"] for n in r.nodes], units="hp")
     p.run_model()
+    size = sysp.get_val("electric_share.size_fraction")[0]
     for q in ("battery_chem_power", "battery_heat", "motor_heat", "driver_heat"):
-        assert p.get_val(q, units="kW") == pytest.approx(sysp.get_val(f"electrical_actual.{q}", units="kW"),
+        assert p.get_val(q, units="kW") == pytest.approx(size * sysp.get_val(f"electrical.{q}", units="kW"),
                                                          rel=1e-8, abs=1e-10), q
     assert p.get_val("mass", units="lbm")[0] == pytest.approx(r.weight_electrical_lbm, rel=1e-9)

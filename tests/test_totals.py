@@ -56,8 +56,11 @@ def check(p):
             assert np.abs(J).max() < 1e-9, f"{key}: analytic {J} should be zero (FD {Jfd})"
             worst[key] = 0.0
             continue
-        assert_check_totals({key: d}, atol=1e-9, rtol=RTOL)
-        worst[key] = float(np.abs(J - Jfd).max() / scale)
+        # tiny cross-couplings (e.g. the motor-loop fan drawing battery power that heats the battery
+        # loop: ~5e-4 degR per unit PR) are compared in absolute terms: central FD noise through the
+        # converged sub-solvers is ~1e-8 there; complex step checks them tightly (test below)
+        assert_check_totals({key: d}, atol=1e-7, rtol=RTOL)
+        worst[key] = float(np.abs(J - Jfd).max() / max(scale, 1e-2))
     return worst
 
 

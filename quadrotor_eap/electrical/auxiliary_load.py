@@ -19,19 +19,23 @@ class AuxiliaryLoad(om.ExplicitComponent):
     when its losses count as energy (``mission.battery_efficiency_in_energy``, default), else its
     terminal power (losses then only a heat load) with ``battery_op_efficiency`` = 1.
 
-    (the extra battery heat of the auxiliary current, second order, is not fed back to the battery
-    loop; stated in the README.)
+    and the battery heat includes the loss of that auxiliary current (fed back to the battery loop,
+    which closes the TMS <-> powertrain coupling the paper mentions)::
+
+        battery_heat_total = battery_heat + aux_power * (1 / battery_op_efficiency - 1)
 
     Inputs
     ------
     chain_power : (num_nodes,) kW          from the electrical chain driving the motors
     battery_op_efficiency : (num_nodes,) - terminal / chemical power at that node, (0, 1]
     aux_power : (num_nodes,) kW            TMS pumps + fans
+    battery_heat : (num_nodes,) kW         battery loss of the motor chain's current
 
     Outputs
     -------
     battery_power_total : (num_nodes,) kW
     battery_peak_power : kW      the largest node value (sizes a power-limited battery)
+    battery_heat_total : (num_nodes,) kW
 
     Options
     -------
@@ -48,8 +52,12 @@ class AuxiliaryLoad(om.ExplicitComponent):
         self.add_input("aux_power", val=np.zeros(nn), units="kW")
         self.add_output("battery_power_total", val=np.zeros(nn), units="kW")
         self.add_output("battery_peak_power", val=0.0, units="kW")
-        self.declare_partials("battery_peak_power", ["chain_power", "battery_op_efficiency", "aux_power"])
         ar = np.arange(nn)
+        self.add_input("battery_heat", val=np.zeros(nn), units="kW")
+        self.add_output("battery_heat_total", val=np.zeros(nn), units="kW")
+        self.declare_partials("battery_heat_total", "battery_heat", rows=ar, cols=ar, val=1.0)
+        self.declare_partials("battery_heat_total", ["aux_power", "battery_op_efficiency"], rows=ar, cols=ar)
+        self.declare_partials("battery_peak_power", ["chain_power", "battery_op_efficiency", "aux_power"])
         self.declare_partials("battery_power_total", "chain_power", rows=ar, cols=ar, val=1.0)
         self.declare_partials("battery_power_total", ["battery_op_efficiency", "aux_power"], rows=ar, cols=ar)
 
@@ -59,12 +67,15 @@ class AuxiliaryLoad(om.ExplicitComponent):
             raise om.AnalysisError(f"{self.msginfo}: battery_op_efficiency must be > 0, got {eff}")
         tot = inputs["chain_power"] + inputs["aux_power"] / eff
         outputs["battery_power_total"] = tot
+        outputs["battery_heat_total"] = inputs["battery_heat"] + inputs["aux_power"] * (1.0 / eff - 1.0)
         outputs["battery_peak_power"] = tot[np.argmax(tot.real)]
 
     def compute_partials(self, inputs, J):
         eff = inputs["battery_op_efficiency"]
         J["battery_power_total", "aux_power"] = 1.0 / eff
         J["battery_power_total", "battery_op_efficiency"] = -inputs["aux_power"] / eff ** 2
+        J["battery_heat_total", "aux_power"] = 1.0 / eff - 1.0
+        J["battery_heat_total", "battery_op_efficiency"] = -inputs["aux_power"] / eff ** 2
         tot = inputs["chain_power"] + inputs["aux_power"] / eff
         k = int(np.argmax(tot.real))
         nn = len(tot)

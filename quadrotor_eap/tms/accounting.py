@@ -20,6 +20,7 @@ class TMSAccounting(om.ExplicitComponent):
         mass        = sum_loops n * (s * (loop_mass_ref - pump_mass_ref) + ind(s) * pump_mass)
         power_draw  = s * power_draw_ref
         mass_counted  = weight_factor * mass,    power_counted = power_factor * power_draw
+        power_counted_ref = power_factor * power_draw_ref   (what the reference-size chain supplies)
 
     Both factors are 1 for the model as built. The paper's Sec. IV.B compares the all-electric range
     with the TMS as modelled (32.5 nmi), with its weight neglected (33.7) and with the TMS neglected
@@ -32,7 +33,7 @@ class TMSAccounting(om.ExplicitComponent):
     power_draw_ref : (num_nodes,) kW (all loops);  weight_factor, power_factor : - in [0, 1]
     Outputs
     -------
-    mass, mass_counted : lbm;  power_draw, power_counted : (num_nodes,) kW
+    mass, mass_counted : lbm;  power_draw, power_counted, power_counted_ref : (num_nodes,) kW
     Options
     -------
     num_nodes : int;  loops : tuple of (loop name, number of identical loops)
@@ -57,6 +58,7 @@ class TMSAccounting(om.ExplicitComponent):
         self.add_output("mass_counted", val=0.0, units="lbm")
         self.add_output("power_draw", val=np.zeros(nn), units="kW")
         self.add_output("power_counted", val=np.zeros(nn), units="kW")
+        self.add_output("power_counted_ref", val=np.zeros(nn), units="kW")
         ar = np.arange(nn)
         z = np.zeros(nn, dtype=int)
         mass_in = ["size_fraction"] + [f"{n}_{q}" for n, _ in self.options["loops"]
@@ -67,6 +69,8 @@ class TMSAccounting(om.ExplicitComponent):
             self.declare_partials(out, "power_draw_ref", rows=ar, cols=ar)
             self.declare_partials(out, "size_fraction", rows=ar, cols=z)
         self.declare_partials("power_counted", "power_factor", rows=ar, cols=z)
+        self.declare_partials("power_counted_ref", "power_draw_ref", rows=ar, cols=ar)
+        self.declare_partials("power_counted_ref", "power_factor", rows=ar, cols=z)
 
     def _ind(self, s):
         r = np.sqrt(s ** 2 + self._D ** 2)
@@ -90,6 +94,7 @@ class TMSAccounting(om.ExplicitComponent):
         outputs["mass_counted"] = inputs["weight_factor"] * m
         outputs["power_draw"] = p
         outputs["power_counted"] = inputs["power_factor"] * p
+        outputs["power_counted_ref"] = inputs["power_factor"] * inputs["power_draw_ref"]
 
     def compute_partials(self, inputs, J):
         s, wf, pf = inputs["size_fraction"], inputs["weight_factor"], inputs["power_factor"]
@@ -112,3 +117,5 @@ class TMSAccounting(om.ExplicitComponent):
         J["power_counted", "power_draw_ref"] = np.broadcast_to(pf * s, pref.shape)
         J["power_counted", "size_fraction"] = pf * pref
         J["power_counted", "power_factor"] = s * pref
+        J["power_counted_ref", "power_draw_ref"] = np.broadcast_to(pf, pref.shape)
+        J["power_counted_ref", "power_factor"] = pref
