@@ -204,12 +204,6 @@ class QuadrotorModel:
             self._problems[with_tms] = p
         return self._problems[with_tms]
 
-    @staticmethod
-    def needs_tms(arch: Architecture) -> bool:
-        """Every configuration uses the same Problem: the electrical chain and its cooling loops are
-        solved at the reference size and scaled (an all-engine design scales them to zero)."""
-        return True
-
     # ---- running -----------------------------------------------------------------------------
     def run(self, arch: Architecture | str | float = "all-electric", power_scale: float | None = None,
             inputs: dict[str, Any] | None = None, cold: bool = False) -> DesignResult:
@@ -227,7 +221,7 @@ class QuadrotorModel:
             raise ConfigError(f"inputs: expected a dict {{promoted input name: value}}, got {type(inputs).__name__}")
         for k, v in (inputs or {}).items():
             check_input(k, v)
-        p = self.problem(self.needs_tms(arch))
+        p = self.problem()
         t0 = time.perf_counter()
         p._qe_newton_count = 0
         # Warm start from the last converged solution; a failed attempt is retried once from the

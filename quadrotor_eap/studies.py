@@ -57,9 +57,8 @@ class Case:
              "electrical_sizing_fraction": self.arch.electrical_sizing_fraction,
              "battery_share": np.asarray(self.arch.battery_shares(), dtype=float),
              "power_scale": float(self.power_scale)}
-        if QuadrotorModel.needs_tms(self.arch):
-            d["tms_weight_factor"] = float(self.tms_weight_factor)
-            d["tms_power_factor"] = float(self.tms_power_factor)
+        d["tms_weight_factor"] = float(self.tms_weight_factor)
+        d["tms_power_factor"] = float(self.tms_power_factor)
         d.update(dict(self.extra))
         return d
 
@@ -112,14 +111,12 @@ def sweep_designs(cases: list[Case], out_dir: str | Path, name: str, cfg: Config
     rank, size = parallel.rank_size()
     mine = set(parallel.my_cases(len(cases)))
     tag = f".rank{rank}" if size > 1 else ""
-    groups: dict[bool, list[int]] = {}
-    for i, c in enumerate(cases):
-        if i in mine:
-            groups.setdefault(QuadrotorModel.needs_tms(c.arch), []).append(i)
+    idx = [i for i in range(len(cases)) if i in mine]
     rows: dict[int, dict[str, Any]] = {}
     t_start = time.perf_counter()
     try:
-        _run_groups(groups, cases, rows, model, cfg, out, name, tag, rank, size, progress, resume, cold, record)
+        if idx:
+            _run_cases(idx, cases, rows, model, cfg, out, name, tag, rank, size, progress, resume, cold, record)
     except Exception as exc:   # never leave the other ranks waiting in the gather
         if size == 1:
             raise
@@ -140,52 +137,50 @@ def sweep_designs(cases: list[Case], out_dir: str | Path, name: str, cfg: Config
     return ordered
 
 
-def _run_groups(groups, cases, rows, model, cfg, out, name, tag, rank, size, progress, resume, cold, record):
+def _run_cases(idx, cases, rows, model, cfg, out, name, tag, rank, size, progress, resume, cold, record):
     """Run this rank's cases on one Problem (see :func:`sweep_designs`)."""
     comm = parallel.self_comm() if size > 1 else None
-    for with_tms, idx in sorted(groups.items(), reverse=True):
-        suffix = ("" if with_tms else "_no_tms") + tag
-        prob = om.Problem(QuadrotorSystem(config=cfg, with_tms=with_tms), comm=comm, reports=False)
-        sub = [cases[i] for i in idx]
-        t_case = {}
+    suffix = tag
+    prob = om.Problem(QuadrotorSystem(config=cfg), comm=comm, reports=False)
+    sub = [cases[i] for i in idx]
+    t_case = {}
 
-        def row_fn(p, k, ok, reason, sub=sub, t_case=t_case):
-            c = sub[k]
-            r = model.result(p, c.arch, c.power_scale, ok, reason, time.perf_counter() - t_case.get(k, 0.0))
-            return r.flat()
+    def row_fn(p, k, ok, reason, sub=sub, t_case=t_case):
+        c = sub[k]
+        r = model.result(p, c.arch, c.power_scale, ok, reason, time.perf_counter() - t_case.get(k, 0.0))
+        return r.flat()
 
-        def before(p, k, t_case=t_case):
-            t_case[k] = time.perf_counter()
-            p._qe_newton_count = 0
-            p._qe_residual_norm = float("nan")   # a failed case must not report the previous case's
-            if cold:
-                p.model._outputs.set_val(p._qe_cold)
-                forget(p)
-
-        def after_setup(p):
-            p._qe_cold = p.model._outputs.asarray().copy()
-            count_newton_iterations(p)
-
-        def reset(p):
+    def before(p, k, t_case=t_case):
+        t_case[k] = time.perf_counter()
+        p._qe_newton_count = 0
+        p._qe_residual_norm = float("nan")   # a failed case must not report the previous case's
+        if cold:
             p.model._outputs.set_val(p._qe_cold)
             forget(p)
 
-        show = progress and rank == 0
-        if show:
-            sys.stderr.write(f"{name}{suffix}: {len(sub)} cases{f' (rank 0 of {size})' if size > 1 else ''}\n")
-        res = run_sweep(prob, [c.inputs() for c in sub], [c.labels() for c in sub],
-                        [Column(k, k) for k in RESULT_COLUMNS], out / f"{name}{suffix}.part.csv",
-                        case_file=out / f"{name}{suffix}.db" if record else None, check=check_solution,
-                        before_case=before,
-                        progress=show, resume=resume, row_fn=row_fn,
-                        reset=None if cold else reset,   # a cold case is not retried from the same start
-                       
-                        record_includes=["range.range", "hardware_mass", "storage.*", "c_rate.c_rate_max"],
-                        after_setup=after_setup)
-        for k, row in zip(idx, res.rows):
-            row = dict(row)
-            row["case"] = k
-            rows[k] = row
+    def after_setup(p):
+        p._qe_cold = p.model._outputs.asarray().copy()
+        count_newton_iterations(p)
+
+    def reset(p):
+        p.model._outputs.set_val(p._qe_cold)
+        forget(p)
+
+    show = progress and rank == 0
+    if show:
+        sys.stderr.write(f"{name}{suffix}: {len(sub)} cases{f' (rank 0 of {size})' if size > 1 else ''}\n")
+    res = run_sweep(prob, [c.inputs() for c in sub], [c.labels() for c in sub],
+                    [Column(k, k) for k in RESULT_COLUMNS], out / f"{name}{suffix}.part.csv",
+                    case_file=out / f"{name}{suffix}.db" if record else None, check=check_solution,
+                    before_case=before,
+                    progress=show, resume=resume, row_fn=row_fn,
+                    reset=None if cold else reset,   # a cold case is not retried from the same start
+                    record_includes=["range.range", "hardware_mass", "storage.*", "c_rate.c_rate_max"],
+                    after_setup=after_setup)
+    for k, row in zip(idx, res.rows):
+        row = dict(row)
+        row["case"] = k
+        rows[k] = row
 
 
 def _truthy(v) -> bool:
@@ -199,11 +194,9 @@ def _write_csv(rows: list[dict[str, Any]], path: Path) -> None:
 
 
 def _tidy(out: Path, name: str) -> None:
-    for suffix in ("", "_no_tms"):
-        for pat in (f"{name}{suffix}.part.csv", f"{name}{suffix}.part.csv.tmp", f"{name}{suffix}.rank*.part.csv",
-                    f"{name}{suffix}.rank*.part.csv.tmp"):
-            for f in out.glob(pat):
-                f.unlink()
+    for pat in (f"{name}.part.csv", f"{name}.part.csv.tmp", f"{name}.rank*.part.csv", f"{name}.rank*.part.csv.tmp"):
+        for f in out.glob(pat):
+            f.unlink()
 
 
 def _complete_rows(path: Path, cases: list[Case]) -> list[dict[str, Any]] | None:

@@ -32,7 +32,6 @@ from openmdao.utils.units import convert_units
 from quadrotor_eap.atmosphere import isa
 from quadrotor_eap.config import Config
 from quadrotor_eap.mission.profile import build_profile
-from quadrotor_eap.model import resolve_architecture
 from quadrotor_eap.system import FAN_ON_NODES
 from quadrotor_eap.tms.cooling_loop import MOTOR_LOOP, battery_loop_limits
 from quadrotor_eap.tms.tms import DESIGN_TO_OFF_DESIGN
@@ -93,7 +92,7 @@ class SizedDesign:
         res = model.run(arch)
         if not res.converged:
             raise RuntimeError(f"SizedDesign: the steady design of {arch!r} did not converge ({res.reason})")
-        p = model.problem(model.needs_tms(resolve_architecture(arch, model.config)))
+        p = model.problem()
         cfg = model.config
         n_rot = cfg.value("power.n_rotors")
         get = lambda n: float(np.atleast_1d(p.get_val(n, units="lbm"))[0])  # noqa: E731
