@@ -76,3 +76,13 @@ def critical_pressure_ratio(gam):
 def real(x):
     """Real part (for range checks and branch selection; complex-step safe)."""
     return np.real(x)
+
+
+def add_coolant_inlet(comp, nn):
+    """Declare the coolant stream entering an element (shared by every coolant-side element):
+    ``W`` (lbm/s), ``T_in`` (degR), ``P_in`` (psi), ``cp`` (Btu/(lbm*degR)), vectors of ``nn``."""
+    one = np.ones(nn)
+    comp.add_input("W", val=one, units="lbm/s", desc="coolant mass flow")
+    comp.add_input("T_in", val=550.0 * one, units="degR", desc="coolant inlet temperature")
+    comp.add_input("P_in", val=30.0 * one, units="psi", desc="coolant inlet pressure")
+    comp.add_input("cp", val=0.9 * one, units="Btu/(lbm*degR)", desc="coolant specific heat")

@@ -4,7 +4,7 @@ from __future__ import annotations
 import numpy as np
 import openmdao.api as om
 
-from ._common import BTU_S_PER_KW, real
+from ._common import BTU_S_PER_KW, add_coolant_inlet, real
 
 
 class CoolantLoad(om.ExplicitComponent):
@@ -53,10 +53,7 @@ class CoolantLoad(om.ExplicitComponent):
     def setup(self):
         nn = self.options["num_nodes"]
         one = np.ones(nn)
-        self.add_input("W", val=one, units="lbm/s", desc="coolant mass flow")
-        self.add_input("T_in", val=550.0 * one, units="degR", desc="coolant inlet temperature")
-        self.add_input("P_in", val=30.0 * one, units="psi", desc="coolant inlet pressure")
-        self.add_input("cp", val=0.9 * one, units="Btu/(lbm*degR)", desc="coolant specific heat")
+        add_coolant_inlet(self, nn)
         self.add_input("Q_load", val=one, units="kW", desc="heat from the component (its loss)")
         self.add_input("effectiveness", val=0.9 * one, desc="load effectiveness (Eq. 5)")
         self.add_input("dP", val=one, units="psi", desc="load pressure drop (Eq. 6)")

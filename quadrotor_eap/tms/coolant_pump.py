@@ -4,7 +4,7 @@ from __future__ import annotations
 import numpy as np
 import openmdao.api as om
 
-from ._common import BTU_S_PER_KW, IN3_PER_FT3, KW_PER_PSI_FT3_S, real
+from ._common import BTU_S_PER_KW, IN3_PER_FT3, KW_PER_PSI_FT3_S, add_coolant_inlet, real
 
 # Empirical pump correlation constants, paper Eqs. 2-3 (mdot lbm/s, rho lbm/in^3, displacement
 # in^3/rev, weight lbm).
@@ -53,10 +53,7 @@ class CoolantPump(om.ExplicitComponent):
     def setup(self):
         nn = self.options["num_nodes"]
         one = np.ones(nn)
-        self.add_input("W", val=one, units="lbm/s", desc="coolant mass flow")
-        self.add_input("T_in", val=550.0 * one, units="degR", desc="inlet temperature")
-        self.add_input("P_in", val=30.0 * one, units="psi", desc="inlet pressure")
-        self.add_input("cp", val=0.9 * one, units="Btu/(lbm*degR)", desc="coolant specific heat")
+        add_coolant_inlet(self, nn)
         self.add_input("rho", val=64.0 * one, units="lbm/ft**3", desc="coolant density")
         self.add_input("dP", val=5.0 * one, units="psi", desc="pressure rise")
         self.add_input("efficiency", val=one, desc="pump efficiency")
