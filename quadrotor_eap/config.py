@@ -107,6 +107,12 @@ class MissionConfig:
                                        "(capacity = energy drawn / this)", kind="efficiency",
                                        source="assumption: the paper states no usable window; 1.0 is "
                                        "the convention of the MODEL_NOTES sec. 2 range arithmetic")
+    backup_reserve_basis: str = choice(
+        "rated-power", ("rated-power", "cruise-power"),
+        "energy a backup system stores for the reserve: 'rated-power' = the reserve time at the backup "
+        "system's rated power, the battery able to deliver it (a full backup); 'cruise-power' = what the "
+        "reserve flown at cruise power draws", source="paper Table 5 and Sec. IV.B ('enough power to run "
+        "the motors for 20 minutes, which leads to a C-rate of 3'); " + NOTES + " sec. 6")
     battery_efficiency_in_energy: bool = flag(True, "count the battery efficiency as an energy loss "
                                               "(energy drawn = terminal energy / efficiency); false: "
                                               "heat load only", source=NOTES + " sec. 2 (convention)")

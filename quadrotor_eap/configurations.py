@@ -19,6 +19,12 @@ electrical backup    1 (full)                1 (full backup)            0 on the
 engine backup        1 (full backup)         1 (full)                   1 on the flights, 0 on the reserve
 ===================  ======================  =========================  ==================================
 
+A backup's energy store (``mission.backup_reserve_basis = "rated-power"``, the default; MODEL_NOTES
+sec. 6) holds the 20-minute reserve at the backup system's *rated* power, and a backup battery must
+deliver that power: paper Sec. IV.B, "utilizes only enough power to run the motors for 20 minutes,
+which leads to a C-rate of 3" (``Architecture.*_reserve_at_rated_power``, ``BackupReserve``). The
+named alternative ``"cruise-power"`` stores only what the reserve, flown at cruise power, draws.
+
 P is the node's Table 2 demand. For the peakers the sizing fraction is the largest share of any
 node's power over the design power (the climb point is the largest demand, so e.g. the peaker
 electrical system is sized for 607 - 325.4 = 281.6 hp). The backups carry full-size main and backup
@@ -54,6 +60,11 @@ class Architecture:
     electrical_sizing_fraction : float  electrical chain rated power / design shaft power, in [0, 1]
     node_battery_share : tuple of (node name, share)   battery share of the shaft power per node
     hybridization : float or None   h for the hybridization study, else None
+    fuel_reserve_at_rated_power : float     1: the fuel is a backup store holding the reserve time at the
+                                            engine's rated power (engine backup), else 0
+    battery_reserve_at_rated_power : float  1: the battery is a backup store holding the reserve time at
+                                            the chain's rated power and able to deliver it (electrical
+                                            backup), else 0 (``BackupReserve``)
     """
     name: str
     description: str
@@ -61,10 +72,14 @@ class Architecture:
     electrical_sizing_fraction: float
     node_battery_share: tuple[tuple[str, float], ...]
     hybridization: float | None = None
+    fuel_reserve_at_rated_power: float = 0.0
+    battery_reserve_at_rated_power: float = 0.0
 
     def __post_init__(self):
         for label, v in (("engine_sizing_fraction", self.engine_sizing_fraction),
-                         ("electrical_sizing_fraction", self.electrical_sizing_fraction)):
+                         ("electrical_sizing_fraction", self.electrical_sizing_fraction),
+                         ("fuel_reserve_at_rated_power", self.fuel_reserve_at_rated_power),
+                         ("battery_reserve_at_rated_power", self.battery_reserve_at_rated_power)):
             if not 0.0 <= v <= 1.0:
                 raise ValueError(f"Architecture {self.name}: {label} must be in [0, 1], got {v:g}")
         names = tuple(n for n, _ in self.node_battery_share)
@@ -160,10 +175,16 @@ def peaker_engine(cfg: Config | None = None) -> Architecture:
         node_battery_share=tuple((n, share[n]) for n in NODE_NAMES))
 
 
+def _rated_reserve(cfg: Config | None) -> float:
+    """1 when a backup store holds the reserve at rated power (``mission.backup_reserve_basis``)."""
+    return 1.0 if (cfg if cfg is not None else Config()).mission.backup_reserve_basis == "rated-power" else 0.0
+
+
 def backup_electric(cfg: Config | None = None) -> Architecture:
     """Engine main system (full size, fuel for the flights without reserve) plus a full electrical backup
     with battery for the 20-minute reserve only (paper Table 5)."""
     return Architecture(
+        battery_reserve_at_rated_power=_rated_reserve(cfg),
         name="backup-electric",
         description="electrical backup: engine power system designed for the full mission without the reserve; "
                     "a full electrical backup system with battery for the 20-minute reserve",
@@ -175,6 +196,7 @@ def backup_engine(cfg: Config | None = None) -> Architecture:
     """Electrical main system (full size, battery for the flights without reserve) plus a full engine
     backup with fuel for the 20-minute reserve only (paper Table 5)."""
     return Architecture(
+        fuel_reserve_at_rated_power=_rated_reserve(cfg),
         name="backup-engine",
         description="engine backup: electrical power system designed for the full mission without the reserve; "
                     "a full engine backup system with fuel for the 20-minute reserve",

@@ -82,6 +82,13 @@ class DesignResult:
     power_limited: bool = False            # engine_power_limited or battery_power_limited
     engine_power_limited: bool = False     # a running engine needs T4 > T4_max (sizing_margin < 0)
     battery_power_limited: bool = False    # the battery mass is set by its peak power, not its energy
+    #: the pack can deliver the largest power asked of it (every node; a backup: its chain's rating)
+    battery_power_ok: bool = True
+    battery_power_required_kw: float = float("nan")    # largest power the pack must deliver
+    battery_power_capability_kw: float = float("nan")  # battery mass * specific power
+    engine_design_fuel_flow_lbm_h: float = float("nan")  # fuel flow at the engine's rating (design point)
+    reserve_fuel_lbm: float = float("nan")             # fuel carried for the reserve
+    reserve_battery_energy_kwh: float = float("nan")   # battery energy carried for the reserve
     engine_t4_margin_min_degR: float = float("nan")   # smallest T4_max - T4 over the nodes it runs
     residual_norm: float = float("nan")    # 2-norm of all residuals after the solve
     newton_iterations: int = 0             # Newton iterations of every group's solver, this case
@@ -315,6 +322,14 @@ class QuadrotorModel:
             power_limited=bool(flags.get("power_limited", False)),
             engine_power_limited=bool(flags.get("engine_power_limited", False)),
             battery_power_limited=bool(flags.get("battery_power_limited", False)),
+            battery_power_ok=bool(flags.get("battery_power_ok", True)),
+            engine_design_fuel_flow_lbm_h=float(g("engine_design.fuel_flow", "lbm/h")[0]),
+            reserve_fuel_lbm=float(g("storage.fuel_stored", "lbm")[0]
+                                   - np.sum(g("storage.segment_fuel", "lbm")[~p.model.profile.reserve_mask])),
+            reserve_battery_energy_kwh=float(g("storage.battery_energy_stored", "kW*h")[0] - np.sum(
+                g("storage.segment_battery_energy", "kW*h")[~p.model.profile.reserve_mask])),
+            battery_power_required_kw=float(flags.get("battery_power_required_kw", float("nan"))),
+            battery_power_capability_kw=float(flags.get("battery_power_capability_kw", float("nan"))),
             engine_t4_margin_min_degR=float(flags.get("engine_t4_margin_min_degR", float("nan"))),
             residual_norm=float(getattr(p, "_qe_residual_norm", float("nan"))),
             newton_iterations=int(getattr(p, "_qe_newton_count", 0)),
@@ -375,6 +390,9 @@ def check_solution(p: om.Problem) -> tuple[bool, str]:
     return True, ""
 
 
+#: shortfall of battery power capability accepted as rounding (the mass is a smooth max, width ~0.1 kg)
+BATTERY_POWER_RTOL = 1e-3
+
 #: residual 2-norm accepted after a solve, relative to max(1, |outputs|)
 RESIDUAL_RTOL = 1e-6
 
@@ -391,6 +409,9 @@ def classify(ok: bool, reason: str, flags: dict[str, Any]) -> tuple[str, str]:
     why = []
     if not flags.get("temperature_limits_ok", True):
         why.append("temperature limits exceeded: " + flags.get("temperature_violations", ""))
+    if not flags.get("battery_power_ok", True):
+        why.append(f"battery power-limited: it must deliver {flags['battery_power_required_kw']:.1f} kW, "
+                   f"its mass at the assumed specific power delivers {flags['battery_power_capability_kw']:.1f} kW")
     if flags.get("engine_power_limited", False):
         why.append(f"engine power-limited (T4 margin {flags['engine_t4_margin_min_degR']:.1f} degR < 0 at "
                    f"{flags.get('engine_power_limited_nodes', '')})")
@@ -413,16 +434,21 @@ def solution_flags(p: om.Problem, cfg: Config) -> dict[str, Any]:
     limited = running & (margin < 0.0)
     f["engine_power_limited"] = bool(np.any(limited))
     f["engine_power_limited_nodes"] = ", ".join(n for n, b in zip(names, limited) if b)
-    # battery: mass set by the peak power rather than the stored energy
-    bpl = False
+    # battery: mass set by the required power rather than the stored energy; and the pack able to
+    # deliver the largest power asked of it (every node, and a backup's rated chain power)
+    bpl, ok_p = False, True
     if "storage.battery_mass" in outs:
-        peak = float(np.atleast_1d(p.get_val("storage.battery_peak_power", units="kW"))[0])
+        req = float(np.atleast_1d(p.get_val("storage.battery_power_required", units="kW"))[0])
         sp = float(np.atleast_1d(p.get_val("storage.battery_specific_power", units="kW/kg"))[0])
-        e = float(np.atleast_1d(p.get_val("storage.battery_energy_used", units="W*h"))[0])
+        e = float(np.atleast_1d(p.get_val("storage.battery_energy_stored", units="W*h"))[0])
         se = float(np.atleast_1d(p.get_val("storage.battery_specific_energy", units="W*h/kg"))[0])
         u = float(np.atleast_1d(p.get_val("storage.battery_usable_fraction"))[0])
-        bpl = peak > 0.0 and peak / sp > e / (u * se)
+        cap = float(np.atleast_1d(p.get_val("storage.battery_mass", units="kg"))[0]) * sp
+        bpl = req > 0.0 and req / sp > e / (u * se)
+        ok_p = cap >= req * (1.0 - BATTERY_POWER_RTOL)
+        f["battery_power_required_kw"], f["battery_power_capability_kw"] = req, cap
     f["battery_power_limited"] = bool(bpl)
+    f["battery_power_ok"] = bool(ok_p)
     f["power_limited"] = f["engine_power_limited"] or f["battery_power_limited"]
     return f
 

@@ -104,6 +104,9 @@ class QuadrotorSystem(om.Group):
         ivc.add_output("engine_sizing_fraction", 1.0)
         ivc.add_output("electrical_sizing_fraction", 0.0)
         ivc.add_output("battery_share", np.zeros(nn))
+        # backups (paper Table 5): the backup store holds the reserve at its system's rated power
+        ivc.add_output("fuel_reserve_at_rated_power", 0.0)
+        ivc.add_output("battery_reserve_at_rated_power", 0.0)
         ivc.add_output("taxi_power_fraction", cfg.value("mission.taxi_power_fraction"))
         ivc.add_output("node_alt", prof.node_array("altitude_ft"), units="ft")
         ivc.add_output("node_delta_isa", prof.node_array("delta_isa_degR"), units="degR")
@@ -241,6 +244,17 @@ class QuadrotorSystem(om.Group):
         for name, _u, _n in qb:
             self.connect(f"aux.{name}", f"battery_actual.{name}_ref")
 
+        # rated-power stores of a backup: the engine's design fuel flow, the chain's rated battery power
+        # (chemical, or terminal under the heat-load-only battery convention, as the node powers)
+        self.add_subsystem("backup_power", ExtensiveScale(quantities=(("battery_power", "kW", 1),)))
+        self.connect("electric_share.size_fraction", "backup_power.size_fraction")
+        rated = "battery_chem_power" if cfg.mission.battery_efficiency_in_energy else "battery_terminal_power"
+        self.connect(f"electrical.sizing.{rated}", "backup_power.battery_power_ref")
+        self.connect("backup_power.battery_power", "storage.backup_battery_power")
+        self.connect("engine_design.fuel_flow", "storage.backup_fuel_flow")
+        for f in ("fuel_reserve_at_rated_power", "battery_reserve_at_rated_power"):
+            self.connect(f, f"storage.{f}")
+
         # ---- drive train and hardware mass -----------------------------------------------------
         self.add_subsystem("drivetrain", Drivetrain(num_nodes=nn, config=cfg))
         self.connect("engine_design_power", "drivetrain.engine_rated_power")
@@ -269,6 +283,7 @@ class QuadrotorSystem(om.Group):
         self.add_subsystem("c_rate", CRate(num_nodes=nn))
         self.connect("battery_actual.battery_power_total", "c_rate.battery_power")
         self.connect("storage.battery_capacity", "c_rate.battery_capacity")
+        self.connect("storage.battery_power_required", "c_rate.battery_power_required")
         self.add_subsystem("range", Range(), promotes_inputs=["climb_time", "climb_speed", "cruise_speed",
                                                               "headwind"])
         self.connect("storage.cruise_time", "range.cruise_time")
@@ -287,3 +302,5 @@ def set_architecture(prob: om.Problem, arch: Architecture, prefix: str = "") -> 
     prob.set_val(prefix + "engine_sizing_fraction", arch.engine_sizing_fraction)
     prob.set_val(prefix + "electrical_sizing_fraction", arch.electrical_sizing_fraction)
     prob.set_val(prefix + "battery_share", np.asarray(arch.battery_shares(), dtype=float))
+    prob.set_val(prefix + "fuel_reserve_at_rated_power", arch.fuel_reserve_at_rated_power)
+    prob.set_val(prefix + "battery_reserve_at_rated_power", arch.battery_reserve_at_rated_power)

@@ -3,6 +3,7 @@ the paper's headline ranges are reproduced within the stated tolerances."""
 import numpy as np
 import pytest
 
+from quadrotor_eap.configurations import by_name
 from quadrotor_eap.mission.profile import build_profile
 from quadrotor_eap.model import QuadrotorModel
 from quadrotor_eap.paper import PAPER
@@ -32,22 +33,37 @@ def test_every_configuration_converges_from_the_default_state(results, name):
 
 @pytest.mark.parametrize("name", CONFIGS)
 def test_energy_accounting_closes(results, name):
-    """Segment fuel and battery energy summed outside the model = stored fuel and battery energy."""
+    """Segment fuel and battery energy summed outside the model = stored fuel and battery energy; a
+    backup store holds the 20-minute reserve at its system's rated power instead (paper Table 5)."""
     r = results[name]
+    arch = by_name(name)
     prof = build_profile()
     t = prof.segment_durations(r.cruise_time_min * 60.0)
+    res = prof.reserve_mask
+    t_res = float(np.sum(t[res]))
     nodes = prof.node_names
-    ff = np.array([r.nodes[n]["fuel_flow_lbm_h"] for n in nodes])
-    pb = np.array([r.nodes[n]["battery_power_kW"] for n in nodes])
-    fuel = float(np.sum(ff[prof.segment_nodes] * t) / 3600.0)
-    energy_kwh = float(np.sum(pb[prof.segment_nodes] * t) / 3600.0)
-    assert fuel == pytest.approx(r.weight_fuel_lbm, rel=1e-8, abs=1e-9)
+    ff = np.array([r.nodes[n]["fuel_flow_lbm_h"] for n in nodes])[prof.segment_nodes] * t / 3600.0
+    eb = np.array([r.nodes[n]["battery_power_kW"] for n in nodes])[prof.segment_nodes] * t / 3600.0
+    fuel_res = r.engine_design_fuel_flow_lbm_h * t_res / 3600.0 if arch.fuel_reserve_at_rated_power else np.sum(ff[res])
+    assert r.reserve_fuel_lbm == pytest.approx(fuel_res, rel=1e-10, abs=1e-9)
+    assert float(np.sum(ff[~res]) + fuel_res) == pytest.approx(r.weight_fuel_lbm, rel=1e-10, abs=1e-9)
+    if arch.battery_reserve_at_rated_power:
+        # the chain's rated (chemical) power for 20 minutes, and the pack can deliver it: its C-rate is
+        # that power over the capacity, 3/h less the flights' small pump and fan draw (within 1 %)
+        e_res = r.battery_power_required_kw * t_res / 3600.0
+        assert r.c_rate_max == pytest.approx(r.battery_power_required_kw / r.battery_capacity_kwh, rel=1e-12)
+        assert r.c_rate_max == pytest.approx(3600.0 / t_res, rel=0.01)
+    else:
+        e_res = float(np.sum(eb[res]))
+    assert r.reserve_battery_energy_kwh == pytest.approx(e_res, rel=1e-10, abs=1e-9)
+    energy_kwh = float(np.sum(eb[~res])) + e_res
     # the battery carries at least the energy drawn; exactly when it is energy-limited
     cap = r.battery_capacity_kwh
-    if r.c_rate_max < 4.99:   # below the power limit of 2 kW/kg at 400 Wh/kg (C = 5/h)
+    if not r.battery_power_limited:
         assert energy_kwh == pytest.approx(cap, rel=1e-8, abs=1e-9)
     else:
         assert energy_kwh <= cap * (1 + 1e-12)
+    assert r.battery_power_ok and r.battery_power_capability_kw >= r.battery_power_required_kw * (1 - 1e-3)
 
 
 def test_headline_ranges_within_ten_percent(results):

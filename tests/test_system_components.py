@@ -66,6 +66,31 @@ def test_c_rate_hand_value_and_zero_battery():
     assert np.all(z.get_val("c_rate") == 0.0)
 
 
+def test_c_rate_of_a_backup_pack_is_its_required_power_over_its_capacity():
+    # the backup battery must deliver 600 kW (its chain's rating) although the nodes ask 500 at most
+    p = _prob(CRate(num_nodes=3), battery_power=[100.0, 500.0, 200.0], battery_capacity=200.0,
+              battery_power_required=600.0)
+    assert_near_equal(p.get_val("c_rate_max"), 3.0, 1e-12)
+    _partials(p)
+
+
+@pytest.mark.parametrize("f_fuel, f_batt", [(0.0, 0.0), (1.0, 0.0), (0.0, 1.0), (0.3, 0.7)])
+def test_backup_reserve_hand_values_and_partials(f_fuel, f_batt):
+    """Segments: two flight segments and the reserve (1200 s). A rated-power store replaces the
+    reserve's own consumption by 20 minutes at the rated power."""
+    from quadrotor_eap.mission.backup_reserve import BackupReserve
+    seg_fuel, seg_batt = np.array([10.0, 20.0, 30.0]), np.array([5.0, 7.0, 40.0])
+    p = _prob(BackupReserve(reserve_segments=[False, False, True]), segment_fuel=seg_fuel,
+              segment_battery_energy=seg_batt, segment_time=[100.0, 200.0, 1200.0],
+              fuel_used=seg_fuel.sum(), battery_energy_used=seg_batt.sum(), backup_fuel_flow=360.0,
+              backup_battery_power=531.0, battery_peak_power=275.0, fuel_reserve_at_rated_power=f_fuel,
+              battery_reserve_at_rated_power=f_batt)
+    assert_near_equal(p.get_val("fuel_stored"), 30.0 + (1 - f_fuel) * 30.0 + f_fuel * 360.0 / 3, 1e-12)
+    assert_near_equal(p.get_val("battery_energy_stored"), 12.0 + (1 - f_batt) * 40.0 + f_batt * 531.0 / 3, 1e-12)
+    assert_near_equal(p.get_val("battery_power_required"), max(275.0, f_batt * 531.0), 1e-12)
+    _partials(p)
+
+
 def test_storage_mass_is_the_larger_of_energy_and_power_limited():
     from quadrotor_eap.mission.storage_mass import EnergyStorageMass
     # energy-limited: 100 kWh at 400 Wh/kg = 250 kg; power-limited: 300 kW at 2 kW/kg = 150 kg

@@ -9,7 +9,10 @@ __all__ = ["CRate"]
 
 class CRate(om.ExplicitComponent):
     """C-rate = battery chemical discharge power / full energy capacity, at every node; the mission
-    C-rate is the largest node value (one definition for every configuration).
+    C-rate is the largest discharge power the pack must deliver over its capacity: the largest node
+    value, or the backup chain's rated power where that is larger (a backup battery must be able to
+    take over at rated power, paper Sec. IV.B: "enough power to run the motors for 20 minutes, which
+    leads to a C-rate of 3"). One definition for every configuration.
 
     A zero capacity (no battery) is regularized by ``sqrt(capacity**2 + capacity_floor**2)`` so the
     C-rate is 0, not 0/0.
@@ -18,10 +21,11 @@ class CRate(om.ExplicitComponent):
     ------
     battery_power : (num_nodes,) kW     chemical power drawn from the battery (incl. auxiliaries)
     battery_capacity : kW*h             full energy capacity
+    battery_power_required : kW         power the pack must deliver (``BackupReserve``); 0 = the node peak
     Outputs
     -------
     c_rate : (num_nodes,) 1/h
-    c_rate_max : 1/h                     largest over the nodes
+    c_rate_max : 1/h                     max(largest node value, battery_power_required / capacity)
     Options
     -------
     num_nodes : int; capacity_floor : float (kW*h)
@@ -35,12 +39,13 @@ class CRate(om.ExplicitComponent):
         nn = self.options["num_nodes"]
         self.add_input("battery_power", val=np.zeros(nn), units="kW")
         self.add_input("battery_capacity", val=1.0, units="kW*h")
+        self.add_input("battery_power_required", val=0.0, units="kW")
         self.add_output("c_rate", val=np.zeros(nn), units="1/h")
         self.add_output("c_rate_max", val=0.0, units="1/h")
         ar = np.arange(nn)
         self.declare_partials("c_rate", "battery_power", rows=ar, cols=ar)
         self.declare_partials("c_rate", "battery_capacity", rows=ar, cols=np.zeros(nn, dtype=int))
-        self.declare_partials("c_rate_max", ["battery_power", "battery_capacity"])
+        self.declare_partials("c_rate_max", ["battery_power", "battery_capacity", "battery_power_required"])
 
     def _cap(self, cap):
         f = self.options["capacity_floor"]
@@ -52,7 +57,9 @@ class CRate(om.ExplicitComponent):
             raise om.AnalysisError(f"{self.msginfo}: battery_capacity {cap[0]:g} kW*h < 0")
         c = inputs["battery_power"] / self._cap(cap)
         outputs["c_rate"] = c
-        outputs["c_rate_max"] = c[np.argmax(c.real)]
+        c_req = inputs["battery_power_required"] / self._cap(cap)
+        k = int(np.argmax(c.real))
+        outputs["c_rate_max"] = c_req if c_req.real[0] > c[k].real else c[k]
 
     def compute_partials(self, inputs, J):
         cap = inputs["battery_capacity"]
@@ -62,7 +69,14 @@ class CRate(om.ExplicitComponent):
         J["c_rate", "battery_power"] = 1.0 / ce
         J["c_rate", "battery_capacity"] = -P / ce ** 2 * dce
         k = int(np.argmax((P / ce).real))
+        Preq = inputs["battery_power_required"]
         d = np.zeros(len(P))
-        d[k] = 1.0 / ce[0]
-        J["c_rate_max", "battery_power"] = d
-        J["c_rate_max", "battery_capacity"] = -P[k] / ce[0] ** 2 * dce[0]
+        if Preq.real[0] > P[k].real:
+            J["c_rate_max", "battery_power"] = d
+            J["c_rate_max", "battery_power_required"] = 1.0 / ce[0]
+            J["c_rate_max", "battery_capacity"] = -Preq[0] / ce[0] ** 2 * dce[0]
+        else:
+            d[k] = 1.0 / ce[0]
+            J["c_rate_max", "battery_power"] = d
+            J["c_rate_max", "battery_power_required"] = 0.0
+            J["c_rate_max", "battery_capacity"] = -P[k] / ce[0] ** 2 * dce[0]

@@ -130,6 +130,11 @@ class MissionProfile:
         return np.array([s.is_cruise for s in self.segments], dtype=bool)
 
     @property
+    def reserve_mask(self) -> np.ndarray:
+        """True for the reserve segment(s) (flight 0)."""
+        return np.array([s.flight == 0 for s in self.segments], dtype=bool)
+
+    @property
     def segment_fixed_time(self) -> np.ndarray:
         """Durations in s, zero for the cruise segments."""
         return np.array([0.0 if s.is_cruise else s.time_s for s in self.segments], dtype=float)

@@ -6,6 +6,7 @@ import numpy as np
 import openmdao.api as om
 
 from quadrotor_eap.config import Config
+from quadrotor_eap.mission.backup_reserve import BackupReserve
 from quadrotor_eap.mission.profile import MissionProfile, build_profile
 from quadrotor_eap.mission.segment_energy import SegmentEnergy
 from quadrotor_eap.mission.storage_mass import EnergyStorageMass
@@ -25,7 +26,10 @@ class EnergyStorageBalance(om.Group):
     Paper Sec. IV.B; issue 6 ("fuel and battery run out together at the end of the reserve").
     One unknown, one equation:
 
-        fuel_used(t_cruise) + battery_energy_used(t_cruise) / (e * u) = fixed weight - hardware mass
+        fuel_stored(t_cruise) + battery_energy_stored(t_cruise) / (e * u) = fixed weight - hardware mass
+
+    where the stores are the mission's consumption, except that a backup store holds the reserve time
+    at its system's rated power (``BackupReserve``, paper Table 5; it does not depend on t_cruise).
 
     The split between fuel and battery is not a second unknown: the configuration fixes the battery
     share of the power at every node, so the node fuel flows and battery powers (inputs) fix how
@@ -42,12 +46,15 @@ class EnergyStorageBalance(om.Group):
     battery_power : (num_nodes,)  [kW]       power at the battery terminals at each node
     hardware_mass : [lbm]                    gearboxes + electrical + TMS + engine
     battery_specific_energy [W*h/kg], battery_usable_fraction [-], fixed_powertrain_weight [lbm],
-    battery_accounting_efficiency [-], segment_fixed_time (num_segments,) [s]
+    battery_accounting_efficiency [-], segment_fixed_time (num_segments,) [s], battery_peak_power [kW],
+    backup_fuel_flow [lbm/h], backup_battery_power [kW], fuel_reserve_at_rated_power [-],
+    battery_reserve_at_rated_power [-] (see ``BackupReserve``)
 
     Outputs
     -------
     cruise_time [s] (one cruise segment), fuel_mass [lbm], battery_mass [lbm], battery_capacity [kW*h],
-    fuel_used [lbm], battery_energy_used [kW*h], segment_time / segment_fuel / segment_battery_energy,
+    fuel_used [lbm], battery_energy_used [kW*h] (consumed), fuel_stored [lbm], battery_energy_stored [kW*h],
+    battery_power_required [kW], segment_time / segment_fuel / segment_battery_energy,
     storage_mass_needed / storage_mass_available [lbm]
 
     Options
@@ -66,7 +73,12 @@ class EnergyStorageBalance(om.Group):
         self.add_subsystem("segments", SegmentEnergy(num_nodes=prof.num_nodes, segment_nodes=prof.segment_nodes,
                                                      cruise_segments=prof.cruise_mask),
                            promotes=["*"])
-        self.add_subsystem("storage", EnergyStorageMass(), promotes=["*"])
+        self.add_subsystem("reserve", BackupReserve(reserve_segments=prof.reserve_mask), promotes=["*"])
+        # the stores carry what the mission draws, a backup store 20 minutes at its rated power
+        self.add_subsystem("storage", EnergyStorageMass(),
+                           promotes_inputs=[("fuel_used", "fuel_stored"), ("battery_energy_used", "battery_energy_stored"),
+                                            ("battery_peak_power", "battery_power_required"), "*"],
+                           promotes_outputs=["*"])
         bal = om.BalanceComp()
         bal.add_balance("cruise_time", val=0.0, units="s", eq_units="lbm", lhs_name="storage_mass_needed",
                         rhs_name="storage_mass_available", normalize=True)
@@ -101,8 +113,16 @@ class EnergyStorageBalance(om.Group):
         t_fix = inputs["segment_fixed_time"]
         kg_per_kJ = 1.0 / (e_kJ_kg * u)
         lbm_per_kg = 1.0 / 0.45359237
-        fixed = np.sum((ff[seg_nodes] + pb[seg_nodes] * kg_per_kJ * lbm_per_kg) * np.where(crz, 0.0, t_fix))
-        rate = np.sum((ff[seg_nodes] + pb[seg_nodes] * kg_per_kJ * lbm_per_kg) * crz)
+        per_s = ff[seg_nodes] + pb[seg_nodes] * kg_per_kJ * lbm_per_kg      # storage mass per second
+        fixed = np.sum(per_s * np.where(crz, 0.0, t_fix))
+        rate = np.sum(per_s * crz)
+        # a backup store: the reserve time at rated power instead of the reserve's own draw
+        res = prof.reserve_mask
+        t_res = np.sum(t_fix[res])
+        f_f, f_b = inputs["fuel_reserve_at_rated_power"][0], inputs["battery_reserve_at_rated_power"][0]
+        fixed += f_f * (inputs["backup_fuel_flow"][0] / 3600.0 * t_res - np.sum((ff[seg_nodes] * t_fix)[res]))
+        fixed += f_b * (inputs["backup_battery_power"][0] * t_res
+                        - np.sum((pb[seg_nodes] * t_fix)[res])) * kg_per_kJ * lbm_per_kg
         avail = inputs["fixed_powertrain_weight"][0] - inputs["hardware_mass"][0]
         if rate > 0.0 and np.isfinite(avail):
             outputs["cruise_time"] = (avail - fixed) / rate
