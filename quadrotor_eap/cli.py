@@ -90,12 +90,25 @@ def _cmd_study(args) -> int:
 
 
 def _cmd_report(args) -> int:
-    from .report import update_readme, write_comparison
-    p = write_comparison(args.out)
-    print(f"wrote {p}")
+    from .report import StaleReadme, update_readme, write_comparison
+    if not Path(args.out).is_dir():
+        raise ConfigError(f"report: no output folder {args.out!r} (run `quadrotor-eap study readme --out {args.out}`)")
+    if args.check and not args.readme:
+        raise ConfigError("report: --check needs --readme FILE")
+    if not args.check:
+        print(f"wrote {write_comparison(args.out)}")
     if args.readme:
-        update_readme(args.readme, args.out)
-        print(f"updated the comparison table in {args.readme}")
+        try:
+            changed = update_readme(args.readme, args.out, check=args.check)
+        except (KeyError, FileNotFoundError) as exc:
+            raise ConfigError(f"report: an output the README needs is missing: {exc}") from None
+        except StaleReadme as exc:
+            sys.stderr.write(f"quadrotor-eap: {exc}\n")
+            return 1
+        if args.check:
+            print(f"{args.readme}: every generated block is up to date")
+        else:
+            print(f"{args.readme}: regenerated {', '.join(changed) if changed else 'nothing (already up to date)'}")
     return 0
 
 
@@ -168,7 +181,8 @@ def build_parser() -> argparse.ArgumentParser:
 
     r = sub.add_parser("report", help="write the paper comparison table from a study folder")
     r.add_argument("--out", default="study_out", metavar="DIR", help="folder of `study all` (default: study_out)")
-    r.add_argument("--readme", metavar="README.md", help="also replace the table in this README")
+    r.add_argument("--readme", metavar="README.md", help="also regenerate the README's generated blocks")
+    r.add_argument("--check", action="store_true", help="with --readme: change nothing, exit 1 if a block is stale")
     r.set_defaults(func=_cmd_report)
     return p
 

@@ -3,7 +3,9 @@
 The paper's energy conventions are not recoverable from its text, so they are explicit inputs here
 and this study reports how much each moves the all-engine and all-electric ranges: the 10 kt
 headwind, whether the battery loss is an energy loss (default) or only a heat load, the usable
-battery window, and whether the TMS pumps/fans are counted.
+battery window, whether the TMS pumps/fans are counted, and what a backup system stores for the
+reserve (20 minutes at its rated power, the default and the paper's full backup, or what the reserve
+flown at cruise power draws).
 """
 from __future__ import annotations
 
@@ -24,18 +26,23 @@ VARIANTS = (
     ("no headwind and battery loss only a heat load",
      {"mission.headwind": 0.0, "mission.battery_efficiency_in_energy": False}, 1.0, 1.0),
     ("TMS pumps and fans not drawn from the battery", {}, 1.0, 0.0),
+    ("backup store = the reserve at cruise power (not a full backup)",
+     {"mission.backup_reserve_basis": "cruise-power"}, 1.0, 1.0),
 )
+
+#: configurations whose range each convention reports
+CONFIGURATIONS = ("all-engine", "all-electric", "backup-electric", "backup-engine")
 
 
 def conventions_study(out_dir: str | Path, cfg: Config | None = None, progress: bool = True) -> list[dict]:
-    """All-engine and all-electric range under each convention; writes ``conventions.csv``."""
+    """All-engine, all-electric and both backups' range under each convention; writes ``conventions.csv``."""
     base = cfg or Config()
     rows = []
     for label, over, wf, pf in VARIANTS:
         c = base.with_overrides(over) if over else base
         m = QuadrotorModel(c)
         row = {"convention": label}
-        for name in ("all-engine", "all-electric"):
+        for name in CONFIGURATIONS:
             extra = {"tms_weight_factor": wf, "tms_power_factor": pf} if name == "all-electric" else {}
             r = m.run(name, inputs=extra)
             row[f"range_{name.replace('-', '_')}_nmi"] = r.range_nmi if r.converged else float("nan")

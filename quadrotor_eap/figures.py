@@ -246,6 +246,37 @@ def plot_fig13_14(out_dir):
     return paths
 
 
+def plot_assumption_battery_power(out_dir):
+    """Peaker-electric range and C-rate vs battery specific power, with the default and the value the
+    paper's C-rate implies marked (``assumption-battery-power.csv``)."""
+    rows = _rows(out_dir, "assumption-battery-power")
+    if not rows:
+        return None
+    sp = np.array([r["battery_specific_power_kW_kg"] for r in rows])
+    rng = np.array([r["range_peaker_electric_nmi"] for r in rows])
+    cr = np.array([r["c_rate_peaker_electric"] for r in rows])
+    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    ax.plot(sp, rng, "o-", color="C0", label="peaker-electric range (ours)")
+    pr = _paper("range_peaker_electric")
+    ax.axhline(pr, color="C0", ls=":", label=f"paper range {pr:g} nmi")
+    for r in rows:
+        for flag, mk, lab in (("default", "s", "our default"), ("paper_implied", "D", "implied by the paper's C-rate")):
+            if str(r[flag]) == "True":
+                ax.plot(r["battery_specific_power_kW_kg"], r["range_peaker_electric_nmi"], mk, ms=10, mfc="none",
+                        color="k", label=lab)
+    ax.set_xlabel("battery specific power (kW/kg)")
+    ax.set_ylabel("range (nmi)")
+    ax2 = ax.twinx()
+    ax2.plot(sp, cr, "^--", color="C3", label="C-rate (ours)")
+    ax2.axhline(_paper("c_rate_peaker_electric"), color="C3", ls=":", label="paper C-rate")
+    ax2.set_ylabel("C-rate (1/h)", color="C3")
+    h1, l1 = ax.get_legend_handles_labels()
+    h2, l2 = ax2.get_legend_handles_labels()
+    ax.legend(h1 + h2, l1 + l2, fontsize=8, loc="lower right")
+    ax.set_title("Leverage of the battery specific power (peaker electrical)")
+    return _save(fig, out_dir, "fig_assumption_battery_power.png")
+
+
 def plot_for_study(name, out_dir):
     """The figures a study's CSV feeds."""
     out = []
@@ -257,6 +288,8 @@ def plot_for_study(name, out_dir):
         out.append(plot_fig9(out_dir))
     elif name == "hx-sizing":
         out.append(plot_hx_maps(out_dir))
+    elif name == "assumptions":
+        out.append(plot_assumption_battery_power(out_dir))
     return [p for p in out if p is not None]
 
 

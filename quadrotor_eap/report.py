@@ -1,49 +1,89 @@
-"""The comparison table: every number the paper's Section IV states, beside ours.
+"""Every number the README shows, generated from the run outputs (issue 14).
 
-``write_comparison(out_dir)`` reads the study CSVs in ``out_dir`` and writes ``comparison.md``;
-``update_readme(readme, out_dir)`` replaces the block between ``<!-- comparison -->`` markers of the
-README with it (``quadrotor-eap report``). Numbers are generated; only the one-line causes of the
-differences above 5 % are written by hand (``CAUSES``), and they are printed only where the generated
-difference exceeds 5 %.
+``quadrotor-eap study readme --out DIR`` runs every study the README reports on (the paper's studies,
+conventions, assumptions, dynamic mission, envelope, optimization, and ``designs.json``: the
+headline designs with their breakdowns); ``quadrotor-eap report --out DIR --readme README.md``
+replaces each generated block of the README (between ``<!-- gen:NAME -->`` and ``<!-- /gen:NAME -->``)
+with its text rendered from those outputs; ``--check`` changes nothing and fails when a block is
+stale. ``comparison.md`` (the paper comparison table) is written by ``study all`` too.
+
+Nothing here holds a result: the wording is written here, every number in it is read from the
+outputs (or from the configuration and the paper's values in :mod:`quadrotor_eap.paper`).
 """
 from __future__ import annotations
 
+import json
 import math
+import re
 from pathlib import Path
+from typing import Any, Callable
 
 import numpy as np
 
+from .config import Config
 from .paper import PAPER
 from .studies import read_csv
 
-__all__ = ["comparison_rows", "write_comparison", "update_readme", "CAUSES"]
+__all__ = ["comparison_rows", "write_comparison", "update_readme", "render_blocks", "write_designs",
+           "BLOCKS", "StaleReadme", "DETAIL_CONFIGURATIONS"]
 
-#: why our number differs from the paper's (README "Differences" explains each in full)
-CAUSES = {
-    "range_peaker_electric": "our all-engine design burns PSFC 0.82 at cruise (54% power, constant speed); "
-                             "the cruise-sized peaker engine runs at full power (0.66), a gain the paper does not show",
-    "range_backup_electric": "same fuel economy as the all-engine design with ~1100 lbm of fuel; the paper's 83 nmi "
-                             "is not recoverable from its own weights (see README)",
-    "weight_backup_full": "our cables and breakers are lighter than NPSL's (electrical 238 vs 265 lbm), gearboxes "
-                          "rated for both sources",
-    "c_rate_peaker_electric": "our battery holds only the hover/climb excess energy and is power-limited "
-                              "(2 kW/kg assumption = 5/h)",
-    "c_rate_all_electric": "one definition for all (chemical peak power / full capacity); per 80% usable capacity "
-                           "it would be 1.85 (MODEL_NOTES sec. 4)",
-    "c_rate_peaker_engine": "same definition as all-electric (full capacity); per 80% usable capacity it would be 1.06",
-    "weight_electrical_all_electric": "cables: 4 A/mm^2 copper (36 lbm) vs NPSL's heavier rule (~69 lbm)",
-    "range_all_electric_power_1p1": "the paper's -23% for +10% power is steeper than energy arithmetic allows "
-                                    "(battery mass falls only by the added hardware)",
-    "range_all_electric_power_0p9": "same: range scales ~1/power plus the hardware-weight change",
-    "weight_all_electric_power_1p1": "ours scale with power (+9%); the paper's Fig. 13 values are offset from its "
-                                     "own Fig. 10 weights (nominal all-electric 570 lbm)",
-    "weight_all_electric_power_0p9": "the paper's -10% value (575) exceeds its nominal all-electric hardware (570)",
-    "weight_all_engine_power_0p9": "the paper's -10% value (590) is only 2% below its nominal ~600 lbm",
-    "weight_max_power_1p1": "the paper's maximum implies a hump at intermediate h; our weights are near-linear in h",
-    "weight_min_power_0p9": "same as above, at -10% power",
-    "tms_cruise_coolant_temperature": "cruise coolant depends on the design pump-inlet temperature (105 degF "
-                                      "default), an input the paper does not state",
-}
+#: designs whose full results (nodes, TMS, breakdowns) go to ``designs.json``: (key, configuration,
+#: config overrides)
+DETAIL_CONFIGURATIONS = (
+    ("all-engine", "all-engine", {}), ("all-electric", "all-electric", {}), ("h=0.5", "h=0.5", {}),
+    ("peaker-electric", "peaker-electric", {}), ("peaker-engine", "peaker-engine", {}),
+    ("backup-electric", "backup-electric", {}), ("backup-engine", "backup-engine", {}),
+    ("backup-electric cruise-power", "backup-electric", {"mission.backup_reserve_basis": "cruise-power"}),
+    ("backup-engine cruise-power", "backup-engine", {"mission.backup_reserve_basis": "cruise-power"}),
+)
+
+#: extra outputs of ``designs.json``: (key, variable, units)
+DETAIL_VARS = (
+    ("motor_mass_lbm", "electrical.motor_mass", "lbm"), ("driver_mass_lbm", "electrical.driver_mass", "lbm"),
+    ("cable_mass_lbm", "electrical.cable_mass", "lbm"), ("breaker_mass_lbm", "electrical.breaker_mass", "lbm"),
+    ("cable_conductor_area_mm2", "electrical.cable_conductor_area", "mm**2"),
+    ("motor_loop_hx_mass_lbm", "tms.motor_design.hx.mass", "lbm"),
+    ("battery_loop_hx_mass_lbm", "tms.battery_design.hx.mass", "lbm"),
+    ("rotor_efficiency_hover", "rotor.efficiency", None), ("rotor_efficiency_climb", "rotor.efficiency", None),
+    ("rotor_efficiency_cruise", "rotor.efficiency", None),
+)
+
+
+class StaleReadme(RuntimeError):
+    """``update_readme(check=True)``: a generated block differs from what the outputs give."""
+
+
+# ------------------------------------------------------------------------------------------------
+# reading the outputs
+# ------------------------------------------------------------------------------------------------
+class Outputs:
+    """Lazy access to a study folder: ``rows(study)``, ``json(name)``, ``design(key)``."""
+
+    def __init__(self, out_dir: str | Path):
+        self.dir = Path(out_dir)
+        self._cache: dict[str, Any] = {}
+
+    def rows(self, name: str) -> list[dict]:
+        if name not in self._cache:
+            p = self.dir / f"{name}.csv"
+            self._cache[name] = read_csv(p) if p.is_file() else []
+        return self._cache[name]
+
+    def json(self, name: str) -> Any:
+        key = f"json:{name}"
+        if key not in self._cache:
+            p = self.dir / f"{name}.json"
+            self._cache[key] = json.loads(p.read_text()) if p.is_file() else None
+        return self._cache[key]
+
+    def design(self, key: str) -> dict:
+        d = self.json("designs")
+        if d is None or key not in d:
+            raise KeyError(f"{self.dir}/designs.json has no design {key!r}: run `quadrotor-eap study readme`")
+        return d[key]
+
+    def has(self, *names: str) -> bool:
+        return all((self.dir / n).is_file() for n in names)
 
 
 def _find(rows, **kw):
@@ -54,24 +94,163 @@ def _find(rows, **kw):
     return None
 
 
-def comparison_rows(out_dir: str | Path) -> list[dict]:
-    """(key, description, paper, ours, units, rel. difference, cause) for every available number."""
-    out = Path(out_dir)
+def _g(x: float, digits: int = 3) -> str:
+    """A number as the README prints it: ``digits`` significant digits, no exponent for ordinary sizes."""
+    if x is None or (isinstance(x, float) and not math.isfinite(x)):
+        return "n/a"
+    if x == 0:
+        return "0"
+    mag = math.floor(math.log10(abs(x)))
+    dec = max(0, digits - 1 - mag)
+    if abs(x) < 1e-3:
+        return f"{x:.{digits}g}"
+    text = f"{x:,.{dec}f}"
+    return text.rstrip("0").rstrip(".") if "." in text else text
 
-    def rows(name):
-        p = out / f"{name}.csv"
-        return read_csv(p) if p.is_file() else []
 
-    hyb, pk, bk = rows("hybridization"), rows("peaker"), rows("backup")
-    ps, te, tp = rows("power-sensitivity"), rows("tms-effect"), rows("tms-points")
+def _f(x: float, dec: int = 1) -> str:
+    return "n/a" if x is None or not math.isfinite(x) else f"{x:,.{dec}f}"
+
+
+def _pct(a: float, b: float) -> str:
+    return f"{100 * (a - b) / b:+.1f} %"
+
+
+# ------------------------------------------------------------------------------------------------
+# designs.json: the headline designs with every breakdown the README quotes
+# ------------------------------------------------------------------------------------------------
+def write_designs(out_dir: str | Path, cfg: Config | None = None) -> Path:
+    """Solve the :data:`DETAIL_CONFIGURATIONS` (cold) and write their results plus the breakdowns
+    of :data:`DETAIL_VARS` to ``designs.json``."""
+    from .model import QuadrotorModel
+    base = cfg or Config()
+    models: dict[str, QuadrotorModel] = {}
+    out = {}
+    for key, name, over in DETAIL_CONFIGURATIONS:
+        tag = json.dumps(over, sort_keys=True)
+        if tag not in models:
+            models[tag] = QuadrotorModel(base.with_overrides(over) if over else base)
+        m = models[tag]
+        r = m.run(name, cold=True)
+        d = json.loads(r.to_json())
+        p = m.problem()
+        det = {}
+        for i, (k, var, u) in enumerate(DETAIL_VARS):
+            v = np.atleast_1d(p.get_val(var, units=u))
+            det[k] = float(v[("hover", "climb", "cruise").index(k.rsplit("_", 1)[1])] if k.startswith("rotor_")
+                           else v[0])
+        d["detail"] = det
+        out[key] = d
+    path = Path(out_dir) / "designs.json"
+    path.write_text(json.dumps(out, indent=1, sort_keys=True) + "\n")
+    return path
+
+
+# ------------------------------------------------------------------------------------------------
+# the paper comparison table
+# ------------------------------------------------------------------------------------------------
+def _hardware_paper_all_electric() -> float:
+    return sum(PAPER[k].value for k in ("weight_gearbox", "weight_electrical_all_electric", "weight_tms_all_electric"))
+
+
+#: why our number differs from the paper's by more than 5 %: key -> text built from the outputs
+#: (the README's "Differences explained" says it in full)
+CAUSES: dict[str, Callable[[Outputs, dict], str]] = {
+    "range_peaker_electric": lambda o, ours: (
+        f"its battery is power-sized by our assumed {_g(Config().electrical.battery_specific_power)} kW/kg; at the "
+        f"{_g(_implied_sp())} kW/kg the paper's C = {_g(PAPER['c_rate_peaker_electric'].value)} implies, "
+        f"{_f(_sp_row(o)['range_peaker_electric_nmi'], 0)} nmi; and its cruise-sized engine runs at full power "
+        f"(PSFC {_g(_node(o, 'peaker-electric', 'cruise', 'psfc'))}) where the all-engine design runs at part power "
+        f"({_g(_node(o, 'all-engine', 'cruise', 'psfc'))})"),
+    "range_backup_electric": lambda o, ours: (
+        f"our backup hardware is {_f(PAPER['weight_backup_full'].value - ours['weight_backup_full'], 0)} lbm lighter; "
+        f"with the paper's {_g(PAPER['weight_backup_full'].value)} lbm it would fly "
+        f"{_f(_range_at_paper_hardware(o, 'backup-electric'), 0)} nmi"),
+    "weight_backup_full": lambda o, ours: (
+        f"our electrical system is {_f(ours.get('weight_electrical_all_electric', math.nan), 0)} lbm (paper "
+        f"{_g(PAPER['weight_electrical_all_electric'].value)}); see the electrical weight below"),
+    "c_rate_peaker_electric": lambda o, ours: (
+        f"power-sized pack: C = specific power / specific energy = {_g(Config().electrical.battery_specific_power)} "
+        f"kW/kg / {_g(Config().electrical.battery_specific_energy / 1000)} kWh/kg (our assumption)"),
+    "c_rate_all_electric": lambda o, ours: (
+        f"one definition for all (largest chemical power / full capacity); per an 80 % usable capacity it "
+        f"would be {_g(ours['c_rate_all_electric'] / 0.8)}"),
+    "c_rate_peaker_engine": lambda o, ours: (
+        f"same definition; per an 80 % usable capacity it would be {_g(ours['c_rate_peaker_engine'] / 0.8)}"),
+    "weight_electrical_all_electric": lambda o, ours: (
+        f"cables {_f(o.design('all-electric')['detail']['cable_mass_lbm'], 0)} lbm at our assumed "
+        f"{_g(Config().electrical.cable_current_density)} A/mm^2; term by term below"),
+    "range_all_electric_power_1p1": lambda o, ours: "range scales about as 1 / power plus the hardware-weight change",
+    "range_all_electric_power_0p9": lambda o, ours: "range scales about as 1 / power plus the hardware-weight change",
+    "weight_all_electric_power_1p1": lambda o, ours: (
+        "ours scale with power; the paper's Fig. 13 values are offset from its own Fig. 10 weights (nominal "
+        f"all-electric {_g(_hardware_paper_all_electric())} lbm)"),
+    "weight_all_electric_power_0p9": lambda o, ours: (
+        f"the paper's -10 % value ({_g(PAPER['weight_all_electric_power_0p9'].value)}) exceeds its nominal "
+        f"all-electric hardware ({_g(_hardware_paper_all_electric())})"),
+    "weight_all_engine_power_0p9": lambda o, ours: (
+        f"the paper's -10 % value ({_g(PAPER['weight_all_engine_power_0p9'].value)}) is close to its nominal"
+        " all-engine hardware"),
+    "weight_max_power_1p1": lambda o, ours: "the paper's maximum implies a hump at intermediate h; ours are near-linear in h",
+    "weight_min_power_0p9": lambda o, ours: "as above, at -10 % power",
+    "tms_cruise_coolant_temperature": lambda o, ours: (
+        "the cruise coolant follows the design pump-inlet temperature, an input the paper does not state"),
+}
+
+
+#: paper figures our constants are calibrated to: agreement there is by construction, not a check
+CALIBRATION_TARGETS = {
+    "weight_gearbox": "calibration target (gearbox weight coefficient), not a check",
+    "weight_engine_all_engine": "calibration target (engine weight per air flow), not a check",
+    "psfc_all_engine": "calibration target (engine constants, see below), not a check",
+    "psfc_peaker": "calibration target (engine constants, see below), not a check",
+}
+
+
+def _implied_sp() -> float:
+    from .assumptions import paper_implied_specific_power
+    return paper_implied_specific_power()
+
+
+def _sp_row(o: Outputs) -> dict:
+    rows = o.rows("assumption-battery-power")
+    r = next((r for r in rows if str(r["paper_implied"]) == "True"), None)
+    if r is None:
+        raise KeyError("assumption-battery-power.csv: run `quadrotor-eap study assumptions`")
+    return r
+
+
+def _node(o: Outputs, key: str, node: str, col: str) -> float:
+    return float(o.design(key)["nodes"][node][col])
+
+
+def _storage_mass_per_nmi(d: dict, cfg: Config | None = None) -> float:
+    """Fuel + battery mass (lbm) one more nmi of range costs: two flights' cruise at the cruise node."""
+    cfg = cfg or Config()
+    n = d["nodes"]["cruise"]
+    v_ground = cfg.value("power.cruise_speed", "kn") - cfg.value("mission.headwind", "kn")
+    e_lbm = cfg.value("electrical.battery_specific_energy", "kW*h/lbm") * cfg.mission.battery_usable_fraction
+    per_h = n["fuel_flow_lbm_h"] + n["battery_power_kW"] / e_lbm
+    return cfg.mission.n_flights * per_h / v_ground
+
+
+def _range_at_paper_hardware(o: Outputs, key: str) -> float:
+    d = o.design(key)
+    dm = PAPER["weight_backup_full"].value - d["weight_hardware_lbm"]
+    return d["range_nmi"] - dm / _storage_mass_per_nmi(d)
+
+
+def _ours(o: Outputs) -> tuple[dict[str, float], dict[str, str]]:
+    hyb, pk, bk = o.rows("hybridization"), o.rows("peaker"), o.rows("backup")
+    ps, te, tp = o.rows("power-sensitivity"), o.rows("tms-effect"), o.rows("tms-points")
     ours: dict[str, float] = {}
+    text: dict[str, str] = {}
 
     def put(key, row, col):
         if row is not None and row.get("converged", False):
             ours[key] = row[col]
 
     h0, h1 = _find(hyb, case_hybridization=0.0), _find(hyb, case_hybridization=1.0)
-    h09 = _find(hyb, case_hybridization=0.9)
     put("range_all_engine", h0, "range_nmi")
     put("range_all_electric", h1, "range_nmi")
     for name in ("peaker-electric", "peaker-engine"):
@@ -87,9 +266,16 @@ def comparison_rows(out_dir: str | Path) -> list[dict]:
     put("weight_electrical_all_electric", h1, "weight_electrical_lbm")
     put("weight_tms_all_electric", h1, "weight_tms_lbm")
     put("psfc_all_engine", h0, "psfc_design_lbm_per_hp_hr")
-    p_e = _find(pk, configuration="peaker-electric")
-    put("psfc_peaker", p_e, "psfc_design_lbm_per_hp_hr")
-    put("psfc_h_above_0p9", h09, "psfc_design_lbm_per_hp_hr")
+    pe, pg = _find(pk, configuration="peaker-electric"), _find(pk, configuration="peaker-engine")
+    put("psfc_peaker", pe, "psfc_design_lbm_per_hp_hr")
+    if pe is not None and pg is not None:      # both peaker designs: the difference is the larger one's
+        a, b = pe["psfc_design_lbm_per_hp_hr"], pg["psfc_design_lbm_per_hp_hr"]
+        ours["psfc_peaker"] = a if abs(a - 0.65) >= abs(b - 0.65) else b
+        text["psfc_peaker"] = f"{_g(a)} / {_g(b)}"
+    hi = [r for r in hyb if isinstance(r.get("case_hybridization"), float) and r["case_hybridization"] > 0.9 - 1e-9
+          and r["case_hybridization"] < 1.0 and r.get("converged")]
+    if hi:     # the bound holds for every design with h above 0.9 that has an engine: the smallest
+        ours["psfc_h_above_0p9"] = min(r["psfc_design_lbm_per_hp_hr"] for r in hi)
     put("range_all_electric_no_tms_weight", _find(te, label="TMS weight neglected"), "range_nmi")
     put("range_all_electric_no_tms", _find(te, label="TMS neglected"), "range_nmi")
     for s, tag in ((1.1, "1p1"), (0.9, "0p9")):
@@ -106,36 +292,46 @@ def comparison_rows(out_dir: str | Path) -> list[dict]:
     cr = _find(tp, point="cruise")
     if cr is not None:
         ours["tms_cruise_coolant_temperature"] = cr["T_pump_in_degF"]
+    return ours, text
+
+
+def comparison_rows(out_dir: str | Path) -> list[dict]:
+    """(key, description, paper, ours, units, rel. difference, cause) for every available number."""
+    o = Outputs(out_dir)
+    ours, text = _ours(o)
     table = []
     for key, pv in PAPER.items():
         v = ours.get(key, math.nan)
         if pv.kind == "bound":
             rel = math.nan
-            ok = v > pv.value if math.isfinite(v) else False
-            diff = "meets" if ok else "misses"
+            diff = "meets" if (math.isfinite(v) and v > pv.value) else "misses"
         elif pv.units == "degF":
             rel = (v - pv.value) / (pv.value + 459.67)   # relative to the absolute temperature
             diff = f"{100 * rel:+.1f}%"
         else:
             rel = (v - pv.value) / pv.value
             diff = f"{100 * rel:+.1f}%"
-        cause = CAUSES.get(key, "") if (math.isfinite(rel) and abs(rel) > 0.05) else ""
-        if math.isfinite(rel) and abs(rel) > 0.05 and not cause:
-            cause = "(no cause recorded: see README)"
+        cause = CALIBRATION_TARGETS.get(key, "")
+        if math.isfinite(rel) and abs(rel) > 0.05:
+            fn = CAUSES.get(key)
+            try:
+                cause = fn(o, ours) if fn else "(no cause recorded: see README)"
+            except KeyError as exc:     # an output the cause needs is missing: say which
+                cause = f"(explanation needs {exc})"
         table.append(dict(key=key, where=pv.where, note=pv.note, paper=pv.value, ours=v, units=pv.units,
-                          diff=diff, rel=rel, cause=cause, kind=pv.kind))
+                          diff=diff, rel=rel, cause=cause, kind=pv.kind, text=text.get(key)))
     return table
 
 
-def _md(table) -> str:
-    lines = ["| quantity | paper | ours | units | difference | cause of a difference > 5% |",
+def _md_comparison(table) -> str:
+    lines = ["| quantity | paper | ours | units | difference | cause of a difference > 5 %, or calibration target |",
              "| --- | ---: | ---: | --- | ---: | --- |"]
     for t in table:
         name = t["key"].replace("_", " ")
         if t["note"]:
             name += f" ({t['note']})"
         paper = ("> " if t["kind"] == "bound" else "") + f"{t['paper']:g}"
-        ours = f"{t['ours']:.3g}" if math.isfinite(t["ours"]) else "n/a"
+        ours = t["text"] or (f"{t['ours']:.3g}" if math.isfinite(t["ours"]) else "n/a")
         lines.append(f"| {name} | {paper} | {ours} | {t['units']} | {t['diff'] if math.isfinite(t['ours']) else ''}"
                      f" | {t['cause']} |")
     return "\n".join(lines)
@@ -144,19 +340,380 @@ def _md(table) -> str:
 def write_comparison(out_dir: str | Path) -> Path:
     """Write ``comparison.md`` (and return its path)."""
     p = Path(out_dir) / "comparison.md"
-    p.write_text(_md(comparison_rows(out_dir)) + "\n")
+    p.write_text(_md_comparison(comparison_rows(out_dir)) + "\n")
     return p
 
 
-def update_readme(readme: str | Path, out_dir: str | Path) -> Path:
-    """Replace the README block between ``<!-- comparison -->`` and ``<!-- /comparison -->``."""
+# ------------------------------------------------------------------------------------------------
+# the generated README blocks
+# ------------------------------------------------------------------------------------------------
+def block_comparison(o: Outputs) -> str:
+    return _md_comparison(comparison_rows(o.dir))
+
+
+def block_backups(o: Outputs) -> str:
+    cfg = Config()
+    t_res = cfg.value("mission.reserve_time", "min")
+    lines = ["| configuration | quantity | paper | ours: full backup (default) | ours: reserve at cruise power |",
+             "| --- | --- | ---: | ---: | ---: |"]
+    for name, label in (("backup-electric", "electrical backup"), ("backup-engine", "engine backup")):
+        d, c = o.design(name), o.design(f"{name} cruise-power")
+        key = name.replace("-", "_")
+        lines.append(f"| {label} | range (nmi) | {_g(PAPER['range_' + key].value)} | {_f(d['range_nmi'])} | "
+                     f"{_f(c['range_nmi'])} |")
+        lines.append(f"| {label} | C-rate (1/h) | {_g(PAPER['c_rate_' + key].value)} | {_f(d['c_rate_max'], 2)} | "
+                     f"{_f(c['c_rate_max'], 2)} |")
+        lines.append(f"| {label} | hardware without fuel/battery (lbm) | {_g(PAPER['weight_backup_full'].value)} | "
+                     f"{_f(d['weight_hardware_lbm'], 0)} | {_f(c['weight_hardware_lbm'], 0)} |")
+        lines.append(f"| {label} | battery / fuel (lbm) | | {_f(d['weight_battery_lbm'], 0)} / "
+                     f"{_f(d['weight_fuel_lbm'], 0)} | {_f(c['weight_battery_lbm'], 0)} / {_f(c['weight_fuel_lbm'], 0)} |")
+        lines.append(f"| {label} | reserve store | | {_reserve_text(d, name)} | {_reserve_text(c, name)} |")
+    be, bg = o.design("backup-electric"), o.design("backup-engine")
+    r_paper_e = _range_at_paper_hardware(o, "backup-electric")
+    r_paper_g = _range_at_paper_hardware(o, "backup-engine")
+    dm = PAPER["weight_backup_full"].value - be["weight_hardware_lbm"]
+    lines += [
+        "",
+        f"Under the paper's definition a backup store holds the {_g(t_res)}-minute reserve at the backup "
+        f"system's rated power, and a backup battery can deliver that power. The electrical backup's battery "
+        f"then holds {_f(be['reserve_battery_energy_kwh'], 1)} kWh for {_f(be['battery_power_required_kw'], 0)} kW "
+        f"(its chain's rated chemical power): C = {_f(be['c_rate_max'], 2)}/h, the paper's "
+        f"{_g(PAPER['c_rate_backup_electric'].value)}. The engine backup carries "
+        f"{_f(bg['reserve_fuel_lbm'], 0)} lbm of fuel ({_g(t_res)} minutes at the rated-power fuel flow "
+        f"{_f(bg['engine_design_fuel_flow_lbm_h'], 0)} lbm/h). The remaining range difference is the hardware: "
+        f"ours is {_f(dm, 0)} lbm lighter than the paper's {_g(PAPER['weight_backup_full'].value)} lbm "
+        f"(lighter cables and breakers: the electrical system is {_f(o.design('all-electric')['weight_electrical_lbm'], 0)} "
+        f"vs {_g(PAPER['weight_electrical_all_electric'].value)} lbm). One nmi of range costs "
+        f"{_f(_storage_mass_per_nmi(be), 2)} lbm of fuel (electrical backup) or "
+        f"{_f(_storage_mass_per_nmi(bg), 2)} lbm of battery (engine backup) over the two flights, so with the "
+        f"paper's hardware weight the ranges would be {_f(r_paper_e)} nmi (paper "
+        f"{_g(PAPER['range_backup_electric'].value)}) and {_f(r_paper_g)} nmi (paper "
+        f"{_g(PAPER['range_backup_engine'].value)}): the paper's numbers lie between ours at our hardware weight and "
+        f"ours at theirs. The reading \"the reserve at cruise power\" (a backup that could not take over in climb) "
+        f"gives the last column; it is the named convention `mission.backup_reserve_basis = \"cruise-power\"`.",
+    ]
+    return "\n".join(lines)
+
+
+def _reserve_text(d: dict, name: str) -> str:
+    if name == "backup-electric":
+        return f"{_f(d['reserve_battery_energy_kwh'], 1)} kWh battery"
+    return f"{_f(d['reserve_fuel_lbm'], 0)} lbm fuel"
+
+
+def block_differences(o: Outputs) -> str:
+    cfg = Config()
+    ours, _ = _ours(o)
+    ae, ag, pe, pg = (o.design(k) for k in ("all-electric", "all-engine", "peaker-electric", "peaker-engine"))
+    hw_paper = _hardware_paper_all_electric()
+    conv = {r["convention"]: r for r in o.rows("conventions")}
+    base = next((r for k, r in conv.items() if k.startswith("baseline")), None)
+    no_tms_power = next((r for k, r in conv.items() if k.startswith("TMS pumps and fans")), None)
+    spr = _sp_row(o)
+    det = ae["detail"]
+    sp_def = cfg.electrical.battery_specific_power
+    tp = {r["point"]: r for r in o.rows("tms-points")}
+    L = []
+    L.append(
+        f"- **All-electric range ({_f(ae['range_nmi'], 2)} vs {_g(PAPER['range_all_electric'].value)} nmi).** "
+        f"Our hardware weighs {_f(ae['weight_hardware_lbm'], 0)} lbm against the paper's {_g(hw_paper)} "
+        f"(gearboxes + electrical + TMS), which leaves {_f(hw_paper - ae['weight_hardware_lbm'], 0)} lbm more "
+        f"battery; the battery's own loss is counted as energy (internal-resistance model, {_g(cfg.electrical.battery_efficiency)}"
+        f" at the design discharge). The TMS pumps and fans cost "
+        f"{_f(no_tms_power['range_all_electric_nmi'] - base['range_all_electric_nmi'], 2) if no_tms_power and base else 'n/a'}"
+        f" nmi. The conventions table below shows how the paper's open conventions move it.")
+    L.append(
+        f"- **Peaker electrical ({_f(pe['range_nmi'], 0)} vs {_g(PAPER['range_peaker_electric'].value)} nmi).** "
+        f"Its battery ({_f(pe['weight_battery_lbm'], 0)} lbm) is sized by power, at our assumed {_g(sp_def)} kW/kg "
+        f"(the paper states none): C = {_f(pe['c_rate_max'], 2)}/h. The paper's C = "
+        f"{_g(PAPER['c_rate_peaker_electric'].value)}/h implies {_g(_implied_sp())} kW/kg, which gives "
+        f"{_f(spr['range_peaker_electric_nmi'], 0)} nmi and C = {_f(spr['c_rate_peaker_electric'], 2)}/h (the "
+        f"assumption table below). The rest is the engine at part power: the all-engine design flies cruise at "
+        f"{_f(100 * _node(o, 'all-engine', 'cruise', 'engine_power_hp') / ag['engine_design_power_hp'], 0)} % power with PSFC "
+        f"{_g(_node(o, 'all-engine', 'cruise', 'psfc'))} (design {_g(ag['psfc_design_lbm_per_hp_hr'])}), while the "
+        f"cruise-sized peaker engine runs near its rating there (PSFC {_g(_node(o, 'peaker-electric', 'cruise', 'psfc'))}); "
+        f"how much of that penalty is physics is the engine part-power question.")
+    L.append(
+        f"- **C-rates.** One definition for every configuration: the largest power the pack must deliver (every "
+        f"node's chemical power; a backup battery, its chain's rated power) over its full capacity. All-electric "
+        f"{_f(ours['c_rate_all_electric'], 2)} vs {_g(PAPER['c_rate_all_electric'].value)} and peaker engine "
+        f"{_f(ours['c_rate_peaker_engine'], 2)} vs {_g(PAPER['c_rate_peaker_engine'].value)}: referred to an 80 % "
+        f"usable capacity they would be {_f(ours['c_rate_all_electric'] / 0.8, 2)} and "
+        f"{_f(ours['c_rate_peaker_engine'] / 0.8, 2)}; the backups ({_f(ours['c_rate_backup_electric'], 2)} vs "
+        f"{_g(PAPER['c_rate_backup_electric'].value)}, {_f(ours['c_rate_backup_engine'], 2)} vs "
+        f"{_g(PAPER['c_rate_backup_engine'].value)}) fit the full capacity. As MODEL_NOTES noted, the paper's "
+        f"C-rates do not all follow one convention.")
+    L.append(
+        f"- **Electrical weight ({_f(ae['weight_electrical_lbm'], 0)} vs {_g(PAPER['weight_electrical_all_electric'].value)}"
+        f" lbm)**, term by term: motors {_f(det['motor_mass_lbm'])}, drivers {_f(det['driver_mass_lbm'])}, cables "
+        f"{_f(det['cable_mass_lbm'])} ({_g(cfg.power.n_rotors)} x {_g(cfg.electrical.cable_length)} m, "
+        f"{_g(cfg.electrical.cable_conductors)} conductors of {_f(det['cable_conductor_area_mm2'], 1)} mm^2 copper at "
+        f"{_g(cfg.electrical.cable_current_density)} A/mm^2, x{_g(cfg.electrical.cable_insulation_factor)} "
+        f"insulation), breakers {_f(det['breaker_mass_lbm'])} lbm. The cable current density is our assumption.")
+    tms = ae["tms"]
+    n_r = cfg.power.n_rotors
+    L.append(
+        f"- **TMS weight ({_f(ae['weight_tms_lbm'], 1)} vs {_g(PAPER['weight_tms_all_electric'].value)} lbm)**, term by "
+        f"term: {_g(n_r)} motor loops x (HX {_f(det['motor_loop_hx_mass_lbm'], 2)} + pump "
+        f"{_f(tms['motor_loop_pump_mass_lbm'], 2)}) = "
+        f"{_f(n_r * (det['motor_loop_hx_mass_lbm'] + tms['motor_loop_pump_mass_lbm']), 1)} lbm and the battery loop "
+        f"HX {_f(det['battery_loop_hx_mass_lbm'], 1)} + pump {_f(tms['battery_loop_pump_mass_lbm'], 1)} = "
+        f"{_f(det['battery_loop_hx_mass_lbm'] + tms['battery_loop_pump_mass_lbm'], 1)} lbm: HX cores "
+        f"(`sWeight * V`) and pumps (Eqs. 2-3), the items the paper's weight models count. Fans, coolant and air "
+        f"ducting are modelled but weigh 0 by default (`tms.fan_specific_weight`, `tms.coolant_inventory_time`, "
+        f"`tms.air_ducting_specific_weight`).")
+    if tp:
+        L.append(
+            f"- **Fig. 9 air flows.** The paper's air flow is lowest at the design point and hover (fan on) and "
+            f"higher in climb and cruise (fan off). Our design point flies at {_g(cfg.value('design.speed', 'kn'))} kt "
+            f"with ram *and* fan pressure, so climb at the same speed without the fan passes less air than the design "
+            f"({_f(tp['climb']['air_flow_lbm_s'], 2)} vs {_f(tp['design']['air_flow_lbm_s'], 2)} lbm/s per motor loop), "
+            f"and cruise less still ({_f(tp['cruise']['air_flow_lbm_s'], 2)}). The paper may have sized the TMS at "
+            f"static conditions. Temperatures follow the paper: the cruise coolant is "
+            f"{_f(tp['cruise']['T_pump_in_degF'], 1)} degF (paper ~{_g(PAPER['tms_cruise_coolant_temperature'].value)}).")
+    ps = o.rows("power-sensitivity")
+    if ps:
+        w = {s: _find(ps, case_hybridization=1.0, case_power_scale=s)["weight_hardware_lbm"] for s in (0.9, 1.0, 1.1)}
+        L.append(
+            f"- **Power-sensitivity weights.** Ours scale with power (all-electric hardware {_f(w[0.9], 0)} / "
+            f"{_f(w[1.0], 0)} / {_f(w[1.1], 0)} lbm at 0.9 / 1.0 / 1.1). The paper's values do not follow from its own "
+            f"Fig. 10: its -10 % all-electric weight ({_g(PAPER['weight_all_electric_power_0p9'].value)} lbm) is above "
+            f"its nominal all-electric hardware ({_g(hw_paper)} lbm).")
+    flagged = [(k, o.design(k)) for k in ("peaker-electric", "peaker-engine", "backup-electric", "backup-engine",
+                                          "all-engine", "all-electric")]
+    flagged = [(k, d) for k, d in flagged if d["status"] != "converged"]
+    if flagged:
+        L.append("- **Paper configurations our checks flag infeasible** (their numbers are still reported, with "
+                 "`status = infeasible` and every violated limit):")
+        for k, d in flagged:
+            L.append(f"  - {k}: {d['reason']}.")
+        L.append("  The paper checked TMS temperatures for the all-electric design only.")
+    return "\n".join(L)
+
+
+def block_calibration(o: Outputs) -> str:
+    from .assumptions import ENGINE_CALIBRATION
+    cfg = Config()
+    det = o.design("all-electric")["detail"]
+    ag = o.design("all-engine")
+    pe = o.design("peaker-electric")
+    eng = o.rows("assumption-engine")
+    lines = ["| constant | value | target | ours at the target | source |", "| --- | --- | --- | --- | --- |",
+             f"| rotor efficiency factors (hover, climb, cruise) | {det['rotor_efficiency_hover']:.3f}, "
+             f"{det['rotor_efficiency_climb']:.3f}, {det['rotor_efficiency_cruise']:.3f} | Table 2 powers "
+             f"({_g(cfg.power.hover_power)}, {_g(cfg.power.climb_power)}, {_g(cfg.power.cruise_power)} hp) at the Table 3 "
+             f"thrusts | met by construction (a `BalanceComp` in `RotorCalibration`; circular) | the paper's one "
+             f"calibration (\"tuned to meet thrust and power levels\" of NDARC); one factor per point type |",
+             f"| `drivetrain.gearbox_weight_coefficient` | {cfg.drivetrain.gearbox_weight_coefficient:g} lbm | "
+             f"{_g(PAPER['weight_gearbox'].value)} lbm of gearboxes at 607 hp (all-engine) | "
+             f"{_f(ag['weight_gearbox_lbm'], 1)} lbm (circular) | paper Sec. IV.B \"around 250 lbm\" (input-like) |",
+             f"| `engine.weight_per_airflow` | {cfg.engine.weight_per_airflow:g} lbm per lbm/s | "
+             f"{_g(PAPER['weight_engine_all_engine'].value)} lbm, all-engine | {_f(ag['weight_engine_lbm'], 1)} lbm "
+             f"(circular) | paper Sec. IV.B \"roughly 350 lbm\" (input-like) |"]
+    for key, target in ENGINE_CALIBRATION.items():
+        sec, name = key.split(".")
+        val = getattr(getattr(cfg, sec), name)
+        u = cfg.units(key)
+        lines.append(f"| `{key}` | {val:g}{' ' + u if u else ''} | {target} | PSFC {_g(ag['psfc_design_lbm_per_hp_hr'])} "
+                     f"/ {_g(pe['psfc_design_lbm_per_hp_hr'])} (paper {_g(PAPER['psfc_all_engine'].value)} / "
+                     f"{_g(PAPER['psfc_peaker'].value)}) | chosen within its stated range so the design PSFC lands on "
+                     f"the paper's two figures |")
+    lines.append("")
+    lines.append("What the engine gives with textbook (uncalibrated) values instead, one at a time and together "
+                 "(`quadrotor-eap study assumptions`):")
+    lines.append("")
+    lines.append("| variant | PSFC at 607 hp | PSFC at 325 hp (peaker electric) | all-engine range (nmi) | value from |")
+    lines.append("| --- | ---: | ---: | ---: | --- |")
+    for r in eng:
+        lines.append(f"| {r['variant']} | {_g(r['psfc_all_engine'])} | {_g(r['psfc_peaker_electric'])} | "
+                     f"{_f(r['range_all_engine_nmi'])} | {r['source'] if isinstance(r['source'], str) else ''} |")
+    return "\n".join(lines)
+
+
+def block_leverage(o: Outputs) -> str:
+    cfg = Config()
+    lines = [f"Battery specific power (not in the paper; default {_g(cfg.electrical.battery_specific_power)} kW/kg) "
+             f"sets the mass of a power-sized pack, the peaker electrical one "
+             f"(`assumption-battery-power.csv`):", "",
+             "| battery specific power (kW/kg) | peaker-electric range (nmi) | C-rate (1/h) | battery (lbm) | note |",
+             "| ---: | ---: | ---: | ---: | --- |"]
+    for r in o.rows("assumption-battery-power"):
+        note = []
+        if str(r["default"]) == "True":
+            note.append("default")
+        if str(r["paper_implied"]) == "True":
+            note.append(f"implied by the paper's C = {_g(PAPER['c_rate_peaker_electric'].value)}/h")
+        if r["status"] != "converged":
+            note.append(r["status"])
+        lines.append(f"| {_g(r['battery_specific_power_kW_kg'])} | {_f(r['range_peaker_electric_nmi'])} | "
+                     f"{_f(r['c_rate_peaker_electric'], 2)} | {_f(r['battery_lbm'], 0)} | {', '.join(note)} |")
+    lhv = o.rows("assumption-fuel-lhv")
+    if lhv:
+        lines += ["", "Fuel heating value (`engine.fuel_lhv`, ASTM D1655 minimum; `assumption-fuel-lhv.csv`):", "",
+                  "| LHV (Btu/lbm) | change | all-engine PSFC | all-engine range (nmi) |", "| ---: | ---: | ---: | ---: |"]
+        for r in lhv:
+            lines.append(f"| {r['fuel_lhv_btu_lbm']:,.0f} | {100 * r['change']:+.0f} % | {_g(r['psfc_all_engine'])} | "
+                         f"{_f(r['range_all_engine_nmi'])} |")
+    return "\n".join(lines)
+
+
+def block_conventions(o: Outputs) -> str:
+    rows = o.rows("conventions")
+    lines = ["| convention | all-engine (nmi) | all-electric (nmi) | electrical backup (nmi) | engine backup (nmi) |",
+             "| --- | ---: | ---: | ---: | ---: |"]
+    for r in rows:
+        lines.append(f"| {r['convention']} | {_f(r['range_all_engine_nmi'])} | {_f(r['range_all_electric_nmi'], 2)} | "
+                     f"{_f(r.get('range_backup_electric_nmi', math.nan))} | {_f(r.get('range_backup_engine_nmi', math.nan), 2)} |")
+    nd = next((r for r in rows if r["convention"] == "no headwind and battery loss only a heat load"), None)
+    if nd is not None:
+        lines += ["", f"Without the headwind and with the battery loss only a heat load the all-electric range is "
+                      f"{_f(nd['range_all_electric_nmi'], 2)} nmi, next to NDARC's "
+                      f"{_g(Config().mission.ndarc_flight_distance)} nmi design range."]
+    return "\n".join(lines)
+
+
+def block_dynamic(o: Outputs) -> str:
+    rows = o.rows("dynamic_summary")
+    cfg = Config()
+    lim = cfg.limits
+    lines = [f"| case | driver exit peak (limit {_g(lim.driver)} degF) | motor exit peak ({_g(lim.motor)}) | "
+             f"battery exit peak ({_g(lim.battery_continuous)} / {_g(lim.battery_short_term)}) | time beyond a limit |",
+             "| --- | ---: | ---: | ---: | --- |"]
+    groups: dict[tuple, dict] = {}
+    for r in rows:
+        groups.setdefault((r["configuration"], r["day"]), {})[r["check"]] = r
+    names = {"hybrid:1": "all-electric", "hybrid:0.5": "h = 0.5"}
+    labels = {"driver_min": f"driver below {_g(cfg.thermal_mass.driver_min_temperature)} degF",
+              "battery_coolant_min": f"battery coolant below its {_g(cfg.thermal_mass.coolant_min_temperature)} degF "
+                                     "freezing point",
+              "motor_coolant_min": "motor coolant below its freezing point"}
+    for (conf, day), ch in groups.items():
+        beyond = [f"{labels.get(k, k)} for {r['time_beyond_s']:.0f} s" for k, r in ch.items()
+                  if str(r["ok"]) != "True"]
+        lines.append(f"| {day}, {names.get(conf, conf)} | {_f(ch['driver']['extreme_degF'])} | "
+                     f"{_f(ch['motor']['extreme_degF'])} | {_f(ch['battery_short_term']['extreme_degF'])} | "
+                     f"{'; '.join(beyond) if beyond else 'none'} |")
+    return "\n".join(lines)
+
+
+def block_envelope(o: Outputs) -> str:
+    s = o.json("envelope_summary")
+    if s is None:
+        raise KeyError("envelope_summary.json: run `quadrotor-eap study envelope`")
+    cls = "; ".join(f"{n} {k}" for k, n in sorted(s["classes"].items(), key=lambda kv: -kv[1]))
+    return (f"`quadrotor-eap study envelope`: {s['n_cases']} cold-started designs over h 0-1, power scale 0.7-1.3, "
+            f"mission-day ISA -40 to +60 degF and 250-600 Wh/kg: {s['n_failed']} solver failures, "
+            f"{s['n_feasible_converged']} of {s['n_feasible_converged']} feasible designs converged "
+            f"({100 * s['feasible_converged_fraction']:.0f} %), {s['n_infeasible']} physically infeasible and flagged "
+            f"with their reason, median {s['median_newton_iterations']:.0f} Newton iterations per case summed over "
+            f"all groups. Outcomes: {cls}.")
+
+
+def block_optimization(o: Outputs) -> str:
+    out = []
+    for prob, what in (("max-range", "range over hybridization and the TMS design choices (exhaust air temperature "
+                                     "rise, fan pressure ratio, pump-inlet coolant temperature of each loop type) "
+                                     "subject to every temperature limit at every mission node"),
+                       ("min-tms-weight", "all-electric, TMS weight plus the battery weight its pump and fan energy "
+                                          "costs, at a range no shorter than with the paper's rules")):
+        d = o.json(f"optimize-{prob}")
+        if d is None:
+            raise KeyError(f"optimize-{prob}.json: run `quadrotor-eap study readme`")
+        ob = d["objective"]
+        bounds = [f"{k} at its {v['at_bound']} bound {v[v['at_bound'] if v['at_bound'] in ('lower', 'upper') else 'after']:g}"
+                  for k, v in d["design_variables"].items() if v.get("at_bound")]
+        active = [f"{c['constraint']}{' in ' + c['node'] if c.get('node') else ''}" for c in d["active_constraints"]
+                  if c["constraint"] not in d["design_variables"]]
+        out.append(f"- **{prob}**: {what}. {ob['name']} {_g(ob['before'], 4)} -> {_g(ob['after'], 4)} {ob['units']} in "
+                   f"{d['iterations']} SLSQP iterations ({'converged' if d['success'] else 'NOT converged'}). Active "
+                   f"constraints: {', '.join(active) or 'none'}; design variables on a bound: "
+                   f"{', '.join(bounds) or 'none'}.")
+    return "\n".join(out)
+
+
+#: how each Newton-solved group starts (its ``guess_nonlinear``): prose, no numbers
+GUESSES = {
+    "EngineDesign": "fuel-air ratio from the burner energy balance; air flow from the last specific power",
+    "EngineOffDesign": "design pressure ratio and temperature-corrected fuel-air ratio, approached from the "
+                       "high-power side",
+    "ElectricalPerformance": "closed-form circuit root", "ElectricalSizing": "closed-form circuit root",
+    "CoolingLoopDesign": "explicit effectiveness-NTU sizing", "CoolingLoopOffDesign": "nozzle flow and the design AU",
+    "EnergyStorageBalance": "the energy-limited linear root",
+    "RotorCalibration": "ideal / target power (the exact root)",
+}
+
+
+def block_solvers(o: Outputs) -> str:
+    """Every Newton solver of the integrated model, read from a set-up Problem (public API)."""
+    import openmdao.api as om
+
+    from .model import QuadrotorModel
+    p = QuadrotorModel().problem()
+    seen: dict[str, tuple] = {}
+    for sys_ in p.model.system_iter(include_self=True, recurse=True, typ=om.Group):
+        nl = sys_.nonlinear_solver
+        if not isinstance(nl, om.NewtonSolver):
+            continue
+        ls = nl.linesearch
+        row = (nl.options["maxiter"], nl.options["atol"], nl.options["rtol"],
+               type(ls).__name__ if ls is not None else "none", type(sys_.linear_solver).__name__)
+        name = type(sys_).__name__ if type(sys_) is not om.Group else f"`{sys_.pathname}` (coupled thermal)"
+        seen.setdefault(name, row + (0,))
+        seen[name] = seen[name][:-1] + (seen[name][-1] + 1,)
+    lines = ["| group | instances | Newton maxiter | atol / rtol | line search | linear solver | initial guess |",
+             "| --- | ---: | ---: | --- | --- | --- | --- |"]
+    for name, (mi, at, rt, ls, lin, n) in seen.items():
+        lines.append(f"| {name} | {n} | {mi} | {at:g} / {rt:g} | {ls} | {lin} | {GUESSES.get(name, '')} |")
+    return "\n".join(lines)
+
+
+#: README blocks: name -> renderer(Outputs) -> markdown
+BLOCKS: dict[str, Callable[[Outputs], str]] = {
+    "comparison": block_comparison, "backups": block_backups, "differences": block_differences,
+    "calibration": block_calibration, "leverage": block_leverage, "conventions": block_conventions,
+    "dynamic": block_dynamic, "envelope": block_envelope, "optimization": block_optimization,
+    "solvers": block_solvers,
+}
+
+
+def render_blocks(out_dir: str | Path, names: list[str] | None = None) -> dict[str, str]:
+    """Markdown of every README block (or of ``names``) from the outputs in ``out_dir``."""
+    o = Outputs(out_dir)
+    return {n: BLOCKS[n](o) for n in (names or BLOCKS)}
+
+
+_BLOCK_RE = re.compile(r"<!-- gen:(?P<name>[a-z_-]+) -->\n.*?<!-- /gen:(?P=name) -->", re.S)
+
+
+def update_readme(readme: str | Path, out_dir: str | Path, check: bool = False) -> list[str]:
+    """Replace every ``<!-- gen:NAME -->`` block of ``readme`` with its rendering; returns the names of
+    the blocks that changed. ``check``: write nothing, raise :class:`StaleReadme` if any would change.
+    A block name the README uses but this module does not know, or a known block the README lacks,
+    is an error."""
     readme = Path(readme)
     text = readme.read_text()
-    start, end = "<!-- comparison -->", "<!-- /comparison -->"
-    if start not in text or end not in text:
-        raise ValueError(f"{readme}: no {start} ... {end} block to replace")
-    table = _md(comparison_rows(out_dir))
-    head, rest = text.split(start, 1)
-    _, tail = rest.split(end, 1)
-    readme.write_text(f"{head}{start}\n{table}\n{end}{tail}")
-    return readme
+    found = [m.group("name") for m in _BLOCK_RE.finditer(text)]
+    unknown = sorted(set(found) - set(BLOCKS))
+    missing = sorted(set(BLOCKS) - set(found))
+    if unknown or missing:
+        raise ValueError(f"{readme}: generated blocks unknown {unknown or 'none'}, missing {missing or 'none'} "
+                         f"(markers <!-- gen:NAME --> ... <!-- /gen:NAME -->)")
+    rendered = render_blocks(out_dir, found)
+    changed = []
+
+    def sub(m):
+        name = m.group("name")
+        new = f"<!-- gen:{name} -->\n{rendered[name]}\n<!-- /gen:{name} -->"
+        if new != m.group(0):
+            changed.append(name)
+        return new
+
+    new_text = _BLOCK_RE.sub(sub, text)
+    if check:
+        if changed:
+            raise StaleReadme(f"{readme}: generated blocks out of date: {', '.join(changed)} (regenerate with "
+                              f"`quadrotor-eap report --out {out_dir} --readme {readme}`)")
+        return changed
+    if changed:
+        readme.write_text(new_text)
+    return changed

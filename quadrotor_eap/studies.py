@@ -35,7 +35,8 @@ __all__ = ["STUDIES", "run_study", "sweep_designs", "Case", "read_csv"]
 
 HYBRIDIZATION_GRID = tuple(round(0.1 * i, 10) for i in range(11))
 POWER_SCALES = (0.9, 1.0, 1.1)
-CASE_INPUTS = ("engine_sizing_fraction", "electrical_sizing_fraction", "battery_share", "power_scale",
+CASE_INPUTS = ("engine_sizing_fraction", "electrical_sizing_fraction", "battery_share",
+               "fuel_reserve_at_rated_power", "battery_reserve_at_rated_power", "power_scale",
                "tms_weight_factor", "tms_power_factor")
 #: CSV columns read from each converged case (the design JSON keys)
 RESULT_COLUMNS = tuple(k for k in RESULT_KEYS if k not in ("converged", "reason"))
@@ -56,6 +57,8 @@ class Case:
         d = {"engine_sizing_fraction": self.arch.engine_sizing_fraction,
              "electrical_sizing_fraction": self.arch.electrical_sizing_fraction,
              "battery_share": np.asarray(self.arch.battery_shares(), dtype=float),
+             "fuel_reserve_at_rated_power": self.arch.fuel_reserve_at_rated_power,
+             "battery_reserve_at_rated_power": self.arch.battery_reserve_at_rated_power,
              "power_scale": float(self.power_scale)}
         d["tms_weight_factor"] = float(self.tms_weight_factor)
         d["tms_power_factor"] = float(self.tms_power_factor)
@@ -341,6 +344,14 @@ def study_conventions(out, cfg, progress=True, resume=False):
     return conventions_study(out, cfg, progress=progress)
 
 
+def study_assumptions(out, cfg, progress=True, resume=False):
+    """Declared assumptions with their leverage: battery specific power, engine calibration, fuel LHV."""
+    from .assumptions import assumptions_study
+    if not parallel.is_root():
+        return None
+    return assumptions_study(out, cfg, progress=progress)
+
+
 def study_all(out, cfg, progress=True, resume=False):
     from . import figures
     t0 = time.perf_counter()
@@ -358,6 +369,29 @@ def study_all(out, cfg, progress=True, resume=False):
     return res
 
 
+def study_readme(out, cfg, progress=True, resume=False):
+    """Every study the README reports on, then ``designs.json`` (see :mod:`quadrotor_eap.report`)."""
+    from .optimize import run_optimization
+    from .report import write_comparison, write_designs
+    t0 = time.perf_counter()
+    study_all(out, cfg, progress, resume)
+    for name in ("conventions", "assumptions", "dynamic", "envelope"):
+        if progress:
+            sys.stderr.write(f"study readme: {name}\n")
+        run_study(name, out, cfg=cfg, progress=progress, resume=resume)
+    if not parallel.is_root():
+        return None
+    for prob in ("max-range", "min-tms-weight"):
+        if progress:
+            sys.stderr.write(f"study readme: optimize {prob}\n")
+        run_optimization(prob, cfg=cfg, json_path=Path(out) / f"optimize-{prob}.json", out_dir=out, verbose=False)
+    write_designs(out, cfg)
+    write_comparison(out)
+    if progress:
+        sys.stderr.write(f"study readme: {time.perf_counter() - t0:.1f} s\n")
+    return None
+
+
 STUDIES: dict[str, tuple[Callable, str]] = {
     "hybridization": (study_hybridization, "h = 0, 0.1, ..., 1 (Figs. 10-12)"),
     "peaker": (study_peaker, "peaker electrical and peaker engine"),
@@ -373,7 +407,11 @@ STUDIES: dict[str, tuple[Callable, str]] = {
                          "battery 300-500 Wh/kg, heat map of range (made for mpiexec)"),
     "dynamic": (study_dynamic, "time-domain thermal mission, hot and cold day, thermal masses (Eq. 8)"),
     "conventions": (study_conventions, "headline ranges under the paper's open conventions"),
+    "assumptions": (study_assumptions, "leverage of our assumptions: battery specific power, engine calibration, "
+                                       "fuel heating value"),
     "all": (study_all, "the paper's studies (hybridization ... tms-effect), all figures, the comparison table"),
+    "readme": (study_readme, "every study the README reports on (all, conventions, assumptions, dynamic, envelope, "
+                             "optimization) and designs.json; then `quadrotor-eap report --readme README.md`"),
 }
 
 

@@ -24,37 +24,50 @@ def _row(rows, **kw):
     raise KeyError(kw)
 
 
-# (paper key, study, selector, column, relative tolerance). 10% unless the README explains more.
+# (paper key, study, selector, column, relative tolerance, reason). 10 % unless the reason (the README's
+# "Differences explained") says why more. "circular" marks a quantity calibrated to that very paper
+# figure: its check tests the calibration machinery, not the physics.
 REGRESSION = [
-    ("range_all_engine", "hybridization", dict(case_hybridization=0.0), "range_nmi", 0.10),
-    ("range_all_electric", "hybridization", dict(case_hybridization=1.0), "range_nmi", 0.10),
-    ("range_peaker_engine", "peaker", dict(configuration="peaker-engine"), "range_nmi", 0.10),
-    ("range_backup_engine", "backup", dict(configuration="backup-engine"), "range_nmi", 0.10),
-    # README: our cruise-sized engine avoids the all-engine part-power PSFC penalty (+12%)
-    ("range_peaker_electric", "peaker", dict(configuration="peaker-electric"), "range_nmi", 0.15),
-    # README: the paper's 83 nmi does not follow from its own weights; ours is about twice it
-    ("range_backup_electric", "backup", dict(configuration="backup-electric"), "range_nmi", 1.05),
-    ("psfc_all_engine", "hybridization", dict(case_hybridization=0.0), "psfc_design_lbm_per_hp_hr", 0.05),
-    ("psfc_peaker", "peaker", dict(configuration="peaker-electric"), "psfc_design_lbm_per_hp_hr", 0.05),
-    ("psfc_peaker", "peaker", dict(configuration="peaker-engine"), "psfc_design_lbm_per_hp_hr", 0.05),
-    ("c_rate_backup_electric", "backup", dict(configuration="backup-electric"), "c_rate_max", 0.10),
-    ("c_rate_backup_engine", "backup", dict(configuration="backup-engine"), "c_rate_max", 0.10),
-    # README: one C-rate definition (full capacity) for every configuration
-    ("c_rate_all_electric", "hybridization", dict(case_hybridization=1.0), "c_rate_max", 0.20),
-    ("c_rate_peaker_engine", "peaker", dict(configuration="peaker-engine"), "c_rate_max", 0.15),
-    # README: power-limited small battery (2 kW/kg assumption)
-    ("c_rate_peaker_electric", "peaker", dict(configuration="peaker-electric"), "c_rate_max", 0.50),
-    ("weight_gearbox", "hybridization", dict(case_hybridization=0.0), "weight_gearbox_lbm", 0.05),
-    ("weight_engine_all_engine", "hybridization", dict(case_hybridization=0.0), "weight_engine_lbm", 0.05),
-    ("weight_electrical_all_electric", "hybridization", dict(case_hybridization=1.0), "weight_electrical_lbm", 0.20),
-    ("weight_tms_all_electric", "hybridization", dict(case_hybridization=1.0), "weight_tms_lbm", 0.25),
-    ("range_all_electric_no_tms_weight", "tms-effect", dict(label="TMS weight neglected"), "range_nmi", 0.10),
-    ("range_all_electric_no_tms", "tms-effect", dict(label="TMS neglected"), "range_nmi", 0.10),
+    ("range_all_engine", "hybridization", dict(case_hybridization=0.0), "range_nmi", 0.10, ""),
+    ("range_all_electric", "hybridization", dict(case_hybridization=1.0), "range_nmi", 0.10, ""),
+    ("range_peaker_engine", "peaker", dict(configuration="peaker-engine"), "range_nmi", 0.10, ""),
+    ("range_backup_engine", "backup", dict(configuration="backup-engine"), "range_nmi", 0.10, ""),
+    ("range_peaker_electric", "peaker", dict(configuration="peaker-electric"), "range_nmi", 0.15,
+     "power-sized battery at our assumed 2 kW/kg (the paper's C = 3.4 implies 1.36 kW/kg: ~277 nmi)"),
+    ("range_backup_electric", "backup", dict(configuration="backup-electric"), "range_nmi", 0.15,
+     "full backup: our backup hardware is ~100 lbm lighter than the paper's 1020 lbm (with theirs ~76 nmi)"),
+    ("psfc_all_engine", "hybridization", dict(case_hybridization=0.0), "psfc_design_lbm_per_hp_hr", 0.05,
+     "circular: the engine constants are calibrated to it"),
+    ("psfc_peaker", "peaker", dict(configuration="peaker-electric"), "psfc_design_lbm_per_hp_hr", 0.05,
+     "circular: the engine constants are calibrated to it"),
+    ("psfc_peaker", "peaker", dict(configuration="peaker-engine"), "psfc_design_lbm_per_hp_hr", 0.05,
+     "circular: the engine constants are calibrated to it"),
+    ("c_rate_backup_electric", "backup", dict(configuration="backup-electric"), "c_rate_max", 0.05,
+     "20 minutes at the chain's rated power is C = 3 by definition (less the flights' pump/fan draw)"),
+    ("c_rate_backup_engine", "backup", dict(configuration="backup-engine"), "c_rate_max", 0.05, ""),
+    ("c_rate_all_electric", "hybridization", dict(case_hybridization=1.0), "c_rate_max", 0.20,
+     "one C-rate definition (full capacity) for every configuration; 80 % usable would give ~1.85"),
+    ("c_rate_peaker_engine", "peaker", dict(configuration="peaker-engine"), "c_rate_max", 0.15,
+     "same definition as all-electric"),
+    ("c_rate_peaker_electric", "peaker", dict(configuration="peaker-electric"), "c_rate_max", 0.50,
+     "power-limited battery at our assumed 2 kW/kg: C = 5/h (see the assumption table)"),
+    ("weight_gearbox", "hybridization", dict(case_hybridization=0.0), "weight_gearbox_lbm", 0.01,
+     "circular: the gearbox weight coefficient is calibrated to it"),
+    ("weight_engine_all_engine", "hybridization", dict(case_hybridization=0.0), "weight_engine_lbm", 0.01,
+     "circular: the engine weight per air flow is calibrated to it"),
+    ("weight_electrical_all_electric", "hybridization", dict(case_hybridization=1.0), "weight_electrical_lbm", 0.20,
+     "lighter cables at our assumed 4 A/mm^2"),
+    ("weight_tms_all_electric", "hybridization", dict(case_hybridization=1.0), "weight_tms_lbm", 0.10, ""),
+    ("weight_backup_full", "backup", dict(configuration="backup-electric"), "weight_hardware_lbm", 0.15,
+     "lighter electrical system (cables)"),
+    ("range_all_electric_no_tms_weight", "tms-effect", dict(label="TMS weight neglected"), "range_nmi", 0.10, ""),
+    ("range_all_electric_no_tms", "tms-effect", dict(label="TMS neglected"), "range_nmi", 0.10, ""),
 ]
 
 
-@pytest.mark.parametrize("key, study, sel, col, tol", REGRESSION, ids=[f"{r[0]}-{r[3]}" for r in REGRESSION])
-def test_regression_against_the_paper(study_dir, key, study, sel, col, tol):
+@pytest.mark.parametrize("key, study, sel, col, tol, why", REGRESSION,
+                         ids=[f"{r[0]}-{r[3]}{'-circular' if r[5].startswith('circular') else ''}" for r in REGRESSION])
+def test_regression_against_the_paper(study_dir, key, study, sel, col, tol, why):
     rows = read_csv(study_dir / f"{study}.csv")
     r = _row(rows, **sel)
     assert r["converged"], r["reason"]

@@ -1,0 +1,123 @@
+"""Declared assumptions and their leverage (issue 14): what moves a headline result that is ours,
+not the paper's.
+
+Three tables, each a CSV in the output folder (``quadrotor-eap study assumptions --out DIR``):
+
+* ``assumption-battery-power.csv``: battery specific power (not in the paper; default 2 kW/kg) from 1
+  to 3 kW/kg and at the value the paper's own peaker-electric C-rate implies (a power-sized pack has
+  C = specific power / specific energy, so C = 3.4/h at 400 Wh/kg means 1.36 kW/kg): the
+  peaker-electric range, C-rate and battery mass.
+* ``assumption-engine.csv``: the engine constants that together place the design PSFC on the paper's
+  0.62 (607 hp) and 0.65 (325 hp), a calibration to two paper figures; each replaced by a textbook
+  value alone and all together: the all-engine and peaker-electric design PSFC and the all-engine
+  range.
+* ``assumption-fuel-lhv.csv``: the fuel heating value +-2 %: PSFC and the all-engine range.
+"""
+from __future__ import annotations
+
+import csv
+import sys
+from pathlib import Path
+
+from .config import Config
+from .model import QuadrotorModel
+from .paper import PAPER
+
+__all__ = ["BATTERY_SPECIFIC_POWERS", "ENGINE_CALIBRATION", "ENGINE_TEXTBOOK", "paper_implied_specific_power",
+           "assumptions_study"]
+
+#: battery specific powers of the sweep, kW/kg (the default 2.0 among them)
+BATTERY_SPECIFIC_POWERS = (1.0, 1.25, 1.5, 1.75, 2.0, 2.5, 3.0)
+
+_PSFC = (f"design PSFC {PAPER['psfc_all_engine'].value:g} at 607 hp and {PAPER['psfc_peaker'].value:g} at 325 hp "
+         "(paper Sec. IV.B)")
+#: the engine's calibration: config key -> target it serves (README "Calibrated constants")
+ENGINE_CALIBRATION = {
+    "engine.compressor_efficiency": _PSFC,
+    "engine.turbine_efficiency": _PSFC,
+    "engine.size_effect_reference_flow": "the PSFC rise from 607 hp to 325 hp, " + _PSFC,
+    "engine.size_effect_exponent": "the PSFC rise from 607 hp to 325 hp, " + _PSFC,
+    "engine.exhaust_pressure_ratio": _PSFC,
+    "engine.fuel_lhv": _PSFC + "; PSFC ~ 1 / LHV",
+}
+
+#: textbook values (uncalibrated): (label, config overrides, where the value comes from)
+ENGINE_TEXTBOOK = (
+    ("compressor efficiency 0.80", {"engine.compressor_efficiency": 0.80},
+     "single-stage radial compressor, mid-range of 0.76-0.82"),
+    ("turbine efficiency 0.88", {"engine.turbine_efficiency": 0.88}, "small uncooled turbine, 0.84-0.90"),
+    ("no size effects", {"engine.size_effects": False}, "fixed component efficiencies"),
+    ("exhaust pressure ratio 1.02", {"engine.exhaust_pressure_ratio": 1.02}, "low end of 1.02-1.06"),
+    ("fuel LHV 18,580 Btu/lbm", {"engine.fuel_lhv": 18580.0}, "typical Jet-A, 43.2 MJ/kg"),
+)
+
+#: fuel heating value variations (relative)
+LHV_STEPS = (-0.02, 0.0, 0.02)
+
+
+def paper_implied_specific_power(cfg: Config | None = None) -> float:
+    """Specific power (kW/kg) at which a power-sized pack has the paper's peaker-electric C-rate:
+    C = specific power / specific energy."""
+    cfg = cfg or Config()
+    return PAPER["c_rate_peaker_electric"].value * cfg.value("electrical.battery_specific_energy", "kW*h/kg")
+
+
+def _write(rows: list[dict], path: Path) -> None:
+    with path.open("w", newline="") as fh:
+        w = csv.DictWriter(fh, fieldnames=list(rows[0]))
+        w.writeheader()
+        w.writerows(rows)
+
+
+def _design(m: QuadrotorModel, name: str) -> dict:
+    r = m.run(name, cold=True)
+    return {"range_nmi": r.range_nmi, "psfc": r.psfc_design_lbm_per_hp_hr, "c_rate": r.c_rate_max,
+            "battery_lbm": r.weight_battery_lbm, "status": r.status, "reason": r.reason}
+
+
+def assumptions_study(out_dir: str | Path, cfg: Config | None = None, progress: bool = True) -> dict:
+    """Write the three leverage tables (see the module docstring); returns their rows."""
+    base = cfg or Config()
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+
+    def say(msg):
+        if progress:
+            sys.stderr.write(f"  assumptions: {msg}\n")
+
+    sp_star = paper_implied_specific_power(base)
+    battery = []
+    for sp in sorted(set(BATTERY_SPECIFIC_POWERS) | {round(sp_star, 6)}):
+        d = _design(QuadrotorModel(base.with_overrides({"electrical.battery_specific_power": sp})),
+                    "peaker-electric")
+        battery.append({"battery_specific_power_kW_kg": sp, "paper_implied": abs(sp - sp_star) < 1e-9,
+                        "default": abs(sp - base.electrical.battery_specific_power) < 1e-12,
+                        "range_peaker_electric_nmi": d["range_nmi"], "c_rate_peaker_electric": d["c_rate"],
+                        "battery_lbm": d["battery_lbm"], "status": d["status"], "reason": d["reason"]})
+        say(f"battery {sp:.3g} kW/kg: peaker-electric {d['range_nmi']:.1f} nmi, C {d['c_rate']:.2f}/h")
+    _write(battery, out / "assumption-battery-power.csv")
+
+    variants = [("calibrated (default)", {}, "")] + list(ENGINE_TEXTBOOK)
+    variants.append(("all textbook values together",
+                     {k: v for _, o, _ in ENGINE_TEXTBOOK for k, v in o.items()}, "the rows above at once"))
+    engine = []
+    for label, over, src in variants:
+        m = QuadrotorModel(base.with_overrides(over) if over else base)
+        ae, pe = _design(m, "all-engine"), _design(m, "peaker-electric")
+        engine.append({"variant": label, "source": src, "psfc_all_engine": ae["psfc"],
+                       "psfc_peaker_electric": pe["psfc"], "range_all_engine_nmi": ae["range_nmi"],
+                       "range_peaker_electric_nmi": pe["range_nmi"]})
+        say(f"engine {label}: PSFC {ae['psfc']:.3f} / {pe['psfc']:.3f}")
+    _write(engine, out / "assumption-engine.csv")
+
+    lhv0 = base.engine.fuel_lhv
+    lhv = []
+    for step in LHV_STEPS:
+        v = lhv0 * (1.0 + step)
+        m = QuadrotorModel(base.with_overrides({"engine.fuel_lhv": v}))
+        ae = _design(m, "all-engine")
+        lhv.append({"fuel_lhv_btu_lbm": v, "change": step, "psfc_all_engine": ae["psfc"],
+                    "range_all_engine_nmi": ae["range_nmi"]})
+        say(f"LHV {v:.0f} Btu/lbm: PSFC {ae['psfc']:.3f}, all-engine {ae['range_nmi']:.1f} nmi")
+    _write(lhv, out / "assumption-fuel-lhv.csv")
+    return {"battery": battery, "engine": engine, "lhv": lhv}
