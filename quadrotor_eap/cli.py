@@ -135,7 +135,9 @@ def _number(lo: float | None = None, hi: float | None = None, what: str = "a num
 
 
 def build_parser() -> argparse.ArgumentParser:
+    from . import __version__
     p = _Parser(prog="quadrotor-eap", description=__doc__.split("\n\n")[0])
+    p.add_argument("--version", action="version", version=f"quadrotor-eap {__version__}")
     sub = p.add_subparsers(dest="command", required=True, parser_class=_Parser)
 
     d = sub.add_parser("design", help="size and fly one configuration")
