@@ -6,9 +6,11 @@ fan pressure ratio and design pump-inlet temperature of each loop) and battery s
 
 Analytic (OpenMDAO linear solve through every sub-group's Newton Jacobian) against central finite
 differences (relative step 1e-5: the sub-solvers converge to ~1e-12, so the FD truncation and
-noise errors are both ~1e-8 relative), and against complex step through the whole model
-(``test_totals_complex_step``: agreement ~1e-13; the TMS loops' computed guesses stand aside under
-complex step so the sub-solvers converge the imaginary parts too).
+noise errors are both ~1e-8 relative; worst pair measured 1.3e-7 of the pair's largest entry,
+asserted < 1e-6, the README's figure), and against complex step through the whole model
+(``test_totals_complex_step``: worst pair measured 3.9e-14, asserted < 1e-13, the README's
+"~1e-13"; the TMS loops' computed guesses stand aside under complex step so the sub-solvers
+converge the imaginary parts too).
 
 Pairs whose derivative is zero by physics are checked as such: the TMS design is linear in the heat
 load, so the off-design temperatures and margins do not depend on h or the power scale (the loops
@@ -29,7 +31,7 @@ DVS = ["h", "power_scale", "exhaust_delta_t_motor", "exhaust_delta_t_battery", "
        "fan_pressure_ratio_battery", "T_pump_in_motor_design", "T_pump_in_battery_design",
        "battery_specific_energy"]
 RESPONSES = ["range.range", "hardware_mass", "tms_counted.mass", "tms_cost.total"] + [f"margins.{m}" for m in MARGINS]
-RTOL = 1e-5
+RTOL = 1e-6         # README: "checked against central differences to < 1e-6"
 ZERO = 1e-5          # below this |J_fd| a pair is a physical zero (FD noise ~1e-7)
 
 
@@ -45,7 +47,7 @@ def _problem(h, with_h=True):
 
 
 def check(p):
-    """check_totals (central FD) and per-pair assertion; returns {(of, wrt): relative error}."""
+    """check_totals (central FD) and per-pair assertion; returns ({(of, wrt): relative error}, data)."""
     p.run_model()
     data = p.check_totals(method="fd", form="central", step=1e-5, step_calc="rel_avg", out_stream=None)
     worst = {}
@@ -61,7 +63,27 @@ def check(p):
         # converged sub-solvers is ~1e-8 there; complex step checks them tightly (test below)
         assert_check_totals({key: d}, atol=1e-7, rtol=RTOL)
         worst[key] = float(np.abs(J - Jfd).max() / max(scale, 1e-2))
-    return worst
+    return worst, data
+
+
+#: |d of / d wrt| floors of the sensitivities the sizing decisions rest on, valid at h = 0.05, 0.5
+#: and 0.95 (measured there: range/h -931, -122, -40 nmi; TMS mass/exhaust rise 0.010, 0.10,
+#: 0.20 lbm/degR; driver margin/fan PR 612 degR; battery margin/battery-loop pump inlet 0.043;
+#: range/battery specific energy 0.14-0.18 nmi/(W*h/kg); range/motor fan PR -1.0 to -4.4 nmi;
+#: range/motor exhaust rise -6.9e-4 to -3.0e-3 nmi/degR; range/motor pump inlet 6.0e-4 to 1.2e-3
+#: nmi/degR; TMS mass/pump inlet -0.0056 to -0.034 (motor), -0.0093 to -0.037 (battery) lbm/degR)
+FLOORS = {
+    ("range.range", "h"): 10.0,                                          # nmi per unit h
+    ("range.range", "battery_specific_energy"): 0.05,                    # nmi / (W*h/kg)
+    ("tms_counted.mass", "exhaust_delta_t_motor"): 5e-3,                 # lbm / degR
+    ("tms_counted.mass", "T_pump_in_motor_design"): 2e-3,                # lbm / degR
+    ("tms_counted.mass", "T_pump_in_battery_design"): 5e-3,              # lbm / degR
+    ("margins.margin_driver", "fan_pressure_ratio_motor"): 100.0,        # degR per unit PR
+    ("margins.margin_battery", "T_pump_in_battery_design"): 1e-2,        # degR / degR
+    ("range.range", "fan_pressure_ratio_motor"): 0.5,                    # nmi per unit PR
+    ("range.range", "exhaust_delta_t_motor"): 3e-4,                      # nmi / degR
+    ("range.range", "T_pump_in_motor_design"): 3e-4,                     # nmi / degR
+}
 
 
 @pytest.fixture(scope="module")
@@ -72,21 +94,23 @@ def prob():
 @pytest.mark.parametrize("h", [0.05, 0.5, 0.95])
 def test_totals_vs_central_fd(prob, h):
     prob.set_val("h", h)
-    worst = check(prob)
+    worst, data = check(prob)
     assert max(worst.values()) < RTOL
-    # the sizing sensitivities that matter are non-zero (the check is not vacuous)
-    for key in [("range.range", "h"), ("tms_counted.mass", "exhaust_delta_t_motor"),
-                ("margins.margin_driver", "fan_pressure_ratio_motor"),
-                ("margins.margin_battery", "T_pump_in_battery_design"),
-                ("range.range", "battery_specific_energy")]:
-        assert key in worst
+    # the sizing sensitivities that matter are non-zero (the check is not vacuous): analytic and FD
+    # both above a stated floor (largest entry over the mission nodes), in the variables' own units
+    for key, floor in FLOORS.items():
+        J, Jfd = data[key]["J_fwd"], data[key]["J_fd"]
+        assert np.abs(J).max() > floor and np.abs(Jfd).max() > floor, (h, key, J, Jfd, floor)
 
 
 def test_totals_all_electric_h1():
     p = _problem(1.0, with_h=False)
-    worst = check(p)
+    worst, data = check(p)
     assert max(worst.values()) < RTOL
     assert p.get_val("engine_design_power")[0] == pytest.approx(0.0, abs=1e-12)
+    for key, floor in FLOORS.items():      # not vacuous at h = 1 either (h itself is not a variable)
+        if key[1] != "h":
+            assert np.abs(data[key]["J_fwd"]).max() > floor and np.abs(data[key]["J_fd"]).max() > floor, key
 
 
 def test_totals_complex_step():
@@ -106,7 +130,12 @@ def test_totals_complex_step():
         J, Jcs = d["J_fwd"], d["J_fd"]
         scale = float(np.abs(Jcs).max())
         if scale < 1e-9:       # a physical zero (margins do not depend on h: the TMS is linear in the load)
-            assert np.abs(J).max() < 1e-9, key
+            assert np.abs(J).max() < 1e-12, key                    # measured <= 2e-13
         else:
-            assert float(np.abs(J - Jcs).max()) / scale < 1e-9, key
-    assert ("range.range", "h") in data
+            err = float(np.abs(J - Jcs).max()) / scale
+            assert err < 1e-13, (key, err)                          # README "~1e-13"; measured <= 3.9e-14
+    # not vacuous: the complex-step sensitivities are real numbers of the expected size
+    for key, floor in FLOORS.items():
+        if key in data:
+            assert np.abs(data[key]["J_fd"]).max() > floor, (key, data[key]["J_fd"], floor)
+    assert sum(key in data for key in FLOORS) == 8
