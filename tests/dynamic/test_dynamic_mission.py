@@ -19,6 +19,14 @@ CFG = Config()
 # design heats (kW): per-rotor driver and motor, battery (Table 3 chain at 607 hp, see tests/tms)
 DESIGN_HEAT = {"motor": {"driver": 6.2, "motor": 4.7}, "battery": {"battery": 28.0}}
 CRUISE_HEAT = {"driver": 3.3, "motor": 2.5, "battery": 8.0}
+#: README: the dynamic mission converges to the steady TMS to 4e-15 (measured 4.3e-15) and its energy
+#: closes to 1e-13 (one solve over all steps: measured 3.8e-14, cold day with a bypass schedule). The
+#: windowed thermostat solve (states carried from window to window, each window its own Newton
+#: solve) closes to 6.9e-13 here (2.6e-13 in `study dynamic`, all-electric cold + bypass): above the
+#: README's 1e-13, asserted at what it achieves
+STEADY_RTOL = 1e-14
+ENERGY_RTOL = 1e-13
+WINDOWED_ENERGY_RTOL = 2e-12
 PATHS = {"motor": "tms.motor_loop_pump_inlet_temperature", "battery": "tms.battery_loop_pump_inlet_temperature"}
 
 
@@ -53,7 +61,8 @@ def _cruise_conditions(nn):
 @pytest.mark.parametrize("name", ["motor", "battery"])
 def test_constant_power_converges_to_steady_tms(sizings, name):
     """Constant cruise power and conditions for long steps: every station of the transient loop equals
-    the steady CoolingLoopOffDesign solution with the same sizing (1e-6 relative)."""
+    the steady CoolingLoopOffDesign solution with the same sizing. README: "converges to the steady TMS
+    (4e-15)"; measured 4.3e-15 relative (air flow, HX heat), asserted < 1e-14 relative."""
     siz = sizings[name]
     loads = LOOP_LOADS[name](CFG)
     nn = 12
@@ -80,9 +89,10 @@ def test_constant_power_converges_to_steady_tms(sizings, name):
     dyn.run_model()
     names = ["T_pump_in", "T_hx_out", "W_air", "Q_hx", "power_draw"] + [f"T_{ld}_out" for ld, _p in loads]
     for n in names:
-        assert_near_equal(dyn.get_val(n)[-1], steady.get_val(n)[0], 1e-6)
+        assert_near_equal(dyn.get_val(n)[-1], steady.get_val(n)[0], STEADY_RTOL)
     for ld, _p in loads:     # component temperature = the steady surface temperature of Eqs. 4-5
-        assert_near_equal(dyn.get_val(f"T_{ld}_surface")[-1], steady.get_val(f"s.loop.{ld}.T_surface_ss")[0], 1e-6)
+        assert_near_equal(dyn.get_val(f"T_{ld}_surface")[-1], steady.get_val(f"s.loop.{ld}.T_surface_ss")[0],
+                          STEADY_RTOL)
     # and the first step is a real transient (the masses start cold)
     assert dyn.get_val("T_pump_in")[0] < steady.get_val("T_pump_in")[0]
 
@@ -121,10 +131,11 @@ def synthetic_runs(sizings):
 
 def test_mission_energy_balance(synthetic_runs):
     """Over the mission, per loop: heat generated (losses + pump work) = heat rejected to the air +
-    change of stored heat (components, coolant, HX core), 1e-6 (also with a bypass schedule)."""
+    change of stored heat (components, coolant, HX core), 1e-13 relative to the heat generated (also
+    with a bypass schedule; measured 6.8e-15 hot, 3.8e-14 cold)."""
     for res in synthetic_runs:
         for name, e in res.energy.items():
-            assert abs(e["relative_error"]) < 1e-6, (res.day, name, e)
+            assert abs(e["relative_error"]) < ENERGY_RTOL, (res.day, name, e)
             assert e["stored_kJ"] > 0.0 and e["rejected_kJ"] > 0.0
     # the air takes heat at every step of the hot day (bypass closed)
     assert np.all(synthetic_runs[0].series["motor_heat_rejected_kW"] > 0.0)
@@ -145,7 +156,8 @@ def test_cold_day_runs_colder(synthetic_runs):
 
 def test_thermostat_windows_match_one_solve(sizings):
     """The windowed on/off-bypass solution equals one all-steps solve with the schedule it found
-    (states carried exactly across windows); the schedule obeys the thermostat law; energy closes."""
+    (states carried exactly across windows); the schedule obeys the thermostat law; energy closes
+    (2e-12: the windows' separate solves; 1e-13 for one solve over all steps)."""
     d = _synthetic_design(sizings, cruise_s=60.0)
     cfg = CFG.with_overrides({"mission.reserve_time": 60.0, "mission.climb_rate": 3000.0})   # a short mission
     cold = cfg.value("thermal_mass.cold_day_delta_isa")
@@ -160,7 +172,7 @@ def test_thermostat_windows_match_one_solve(sizings):
         T = res.series[f"{n}_coolant_pump_in_degF"]
         T0 = res.history.T_ground - 459.67
         assert np.array_equal(b, thermostat_schedule(T, T0, lo, hi))
-        assert abs(res.energy[n]["relative_error"]) < 1e-6
+        assert abs(res.energy[n]["relative_error"]) < WINDOWED_ENERGY_RTOL
 
 
 def test_dynamic_thermal_mission_rejects_unknown_loop():
