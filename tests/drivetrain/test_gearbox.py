@@ -66,5 +66,9 @@ def _drivetrain_mass(h):
 def test_drivetrain_weight_paper():
     """Paper Sec. IV.B: gearboxes ~250 lbm, changing little across configurations."""
     masses = [_drivetrain_mass(h) for h in (0.0, 0.25, 0.5, 0.75, 1.0)]
-    assert masses[0] == pytest.approx(250.0, rel=1e-3)       # calibration point, stated in the config
+    # circular: calibration target, checks the calibration machinery only:
+    # drivetrain.gearbox_weight_coefficient (125.07 lbm) is set so that the 607 hp all-engine design
+    # has 250 lbm of gearboxes (README, calibrated constants)
+    assert masses[0] == pytest.approx(250.0, rel=1e-3)
+    # not circular: the weight changes little with hybridization (the paper's "in every design")
     assert max(masses) / min(masses) - 1.0 < 0.05             # nearly constant with hybridization

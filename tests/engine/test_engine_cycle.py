@@ -92,15 +92,20 @@ def test_energy_balance_design():
 
 
 def test_paper_psfc_anchors_size_effects_on():
-    """Paper Sec. IV.B: PSFC 0.62 (607 hp all-engine), 0.65 (cruise-sized ~325 hp), > 0.8 below ~60 hp."""
+    """Paper Sec. IV.B: PSFC 0.62 (607 hp all-engine), 0.65 (cruise-sized ~325 hp), > 0.8 below ~60 hp.
+
+    The 0.62 and 0.65 assertions are circular: calibration target, checks the calibration machinery only: the design-point efficiencies,
+    the size-effect reference flow and exponent, the exhaust pressure ratio and the heating value are
+    chosen so that the design PSFC lands on these two paper figures (MODEL_NOTES sec. 6). The > 0.8
+    at 60 hp and the ordering are predictions."""
     p = design_problem()
     out = {}
     for P in (607.0, 325.4, 60.0):
         p.set_val("shaft_power", P, units="hp")
         p.run_model()
         out[P] = p.get_val("psfc", units="lbm/h/hp")[0]
-    assert out[607.0] == pytest.approx(0.62, rel=0.05)
-    assert out[325.4] == pytest.approx(0.65, rel=0.05)
+    assert out[607.0] == pytest.approx(0.62, rel=0.05)      # circular: calibration target
+    assert out[325.4] == pytest.approx(0.65, rel=0.05)      # circular: calibration target
     assert out[60.0] > 0.8
     assert out[607.0] < out[325.4] < out[60.0]
 
@@ -108,7 +113,10 @@ def test_paper_psfc_anchors_size_effects_on():
 def test_engine_weight_and_zero_size():
     p = design_problem()
     p.run_model()
-    assert p.get_val("mass", units="lbm")[0] == pytest.approx(350.0, rel=0.02)   # paper ~350 lbm
+    # circular: calibration target, checks the calibration machinery only:
+    # engine.weight_per_airflow (60 lbm per lbm/s) is set so that the 607 hp engine weighs the
+    # paper's "roughly 350 lbm" (README, calibrated constants)
+    assert p.get_val("mass", units="lbm")[0] == pytest.approx(350.0, rel=0.02)
     p.set_val("shaft_power", 0.0, units="hp")
     p.run_model()
     assert p.get_val("W")[0] == 0.0 and p.get_val("mass")[0] == 0.0 and p.get_val("fuel_flow")[0] == 0.0

@@ -63,12 +63,16 @@ def test_bad_input_raises():
 
 
 def test_calibration_hits_table2_powers():
+    """The Table 2 powers are the calibration's targets (README, calibrated constants): the power
+    assertion is circular; the hand calculation of the factors is the independent check."""
     cfg = Config()
     p = om.Problem(reports=False)
     p.model.add_subsystem("cal", RotorCalibration(config=cfg), promotes=["*"])
     p.setup()
     p.run_model()
     target = np.array([432.0, 607.0, 325.4])
+    # circular: calibration target, checks the calibration machinery only (the BalanceComp solves the
+    # factors so that these powers are the Table 2 targets)
     assert_near_equal(p.get_val("shaft_power", "hp"), target, 1e-10)
     # independent hand calculation of the factors: ideal power / target power
     c = calibration_conditions(cfg)
@@ -97,6 +101,8 @@ def test_calibration_power_scale_independent_and_follows_thrust():
     p.model.add_subsystem("cal", RotorCalibration(config=cfg), promotes=["*"])
     p.setup()
     p.run_model()
+    # circular: calibration target, checks the calibration machinery only (it still closes at
+    # another thrust)
     assert_near_equal(p.get_val("shaft_power", "hp"), [432.0, 607.0, 325.4], 1e-10)
     # more thrust for the same power: a higher hover figure of merit than the baseline's
     base = om.Problem(reports=False)
