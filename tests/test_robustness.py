@@ -46,7 +46,7 @@ def test_result_flags_against_the_problem(model):
     p = model.problem(True)
     margin = p.get_val("engine.sizing_margin", units="degR")
     running = p.get_val("split.engine_power", units="hp") > 0.0
-    assert r.converged and r.residual_norm < 1e-8 and r.newton_iterations > 0
+    assert r.converged and r.residual_norm < 1e-10 and r.newton_iterations > 0   # README: envelope largest 1e-10
     assert r.engine_power_limited == bool(np.any(margin[running] < 0.0))
     assert r.engine_t4_margin_min_degR == pytest.approx(float(np.min(margin[running])))
     assert r.power_limited == (r.engine_power_limited or r.battery_power_limited)
@@ -85,14 +85,17 @@ def test_small_envelope_every_feasible_case_converges(tmp_path):
     assert sm["n_cases"] == len(rows) == 20
     assert sm["n_failed"] == 0, sm["not_converged_or_infeasible"]
     assert sm["feasible_converged_fraction"] == 1.0
-    assert 0 < sm["median_newton_iterations"] < 100
+    assert 0 < sm["median_newton_iterations"] <= 50          # measured 44 (README: median 45 over 144 cases)
     for col in ("converged", "status", "reason", "temperature_limits_ok", "power_limited", "residual_norm",
                 "newton_iterations", "case_node_delta_isa", "case_battery_specific_energy"):
         assert col in rows[0], col
     for r in rows:
         reason = "" if isinstance(r["reason"], float) else r["reason"]
+        # README: "every case converges numerically (0 solver failures, largest residual norm 1e-10)",
+        # the physically infeasible ones included (measured here: largest 5.9e-11)
+        assert r["residual_norm"] < 1e-10, (r["label"], r["residual_norm"])
         if r["status"] == "converged":
-            assert r["converged"] and r["residual_norm"] < 1e-6 and not reason
+            assert r["converged"] and not reason
             assert r["temperature_limits_ok"] == "True" and r["power_limited"] in ("True", "False")
         else:                        # never silently accepted: a status and a reason
             assert r["status"] == "infeasible" and reason

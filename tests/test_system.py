@@ -41,11 +41,11 @@ def test_energy_accounting_closes(results, name):
     pb = np.array([r.nodes[n]["battery_power_kW"] for n in nodes])
     fuel = float(np.sum(ff[prof.segment_nodes] * t) / 3600.0)
     energy_kwh = float(np.sum(pb[prof.segment_nodes] * t) / 3600.0)
-    assert fuel == pytest.approx(r.weight_fuel_lbm, rel=1e-8, abs=1e-9)
+    assert fuel == pytest.approx(r.weight_fuel_lbm, rel=1e-12, abs=1e-9)
     # the battery carries at least the energy drawn; exactly when it is energy-limited
     cap = r.battery_capacity_kwh
     if r.c_rate_max < 4.99:   # below the power limit of 2 kW/kg at 400 Wh/kg (C = 5/h)
-        assert energy_kwh == pytest.approx(cap, rel=1e-8, abs=1e-9)
+        assert energy_kwh == pytest.approx(cap, rel=1e-12, abs=1e-9)
     else:
         assert energy_kwh <= cap * (1 + 1e-12)
 
@@ -83,7 +83,8 @@ def test_a_repeated_solve_keeps_the_converged_state(model):
 
 def test_reference_size_scaling_equals_an_actual_size_electrical_system(model):
     """The chain solved at the reference size and scaled (size_scaling) equals the same chain sized
-    and run at its actual size: battery power, every heat load, the electrical mass."""
+    and run at its actual size: battery power, every heat load, the electrical mass. README: "checks
+    it to 1e-8"; measured 8e-16 relative, asserted 1e-12."""
     import openmdao.api as om
 
     from quadrotor_eap.electrical.system import ElectricalSystem
@@ -99,5 +100,34 @@ def test_reference_size_scaling_equals_an_actual_size_electrical_system(model):
     size = sysp.get_val("electric_share.size_fraction")[0]
     for q in ("battery_chem_power", "battery_heat", "motor_heat", "driver_heat"):
         assert p.get_val(q, units="kW") == pytest.approx(size * sysp.get_val(f"electrical.{q}", units="kW"),
-                                                         rel=1e-8, abs=1e-10), q
-    assert p.get_val("mass", units="lbm")[0] == pytest.approx(r.weight_electrical_lbm, rel=1e-9)
+                                                         rel=1e-12, abs=1e-12), q
+    assert p.get_val("mass", units="lbm")[0] == pytest.approx(r.weight_electrical_lbm, rel=1e-12)
+
+
+def test_backup_electric_range_follows_the_all_engine_fuel_economy(results):
+    """README, "Electrical backup (164 vs 83 nmi)": hardware 917 lbm leaves a 511 lbm reserve battery
+    (C = 2.97) and 1096 lbm of fuel, flown with the all-engine fuel economy. The paper's 83 nmi is not
+    the target (the README explains why it is not recoverable); the README's own figures are, at
+    tolerances that can fail, and the range is recomputed by hand from the all-engine design."""
+    b, e = results["backup-electric"], results["all-engine"]
+    assert b.converged and e.converged
+    assert b.range_nmi == pytest.approx(164.0, abs=0.5)
+    assert b.weight_hardware_lbm == pytest.approx(917.0, abs=0.5)
+    assert b.weight_battery_lbm == pytest.approx(511.0, abs=0.5)
+    assert b.weight_fuel_lbm == pytest.approx(1096.0, abs=0.5)
+    assert b.c_rate_max == pytest.approx(2.97, abs=0.005)
+    # the same engine at the same node powers: the all-engine fuel flow at every node of the flights;
+    # the reserve is flown on the backup battery
+    for n in b.nodes:
+        want = 0.0 if n == "reserve" else e.nodes[n]["fuel_flow_lbm_h"]
+        assert b.nodes[n]["fuel_flow_lbm_h"] == pytest.approx(want, rel=1e-9, abs=1e-9), n
+    # so the range difference is the fuel difference, less the all-engine reserve fuel, burnt in the
+    # cruises (one per flight) at the cruise ground speed:
+    # R_e - R_b = V_ground (F_e - F_b - ff_reserve t_reserve) / (n_flights ff_cruise)
+    prof = build_profile()
+    v_ground = [s.ground_speed_kn for s in prof.segments if s.is_cruise][0]
+    t_reserve_h = sum(s.time_s for s in prof.segments if s.node == "reserve") / 3600.0
+    ff = e.nodes["cruise"]["fuel_flow_lbm_h"]
+    reserve_fuel = e.nodes["reserve"]["fuel_flow_lbm_h"] * t_reserve_h
+    d_range = v_ground * (e.weight_fuel_lbm - b.weight_fuel_lbm - reserve_fuel) / (prof.n_flights * ff)
+    assert b.range_nmi == pytest.approx(e.range_nmi - d_range, rel=1e-8)
