@@ -28,7 +28,7 @@ def test_hybridization_map():
     assert p.get_val("engine_sizing_fraction")[0] == pytest.approx(0.7)
     assert p.get_val("electrical_sizing_fraction")[0] == pytest.approx(0.3)
     np.testing.assert_allclose(p.get_val("battery_share"), 0.3)
-    assert_check_partials(p.check_partials(method="cs", compact_print=True, out_stream=None), atol=1e-12, rtol=1e-6)
+    assert_check_partials(p.check_partials(method="cs", compact_print=True, out_stream=None), atol=1e-12, rtol=1e-8)
 
 
 def test_mission_temperature_margins_hand_calc():
@@ -41,7 +41,7 @@ def test_mission_temperature_margins_hand_calc():
     np.testing.assert_allclose(p.get_val("margin_battery"), lim_b - T)
     np.testing.assert_allclose(p.get_val("margin_driver"), 599.67 - T - 1.0)
     np.testing.assert_allclose(p.get_val("margin_coolant_motor"), 682.67 - T - 20.0)
-    assert_check_partials(p.check_partials(method="cs", compact_print=True, out_stream=None), atol=1e-12, rtol=1e-6)
+    assert_check_partials(p.check_partials(method="cs", compact_print=True, out_stream=None), atol=1e-12, rtol=1e-8)
 
 
 def test_tms_weight_cost_hand_calc():
@@ -57,7 +57,7 @@ def test_tms_weight_cost_hand_calc():
     assert p.get_val("energy", "kW*h")[0] == pytest.approx(E, rel=1e-12)
     assert p.get_val("storage_mass", "lbm")[0] == pytest.approx(m, rel=1e-12)
     assert p.get_val("total", "lbm")[0] == pytest.approx(30.0 + m, rel=1e-12)
-    assert_check_partials(p.check_partials(method="cs", compact_print=True, out_stream=None), atol=1e-12, rtol=1e-6)
+    assert_check_partials(p.check_partials(method="cs", compact_print=True, out_stream=None), atol=1e-12, rtol=1e-8)
 
 
 def test_sizing_model_is_the_system():

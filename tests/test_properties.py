@@ -128,7 +128,7 @@ def test_air_properties_component():
     # unit conversion through OpenMDAO: cp of air at 400 degR (222 K) ~ 1.003 kJ/(kg*K)
     assert p.get_val("cp", units="kJ/(kg*degK)")[0] == pytest.approx(1.003, abs=0.003)
     data = p.check_partials(method="cs", compact_print=True, out_stream=None)
-    assert_check_partials(data, atol=1e-12, rtol=1e-6)
+    assert_check_partials(data, atol=1e-12, rtol=1e-8)
 
 
 def test_air_properties_bad_input():
@@ -194,7 +194,7 @@ def test_coolant_component_partials():
     for name in ref:
         np.testing.assert_allclose(p.get_val(name), ref[name], rtol=1e-14)
     data = p.check_partials(method="cs", compact_print=True, out_stream=None)
-    assert_check_partials(data, atol=1e-14, rtol=1e-6)
+    assert_check_partials(data, atol=1e-14, rtol=1e-8)
 
 
 def test_coolant_out_of_range_warns_once_and_extrapolates_linearly():
@@ -204,7 +204,7 @@ def test_coolant_out_of_range_warns_once_and_extrapolates_linearly():
         p.run_model()
         data = p.check_partials(method="cs", compact_print=True, out_stream=None)
     assert sum("outside the coolant table range" in str(w.message) for w in rec) == 1
-    assert_check_partials(data, atol=1e-14, rtol=1e-6)
+    assert_check_partials(data, atol=1e-14, rtol=1e-8)
     # linear beyond the end: equal slopes at 320 and 340 degF, matching the end slope at 300 degF
     tab = load_table()
     end = tab.evaluate(np.array([759.67]))

@@ -28,7 +28,7 @@ def _gearbox(rated):
 def test_gearbox_partials(rated):
     p = _gearbox(rated)
     p.run_model()
-    assert_check_partials(p.check_partials(method="cs", compact_print=True, out_stream=None), atol=1e-10, rtol=1e-6)
+    assert_check_partials(p.check_partials(method="cs", compact_print=True, out_stream=None), atol=1e-10, rtol=1e-8)
 
 
 def test_gearbox_hand_values_and_power_balance():

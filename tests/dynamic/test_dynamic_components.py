@@ -28,7 +28,7 @@ def test_backward_euler_partials():
               Ta_init=531.0, Tb_init=612.0, Ta=RNG.uniform(500, 600, NN), Tb=RNG.uniform(500, 600, NN))
     p.run_model()
     data = p.check_partials(method="cs", compact_print=True, out_stream=None)
-    assert_check_partials(data, atol=1e-10, rtol=1e-6)
+    assert_check_partials(data, atol=1e-10, rtol=1e-8)
 
 
 def test_coolant_reservoir_partials():
@@ -38,7 +38,7 @@ def test_coolant_reservoir_partials():
               hx_cp=0.215 * np.ones(NN))
     p.run_model()
     data = p.check_partials(method="cs", compact_print=True, out_stream=None)
-    assert_check_partials(data, atol=1e-10, rtol=1e-6)
+    assert_check_partials(data, atol=1e-10, rtol=1e-8)
 
 
 def test_coolant_reservoir_hand_calc():

@@ -22,7 +22,7 @@ def _prob(comp, values):
 def _check(p, atol=1e-10):
     p.run_model()
     data = p.check_partials(method="cs", compact_print=True, out_stream=None)
-    assert_check_partials(data, atol=atol, rtol=1e-6)
+    assert_check_partials(data, atol=atol, rtol=1e-8)
 
 
 CONV = {"shaft_power": np.array([0.0, 150.0, 452.6, 600.0]), "rated_power": 113.15, "efficiency": 0.96,

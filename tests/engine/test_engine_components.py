@@ -60,7 +60,7 @@ def test_partials_complex_step(cls):
     for name, val in p.model.c.list_outputs(out_stream=None):
         assert np.all(np.isfinite(val["val"])), f"{cls.__name__}.{name} not finite"
     data = p.check_partials(method="cs", compact_print=True, out_stream=None)
-    assert_check_partials(data, atol=1e-8, rtol=1e-6)
+    assert_check_partials(data, atol=1e-8, rtol=1e-8)
 
 
 @pytest.mark.parametrize("cls, name, bad", [

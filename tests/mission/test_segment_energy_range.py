@@ -23,7 +23,7 @@ def _segment_problem(prof, fuel_flow, battery_power, cruise_time, eta):
 def test_segment_energy_partials():
     prof = build_profile()
     p = _segment_problem(prof, [20.0, 180.0, 260.0, 150.0, 140.0], [30.0, 200.0, 310.0, 160.0, 170.0], 777.0, 0.944)
-    assert_check_partials(p.check_partials(method="cs", compact_print=True, out_stream=None), atol=1e-9, rtol=1e-6)
+    assert_check_partials(p.check_partials(method="cs", compact_print=True, out_stream=None), atol=1e-9, rtol=1e-8)
 
 
 def test_energy_accounting_by_hand():
@@ -69,6 +69,6 @@ def test_range_hand_check_and_partials():
     d_cruise = (92.2 - 10.0) * 1000.0 / 3600.0
     assert_near_equal(p.get_val("climb_distance", "nmi"), d_climb, 1e-12)
     assert_near_equal(p.get_val("range", "nmi"), d_climb + d_cruise, 1e-12)
-    assert_check_partials(p.check_partials(method="cs", compact_print=True, out_stream=None), atol=1e-10, rtol=1e-6)
+    assert_check_partials(p.check_partials(method="cs", compact_print=True, out_stream=None), atol=1e-10, rtol=1e-8)
     with pytest.raises(om.AnalysisError, match="headwind"):
         _range_problem(headwind=100.0)

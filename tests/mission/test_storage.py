@@ -27,7 +27,7 @@ def test_storage_mass_partials():
     assert_near_equal(p.get_val("battery_capacity", "kW*h"), cap, 1e-12)
     assert_near_equal(p.get_val("battery_mass", "lbm"), cap * 1000.0 / 410.0 / KG_PER_LBM, 1e-12)
     assert_near_equal(p.get_val("storage_mass_available", "lbm"), 2524.0 - 640.0, 1e-12)
-    assert_check_partials(p.check_partials(method="cs", compact_print=True, out_stream=None), atol=1e-10, rtol=1e-6)
+    assert_check_partials(p.check_partials(method="cs", compact_print=True, out_stream=None), atol=1e-10, rtol=1e-8)
 
 
 def _balance_problem(cfg, chain_eff, hardware, h=None, shares=None):
@@ -79,7 +79,7 @@ def test_balance_partials():
     cfg = Config()
     p, *_ = _balance_problem(cfg, chain_eff=0.9, hardware=640.0, h=0.3)
     data = p.check_partials(method="cs", compact_print=True, out_stream=None)
-    assert_check_partials(data, atol=1e-9, rtol=1e-6)
+    assert_check_partials(data, atol=1e-9, rtol=1e-8)
 
 
 def _all_electric_range_by_hand(cfg, chain_eff, battery_lbm):

@@ -27,7 +27,7 @@ def _check(p, atol=1e-8):
     """Complex-step check of every declared partial (force_check_partials also covers components
     check_partials would skip)."""
     data = force_check_partials(p, method="cs", compact_print=True, out_stream=None)
-    assert_check_partials(data, atol=atol, rtol=1e-6)
+    assert_check_partials(data, atol=atol, rtol=1e-8)
 
 
 def test_coolant_load_partials_and_energy():
@@ -139,7 +139,7 @@ def test_hx_group_map_design_point_hand_calc():
     p.set_val("W2", 4.0)
     p.run_model()
     data = p.check_partials(method="cs", compact_print=True, out_stream=None)
-    assert_check_partials(data, atol=1e-8, rtol=1e-6)
+    assert_check_partials(data, atol=1e-8, rtol=1e-8)
 
 
 def test_crossflow_effectiveness_limits_and_inverse():

@@ -184,7 +184,7 @@ def test_tms_totals_partials():
     p.run_model()
     assert_near_equal(p["mass"], 50.0, 1e-14)
     assert_near_equal(p["power_draw"], [8.0, 13.0, 18.0], 1e-14)
-    assert_check_partials(p.check_partials(method="cs", compact_print=True, out_stream=None), atol=1e-12, rtol=1e-6)
+    assert_check_partials(p.check_partials(method="cs", compact_print=True, out_stream=None), atol=1e-12, rtol=1e-8)
 
 
 def test_loop_without_load_is_omitted():

@@ -27,7 +27,7 @@ def test_rotor_power_partials():
                        climb_rate=[0.0, 900.0, 0.0, -100.0, 600.0], rho=[0.0019, 0.0018, 0.0017, 0.00185, 0.0019],
                        efficiency=[0.66, 0.4, 0.2, 0.5, 0.6], power_scale=1.07, disk_area=539.0)
     data = p.check_partials(method="cs", compact_print=True, out_stream=None)
-    assert_check_partials(data, atol=1e-8, rtol=1e-6)
+    assert_check_partials(data, atol=1e-8, rtol=1e-8)
 
 
 def test_hover_and_axial_climb_limits():
@@ -120,4 +120,4 @@ def test_power_demand():
     p.set_val("power_scale", 1.1)
     p.run_model()
     assert_near_equal(p.get_val("shaft_power", "hp"), [475.2, 667.7, 357.94], 1e-12)
-    assert_check_partials(p.check_partials(method="cs", compact_print=True, out_stream=None), atol=1e-10, rtol=1e-6)
+    assert_check_partials(p.check_partials(method="cs", compact_print=True, out_stream=None), atol=1e-10, rtol=1e-8)
