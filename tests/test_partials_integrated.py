@@ -2,14 +2,16 @@
 
 README: "Every component has analytic partial derivatives, checked against complex step in the
 tests". The per-component tests check them at hand-picked inputs; this checks all 115 component
-instances of the sized system (53 component classes, design points and the five mission nodes) at
-the inputs they really see, with ``assert_check_partials`` at atol = rtol = 1e-8.
+instances of the sized system (50 component classes besides the independent variables: design
+points and the five mission nodes) at the inputs they really see, with ``assert_check_partials`` at
+atol = rtol = 1e-8.
 
 One exception, by construction, not by tolerance: a heat-exchanger surface at its own design point
 reads its map at ``T_map = T / T_des * TMapDes = 1.0``, a breakpoint of the ``slinear`` table, where
-``AUqV(T)`` has a kink. There the analytic partial is the lower interval's slope and complex step takes the upper one (3 %
-apart). Those pairs are asserted to equal the backward and forward finite differences respectively. (The totals are unaffected: in the design loop T and T_des move together, so
-``T_map`` stays on the breakpoint; ``tests/test_totals.py`` agrees with complex step to 1e-13.)
+``AUqV(T)`` has a kink. There the analytic partial is the lower interval's slope and complex step
+takes the upper one (3 % apart); those pairs are asserted to equal the backward and the forward
+finite difference respectively. The totals are unaffected: in the design loop T and T_des move
+together, so ``T_map`` stays on the breakpoint (``tests/test_totals.py``: complex step to 1e-13).
 """
 import numpy as np
 import openmdao.api as om
