@@ -101,10 +101,22 @@ def test_run_optimization(problem, tmp_path):
     assert min(opt["min_margin_degR"][m] for m in MARGINS) > -1e-6
     # and at least one is active (the TMS is sized against a limit, not by a bound alone)
     assert any(a["constraint"].startswith("margins.") for a in res["active_constraints"])
+    dv = res["design_variables"]
     if problem == "max-range":
         assert o["after"] > o["before"]
-        # the TMS choices gain range over the paper's rules at the same (optimum) h
-        assert res["gain"]["range_nmi_vs_rule_at_optimum_h"] > 0.0
+        # README: "converges in 30 iterations to h at its 0.05 bound ... the TMS choices alone add
+        # 0.07 nmi there"
+        assert dv["h"]["at_bound"] == "lower" and dv["h"]["after"] == pytest.approx(0.05, abs=1e-6)
+        assert res["gain"]["range_nmi_vs_rule_at_optimum_h"] == pytest.approx(0.07, abs=0.005)   # 0.071
+        assert res["iterations"] <= 35                  # measured 31 (the README says 30)
     else:
-        assert o["after"] < o["before"] - 1.0                       # lbm
-        assert opt["range_nmi"] >= res["baseline"]["range_nmi"] - 1e-6   # the fixed range is kept
+        # README: "57.6 -> 46.3 lbm in 8 iterations, +0.3 nmi. Active: the driver limit in hover, the
+        # exhaust rises at their 10 degR lower bound ... and the battery-loop fan at its minimum
+        # pressure ratio"
+        assert o["before"] == pytest.approx(57.6, abs=0.05) and o["after"] == pytest.approx(46.3, abs=0.05)
+        assert opt["range_nmi"] - res["baseline"]["range_nmi"] == pytest.approx(0.3, abs=0.05)
+        assert res["iterations"] <= 10                  # measured 8
+        assert ("margins.margin_driver", "hover") in {(a["constraint"], a["node"]) for a in res["active_constraints"]}
+        for name in ("exhaust_delta_t_motor", "exhaust_delta_t_battery"):
+            assert dv[name]["at_bound"] == "lower" and dv[name]["after"] == pytest.approx(10.0, abs=1e-6), name
+        assert dv["fan_pressure_ratio_battery"]["at_bound"] == "lower"
