@@ -46,6 +46,13 @@ def test_integrated_energy_and_peaks(design_and_run):
     # value (the hottest steady node), up to the climb's altitude variation (mid-climb node)
     steady_climb = res.nodes["climb"]
     assert run.limits["driver"]["peak_degF"] < steady_climb["driver_out_degF"] + 1.0
+    # README: "The thermal masses take 3.8 degF off the steady climb driver peak" (measured 3.76), and
+    # the hot-day all-electric row of its table: driver 132.7, motor 159.3 degF (battery 88.66: the
+    # README's 88.6 is 0.06 low)
+    assert steady_climb["driver_out_degF"] - run.limits["driver"]["peak_degF"] == pytest.approx(3.8, abs=0.05)
+    assert run.limits["driver"]["peak_degF"] == pytest.approx(132.7, abs=0.05)
+    assert run.limits["motor"]["peak_degF"] == pytest.approx(159.3, abs=0.05)
+    assert run.limits["battery_continuous"]["peak_degF"] == pytest.approx(88.66, abs=0.01)
     assert run.limits["battery_continuous"]["peak_degF"] < steady_climb["battery_out_degF"]
     # the reserve (20 min at cruise) brings the fast motor loop to the steady cruise temperature
     assert run.series["motor_coolant_pump_in_degF"][-1] == pytest.approx(

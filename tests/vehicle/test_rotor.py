@@ -121,3 +121,11 @@ def test_power_demand():
     p.run_model()
     assert_near_equal(p.get_val("shaft_power", "hp"), [475.2, 667.7, 357.94], 1e-12)
     assert_check_partials(p.check_partials(method="cs", compact_print=True, out_stream=None), atol=1e-10, rtol=1e-8)
+
+
+def test_openmdao_horsepower_convention():
+    """README: "OpenMDAO's hp is 745.7 W (mechanical horsepower is 745.69987 W; 2e-7 relative)"."""
+    mech = 550.0 * 0.3048 * 0.45359237 * 9.80665            # W: 550 ft*lbf/s
+    assert mech == pytest.approx(745.69987, abs=5e-6)
+    assert om.convert_units(1.0, "hp", "W") == pytest.approx(745.7, rel=1e-12)
+    assert om.convert_units(1.0, "hp", "W") / mech - 1.0 == pytest.approx(1.72e-7, abs=0.01e-7)   # "2e-7"
