@@ -16,8 +16,11 @@ from quadrotor_eap.cli import main
 
 STUDY = "hybridization"
 N_CASES = 11
-#: columns that legitimately differ between two runs of the same case (timing, solver effort)
-RUN_DEPENDENT = {"solve_time_s", "newton_iterations", "residual_norm"}
+#: columns that legitimately differ between two runs of the same case (wall-clock timing). Every
+#: case starts from the default initial state, so solver effort and residuals are the same too
+#: (measured: the resumed CSV equals the uninterrupted one bit for bit); asserted to 1e-12 as the
+#: MPI CSV is (tests/test_mpi.py)
+RUN_DEPENDENT = {"solve_time_s"}
 
 
 def _rows(path):
@@ -34,10 +37,18 @@ def _part_rows(out):
     return n
 
 
+def _default_sigint():
+    """In the child, before exec: SIGINT back to its default disposition. A shell without job control
+    starts background jobs (``pytest ... &``) with SIGINT ignored, the child would inherit that and
+    Python would then never raise KeyboardInterrupt: the Ctrl-C step could not be tested."""
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+
+
 def _launch(out, *extra):
     env = dict(os.environ, OPENMDAO_REPORTS="0", PYTHONWARNINGS="ignore")
     return subprocess.Popen([sys.executable, "-m", "quadrotor_eap", "study", STUDY, "--out", str(out), *extra],
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env,
+                            preexec_fn=_default_sigint)
 
 
 def _interrupt_after(proc, out, n_rows, sig, timeout=120.0):
@@ -79,7 +90,7 @@ def _same_numbers(a, b, key):
         if math.isnan(fx) or math.isnan(fy):
             assert math.isnan(fx) and math.isnan(fy), (key, col, x, y)
         else:
-            assert fx == pytest.approx(fy, rel=1e-8, abs=1e-8), (key, col, x, y)
+            assert fx == pytest.approx(fy, rel=1e-12, abs=1e-12), (key, col, x, y)
 
 
 @pytest.fixture(scope="module")
