@@ -131,3 +131,29 @@ def test_backup_electric_range_follows_the_all_engine_fuel_economy(results):
     reserve_fuel = e.nodes["reserve"]["fuel_flow_lbm_h"] * t_reserve_h
     d_range = v_ground * (e.weight_fuel_lbm - b.weight_fuel_lbm - reserve_fuel) / (prof.n_flights * ff)
     assert b.range_nmi == pytest.approx(e.range_nmi - d_range, rel=1e-8)
+
+
+def test_all_electric_weights_term_by_term(results, model):
+    """README, "Electrical weight (238 vs 265 lbm), term by term" and "TMS weight (52.9 vs 55 lbm),
+    term by term", and "our hardware is 23 lbm lighter (547 vs 570 lbm)": the README's own figures
+    (not the paper's), at the precision it prints them."""
+    from quadrotor_eap.npss_map import read_map
+    r = results["all-electric"]
+    assert r.converged
+    model.run("all-electric")
+    p = model.problem()
+    parts = {q: p.get_val(f"electrical.{q}_mass", units="lbm")[0] for q in ("motor", "driver", "cable", "breaker")}
+    for q, readme in (("motor", 76.8), ("driver", 115.5), ("cable", 36.5), ("breaker", 8.8)):
+        assert parts[q] == pytest.approx(readme, abs=0.05), q
+    assert r.weight_electrical_lbm == pytest.approx(sum(parts.values()), rel=1e-12)
+    assert r.weight_electrical_lbm == pytest.approx(238.0, abs=0.5)
+    # TMS: 4 motor loops x (HX 4.08 + pump 3.14) = 28.9 lbm, battery loop HX 15.3 + pump 8.7 = 24.0 lbm
+    s_weight = read_map("hx_air_pgw30.map").scalars["sWeight"]
+    hx_m, hx_b = (s_weight * r.tms[f"{lp}_loop_hx_volume_ft3"] for lp in ("motor", "battery"))
+    pump_m, pump_b = r.tms["motor_loop_pump_mass_lbm"], r.tms["battery_loop_pump_mass_lbm"]
+    assert (hx_m, pump_m, hx_b, pump_b) == pytest.approx((4.08, 3.14, 15.3, 8.7), abs=0.05)
+    assert 4 * (hx_m + pump_m) == pytest.approx(28.9, abs=0.05) and hx_b + pump_b == pytest.approx(24.0, abs=0.05)
+    assert r.weight_tms_lbm == pytest.approx(4 * (hx_m + pump_m) + hx_b + pump_b, rel=1e-12)
+    assert r.weight_tms_lbm == pytest.approx(52.9, abs=0.05)
+    assert r.weight_hardware_lbm == pytest.approx(547.0, abs=0.5)
+    assert r.range_nmi == pytest.approx(32.05, abs=0.005)        # the conventions table's baseline
