@@ -49,7 +49,7 @@ def test_off_design_reproduces_design_point():
     p = _system(607.0, [607.0])
     for name in ("battery_chem_power", "battery_terminal_power", "battery_heat", "motor_heat", "driver_heat",
                  "heat_loss", "bus_voltage", "c_rate", "branch_current"):
-        assert_near_equal(p.get_val(name), p.get_val(f"sizing.{name}"), 1e-8)
+        assert_near_equal(p.get_val(name), p.get_val(f"sizing.{name}"), 1e-12)   # was 1e-8
     # at the design point each element runs at its Table 3 efficiency
     assert_near_equal(p.get_val("points.bus.current_fraction"), 1.0, 1e-12)
     assert_near_equal(p.get_val("battery_op_efficiency"), 0.944, 1e-12)

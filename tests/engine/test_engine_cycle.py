@@ -165,8 +165,9 @@ def test_off_design_at_design_reproduces_design():
     p.set_val("off.shaft_power", 607.0, units="hp")
     p.run_model()
     for n in ("psfc", "W", "fuel_flow", "far", "heat_loss", "burner.Tt_out", "comp.Tt_out", "turb.Tt_out"):
-        assert p.get_val("off." + n)[0] == pytest.approx(p.get_val("des." + n)[0], rel=1e-8), n
-    assert p.get_val("off.PR")[0] == pytest.approx(8.5, rel=1e-8)
+        # design/off-design consistency: two Newton solves (atol 1e-10); measured 1.7e-12 (psfc)
+        assert p.get_val("off." + n)[0] == pytest.approx(p.get_val("des." + n)[0], rel=1e-10), n
+    assert p.get_val("off.PR")[0] == pytest.approx(8.5, rel=1e-10)
 
 
 def test_part_power_psfc_rises_and_energy_balance():

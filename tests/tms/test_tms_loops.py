@@ -82,7 +82,7 @@ def test_off_design_at_design_conditions_reproduces_design(tms, loop):
              "hx.dP1", "hx.dP2", "hx.P2_out", "hx.P1_in", "nozzle.Pt", "hx.AU", "hx.effectiveness",
              "sizing_margin" if loop == "motor" else "margin_battery_coolant"]
     for n in names:
-        assert_near_equal(tms.get_val(f"{o}.{n}")[0], tms.get_val(f"{d}.{n}")[0], 1e-8)
+        assert_near_equal(tms.get_val(f"{o}.{n}")[0], tms.get_val(f"{d}.{n}")[0], 1e-12)   # was 1e-8
     assert_near_equal(tms.get_val(f"{o}.W_coolant")[0], tms.get_val(f"{d}.W_coolant")[0], 1e-14)
 
 
