@@ -28,7 +28,7 @@ def test_hybridization_map():
     assert p.get_val("engine_sizing_fraction")[0] == pytest.approx(0.7)
     assert p.get_val("electrical_sizing_fraction")[0] == pytest.approx(0.3)
     np.testing.assert_allclose(p.get_val("battery_share"), 0.3)
-    assert_check_partials(p.check_partials(method="cs", compact_print=True, out_stream=None), atol=1e-12, rtol=1e-6)
+    assert_check_partials(p.check_partials(method="cs", compact_print=True, out_stream=None), atol=1e-12, rtol=1e-8)
 
 
 def test_mission_temperature_margins_hand_calc():
@@ -41,7 +41,7 @@ def test_mission_temperature_margins_hand_calc():
     np.testing.assert_allclose(p.get_val("margin_battery"), lim_b - T)
     np.testing.assert_allclose(p.get_val("margin_driver"), 599.67 - T - 1.0)
     np.testing.assert_allclose(p.get_val("margin_coolant_motor"), 682.67 - T - 20.0)
-    assert_check_partials(p.check_partials(method="cs", compact_print=True, out_stream=None), atol=1e-12, rtol=1e-6)
+    assert_check_partials(p.check_partials(method="cs", compact_print=True, out_stream=None), atol=1e-12, rtol=1e-8)
 
 
 def test_tms_weight_cost_hand_calc():
@@ -57,7 +57,7 @@ def test_tms_weight_cost_hand_calc():
     assert p.get_val("energy", "kW*h")[0] == pytest.approx(E, rel=1e-12)
     assert p.get_val("storage_mass", "lbm")[0] == pytest.approx(m, rel=1e-12)
     assert p.get_val("total", "lbm")[0] == pytest.approx(30.0 + m, rel=1e-12)
-    assert_check_partials(p.check_partials(method="cs", compact_print=True, out_stream=None), atol=1e-12, rtol=1e-6)
+    assert_check_partials(p.check_partials(method="cs", compact_print=True, out_stream=None), atol=1e-12, rtol=1e-8)
 
 
 def test_sizing_model_is_the_system():
@@ -101,10 +101,22 @@ def test_run_optimization(problem, tmp_path):
     assert min(opt["min_margin_degR"][m] for m in MARGINS) > -1e-6
     # and at least one is active (the TMS is sized against a limit, not by a bound alone)
     assert any(a["constraint"].startswith("margins.") for a in res["active_constraints"])
+    dv = res["design_variables"]
     if problem == "max-range":
         assert o["after"] > o["before"]
-        # the TMS choices gain range over the paper's rules at the same (optimum) h
-        assert res["gain"]["range_nmi_vs_rule_at_optimum_h"] > 0.0
+        # README: "converges in 30 iterations to h at its 0.05 bound ... the TMS choices alone add
+        # 0.07 nmi there"
+        assert dv["h"]["at_bound"] == "lower" and dv["h"]["after"] == pytest.approx(0.05, abs=1e-6)
+        assert res["gain"]["range_nmi_vs_rule_at_optimum_h"] == pytest.approx(0.07, abs=0.005)   # 0.071
+        assert res["iterations"] <= 35                  # measured 31 (the README says 30)
     else:
-        assert o["after"] < o["before"] - 1.0                       # lbm
-        assert opt["range_nmi"] >= res["baseline"]["range_nmi"] - 1e-6   # the fixed range is kept
+        # README: "57.6 -> 46.3 lbm in 8 iterations, +0.3 nmi. Active: the driver limit in hover, the
+        # exhaust rises at their 10 degR lower bound ... and the battery-loop fan at its minimum
+        # pressure ratio"
+        assert o["before"] == pytest.approx(57.6, abs=0.05) and o["after"] == pytest.approx(46.3, abs=0.05)
+        assert opt["range_nmi"] - res["baseline"]["range_nmi"] == pytest.approx(0.3, abs=0.05)
+        assert res["iterations"] <= 10                  # measured 8
+        assert ("margins.margin_driver", "hover") in {(a["constraint"], a["node"]) for a in res["active_constraints"]}
+        for name in ("exhaust_delta_t_motor", "exhaust_delta_t_battery"):
+            assert dv[name]["at_bound"] == "lower" and dv[name]["after"] == pytest.approx(10.0, abs=1e-6), name
+        assert dv["fan_pressure_ratio_battery"]["at_bound"] == "lower"

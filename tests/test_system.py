@@ -60,7 +60,7 @@ def test_energy_accounting_closes(results, name):
     # the battery carries at least the energy drawn; exactly when it is energy-limited
     cap = r.battery_capacity_kwh
     if not r.battery_power_limited:
-        assert energy_kwh == pytest.approx(cap, rel=1e-8, abs=1e-9)
+        assert energy_kwh == pytest.approx(cap, rel=1e-12, abs=1e-9)
     else:
         assert energy_kwh <= cap * (1 + 1e-12)
     assert r.battery_power_ok and r.battery_power_capability_kw >= r.battery_power_required_kw * (1 - 1e-3)
@@ -99,7 +99,8 @@ def test_a_repeated_solve_keeps_the_converged_state(model):
 
 def test_reference_size_scaling_equals_an_actual_size_electrical_system(model):
     """The chain solved at the reference size and scaled (size_scaling) equals the same chain sized
-    and run at its actual size: battery power, every heat load, the electrical mass."""
+    and run at its actual size: battery power, every heat load, the electrical mass. README: "checks
+    it to 1e-8"; measured 8e-16 relative, asserted 1e-12."""
     import openmdao.api as om
 
     from quadrotor_eap.electrical.system import ElectricalSystem
@@ -115,5 +116,52 @@ def test_reference_size_scaling_equals_an_actual_size_electrical_system(model):
     size = sysp.get_val("electric_share.size_fraction")[0]
     for q in ("battery_chem_power", "battery_heat", "motor_heat", "driver_heat"):
         assert p.get_val(q, units="kW") == pytest.approx(size * sysp.get_val(f"electrical.{q}", units="kW"),
-                                                         rel=1e-8, abs=1e-10), q
-    assert p.get_val("mass", units="lbm")[0] == pytest.approx(r.weight_electrical_lbm, rel=1e-9)
+                                                         rel=1e-12, abs=1e-12), q
+    assert p.get_val("mass", units="lbm")[0] == pytest.approx(r.weight_electrical_lbm, rel=1e-12)
+
+
+def test_backup_electric_range_follows_the_all_engine_fuel_economy(results):
+    """The electrical backup flies its flights on the all-engine design's engine; its battery is the
+    full backup store (20 minutes at the chain's rated power). So its range follows by hand from the
+    all-engine design and the fuel the backup battery displaces. (Its numbers are frozen in
+    tests/test_regression.py; the README's are generated from the same outputs.)"""
+    b, e = results["backup-electric"], results["all-engine"]
+    assert b.converged and e.converged
+    assert b.weight_battery_lbm > 0 and b.reserve_fuel_lbm == pytest.approx(0.0, abs=1e-9)
+    # the same engine at the same node powers: the all-engine fuel flow at every node of the flights;
+    # the reserve is flown on the backup battery
+    for n in b.nodes:
+        want = 0.0 if n == "reserve" else e.nodes[n]["fuel_flow_lbm_h"]
+        assert b.nodes[n]["fuel_flow_lbm_h"] == pytest.approx(want, rel=1e-9, abs=1e-9), n
+    # so the range difference is the fuel difference, less the all-engine reserve fuel, burnt in the
+    # cruises (one per flight) at the cruise ground speed:
+    # R_e - R_b = V_ground (F_e - F_b - ff_reserve t_reserve) / (n_flights ff_cruise)
+    prof = build_profile()
+    v_ground = [s.ground_speed_kn for s in prof.segments if s.is_cruise][0]
+    t_reserve_h = sum(s.time_s for s in prof.segments if s.node == "reserve") / 3600.0
+    ff = e.nodes["cruise"]["fuel_flow_lbm_h"]
+    reserve_fuel = e.nodes["reserve"]["fuel_flow_lbm_h"] * t_reserve_h
+    d_range = v_ground * (e.weight_fuel_lbm - b.weight_fuel_lbm - reserve_fuel) / (prof.n_flights * ff)
+    assert b.range_nmi == pytest.approx(e.range_nmi - d_range, rel=1e-8)
+
+
+def test_all_electric_weights_term_by_term(results, model):
+    """The README's term-by-term weights add up: electrical = motors + drivers + cables + breakers,
+    TMS = 4 motor loops x (HX + pump) + battery loop (HX + pump), each HX = map sWeight x volume, and
+    hardware = gearboxes + electrical + TMS (+ engine, none here). The values themselves are frozen in
+    tests/test_regression.py."""
+    from quadrotor_eap.npss_map import read_map
+    r = results["all-electric"]
+    assert r.converged
+    model.run("all-electric")
+    p = model.problem()
+    parts = {q: p.get_val(f"electrical.{q}_mass", units="lbm")[0] for q in ("motor", "driver", "cable", "breaker")}
+    assert all(v > 0 for v in parts.values())
+    assert r.weight_electrical_lbm == pytest.approx(sum(parts.values()), rel=1e-12)
+    s_weight = read_map("hx_air_pgw30.map").scalars["sWeight"]
+    hx_m, hx_b = (s_weight * r.tms[f"{lp}_loop_hx_volume_ft3"] for lp in ("motor", "battery"))
+    assert hx_m == pytest.approx(p.get_val("tms.motor_design.hx.mass", units="lbm")[0], rel=1e-12)
+    pump_m, pump_b = r.tms["motor_loop_pump_mass_lbm"], r.tms["battery_loop_pump_mass_lbm"]
+    assert r.weight_tms_lbm == pytest.approx(4 * (hx_m + pump_m) + hx_b + pump_b, rel=1e-12)
+    assert r.weight_hardware_lbm == pytest.approx(r.weight_gearbox_lbm + r.weight_electrical_lbm + r.weight_tms_lbm,
+                                                  rel=1e-12)

@@ -28,7 +28,7 @@ def _gearbox(rated):
 def test_gearbox_partials(rated):
     p = _gearbox(rated)
     p.run_model()
-    assert_check_partials(p.check_partials(method="cs", compact_print=True, out_stream=None), atol=1e-10, rtol=1e-6)
+    assert_check_partials(p.check_partials(method="cs", compact_print=True, out_stream=None), atol=1e-10, rtol=1e-8)
 
 
 def test_gearbox_hand_values_and_power_balance():
@@ -66,5 +66,9 @@ def _drivetrain_mass(h):
 def test_drivetrain_weight_paper():
     """Paper Sec. IV.B: gearboxes ~250 lbm, changing little across configurations."""
     masses = [_drivetrain_mass(h) for h in (0.0, 0.25, 0.5, 0.75, 1.0)]
-    assert masses[0] == pytest.approx(250.0, rel=1e-3)       # calibration point, stated in the config
+    # circular: calibration target, checks the calibration machinery only:
+    # drivetrain.gearbox_weight_coefficient (125.07 lbm) is set so that the 607 hp all-engine design
+    # has 250 lbm of gearboxes (README, calibrated constants)
+    assert masses[0] == pytest.approx(250.0, rel=1e-3)
+    # not circular: the weight changes little with hybridization (the paper's "in every design")
     assert max(masses) / min(masses) - 1.0 < 0.05             # nearly constant with hybridization

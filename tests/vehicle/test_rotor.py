@@ -27,7 +27,7 @@ def test_rotor_power_partials():
                        climb_rate=[0.0, 900.0, 0.0, -100.0, 600.0], rho=[0.0019, 0.0018, 0.0017, 0.00185, 0.0019],
                        efficiency=[0.66, 0.4, 0.2, 0.5, 0.6], power_scale=1.07, disk_area=539.0)
     data = p.check_partials(method="cs", compact_print=True, out_stream=None)
-    assert_check_partials(data, atol=1e-8, rtol=1e-6)
+    assert_check_partials(data, atol=1e-8, rtol=1e-8)
 
 
 def test_hover_and_axial_climb_limits():
@@ -63,12 +63,16 @@ def test_bad_input_raises():
 
 
 def test_calibration_hits_table2_powers():
+    """The Table 2 powers are the calibration's targets (README, calibrated constants): the power
+    assertion is circular; the hand calculation of the factors is the independent check."""
     cfg = Config()
     p = om.Problem(reports=False)
     p.model.add_subsystem("cal", RotorCalibration(config=cfg), promotes=["*"])
     p.setup()
     p.run_model()
     target = np.array([432.0, 607.0, 325.4])
+    # circular: calibration target, checks the calibration machinery only (the BalanceComp solves the
+    # factors so that these powers are the Table 2 targets)
     assert_near_equal(p.get_val("shaft_power", "hp"), target, 1e-10)
     # independent hand calculation of the factors: ideal power / target power
     c = calibration_conditions(cfg)
@@ -97,6 +101,8 @@ def test_calibration_power_scale_independent_and_follows_thrust():
     p.model.add_subsystem("cal", RotorCalibration(config=cfg), promotes=["*"])
     p.setup()
     p.run_model()
+    # circular: calibration target, checks the calibration machinery only (it still closes at
+    # another thrust)
     assert_near_equal(p.get_val("shaft_power", "hp"), [432.0, 607.0, 325.4], 1e-10)
     # more thrust for the same power: a higher hover figure of merit than the baseline's
     base = om.Problem(reports=False)
@@ -114,4 +120,12 @@ def test_power_demand():
     p.set_val("power_scale", 1.1)
     p.run_model()
     assert_near_equal(p.get_val("shaft_power", "hp"), [475.2, 667.7, 357.94], 1e-12)
-    assert_check_partials(p.check_partials(method="cs", compact_print=True, out_stream=None), atol=1e-10, rtol=1e-6)
+    assert_check_partials(p.check_partials(method="cs", compact_print=True, out_stream=None), atol=1e-10, rtol=1e-8)
+
+
+def test_openmdao_horsepower_convention():
+    """README: "OpenMDAO's hp is 745.7 W (mechanical horsepower is 745.69987 W; 2e-7 relative)"."""
+    mech = 550.0 * 0.3048 * 0.45359237 * 9.80665            # W: 550 ft*lbf/s
+    assert mech == pytest.approx(745.69987, abs=5e-6)
+    assert om.convert_units(1.0, "hp", "W") == pytest.approx(745.7, rel=1e-12)
+    assert om.convert_units(1.0, "hp", "W") / mech - 1.0 == pytest.approx(1.72e-7, abs=0.01e-7)   # "2e-7"
