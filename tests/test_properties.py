@@ -246,3 +246,64 @@ def test_coolant_table_file_and_generator(tmp_path):
     T_out = np.array([220.0, 250.0, 300.0])
     cp_fit = np.polynomial.Polynomial.fit(T_in, _coolprop_pgw30("C", T_in), 3)
     np.testing.assert_allclose(coolant_props(T_out + 459.67)["cp"], cp_fit(T_out) / BTU_LBM_R, rtol=1e-8)
+
+
+# ------------------------------------------------------------------------------ coolant enthalpy
+def test_coolant_enthalpy_is_the_integral_of_the_cp_interpolant():
+    """h(T) = integral of the cp interpolant (quadrature over the spline pieces, and past the table
+    ends over the linear extrapolation), h = 0 at the table start; dh/dT = cp to round-off (complex
+    step) and by central differences; h and cp continuous across every knot."""
+    tab = load_table()
+    cp_of = lambda t: float(tab.evaluate(np.array([t]))["cp"][0][0])  # noqa: E731
+    T = np.array([420.0, 459.67, 471.3, 533.0, 559.67, 640.0, 671.67, 702.2, 759.67, 790.0])
+    h, cp, dcp = tab.enthalpy(T)
+    knots = tab.T_F + 459.67
+    for Ti, hi in zip(T, h):
+        pts = knots[(knots > min(Ti, 459.67)) & (knots < max(Ti, 459.67))]
+        ref = quad(cp_of, 459.67, Ti, points=pts if len(pts) else None, limit=200, epsabs=1e-12, epsrel=1e-13)[0]
+        assert hi == pytest.approx(ref, abs=1e-11)
+    ev = tab.evaluate(T)["cp"]
+    np.testing.assert_allclose(cp, ev[0], rtol=1e-15)
+    np.testing.assert_allclose(dcp, ev[1], rtol=1e-13)
+    d_cs = np.imag(tab.enthalpy(T + 1e-30j)[0]) / 1e-30
+    np.testing.assert_allclose(d_cs, ev[0], rtol=1e-13)
+    step = 1e-3
+    d_fd = (tab.enthalpy(T + step)[0] - tab.enthalpy(T - step)[0]) / (2 * step)
+    np.testing.assert_allclose(d_fd, ev[0], rtol=1e-10)
+    e = 1e-9
+    for k in list(knots[1:-1:7]) + [knots[0], knots[-1]]:
+        a, b = tab.enthalpy(np.array([k - e, k + e]))[:2]
+        assert a[1] - a[0] == pytest.approx(b[0] * 2 * e, rel=1e-3)   # no jump in h
+        assert b[1] == pytest.approx(b[0], rel=1e-9)                   # nor in cp
+
+
+def test_coolant_temperature_inverts_enthalpy():
+    tab = load_table()
+    from quadrotor_eap.properties import coolant_enthalpy, coolant_temperature
+    T = np.array([400.0, 459.67, 512.3, 600.0, 671.67, 759.67, 820.0])
+    h = coolant_enthalpy(T)
+    np.testing.assert_allclose(coolant_temperature(h), T, rtol=0, atol=1e-11)
+    Tc, cpc = tab.temperature(h + 1e-30j)                      # complex step: dT/dh = 1/cp
+    cp = tab.evaluate(T)["cp"][0]
+    np.testing.assert_allclose(np.imag(Tc) / 1e-30, 1.0 / cp, rtol=1e-13)
+    np.testing.assert_allclose(np.real(cpc), cp, rtol=1e-13)
+    # a bad guess still converges (Newton on a monotone, nearly linear h)
+    np.testing.assert_allclose(tab.temperature(h, T_guess=np.full(len(T), 900.0))[0], T, atol=1e-11)
+
+
+@pytest.mark.parametrize("T_in_degF,rise", [(80.0, 40.0), (100.0, 62.0), (65.0, 100.0)])
+def test_cp_held_constant_rise_differs_from_enthalpy_rise(T_in_degF, rise):
+    """The old relation T_out = T_in + Q/(W cp) with cp held at the cold end (the loop used the
+    pump-inlet cp for every element) over-predicts a coolant temperature change: PGW30 cp rises
+    ~0.037-0.040 %/degR, so the cp-held rise is long by ~(cp'/cp) rise/2: 0.75 % for 40 degR,
+    1.9 % for 100 degR (the heat carried per degree, W cp dT, is short by the same fraction)."""
+    tab = load_table()
+    T0 = T_in_degF + 459.67
+    h0, cp0, dcp0 = tab.enthalpy(T0)
+    q = tab.enthalpy(T0 + rise)[0] - h0                       # Btu/lbm that gives the true rise
+    rise_cp_held = q / cp0
+    excess = rise_cp_held / rise - 1.0
+    assert 0.00036 < dcp0 / cp0 < 0.00041                      # the table's cp slope, 1/degR
+    assert excess == pytest.approx(0.5 * dcp0 / cp0 * rise, rel=3e-2)
+    assert {40.0: 0.0070 < excess < 0.0080, 62.0: 0.0110 < excess < 0.0125,
+            100.0: 0.0180 < excess < 0.0200}[rise]

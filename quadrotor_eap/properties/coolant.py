@@ -10,6 +10,15 @@ table, with analytic derivatives; evaluation is complex-step safe (the interval 
 real part). Outside the table the properties are extrapolated **linearly** (in ln(mu) for mu) from
 the end value and slope, and a ``UserWarning`` naming the component and the table range is issued
 once per component instance (once per process for :func:`coolant_props`).
+
+Specific enthalpy (paper Eq. 7, what NPSS's ``setTotal_hP`` inverts): ``h(T) = integral of cp dT``
+from the table's first temperature (``h = 0`` there; only differences matter), integrated
+**analytically from the very interpolant used for cp** (the cubic spline inside the table, its linear
+extrapolation outside), so ``dh/dT = cp`` exactly and h is C3 inside the table.
+:meth:`CoolantTable.enthalpy` gives ``(h, cp, dcp/dT)``; :meth:`CoolantTable.temperature` inverts it
+(Newton on the real part, then one Newton step carrying the complex perturbation, so it is
+complex-step exact) and gives ``(T, cp(T))``, with ``dT/dh = 1/cp(T)``. Liquid: h does not depend
+on pressure (the flow work of the pressure drop is neglected, as in Eqs. 6-7).
 """
 from __future__ import annotations
 
@@ -20,7 +29,8 @@ import numpy as np
 import openmdao.api as om
 from scipy.interpolate import CubicSpline
 
-__all__ = ["CoolantProperties", "coolant_props", "CoolantTable", "load_table"]
+__all__ = ["CoolantProperties", "coolant_props", "coolant_enthalpy", "coolant_temperature", "CoolantTable",
+           "load_table"]
 
 _DEGF_OFFSET = 459.67  # T[degF] = T[degR] - 459.67
 
@@ -61,11 +71,78 @@ class CoolantTable:
             if np.any(y <= 0):
                 raise ValueError(f"coolant table {self.path}: column {col} must be positive")
             self._spl[out] = (CubicSpline(self.T_F, np.log(y) if use_log else y, bc_type="not-a-knot"), use_log)
+        # enthalpy at the knots: exact integral of the cp spline, interval by interval
+        spl = self._spl["cp"][0]
+        c, d = spl.c, np.diff(spl.x)
+        seg = ((c[0] * d / 4.0 + c[1] / 3.0) * d + c[2] / 2.0) * d * d + c[3] * d
+        self._h_knots = np.concatenate([[0.0], np.cumsum(seg)])
+        self._cp_end = (spl(spl.x[[0, -1]]), spl(spl.x[[0, -1]], 1))   # (values, slopes) at both ends
+        if np.any(self._cp_end[0] <= 0.0):
+            raise ValueError(f"coolant table {self.path}: cp must be positive")
 
     def out_of_range(self, T_degR) -> bool:
         tf = np.real(T_degR) - _DEGF_OFFSET
         tol = 1e-9 * (self.T_hi - self.T_lo)  # degR <-> degF round-off at the table ends
         return bool(np.any(tf < self.T_lo - tol) or np.any(tf > self.T_hi + tol))
+
+    def enthalpy(self, T_degR):
+        """``(h, cp, dcp_dT)``: specific enthalpy (Btu/lbm, 0 at the table's first temperature),
+        cp = dh/dT (Btu/(lbm*degR)) and its derivative (Btu/(lbm*degR**2)), arrays like ``T_degR``.
+        Exact integral of the cp interpolant (cubic spline inside, linear extrapolation outside);
+        complex-step safe (the interval is picked from the real part)."""
+        T = np.asarray(T_degR)
+        tf = T - _DEGF_OFFSET
+        tr = np.real(tf)
+        spl = self._spl["cp"][0]
+        x, c, H = spl.x, spl.c, self._h_knots
+        i = np.clip(np.searchsorted(x, tr, side="right") - 1, 0, len(x) - 2)
+        dx = tf - x[i]
+        h = (((c[0, i] * dx / 4.0 + c[1, i] / 3.0) * dx + c[2, i] / 2.0) * dx + c[3, i]) * dx + H[i]
+        cp = ((c[0, i] * dx + c[1, i]) * dx + c[2, i]) * dx + c[3, i]
+        dcp = (3.0 * c[0, i] * dx + 2.0 * c[1, i]) * dx + c[2, i]
+        inside = (tr >= x[0]) & (tr <= x[-1])
+        if not np.all(inside):
+            # integral of the linear extrapolation of cp from the end value and slope
+            hi = tr > x[-1]
+            (y0, yn), (s0, sn) = self._cp_end
+            xe = np.where(hi, x[-1], x[0])
+            ye, se, He = np.where(hi, yn, y0), np.where(hi, sn, s0), np.where(hi, H[-1], 0.0)
+            de = tf - xe
+            h = np.where(inside, h, He + (ye + 0.5 * se * de) * de)
+            cp = np.where(inside, cp, ye + se * de)
+            dcp = np.where(inside, dcp, se + 0.0 * tf)
+        return h, cp, dcp
+
+    def temperature(self, h, T_guess=None, tol=1e-10, maxiter=50):
+        """Inverse of :meth:`enthalpy`: ``(T, cp(T))`` with ``T`` in degR for ``h`` in Btu/lbm (``dT/dh
+        = 1/cp``). Newton on the real part from ``T_guess`` (default: linear interpolation of the knot
+        enthalpies) to ``tol`` degR, then one Newton step with the complex ``h`` (complex-step exact).
+        Raises ``ValueError`` if it does not converge."""
+        h = np.asarray(h)
+        hr = np.real(h).astype(float)
+        spl = self._spl["cp"][0]
+        if T_guess is None:
+            (y0, yn), _s = self._cp_end
+            Tr = np.interp(hr, self._h_knots, spl.x) + _DEGF_OFFSET
+            Tr = Tr + np.where(hr < 0.0, hr / y0, 0.0) + np.where(hr > self._h_knots[-1],
+                                                                   (hr - self._h_knots[-1]) / yn, 0.0)
+        else:
+            Tr = np.real(np.asarray(T_guess, dtype=complex)).astype(float) + 0.0 * hr
+        for _k in range(maxiter):
+            hv, cp, _d = self.enthalpy(Tr)
+            if not np.all(np.isfinite(hv)) or np.any(cp <= 0.0):
+                break
+            step = (hr - hv) / cp
+            Tr = Tr + step
+            if np.all(np.abs(step) <= tol):
+                break
+        else:
+            raise ValueError(f"coolant table {self.path}: T(h) did not converge (h = {hr})")
+        if not np.all(np.isfinite(Tr)) or np.any(cp <= 0.0):
+            raise ValueError(f"coolant table {self.path}: T(h) failed (h = {hr}; cp <= 0 far off the table)")
+        hv, cp, _d = self.enthalpy(Tr)
+        T = Tr + (h - hv) / cp          # polish; carries the complex part of h exactly (dT/dh = 1/cp)
+        return T, self.enthalpy(T)[1]
 
     def evaluate(self, T_degR):
         """Dict ``name -> (value, d value / d T[degR])`` for cp, rho, mu, k (arrays like T_degR)."""
@@ -116,6 +193,18 @@ def coolant_props(T_degR, table: str = "pgw30_properties.csv") -> dict:
         warnings.warn(f"coolant_props: temperature outside the table range {tab.T_lo:g}-{tab.T_hi:g} degF "
                       f"of {table}; properties extrapolated linearly", UserWarning, stacklevel=2)
     return {k: v for k, (v, _d) in tab.evaluate(T_degR).items()}
+
+
+def coolant_enthalpy(T_degR, table: str = "pgw30_properties.csv"):
+    """Coolant specific enthalpy (Btu/lbm, 0 at the table's first temperature) at ``T_degR`` (degR):
+    the exact integral of the table's cp interpolant (see :meth:`CoolantTable.enthalpy`)."""
+    return load_table(table).enthalpy(T_degR)[0]
+
+
+def coolant_temperature(h, table: str = "pgw30_properties.csv"):
+    """Coolant temperature (degR) at specific enthalpy ``h`` (Btu/lbm): inverse of
+    :func:`coolant_enthalpy` (see :meth:`CoolantTable.temperature`)."""
+    return load_table(table).temperature(h)[0]
 
 
 class CoolantProperties(om.ExplicitComponent):
