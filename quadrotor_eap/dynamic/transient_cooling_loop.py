@@ -77,7 +77,6 @@ class TransientCoolingLoop(_LoopGroup):
                                promotes_inputs=[("W", "W_coolant"), ("Q_load", f"{ld}_loss"),
                                                 ("effectiveness", "load_effectiveness"),
                                                 ("thermal_mass", f"{ld}_thermal_mass"), ("cp_thermal", f"{ld}_cp")])
-            self.connect("coolant_props.cp", f"{ld}_thermal.cp")
             self.connect(up_T, f"{ld}_thermal.T_in")
             self.connect(f"T_{ld}_surface", f"{ld}_thermal.T_surface")
             self.connect(f"{ld}_thermal.Q_coolant", f"{ld}_heat")
@@ -86,7 +85,6 @@ class TransientCoolingLoop(_LoopGroup):
         self.add_subsystem("reservoir", CoolantReservoir(num_nodes=nn),
                            promotes_inputs=[("W", "W_coolant"), "bypass", "coolant_mass",
                                             ("hx_cp", "hx_specific_heat")])
-        self.connect("coolant_props.cp", "reservoir.cp")
         self.connect("T_pump_in", "reservoir.T")
         self.connect(up_T, "reservoir.T_hx_in")            # piping is adiabatic: HX inlet = last load exit
         self.connect("T_hx_out", "reservoir.T_hx_out")

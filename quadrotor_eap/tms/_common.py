@@ -7,6 +7,7 @@ so components and group initial guesses use the same code.
 from __future__ import annotations
 
 import numpy as np
+import openmdao.api as om
 from openmdao.utils.units import convert_units
 
 # --- unit factors (definitions, not physical parameters) --------------------------------------
@@ -80,9 +81,36 @@ def real(x):
 
 def add_coolant_inlet(comp, nn):
     """Declare the coolant stream entering an element (shared by every coolant-side element):
-    ``W`` (lbm/s), ``T_in`` (degR), ``P_in`` (psi), ``cp`` (Btu/(lbm*degR)), vectors of ``nn``."""
+    ``W`` (lbm/s), ``T_in`` (degR), ``P_in`` (psi), vectors of ``nn``. The coolant's properties at
+    the inlet (cp for Eq. 4) and its enthalpy (Eq. 7) come from the element's coolant table
+    (option ``table``, see :func:`declare_coolant_table`), not from inputs, so ``dh/dT = cp`` holds
+    by construction."""
     one = np.ones(nn)
     comp.add_input("W", val=one, units="lbm/s", desc="coolant mass flow")
     comp.add_input("T_in", val=550.0 * one, units="degR", desc="coolant inlet temperature")
     comp.add_input("P_in", val=30.0 * one, units="psi", desc="coolant inlet pressure")
-    comp.add_input("cp", val=0.9 * one, units="Btu/(lbm*degR)", desc="coolant specific heat")
+
+
+def declare_coolant_table(comp, name="table"):
+    """Declare the option naming the coolant property table (file in ``maps/`` or a path) of an
+    element that evaluates coolant cp and enthalpy itself."""
+    comp.options.declare(name, default="pgw30_properties.csv", types=str,
+                         desc="coolant property CSV (file in maps/ or path), see properties.coolant")
+
+
+def coolant_outlet(comp, tab, T_in, dh):
+    """Paper Eq. 7 as NPSS's ``setTotal_hP`` does it: ``h_out = h(T_in) + dh`` (``dh = Q/W``,
+    Btu/lbm) and ``T_out = T(h_out)`` on the coolant table ``tab``. Returns ``(T_out, cp_in,
+    dcp_in/dT, cp_out, h_in)``; ``dT_out/dT_in = cp_in/cp_out`` and ``dT_out/d(dh) = 1/cp_out``.
+    A failed inversion or an outlet at or below 0 degR raises ``om.AnalysisError``."""
+    if not np.all(np.isfinite(real(T_in))) or np.any(real(T_in) <= 0.0):
+        raise om.AnalysisError(f"{comp.msginfo}: coolant inlet temperature {real(T_in)} degR must be finite, > 0")
+    h_in, cp_in, dcp_in = tab.enthalpy(T_in)
+    try:
+        T_out, cp_out = tab.temperature(h_in + dh, T_guess=real(T_in + dh / cp_in))
+    except ValueError as err:
+        raise om.AnalysisError(f"{comp.msginfo}: {err}") from None
+    if np.any(real(T_out) <= 0.0) or np.any(real(cp_out) <= 0.0):
+        raise om.AnalysisError(f"{comp.msginfo}: coolant outlet temperature {real(T_out)} degR is not physical "
+                               f"(heat {real(dh)} Btu/lbm)")
+    return T_out, cp_in, dcp_in, cp_out, h_in

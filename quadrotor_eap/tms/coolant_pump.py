@@ -4,7 +4,10 @@ from __future__ import annotations
 import numpy as np
 import openmdao.api as om
 
-from ._common import BTU_S_PER_KW, IN3_PER_FT3, KW_PER_PSI_FT3_S, add_coolant_inlet, real
+from quadrotor_eap.properties.coolant import load_table
+
+from ._common import (BTU_S_PER_KW, IN3_PER_FT3, KW_PER_PSI_FT3_S, add_coolant_inlet, coolant_outlet,
+                      declare_coolant_table, real)
 
 # Empirical pump correlation constants, paper Eqs. 2-3 (mdot lbm/s, rho lbm/in^3, displacement
 # in^3/rev, weight lbm).
@@ -18,8 +21,9 @@ class CoolantPump(om.ExplicitComponent):
     """Coolant pump (paper Eqs. 1-3).
 
     ``power_draw = W dP / (rho eta)`` (Eq. 1; eta = 1 is the paper's ideal pump). All shaft power
-    ends as heat in the coolant (friction in the loop), so it is added here:
-    ``T_out = T_in + power/(W cp)`` and ``heat_loss = power_draw``.
+    ends as heat in the coolant (friction in the loop), so it is added here by the enthalpy balance
+    (Eq. 7 form, NPSS ``setTotal_hP``): ``h_out = h(T_in) + power/W = h(T_in) + dP/(rho eta)``,
+    ``T_out = T(h_out)`` on the coolant table, and ``heat_loss = power_draw``.
     ``displacement = 0.0092 (W/rho)^1.3857`` with W in lbm/s and rho in lbm/in^3 (Eq. 2),
     ``mass = 8.5942 displacement + 2.4229`` (Eq. 3, lbm).
 
@@ -28,7 +32,6 @@ class CoolantPump(om.ExplicitComponent):
     W : coolant mass flow (vector, lbm/s), > 0
     T_in : inlet temperature (vector, degR)
     P_in : inlet pressure (vector, psi)
-    cp : coolant specific heat (vector, Btu/(lbm*degR))
     rho : coolant density (vector, lbm/ft**3), > 0
     dP : pressure rise (vector, psi)
     efficiency : pump efficiency (vector), in (0, 1]
@@ -45,13 +48,16 @@ class CoolantPump(om.ExplicitComponent):
     Options
     -------
     num_nodes : int
+    table : str, coolant property table (file in ``maps/`` or path; default PGW30)
     """
 
     def initialize(self):
         self.options.declare("num_nodes", default=1, types=int, lower=1)
+        declare_coolant_table(self)
 
     def setup(self):
         nn = self.options["num_nodes"]
+        self._tab = load_table(self.options["table"])
         one = np.ones(nn)
         add_coolant_inlet(self, nn)
         self.add_input("rho", val=64.0 * one, units="lbm/ft**3", desc="coolant density")
@@ -64,38 +70,45 @@ class CoolantPump(om.ExplicitComponent):
         self.add_output("displacement", val=0.1 * one, units="inch**3", desc="displacement per rev (Eq. 2)")
         self.add_output("mass", val=3.0 * one, units="lbm", desc="pump weight (Eq. 3)")
         ar = np.arange(nn)
-        self.declare_partials("T_out", ["T_in", "dP", "rho", "efficiency", "cp"], rows=ar, cols=ar)
+        self.declare_partials("T_out", ["T_in", "dP", "rho", "efficiency"], rows=ar, cols=ar)
         self.declare_partials("P_out", ["P_in", "dP"], rows=ar, cols=ar, val=1.0)
         for out in ("power_draw", "heat_loss"):
             self.declare_partials(out, ["W", "dP", "rho", "efficiency"], rows=ar, cols=ar)
         for out in ("displacement", "mass"):
             self.declare_partials(out, ["W", "rho"], rows=ar, cols=ar)
 
-    def compute(self, inputs, outputs):
-        W, rho, eta, cp = inputs["W"], inputs["rho"], inputs["efficiency"], inputs["cp"]
+    def _outlet(self, inputs):
+        """``(T_out, cp_in, cp_out, specific work)``; work = dP/(rho eta) in Btu/lbm."""
+        W, rho, eta = inputs["W"], inputs["rho"], inputs["efficiency"]
         if np.any(real(W) < 0.0):   # zero flow is a pump that does not exist (no electrical system)
             raise om.AnalysisError(f"{self.msginfo}: input 'W' = {real(W)} must be >= 0")
-        for name in ("rho", "efficiency", "cp"):
+        for name in ("rho", "efficiency"):
             if np.any(real(inputs[name]) <= 0.0):
                 raise om.AnalysisError(f"{self.msginfo}: input '{name}' = {real(inputs[name])} must be > 0")
+        work = inputs["dP"] * KW_PER_PSI_FT3_S * BTU_S_PER_KW / (rho * eta)
+        T_out, cp_in, _d, cp_out, _h = coolant_outlet(self, self._tab, inputs["T_in"], work)
+        return T_out, cp_in, cp_out, work
+
+    def compute(self, inputs, outputs):
+        W, rho, eta = inputs["W"], inputs["rho"], inputs["efficiency"]
+        T_out, _ci, _co, _w = self._outlet(inputs)
         power = W * inputs["dP"] / (rho * eta) * KW_PER_PSI_FT3_S
         outputs["power_draw"] = power
         outputs["heat_loss"] = power
-        outputs["T_out"] = inputs["T_in"] + inputs["dP"] * KW_PER_PSI_FT3_S * BTU_S_PER_KW / (rho * eta * cp)
+        outputs["T_out"] = T_out
         outputs["P_out"] = inputs["P_in"] + inputs["dP"]
         disp = DISP_COEF * (W / rho * IN3_PER_FT3) ** DISP_EXP
         outputs["displacement"] = disp
         outputs["mass"] = WEIGHT_SLOPE * disp + WEIGHT_OFFSET
 
     def compute_partials(self, inputs, J):
-        W, rho, eta, cp, dP = inputs["W"], inputs["rho"], inputs["efficiency"], inputs["cp"], inputs["dP"]
+        W, rho, eta, dP = inputs["W"], inputs["rho"], inputs["efficiency"], inputs["dP"]
         K = KW_PER_PSI_FT3_S
-        kt = K * BTU_S_PER_KW / (rho * eta * cp)
-        J["T_out", "T_in"] = 1.0
-        J["T_out", "dP"] = kt
-        J["T_out", "rho"] = -dP * kt / rho
-        J["T_out", "efficiency"] = -dP * kt / eta
-        J["T_out", "cp"] = -dP * kt / cp
+        _T, cp_in, cp_out, work = self._outlet(inputs)
+        J["T_out", "T_in"] = cp_in / cp_out
+        J["T_out", "dP"] = K * BTU_S_PER_KW / (rho * eta * cp_out)
+        J["T_out", "rho"] = -work / (rho * cp_out)
+        J["T_out", "efficiency"] = -work / (eta * cp_out)
         for out in ("power_draw", "heat_loss"):
             J[out, "W"] = dP / (rho * eta) * K
             J[out, "dP"] = W / (rho * eta) * K

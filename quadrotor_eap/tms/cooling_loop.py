@@ -4,11 +4,14 @@ Coolant side (open chain from an NPSS FlowStart at the pump inlet): pump -> load
 driver then motor) -> piping (duct) -> HX coolant surface, whose outlet must equal the pump inlet.
 Air side: inlet (ram) -> ducting -> HX air surface -> puller fan -> exhaust nozzle.
 
-**Coolant properties.** cp and rho of the coolant are evaluated once per loop, at the pump-inlet
-temperature, and used by every coolant element, so ``ht = cp T`` is a state function of the loop and
-energy closes exactly: loads + pump work = heat to the air. (PGW30 cp changes < 1 % over the loop's
-temperature span, so the error against a T-dependent cp is well below the model's other
-uncertainties.) Air cp is taken at the HX air inlet.
+**Coolant properties.** Every coolant element evaluates the coolant table itself
+(``properties.coolant``): a coolant temperature that follows from a heat input does so by the
+enthalpy balance of paper Eq. 7 as NPSS's ``setTotal_hP`` does it, ``h_out = h_in + Q/W`` and
+``T_out = T(h_out)`` (pump work, each load, the HX coolant side), with ``h`` the exact integral of
+the table's cp; Eq. 4's cp (load surface temperature) and the HX coolant ``C1 = W cp`` of Eqs. 13-15
+take the coolant's cp at that element's inlet. Energy closes exactly: loads + pump work = heat to
+the air (the enthalpy is a state function). Density (pump, Eqs. 1-2) is taken at the pump inlet
+(``coolant_props``). Air cp is taken at the HX air inlet.
 
 **Pressure.** The pump rise equals the sum of the loop's drops (loads, piping, map dP1), so the
 pressure closes too; the loop pressure level (pump inlet) is ``tms.coolant_loop_pressure``.
@@ -42,7 +45,8 @@ from quadrotor_eap.atmosphere import isa
 from quadrotor_eap.config import Config
 from quadrotor_eap.properties import gas
 from quadrotor_eap.properties.air import AirProperties
-from quadrotor_eap.properties.coolant import CoolantProperties, coolant_props
+from quadrotor_eap.properties.coolant import (CoolantProperties, coolant_enthalpy, coolant_props,
+                                              coolant_temperature)
 
 from ._common import (BTU_S_PER_KW, CP_FT2_PER_BTU, FT2_PER_IN2, KW_PER_PSI_FT3_S, P_MASS_PER_PSI,
                       crossflow_effectiveness, crossflow_ntu, nozzle_flow_function)
@@ -144,10 +148,7 @@ class CoolingLoop(om.Group):
         self.add_subsystem("weight", om.AddSubtractComp("mass", parts, vec_size=nn, units="lbm"),
                            promotes_outputs=["mass"])
 
-        # coolant chain
-        for tgt in ["pump"] + names:
-            self.connect("coolant_props.cp", f"{tgt}.cp")
-        self.connect("coolant_props.cp", "hx.cp1")
+        # coolant chain (cp and enthalpy: each element from the coolant table at its own inlet)
         self.connect("coolant_props.rho", "pump.rho")
         self.connect("dp_sum.dP_pump", "pump.dP")
         up = "pump"
@@ -341,9 +342,10 @@ class CoolingLoopDesign(_LoopGroup):
             return
         g = {k: np.asarray(v)[..., 0] for k, v in self._common(inputs).items()}     # the one node
         Tp = float(self._val(inputs, "T_pump_in")[0])
-        cp, rho = coolant_props(Tp)["cp"], coolant_props(Tp)["rho"]
-        dT_pump = g["dP_loop"] * KW_PER_PSI_FT3_S * BTU_S_PER_KW / (rho * g["pump_efficiency"] * cp)
-        T0 = Tp + dT_pump
+        rho = coolant_props(Tp)["rho"]
+        w_pump = g["dP_loop"] * KW_PER_PSI_FT3_S * BTU_S_PER_KW / (rho * g["pump_efficiency"])  # Btu/lbm
+        h0 = coolant_enthalpy(Tp) + w_pump                  # pump exit (enthalpy balance, Eq. 7)
+        T0 = float(coolant_temperature(h0))
         qcum = np.cumsum(g["q"])
         cool = float(self._val(inputs, "coolant_limit")[0])
         lims = np.array([min(float(self._val(inputs, f"limit_{ld}")[0]), cool) for ld, _p in self.options["loads"]])
@@ -355,9 +357,10 @@ class CoolingLoopDesign(_LoopGroup):
             raise om.AnalysisError(f"{self.msginfo}: a temperature limit ({lims - 459.67} degF) is at or below "
                                    f"the pump-outlet coolant temperature {T0 - 459.67:.2f} degF; lower "
                                    "'T_pump_in'")
-        Wc = float(np.max(qcum / (cp * room)))
-        T_hot = T0 + qcum[-1] / (Wc * cp)
-        Q = qcum[-1] + Wc * cp * dT_pump
+        Wc = float(np.max(qcum / (coolant_enthalpy(lims) - h0)))
+        T_hot = float(coolant_temperature(h0 + qcum[-1] / Wc))
+        cp = float(coolant_props(T_hot)["cp"])              # HX coolant inlet cp (Cmin, Eq. 13)
+        Q = qcum[-1] + Wc * w_pump
         Tt, Pt, cpa = float(g["Tt"]), float(g["Pt"]), float(g["cp_air"])
         T_target = float(g["T_amb"] + self._val(inputs, "exhaust_delta_t")[0])
         if T_target <= Tt:

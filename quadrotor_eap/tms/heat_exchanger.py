@@ -25,8 +25,9 @@ import openmdao.api as om
 from openmdao.components.interp_util.interp import InterpND
 
 from quadrotor_eap.npss_map import NpssMap, read_map
+from quadrotor_eap.properties.coolant import load_table
 
-from ._common import crossflow_effectiveness, real
+from ._common import coolant_outlet, crossflow_effectiveness, declare_coolant_table, real
 
 
 def load_hx_map(map_or_name) -> NpssMap:
@@ -161,22 +162,27 @@ class HeatExchangerSurface(om.ExplicitComponent):
         J["T_map", "T_des"] = dtm_dTd
 
 
-_CORE_IN = ("V", "W1", "cp1", "T1_in", "W2", "cp2", "T2_in", "AUqV1", "AUqV2")
+_CORE_IN = ("V", "W1", "T1_in", "W2", "cp2", "T2_in", "AUqV1", "AUqV2")
 
 
 class HeatExchangerCore(om.ExplicitComponent):
     """Effectiveness-NTU core of the heat exchanger (paper Eqs. 12-15, 5, 7).
 
-    ``AU = V/(1/AUqV1 + 1/AUqV2)`` (Eq. 12), ``NTU = AU/Cmin`` (Eq. 13), crossflow effectiveness
-    (Eq. 14), ``Q = eps Cmin (T1_in - T2_in)`` (Eq. 15 with Eq. 5), outlet temperatures from
-    ``ht = cp T`` (Eq. 7, cp of each stream at its inlet), outlet pressures from the surface
-    drops, ``mass = sWeight V``. Cmin/Cmax are chosen on the real parts (complex-step safe).
+    ``AU = V/(1/AUqV1 + 1/AUqV2)`` (Eq. 12), ``C1 = W1 cp1`` with the coolant's cp at its **inlet**
+    ``cp1 = cp(T1_in)`` from the coolant table (Eq. 4's inlet cp; output ``cp1``), ``C2 = W2 cp2``,
+    ``NTU = AU/Cmin`` (Eq. 13), crossflow effectiveness (Eq. 14), ``Q = eps Cmin (T1_in - T2_in)``
+    (Eq. 15 with Eq. 5). Outlet temperatures (Eq. 7): the coolant by its enthalpy,
+    ``h1_out = h(T1_in) - Q/W1``, ``T1_out = T(h1_out)`` (NPSS ``setTotal_hP``); the air with its cp
+    at the air inlet, ``T2_out = T2_in + Q/C2`` (air cp rises ~0.003 %/degR near 540 degR, a
+    tenth of the coolant's ~0.04 %/degR, so the air rise of ~30 degR is ~0.05 % long).
+    Outlet pressures from the surface drops, ``mass = sWeight V``. Cmin/Cmax are chosen on the real
+    parts (complex-step safe).
 
     Inputs
     ------
     V : core volume (vector, ft**3), > 0
     W1, W2 : coolant / air mass flows (vector, lbm/s), > 0
-    cp1, cp2 : coolant / air specific heats (vector, Btu/(lbm*degR))
+    cp2 : air specific heat at the air inlet (vector, Btu/(lbm*degR))
     T1_in, T2_in : hot (coolant) / cold (air) inlet temperatures (vector, degR)
     P1_in, P2_in : inlet pressures (vector, psi)
     AUqV1, AUqV2 : surface AU per volume (vector, Btu/(s*degR*ft**3))
@@ -186,6 +192,7 @@ class HeatExchangerCore(om.ExplicitComponent):
     Outputs
     -------
     AU (Btu/(s*degR)), NTU, effectiveness, CR (vector, dimensionless),
+    cp1 : coolant specific heat at the coolant inlet (vector, Btu/(lbm*degR))
     Q : heat from the coolant to the air (vector, Btu/s)
     T1_out, T2_out (degR), P1_out, P2_out (psi), mass (lbm) (all vector)
 
@@ -193,18 +200,21 @@ class HeatExchangerCore(om.ExplicitComponent):
     -------
     num_nodes : int
     s_weight : float, default of the ``s_weight`` input (lbm/ft**3)
+    coolant_table : str, coolant (surface 1) property table (file in ``maps/`` or path; default PGW30)
     """
 
     def initialize(self):
         self.options.declare("num_nodes", default=1, types=int, lower=1)
         self.options.declare("s_weight", default=45.39939, types=float, desc="default sWeight, lbm/ft**3")
+        declare_coolant_table(self, "coolant_table")
 
     def setup(self):
         nn = self.options["num_nodes"]
+        self._tab = load_table(self.options["coolant_table"])
         one = np.ones(nn)
-        units = dict(V="ft**3", W1="lbm/s", W2="lbm/s", cp1="Btu/(lbm*degR)", cp2="Btu/(lbm*degR)",
+        units = dict(V="ft**3", W1="lbm/s", W2="lbm/s", cp2="Btu/(lbm*degR)",
                      T1_in="degR", T2_in="degR", AUqV1="Btu/(s*degR*ft**3)", AUqV2="Btu/(s*degR*ft**3)")
-        vals = dict(V=0.65, W1=1.0, W2=4.3, cp1=0.9, cp2=0.24, T1_in=600.0, T2_in=530.0, AUqV1=40.0, AUqV2=3.0)
+        vals = dict(V=0.65, W1=1.0, W2=4.3, cp2=0.24, T1_in=600.0, T2_in=530.0, AUqV1=40.0, AUqV2=3.0)
         for n in _CORE_IN:
             self.add_input(n, val=vals[n] * one, units=units[n])
         self.add_input("P1_in", val=30.0 * one, units="psi")
@@ -216,6 +226,7 @@ class HeatExchangerCore(om.ExplicitComponent):
         self.add_output("NTU", val=one)
         self.add_output("CR", val=0.5 * one)
         self.add_output("effectiveness", val=0.5 * one)
+        self.add_output("cp1", val=0.92 * one, units="Btu/(lbm*degR)", desc="coolant cp at the inlet")
         self.add_output("Q", val=one, units="Btu/s")
         self.add_output("T1_out", val=580.0 * one, units="degR")
         self.add_output("T2_out", val=560.0 * one, units="degR")
@@ -224,12 +235,13 @@ class HeatExchangerCore(om.ExplicitComponent):
         self.add_output("mass", val=one, units="lbm")
         ar = np.arange(nn)
         self.declare_partials("AU", ["V", "AUqV1", "AUqV2"], rows=ar, cols=ar)
-        no_t = [n for n in _CORE_IN if n not in ("T1_in", "T2_in")]
+        no_t = [n for n in _CORE_IN if n != "T2_in"]
         for out in ("NTU", "effectiveness"):
             self.declare_partials(out, no_t, rows=ar, cols=ar)
         for out in ("Q", "T1_out", "T2_out"):
             self.declare_partials(out, list(_CORE_IN), rows=ar, cols=ar)
-        self.declare_partials("CR", ["W1", "cp1", "W2", "cp2"], rows=ar, cols=ar)
+        self.declare_partials("CR", ["W1", "T1_in", "W2", "cp2"], rows=ar, cols=ar)
+        self.declare_partials("cp1", "T1_in", rows=ar, cols=ar)
         self.declare_partials("P1_out", "P1_in", rows=ar, cols=ar, val=1.0)
         self.declare_partials("P1_out", "dP1", rows=ar, cols=ar, val=-1.0)
         self.declare_partials("P2_out", "P2_in", rows=ar, cols=ar, val=1.0)
@@ -237,20 +249,24 @@ class HeatExchangerCore(om.ExplicitComponent):
         self.declare_partials("mass", ["V", "s_weight"], rows=ar, cols=ar)
 
     def _solve(self, i):
-        for n in ("V", "W1", "W2", "cp1", "cp2", "AUqV1", "AUqV2"):
+        for n in ("V", "W1", "W2", "cp2", "AUqV1", "AUqV2"):
             if np.any(real(i[n]) <= 0.0):
                 raise om.AnalysisError(f"{self.msginfo}: input '{n}' = {real(i[n])} must be > 0")
         a1, a2, V = i["AUqV1"], i["AUqV2"], i["V"]
         au = V * a1 * a2 / (a1 + a2)
-        C1, C2 = i["W1"] * i["cp1"], i["W2"] * i["cp2"]
+        h1, cp1, dcp1 = self._tab.enthalpy(i["T1_in"])
+        C1, C2 = i["W1"] * cp1, i["W2"] * i["cp2"]
         sel = real(C1) <= real(C2)                 # coolant is Cmin
         cmin, cmax = np.where(sel, C1, C2), np.where(sel, C2, C1)
         ntu, cr = au / cmin, cmin / cmax
         eps, de_dn, de_dcr = crossflow_effectiveness(ntu, cr)
         dT = i["T1_in"] - i["T2_in"]
         Q = eps * cmin * dT
+        # Eq. 7 on the coolant side: h1_out = h1_in - Q/W1, T1_out = T(h1_out)
+        T1o, _c, _d, cp1o, _h = coolant_outlet(self, self._tab, i["T1_in"], -Q / i["W1"])
         return dict(a1=a1, a2=a2, V=V, au=au, C1=C1, C2=C2, sel=sel, cmin=cmin, cmax=cmax, ntu=ntu,
-                    cr=cr, eps=eps, de_dn=de_dn, de_dcr=de_dcr, dT=dT, Q=Q)
+                    cr=cr, eps=eps, de_dn=de_dn, de_dcr=de_dcr, dT=dT, Q=Q, cp1=cp1, dcp1=dcp1, T1o=T1o,
+                    cp1o=cp1o)
 
     def compute(self, inputs, outputs):
         s = self._solve(inputs)
@@ -258,8 +274,9 @@ class HeatExchangerCore(om.ExplicitComponent):
         outputs["NTU"] = s["ntu"]
         outputs["CR"] = s["cr"]
         outputs["effectiveness"] = s["eps"]
+        outputs["cp1"] = s["cp1"]
         outputs["Q"] = s["Q"]
-        outputs["T1_out"] = inputs["T1_in"] - s["Q"] / s["C1"]
+        outputs["T1_out"] = s["T1o"]
         outputs["T2_out"] = inputs["T2_in"] + s["Q"] / s["C2"]
         outputs["P1_out"] = inputs["P1_in"] - inputs["dP1"]
         outputs["P2_out"] = inputs["P2_in"] - inputs["dP2"]
@@ -269,7 +286,7 @@ class HeatExchangerCore(om.ExplicitComponent):
         s = self._solve(inputs)
         a1, a2, V, sel = s["a1"], s["a2"], s["V"], s["sel"]
         cmin, cmax, au, ntu, cr, eps, dT, Q = (s[k] for k in ("cmin", "cmax", "au", "ntu", "cr", "eps", "dT", "Q"))
-        C1, C2 = s["C1"], s["C2"]
+        C2 = s["C2"]
         z = np.zeros_like(au)
         # d(AU)
         dau = dict(V=a1 * a2 / (a1 + a2), AUqV1=V * a2 ** 2 / (a1 + a2) ** 2, AUqV2=V * a1 ** 2 / (a1 + a2) ** 2)
@@ -277,33 +294,36 @@ class HeatExchangerCore(om.ExplicitComponent):
         f1, f2 = sel.astype(float), (~sel).astype(float)
         dcmin = dict(C1=f1, C2=f2)
         dcmax = dict(C1=f2, C2=f1)
-        dC = dict(W1=("C1", inputs["cp1"]), cp1=("C1", inputs["W1"]), W2=("C2", inputs["cp2"]), cp2=("C2", inputs["W2"]))
+        cp1, cp1o, W1 = s["cp1"], s["cp1o"], inputs["W1"]
+        dC = dict(W1=("C1", cp1), T1_in=("C1", W1 * s["dcp1"]), W2=("C2", inputs["cp2"]), cp2=("C2", inputs["W2"]))
         for x in _CORE_IN:
             dau_x = dau.get(x, z)
             if x in dC:
                 c, dcx = dC[x]
                 dcmin_x, dcmax_x = dcmin[c] * dcx, dcmax[c] * dcx
-                dC1_x = dcx if c == "C1" else z
                 dC2_x = dcx if c == "C2" else z
             else:
-                dcmin_x = dcmax_x = dC1_x = dC2_x = z
+                dcmin_x = dcmax_x = dC2_x = z
             dntu = dau_x / cmin - au / cmin ** 2 * dcmin_x
             dcr = dcmin_x / cmax - cmin / cmax ** 2 * dcmax_x
             deps = s["de_dn"] * dntu + s["de_dcr"] * dcr
             ddT = 1.0 if x == "T1_in" else (-1.0 if x == "T2_in" else 0.0)
             dQ = deps * cmin * dT + eps * dcmin_x * dT + eps * cmin * ddT
-            dT1 = (1.0 if x == "T1_in" else 0.0) - dQ / C1 + Q / C1 ** 2 * dC1_x
+            # h1_out = h(T1_in) - Q/W1, dT1_out = dh1_out/cp(T1_out)
+            dh1o = (cp1 if x == "T1_in" else 0.0) - dQ / W1 + (Q / W1 ** 2 if x == "W1" else 0.0)
+            dT1 = dh1o / cp1o
             dT2 = (1.0 if x == "T2_in" else 0.0) + dQ / C2 - Q / C2 ** 2 * dC2_x
-            if x not in ("T1_in", "T2_in"):
+            if x != "T2_in":
                 J["NTU", x] = dntu
                 J["effectiveness", x] = deps
             J["Q", x] = dQ
             J["T1_out", x] = dT1
             J["T2_out", x] = dT2
-            if x in ("W1", "cp1", "W2", "cp2"):
+            if x in ("W1", "T1_in", "W2", "cp2"):
                 J["CR", x] = dcr
             if x in dau:
                 J["AU", x] = dau_x
+        J["cp1", "T1_in"] = s["dcp1"]
         J["mass", "V"] = inputs["s_weight"]
         J["mass", "s_weight"] = inputs["V"]
 
@@ -312,21 +332,24 @@ class HeatExchanger(om.Group):
     """Map-based coolant-to-air heat exchanger (paper Eqs. 9-15): surfaces ``coolant_side`` and
     ``air_side`` (both :class:`HeatExchangerSurface`) feeding :class:`HeatExchangerCore` ``core``.
 
-    Promoted inputs: ``V``; coolant ``W1, T1_in, P1_in, cp1, W1_des, T1_des, dP1_des``; air ``W2,
-    T2_in, P2_in, cp2, W2_des, T2_des, dP2_des``; ``s_weight``. Promoted outputs: ``AU, NTU, CR,
-    effectiveness, Q, T1_out, T2_out, P1_out, P2_out, mass, dP1, dP2, AUqV1, AUqV2``.
+    Promoted inputs: ``V``; coolant ``W1, T1_in, P1_in, W1_des, T1_des, dP1_des`` (coolant cp and
+    enthalpy from ``coolant_table``); air ``W2, T2_in, P2_in, cp2, W2_des, T2_des, dP2_des``;
+    ``s_weight``. Promoted outputs: ``AU, NTU, CR, effectiveness, cp1, Q, T1_out, T2_out, P1_out,
+    P2_out, mass, dP1, dP2, AUqV1, AUqV2``.
 
     Options
     -------
     num_nodes : int
     hx_map : NpssMap or str
     method : map interpolation method
+    coolant_table : str, coolant property table (default PGW30)
     """
 
     def initialize(self):
         self.options.declare("num_nodes", default=1, types=int, lower=1)
         self.options.declare("hx_map", default="hx_air_pgw30.map")
         self.options.declare("method", default="slinear", types=str)
+        declare_coolant_table(self, "coolant_table")
 
     def setup(self):
         nn = self.options["num_nodes"]
@@ -337,7 +360,8 @@ class HeatExchanger(om.Group):
                                promotes_inputs=[("W", f"W{k}"), ("T", f"T{k}_in"), ("W_des", f"W{k}_des"),
                                                 ("T_des", f"T{k}_des"), ("dP_des", f"dP{k}_des")],
                                promotes_outputs=[("AUqV", f"AUqV{k}"), ("dP", f"dP{k}")])
-        self.add_subsystem("core", HeatExchangerCore(num_nodes=nn, s_weight=float(m.scalars["sWeight"])),
+        self.add_subsystem("core", HeatExchangerCore(num_nodes=nn, s_weight=float(m.scalars["sWeight"]),
+                                                   coolant_table=self.options["coolant_table"]),
                            promotes=["*"])
         one = np.ones(nn)
         for k in (1, 2):

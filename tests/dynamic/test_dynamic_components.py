@@ -7,6 +7,7 @@ from openmdao.utils.assert_utils import assert_check_partials, assert_near_equal
 
 from quadrotor_eap.dynamic import BackwardEulerIntegrator, CoolantReservoir, thermostat_schedule
 from quadrotor_eap.dynamic.mission import time_above
+from quadrotor_eap.properties.coolant import coolant_enthalpy, coolant_props
 from quadrotor_eap.tms._common import BTU_S_PER_KW
 
 NN = 5
@@ -32,8 +33,8 @@ def test_backward_euler_partials():
 
 
 def test_coolant_reservoir_partials():
-    p = _prob(CoolantReservoir(num_nodes=NN), W=RNG.uniform(0.1, 1.0, NN), cp=RNG.uniform(0.88, 0.92, NN),
-              T=RNG.uniform(530, 560, NN), T_hx_in=RNG.uniform(570, 600, NN), T_hx_out=RNG.uniform(520, 550, NN),
+    p = _prob(CoolantReservoir(num_nodes=NN), W=RNG.uniform(0.1, 1.0, NN),
+              T=RNG.uniform(430, 560, NN), T_hx_in=RNG.uniform(570, 600, NN), T_hx_out=RNG.uniform(520, 550, NN),
               bypass=RNG.uniform(0.0, 1.0, NN), coolant_mass=RNG.uniform(2, 10, NN), hx_mass=RNG.uniform(1, 5, NN),
               hx_cp=0.215 * np.ones(NN))
     p.run_model()
@@ -42,19 +43,26 @@ def test_coolant_reservoir_partials():
 
 
 def test_coolant_reservoir_hand_calc():
-    """Bypass closed: Q_rejected = W cp (T_hx_in - T_hx_out); open: nothing rejected, T_return = T_hx_in;
-    the net heat into the inventory is generated minus rejected."""
-    W, cp, T, Ti, To = 0.5, 0.9, 540.0, 580.0, 545.0
-    p = _prob(CoolantReservoir(num_nodes=2), W=W, cp=cp, T=T, T_hx_in=Ti, T_hx_out=To, bypass=[0.0, 1.0],
+    """Bypass closed: Q_rejected = W (h(T_hx_in) - h(T_hx_out)); open: nothing rejected, T_return =
+    T_hx_in; the net heat into the inventory is generated minus rejected (enthalpy closure);
+    the heat capacity takes the inventory's cp at its temperature."""
+    W, T, Ti, To = 0.5, 540.0, 580.0, 545.0
+    p = _prob(CoolantReservoir(num_nodes=3), W=W, T=T, T_hx_in=Ti, T_hx_out=To, bypass=[0.0, 1.0, 0.5],
               coolant_mass=4.0, hx_mass=2.0, hx_cp=0.2)
     p.run_model()
+    h, cp = coolant_enthalpy, coolant_props(T)["cp"]
     C = 4.0 * cp + 2.0 * 0.2
-    assert_near_equal(p.get_val("heat_capacity"), [C, C], 1e-14)
-    assert_near_equal(p.get_val("Q_rejected", units="Btu/s"), [W * cp * (Ti - To), 0.0], 1e-12)
-    assert_near_equal(p.get_val("T_return"), [To, Ti], 1e-14)
-    assert_near_equal(p.get_val("dT_dt"), [W * cp * (To - T) / C, W * cp * (Ti - T) / C], 1e-12)
-    q_gen = W * cp * (Ti - T) / BTU_S_PER_KW          # what the loads + pump put into the stream
-    assert_near_equal(p.get_val("Q_net", units="kW") + p.get_val("Q_rejected", units="kW"), [q_gen, q_gen], 1e-12)
+    assert_near_equal(p.get_val("heat_capacity"), [C, C, C], 1e-14)
+    assert_near_equal(p.get_val("Q_rejected", units="Btu/s"), [W * (h(Ti) - h(To)), 0.0, 0.5 * W * (h(Ti) - h(To))],
+                      1e-12)
+    assert_near_equal(p.get_val("T_return")[:2], [To, Ti], 1e-14)
+    # half bypass: adiabatic mixing of equal flows, the enthalpy midpoint (h convex: a little above the
+    # temperature midpoint, by cp'/(8 cp) (Ti - To)^2 = 0.057 degR)
+    assert_near_equal(h(p.get_val("T_return")[2]), 0.5 * (h(Ti) + h(To)), 1e-14)
+    assert 0.05 < p.get_val("T_return")[2] - 0.5 * (Ti + To) < 0.065
+    assert_near_equal(p.get_val("dT_dt")[:2], [W * (h(To) - h(T)) / C, W * (h(Ti) - h(T)) / C], 1e-12)
+    q_gen = W * (h(Ti) - h(T)) / BTU_S_PER_KW          # what the loads + pump put into the stream
+    assert_near_equal(p.get_val("Q_net", units="kW") + p.get_val("Q_rejected", units="kW"), [q_gen] * 3, 1e-12)
 
 
 def test_backward_euler_lumped_mass_hand_recursion():

@@ -6,6 +6,7 @@ from openmdao.utils.assert_utils import assert_check_partials, assert_near_equal
 from openmdao.utils.testing_utils import force_check_partials
 
 from quadrotor_eap.npss_map import read_map
+from quadrotor_eap.properties.coolant import coolant_enthalpy, coolant_props, load_table
 from quadrotor_eap.tms import (CoolantLoad, CoolantPump, Duct, ExhaustNozzle, HeatExchanger, HeatExchangerCore,
                                HeatExchangerSurface, Inlet, LoopClosure, PullerFan, TemperatureLimits)
 from quadrotor_eap.tms._common import crossflow_effectiveness, crossflow_ntu
@@ -31,21 +32,30 @@ def _check(p, atol=1e-8):
 
 
 def test_coolant_load_partials_and_energy():
-    p = _prob(CoolantLoad(num_nodes=NN), W=[0.2, 0.3, 0.5], T_in=[560.0, 570.0, 580.0], cp=[0.93, 0.94, 0.95],
+    # node 2: outlet past the table's 300 degF end (linear cp extrapolation, warns nowhere: no lookup)
+    p = _prob(CoolantLoad(num_nodes=NN), W=[0.2, 0.3, 0.05], T_in=[560.0, 570.0, 740.0],
               Q_load=[6.0, 4.0, 1.5], effectiveness=[0.8, 0.9, 0.7], dP=[1.0, 2.0, 3.0],
-              T_surface=[600.0, 590.0, 620.0], thermal_mass=[20.0, 30.0, 5.0], cp_thermal=[0.2, 0.1, 0.3])
+              T_surface=[600.0, 590.0, 780.0], thermal_mass=[20.0, 30.0, 5.0], cp_thermal=[0.2, 0.1, 0.3])
     _check(p)
-    # Eq. 7: W cp (T_out - T_in) = Q;  Eqs. 4-5 inverted: eps W cp (T_ss - T_in) = Q
+    # Eq. 7 by enthalpy: W (h(T_out) - h(T_in)) = Q;  Eqs. 4-5 inverted with the inlet cp:
+    # eps W cp(T_in) (T_ss - T_in) = Q
     q_btu = p.get_val("Q_load", units="Btu/s")
-    C = p["W"] * p["cp"]
-    assert_near_equal(C * (p["T_out"] - p["T_in"]), q_btu, 1e-12)
+    assert_near_equal(p["W"] * (coolant_enthalpy(p["T_out"]) - coolant_enthalpy(p["T_in"])), q_btu, 1e-12)
+    C = p["W"] * coolant_props(p["T_in"])["cp"]
     assert_near_equal(p["effectiveness"] * C * (p["T_surface_ss"] - p["T_in"]), q_btu, 1e-12)
+    assert_near_equal(p.get_val("Q_coolant", units="Btu/s"),
+                      p["effectiveness"] * C * (p["T_surface"] - p["T_in"]), 1e-12)
     assert_near_equal(p["P_out"], p["P_in"] - p["dP"], 1e-14)
+    # cp rises with T, so the rise is shorter than with the inlet cp held: by (dcp/dT / cp) rise / 2
+    _h, cp_in, dcp_in = load_table().enthalpy(p["T_in"])
+    rise, rise_cp_in = p["T_out"] - p["T_in"], q_btu / C
+    assert np.all(rise < rise_cp_in)
+    assert_near_equal(rise_cp_in / rise - 1.0, 0.5 * dcp_in / cp_in * rise, 2e-2)
 
 
 def test_coolant_pump_partials_and_eqs_2_3():
     p = _prob(CoolantPump(num_nodes=NN), W=[0.18, 0.6, 1.0], rho=[63.0, 63.5, 64.0], dP=[5.1, 6.0, 7.0],
-              cp=[0.95, 0.94, 0.93], efficiency=[1.0, 0.7, 0.5])
+              T_in=[530.0, 560.0, 600.0], efficiency=[1.0, 0.7, 0.5])
     _check(p)
     # hand calc, node 0: W/rho in in^3/s with rho in lbm/in^3
     q = 0.18 / (63.0 / 1728.0)
@@ -54,9 +64,9 @@ def test_coolant_pump_partials_and_eqs_2_3():
     assert_near_equal(p["mass"][0], 8.5942 * disp + 2.4229, 1e-12)
     # Eq. 1: 0.18 lbm/s * 5.1 psi * 144 / 63 lbm/ft^3 ft*lbf/s -> kW
     assert_near_equal(p["power_draw"][0], 0.18 * 5.1 * 144.0 / 63.0 * 1.3558179483314e-3, 1e-10)
-    # all pump work goes into the coolant
+    # all pump work goes into the coolant (enthalpy balance, Eq. 7 form)
     assert_near_equal(p.get_val("power_draw", units="Btu/s"),
-                      p["W"] * p["cp"] * (p["T_out"] - p["T_in"]), 1e-12)
+                      p["W"] * (coolant_enthalpy(p["T_out"]) - coolant_enthalpy(p["T_in"])), 1e-12)
 
 
 def test_duct_partials():
@@ -99,13 +109,20 @@ def test_hx_surface_off_map_warns_and_extrapolates():
 @pytest.mark.parametrize("coolant_min", [True, False])
 def test_hx_core_partials(coolant_min):
     W1 = [0.18, 0.3, 1.0] if coolant_min else [3.0, 5.0, 8.0]
-    p = _prob(HeatExchangerCore(num_nodes=NN), V=[0.1, 0.4, 0.65], W1=W1, cp1=[0.95, 0.94, 0.93],
+    p = _prob(HeatExchangerCore(num_nodes=NN), V=[0.1, 0.4, 0.65], W1=W1,
               W2=[1.6, 2.5, 4.3], cp2=[0.24, 0.241, 0.242], T1_in=[600.0, 620.0, 640.0],
               T2_in=[535.0, 540.0, 545.0], AUqV1=[40.0, 35.0, 45.0], AUqV2=[3.0, 2.5, 3.5])
     _check(p, atol=1e-9)
-    # energy: Q = C1 (T1_in - T1_out) = C2 (T2_out - T2_in)
-    assert_near_equal(p["W1"] * p["cp1"] * (p["T1_in"] - p["T1_out"]), p["Q"], 1e-12)
+    # Cmin from the coolant's INLET cp (Eq. 4 / Eq. 15): Q = eps Cmin (T1_in - T2_in)
+    cp1 = coolant_props(p["T1_in"])["cp"]
+    assert_near_equal(p["cp1"], cp1, 1e-14)
+    cmin = np.minimum(p["W1"] * cp1, p["W2"] * p["cp2"])
+    assert_near_equal(p["Q"], p["effectiveness"] * cmin * (p["T1_in"] - p["T2_in"]), 1e-12)
+    # energy: coolant by enthalpy (Eq. 7), W1 (h(T1_in) - h(T1_out)) = Q = C2 (T2_out - T2_in)
+    assert_near_equal(p["W1"] * (coolant_enthalpy(p["T1_in"]) - coolant_enthalpy(p["T1_out"])), p["Q"], 1e-12)
     assert_near_equal(p["W2"] * p["cp2"] * (p["T2_out"] - p["T2_in"]), p["Q"], 1e-12)
+    # the coolant drop is shorter than with the inlet cp held (the outlet is colder, cp lower)
+    assert np.all(p["T1_in"] - p["T1_out"] > p["Q"] / (p["W1"] * cp1))
 
 
 def test_hx_group_map_design_point_hand_calc():
@@ -119,7 +136,6 @@ def test_hx_group_map_design_point_hand_calc():
         p.set_val(f"W{k}", w)
         p.set_val(f"W{k}_des", w)
     p.set_val("V", s["VolDes"])
-    p.set_val("cp1", 0.93)
     p.set_val("cp2", 0.2405)
     p.set_val("T1_in", 640.0)
     p.set_val("T1_des", 640.0)
@@ -129,7 +145,7 @@ def test_hx_group_map_design_point_hand_calc():
     au = s["VolDes"] / (1 / s["AUqVol1Des"] + 1 / s["AUqVol2Des"])
     assert_near_equal(p["AU"], au, 1e-12)
     assert 1.79 < au < 1.83
-    cmin = min(s["W1MapDes"] * 0.93, s["W2MapDes"] * 0.2405)
+    cmin = min(s["W1MapDes"] * coolant_props(640.0)["cp"], s["W2MapDes"] * 0.2405)   # coolant inlet cp
     assert_near_equal(p["NTU"], au / cmin, 1e-12)
     assert 0.60 < p["effectiveness"][0] < 0.64
     assert_near_equal(p["mass"], s["sWeight"] * s["VolDes"], 1e-12)

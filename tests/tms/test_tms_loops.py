@@ -7,6 +7,7 @@ from openmdao.utils.assert_utils import assert_near_equal
 
 from quadrotor_eap.atmosphere import isa
 from quadrotor_eap.config import Config
+from quadrotor_eap.properties.coolant import coolant_enthalpy
 from quadrotor_eap.tms import MOTOR_LOOP, TMS, CoolingLoop, CoolingLoopDesign, CoolingLoopOffDesign
 
 CFG = Config()
@@ -70,6 +71,19 @@ def test_energy_and_pressure_close(tms, loop, loads, stage):
     cp2 = tms.get_val(f"{g}.hx.cp2", units="Btu/(lbm*degR)")
     air = tms.get_val(f"{g}.W_air") * cp2 * (tms.get_val(f"{g}.T_air_out") - tms.get_val(f"{g}.T_air_in"))
     assert_near_equal(air, tms.get_val(f"{g}.Q_hx", units="Btu/s"), 1e-10)
+    # Eq. 7 element by element: W (h(T_out) - h(T_in)) = heat in (pump work, each load) and = -Q
+    # through the HX coolant side, to round-off
+    W = tms.get_val(f"{g}.W_coolant", units="lbm/s")
+    h = lambda name: coolant_enthalpy(tms.get_val(name if name.startswith("tms.") else f"{g}.{name}",  # noqa: E731
+                                                  units="degR"))
+    stations = [f"tms.{g}.loop.pump.T_in", "pump.T_out"] + [f"T_{ld}_out" for ld in loads]
+    heats = ["pump.power_draw"] + [f"{ld}.heat_loss" for ld in loads]
+    for (a, b), q in zip(zip(stations, stations[1:]), heats):
+        # relative to the enthalpy level: the pump's 0.02 Btu/lbm is a difference of two ~100 Btu/lbm
+        dh = tms.get_val(f"{g}.{q}", units="Btu/s") / W
+        assert np.all(np.abs(h(b) - h(a) - dh) < 1e-12 * h(b))
+        assert_near_equal(W * (h(b) - h(a)), W * dh, 1e-12 if "pump" not in q else 1e-9)
+    assert_near_equal(W * (h(stations[-1]) - h("T_hx_out")), tms.get_val(f"{g}.Q_hx", units="Btu/s"), 1e-12)
     # loop closes in temperature and pressure
     assert_near_equal(tms.get_val(f"{g}.T_hx_out"), tms.get_val(f"tms.{g}.loop.pump.T_in"), 1e-10)
     assert_near_equal(tms.get_val(f"{g}.hx.P1_out"), tms.get_val(f"{g}.P_pump_in"), 1e-10)
