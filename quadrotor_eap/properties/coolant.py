@@ -76,6 +76,9 @@ class CoolantTable:
         c, d = spl.c, np.diff(spl.x)
         seg = ((c[0] * d / 4.0 + c[1] / 3.0) * d + c[2] / 2.0) * d * d + c[3] * d
         self._h_knots = np.concatenate([[0.0], np.cumsum(seg)])
+        # per interval: cp coefficients of dx^3, dx^2, dx, 1 and h at the interval start
+        self._hcoef = np.column_stack([c[0], c[1], c[2], c[3], self._h_knots[:-1]])
+        self._x = np.ascontiguousarray(spl.x)
         self._cp_end = (spl(spl.x[[0, -1]]), spl(spl.x[[0, -1]], 1))   # (values, slopes) at both ends
         if np.any(self._cp_end[0] <= 0.0):
             raise ValueError(f"coolant table {self.path}: cp must be positive")
@@ -90,16 +93,16 @@ class CoolantTable:
         cp = dh/dT (Btu/(lbm*degR)) and its derivative (Btu/(lbm*degR**2)), arrays like ``T_degR``.
         Exact integral of the cp interpolant (cubic spline inside, linear extrapolation outside);
         complex-step safe (the interval is picked from the real part)."""
-        T = np.asarray(T_degR)
-        tf = T - _DEGF_OFFSET
+        tf = np.asarray(T_degR) - _DEGF_OFFSET
         tr = np.real(tf)
-        spl = self._spl["cp"][0]
-        x, c, H = spl.x, spl.c, self._h_knots
+        x, H = self._x, self._h_knots
         i = np.clip(np.searchsorted(x, tr, side="right") - 1, 0, len(x) - 2)
+        k = self._hcoef[i]
+        c0, c1, c2, c3 = k[..., 0], k[..., 1], k[..., 2], k[..., 3]
         dx = tf - x[i]
-        h = (((c[0, i] * dx / 4.0 + c[1, i] / 3.0) * dx + c[2, i] / 2.0) * dx + c[3, i]) * dx + H[i]
-        cp = ((c[0, i] * dx + c[1, i]) * dx + c[2, i]) * dx + c[3, i]
-        dcp = (3.0 * c[0, i] * dx + 2.0 * c[1, i]) * dx + c[2, i]
+        h = (((0.25 * c0 * dx + c1 / 3.0) * dx + 0.5 * c2) * dx + c3) * dx + k[..., 4]
+        cp = ((c0 * dx + c1) * dx + c2) * dx + c3
+        dcp = (3.0 * c0 * dx + 2.0 * c1) * dx + c2
         inside = (tr >= x[0]) & (tr <= x[-1])
         if not np.all(inside):
             # integral of the linear extrapolation of cp from the end value and slope
@@ -113,36 +116,37 @@ class CoolantTable:
             dcp = np.where(inside, dcp, se + 0.0 * tf)
         return h, cp, dcp
 
-    def temperature(self, h, T_guess=None, tol=1e-10, maxiter=50):
+    def temperature(self, h, T_guess=None, tol=1e-8, maxiter=50):
         """Inverse of :meth:`enthalpy`: ``(T, cp(T))`` with ``T`` in degR for ``h`` in Btu/lbm (``dT/dh
         = 1/cp``). Newton on the real part from ``T_guess`` (default: linear interpolation of the knot
-        enthalpies) to ``tol`` degR, then one Newton step with the complex ``h`` (complex-step exact).
+        enthalpies) until a step is below ``tol`` degR (Newton converges quadratically and h is nearly
+        linear, ``|h''/2h'| < 3e-4 /degR``, so the error after that step is < 1e-19 degR; the cp
+        returned is the last iterate's, within ``tol`` of T: relative error < 4e-4 tol); for a
+        complex ``h`` one more Newton step carries its imaginary part exactly (complex-step safe).
         Raises ``ValueError`` if it does not converge."""
         h = np.asarray(h)
         hr = np.real(h).astype(float)
-        spl = self._spl["cp"][0]
         if T_guess is None:
             (y0, yn), _s = self._cp_end
-            Tr = np.interp(hr, self._h_knots, spl.x) + _DEGF_OFFSET
+            Tr = np.interp(hr, self._h_knots, self._x) + _DEGF_OFFSET
             Tr = Tr + np.where(hr < 0.0, hr / y0, 0.0) + np.where(hr > self._h_knots[-1],
                                                                    (hr - self._h_knots[-1]) / yn, 0.0)
         else:
-            Tr = np.real(np.asarray(T_guess, dtype=complex)).astype(float) + 0.0 * hr
+            Tr = np.real(np.asarray(T_guess)).astype(float) + 0.0 * hr
         for _k in range(maxiter):
             hv, cp, _d = self.enthalpy(Tr)
-            if not np.all(np.isfinite(hv)) or np.any(cp <= 0.0):
-                break
+            if not (np.all(np.isfinite(hv)) and np.all(cp > 0.0)):
+                raise ValueError(f"coolant table {self.path}: T(h) failed (h = {hr}; cp <= 0 far off the table)")
             step = (hr - hv) / cp
             Tr = Tr + step
             if np.all(np.abs(step) <= tol):
                 break
         else:
             raise ValueError(f"coolant table {self.path}: T(h) did not converge (h = {hr})")
-        if not np.all(np.isfinite(Tr)) or np.any(cp <= 0.0):
-            raise ValueError(f"coolant table {self.path}: T(h) failed (h = {hr}; cp <= 0 far off the table)")
+        if not np.iscomplexobj(h):
+            return Tr, cp
         hv, cp, _d = self.enthalpy(Tr)
-        T = Tr + (h - hv) / cp          # polish; carries the complex part of h exactly (dT/dh = 1/cp)
-        return T, self.enthalpy(T)[1]
+        return Tr + (h - hv) / cp, cp        # carries the complex part of h exactly (dT/dh = 1/cp)
 
     def evaluate(self, T_degR):
         """Dict ``name -> (value, d value / d T[degR])`` for cp, rho, mu, k (arrays like T_degR)."""

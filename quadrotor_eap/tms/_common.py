@@ -107,7 +107,8 @@ def coolant_outlet(comp, tab, T_in, dh):
         raise om.AnalysisError(f"{comp.msginfo}: coolant inlet temperature {real(T_in)} degR must be finite, > 0")
     h_in, cp_in, dcp_in = tab.enthalpy(T_in)
     try:
-        T_out, cp_out = tab.temperature(h_in + dh, T_guess=real(T_in + dh / cp_in))
+        x = real(dh / cp_in)              # second-order guess: h(T_in + d) ~ h_in + cp d + cp' d^2/2
+        T_out, cp_out = tab.temperature(h_in + dh, T_guess=real(T_in) + x - real(dcp_in / (2.0 * cp_in)) * x * x)
     except ValueError as err:
         raise om.AnalysisError(f"{comp.msginfo}: {err}") from None
     if np.any(real(T_out) <= 0.0) or np.any(real(cp_out) <= 0.0):

@@ -254,7 +254,7 @@ class HeatExchangerCore(om.ExplicitComponent):
                 raise om.AnalysisError(f"{self.msginfo}: input '{n}' = {real(i[n])} must be > 0")
         a1, a2, V = i["AUqV1"], i["AUqV2"], i["V"]
         au = V * a1 * a2 / (a1 + a2)
-        h1, cp1, dcp1 = self._tab.enthalpy(i["T1_in"])
+        _h1, cp1, dcp1 = self._tab.enthalpy(i["T1_in"])
         C1, C2 = i["W1"] * cp1, i["W2"] * i["cp2"]
         sel = real(C1) <= real(C2)                 # coolant is Cmin
         cmin, cmax = np.where(sel, C1, C2), np.where(sel, C2, C1)
