@@ -39,7 +39,7 @@ def test_coolant_reservoir_partials():
               hx_cp=0.215 * np.ones(NN))
     p.run_model()
     data = p.check_partials(method="cs", compact_print=True, out_stream=None)
-    assert_check_partials(data, atol=1e-10, rtol=1e-6)
+    assert_check_partials(data, atol=1e-12, rtol=1e-10)
 
 
 def test_coolant_reservoir_hand_calc():

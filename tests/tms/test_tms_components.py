@@ -24,11 +24,11 @@ def _prob(comp, **vals):
     return p
 
 
-def _check(p, atol=1e-8):
+def _check(p, atol=1e-8, rtol=1e-6):
     """Complex-step check of every declared partial (force_check_partials also covers components
     check_partials would skip)."""
     data = force_check_partials(p, method="cs", compact_print=True, out_stream=None)
-    assert_check_partials(data, atol=atol, rtol=1e-6)
+    assert_check_partials(data, atol=atol, rtol=rtol)
 
 
 def test_coolant_load_partials_and_energy():
@@ -36,7 +36,7 @@ def test_coolant_load_partials_and_energy():
     p = _prob(CoolantLoad(num_nodes=NN), W=[0.2, 0.3, 0.05], T_in=[560.0, 570.0, 740.0],
               Q_load=[6.0, 4.0, 1.5], effectiveness=[0.8, 0.9, 0.7], dP=[1.0, 2.0, 3.0],
               T_surface=[600.0, 590.0, 780.0], thermal_mass=[20.0, 30.0, 5.0], cp_thermal=[0.2, 0.1, 0.3])
-    _check(p)
+    _check(p, atol=1e-9, rtol=1e-10)
     # Eq. 7 by enthalpy: W (h(T_out) - h(T_in)) = Q;  Eqs. 4-5 inverted with the inlet cp:
     # eps W cp(T_in) (T_ss - T_in) = Q
     q_btu = p.get_val("Q_load", units="Btu/s")
@@ -56,7 +56,7 @@ def test_coolant_load_partials_and_energy():
 def test_coolant_pump_partials_and_eqs_2_3():
     p = _prob(CoolantPump(num_nodes=NN), W=[0.18, 0.6, 1.0], rho=[63.0, 63.5, 64.0], dP=[5.1, 6.0, 7.0],
               T_in=[530.0, 560.0, 600.0], efficiency=[1.0, 0.7, 0.5])
-    _check(p)
+    _check(p, atol=1e-12, rtol=1e-10)
     # hand calc, node 0: W/rho in in^3/s with rho in lbm/in^3
     q = 0.18 / (63.0 / 1728.0)
     disp = 0.0092 * q ** 1.3857
@@ -112,7 +112,7 @@ def test_hx_core_partials(coolant_min):
     p = _prob(HeatExchangerCore(num_nodes=NN), V=[0.1, 0.4, 0.65], W1=W1,
               W2=[1.6, 2.5, 4.3], cp2=[0.24, 0.241, 0.242], T1_in=[600.0, 620.0, 640.0],
               T2_in=[535.0, 540.0, 545.0], AUqV1=[40.0, 35.0, 45.0], AUqV2=[3.0, 2.5, 3.5])
-    _check(p, atol=1e-9)
+    _check(p, atol=1e-11, rtol=1e-10)
     # Cmin from the coolant's INLET cp (Eq. 4 / Eq. 15): Q = eps Cmin (T1_in - T2_in)
     cp1 = coolant_props(p["T1_in"])["cp"]
     assert_near_equal(p["cp1"], cp1, 1e-14)
