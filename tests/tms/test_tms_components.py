@@ -121,7 +121,7 @@ def test_hx_core_partials(coolant_min):
     # energy: coolant by enthalpy (Eq. 7), W1 (h(T1_in) - h(T1_out)) = Q = C2 (T2_out - T2_in)
     assert_near_equal(p["W1"] * (coolant_enthalpy(p["T1_in"]) - coolant_enthalpy(p["T1_out"])), p["Q"], 1e-12)
     assert_near_equal(p["W2"] * p["cp2"] * (p["T2_out"] - p["T2_in"]), p["Q"], 1e-12)
-    # the coolant drop is shorter than with the inlet cp held (the outlet is colder, cp lower)
+    # the coolant drop is longer than with the inlet cp held (cp falls as the coolant cools)
     assert np.all(p["T1_in"] - p["T1_out"] > p["Q"] / (p["W1"] * cp1))
 
 
