@@ -110,10 +110,10 @@ def test_run_optimization(problem, tmp_path):
         assert res["gain"]["range_nmi_vs_rule_at_optimum_h"] == pytest.approx(0.07, abs=0.005)   # 0.071
         assert res["iterations"] <= 35                  # measured 31 (the README says 30)
     else:
-        # README: "57.6 -> 46.3 lbm in 8 iterations, +0.3 nmi. Active: the driver limit in hover, the
-        # exhaust rises at their 10 degR lower bound ... and the battery-loop fan at its minimum
-        # pressure ratio"
-        assert o["before"] == pytest.approx(57.6, abs=0.05) and o["after"] == pytest.approx(46.3, abs=0.05)
+        # the README's generated optimization block: 57.33 -> 46.11 lbm in 8 iterations, +0.3 nmi; active:
+        # the driver limit in hover, the exhaust rises at their 10 degR lower bound and the battery-loop
+        # fan at its minimum pressure ratio (values since the enthalpy balance of the coolant)
+        assert o["before"] == pytest.approx(57.33, abs=0.01) and o["after"] == pytest.approx(46.11, abs=0.01)
         assert opt["range_nmi"] - res["baseline"]["range_nmi"] == pytest.approx(0.3, abs=0.05)
         assert res["iterations"] <= 10                  # measured 8
         assert ("margins.margin_driver", "hover") in {(a["constraint"], a["node"]) for a in res["active_constraints"]}

@@ -23,6 +23,7 @@ from quadrotor_eap.optimize import SizingModel
 #: (component, (of, wrt)) pairs on a map breakpoint at the design point (see the module docstring)
 KINKS = {("system.thermal.tms.motor_design.loop.hx.air_side", ("AUqV", "T")),
          ("system.thermal.tms.battery_design.loop.hx.air_side", ("AUqV", "T")),
+         ("system.thermal.tms.motor_design.loop.hx.coolant_side", ("AUqV", "T")),
          ("system.thermal.tms.battery_design.loop.hx.coolant_side", ("AUqV", "T"))}
 
 
