@@ -18,10 +18,14 @@ import sys
 import time
 from pathlib import Path
 
-from .config import ConfigError, load_config
-from .model import POWER_SCALE_RANGE
-
+# Before OpenMDAO is imported: its modOpt driver asks matplotlib for its backend at import time,
+# which, with no backend chosen, imports pyplot (~1 s). The command line only writes PNG files
+# (figures.py draws with Agg anyway); a backend chosen by the user's MPLBACKEND is kept.
+os.environ.setdefault("MPLBACKEND", "Agg")
 os.environ.setdefault("OPENMDAO_REPORTS", "0")
+
+from .config import ConfigError, load_config  # noqa: E402
+from .model import POWER_SCALE_RANGE  # noqa: E402
 
 def _cmd_config(args) -> int:
     cfg = load_config(args.config_file)

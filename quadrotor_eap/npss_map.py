@@ -411,13 +411,36 @@ def parse_map(text: str, source: str = "<string>") -> NpssMap:
     return m
 
 
+#: parsed maps by (resolved path, mtime_ns, size): each file is parsed once per process (a changed
+#: file is parsed again); read_map hands out copies, so a caller that edits its map edits its own
+_MAP_CACHE: dict[tuple[str, int, int], NpssMap] = {}
+
+
 def read_map(path_or_name) -> NpssMap:
     """Read an NPSS map file: a path, or a file name shipped in ``maps/`` (see
-    :func:`quadrotor_eap.maps_path`)."""
+    :func:`quadrotor_eap.maps_path`). Parsed once per process and file version (cached by path,
+    modification time and size); every call returns an independent copy."""
     from quadrotor_eap import maps_path
 
-    p = maps_path(str(path_or_name))
-    return parse_map(Path(p).read_text(), source=str(p))
+    p = Path(maps_path(str(path_or_name)))
+    try:
+        st = p.stat()
+        key = (str(p.resolve()), st.st_mtime_ns, st.st_size)
+    except OSError:
+        key = None
+    m = _MAP_CACHE.get(key) if key is not None else None
+    if m is None:
+        m = parse_map(p.read_text(), source=str(p))
+        if key is not None:
+            _MAP_CACHE[key] = m
+    return _copy_map(m)
+
+
+def _copy_map(m: NpssMap) -> NpssMap:
+    return NpssMap(kind=m.kind, name=m.name, scalars=dict(m.scalars),
+                   tables={k: MapTable(name=t.name, args=t.args, output=t.output,
+                                       grids=tuple(g.copy() for g in t.grids), values=t.values.copy(),
+                                       signature=t.signature) for k, t in m.tables.items()})
 
 
 # ----------------------------------------------------------------------------------------------

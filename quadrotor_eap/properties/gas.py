@@ -75,45 +75,89 @@ FAR_MAX = 0.068    # about stoichiometric for CH_1.9 in air
 T_REF = 518.67     # degR, h = phi = 0 here
 
 
+def _out_of_range(x, lo, hi) -> bool:
+    """True when a real ``x`` (scalar or array) has a value outside [lo, hi] or a non-finite one;
+    complex ``x`` (a complex-step perturbation) is never range-checked. Two reductions (min, max)
+    instead of five ``np.any`` passes: NaN propagates through min/max and fails the comparison."""
+    if isinstance(x, float):          # Python float and numpy float64
+        return not (lo <= x <= hi)
+    if type(x) is np.ndarray:
+        if x.dtype.kind == "c":
+            return False
+        if x.size == 0:
+            return False
+        if x.dtype.kind != "f":
+            x = x.astype(float)
+        return not (lo <= x.min() and x.max() <= hi)
+    if np.iscomplexobj(x):
+        return False
+    xa = np.asarray(x, dtype=float)
+    return xa.size > 0 and not (lo <= xa.min() and xa.max() <= hi)
+
+
 def _check(T=None, far=None):
     """Range checks on real inputs only (complex-step perturbations are not range-checked)."""
-    if T is not None and not np.iscomplexobj(T):
+    if T is not None and _out_of_range(T, T_MIN, T_MAX):
         Ta = np.asarray(T, dtype=float)
-        if np.any(~np.isfinite(Ta)) or np.any(Ta < T_MIN) or np.any(Ta > T_MAX):
-            bad = Ta[~((Ta >= T_MIN) & (Ta <= T_MAX))]
-            raise PropertyRangeError(f"gas properties: temperature {bad.ravel()[:3]} degR outside the valid "
-                                     f"range {T_MIN}-{T_MAX} degR")
-    if far is not None and not np.iscomplexobj(far):
+        bad = Ta[~((Ta >= T_MIN) & (Ta <= T_MAX))]
+        raise PropertyRangeError(f"gas properties: temperature {bad.ravel()[:3]} degR outside the valid "
+                                 f"range {T_MIN}-{T_MAX} degR")
+    if far is not None and _out_of_range(far, 0.0, FAR_MAX):
         fa = np.asarray(far, dtype=float)
-        if np.any(~np.isfinite(fa)) or np.any(fa < 0.0) or np.any(fa > FAR_MAX):
-            bad = fa[~((fa >= 0.0) & (fa <= FAR_MAX))]
-            raise PropertyRangeError(f"gas properties: fuel-air ratio {bad.ravel()[:3]} outside the valid "
-                                     f"range 0-{FAR_MAX}")
+        bad = fa[~((fa >= 0.0) & (fa <= FAR_MAX))]
+        raise PropertyRangeError(f"gas properties: fuel-air ratio {bad.ravel()[:3]} outside the valid "
+                                 f"range 0-{FAR_MAX}")
 
 
 def _poly(c, x):
-    """sum c_i x^i (Horner)."""
-    out = np.zeros_like(x) + c[-1]
-    for ci in c[-2::-1]:
-        out = out * x + ci
+    """sum c_i x^i (Horner; ``c`` a tuple of floats or an array). The same operations, in the same
+    order, as ``out = 0 + c[-1]; out = out * x + c_i``, in place after the first step."""
+    c = _COEF.get(id(c), c)
+    out = x * c[-1] + c[-2]
+    if type(out) is np.ndarray:
+        for ci in c[-3::-1]:
+            out *= x
+            out += ci
+    else:
+        for ci in c[-3::-1]:
+            out = out * x + ci
+        if type(out) is float:        # a Python float argument: numpy scalar, as before
+            out = np.float64(out)
     return out
+
+
+def _dpoly_c(c):
+    return c[1:] * np.arange(1, len(c))
+
+
+def _ipoly_c(c):
+    return np.concatenate([[0.0], c / np.arange(1, len(c) + 1)])
+
+
+def _ipoly_over_x_c(c):
+    return np.concatenate([[0.0], c[1:] / np.arange(1, len(c))])
 
 
 def _dpoly(c, x):
     """d/dx sum c_i x^i."""
-    return _poly(c[1:] * np.arange(1, len(c)), x)
+    return _poly(_DERIVED[id(c)][0] if id(c) in _DERIVED else _dpoly_c(c), x)
 
 
 def _ipoly(c, x):
     """integral of sum c_i x^i dx = sum c_i/(i+1) x^(i+1)."""
-    ci = np.concatenate([[0.0], c / np.arange(1, len(c) + 1)])
-    return _poly(ci, x)
+    return _poly(_DERIVED[id(c)][1] if id(c) in _DERIVED else _ipoly_c(c), x)
 
 
 def _ipoly_over_x(c, x):
     """integral of sum c_i x^(i-1) dx = c_0 ln x + sum_{i>=1} c_i/i x^i."""
-    ci = np.concatenate([[0.0], c[1:] / np.arange(1, len(c))])
+    ci = _DERIVED[id(c)][2] if id(c) in _DERIVED else _ipoly_over_x_c(c)
     return c[0] * np.log(x) + _poly(ci, x)
+
+
+# derived coefficient arrays of _A and _B, computed once (the same numbers as computed per call)
+_DERIVED = {id(c): (_dpoly_c(c), _ipoly_c(c), _ipoly_over_x_c(c)) for c in (_A, _B)}
+# Horner steps use Python floats (the same float64 values; cheaper to combine with arrays)
+_COEF = {id(c): tuple(float(v) for v in c) for c in (_A, _B) + tuple(a for d in _DERIVED.values() for a in d)}
 
 
 def _tz(T):
@@ -150,10 +194,13 @@ def dcp_dfar(T, far=0.0):
 
 
 # --- enthalpy ----------------------------------------------------------------------------------
+_IA_REF, _IB_REF = _ipoly(_A, _TZ_REF), _ipoly(_B, _TZ_REF)
+
+
 def _h_parts(T):
     x = _tz(T)
-    ha = (_ipoly(_A, x) - _ipoly(_A, _TZ_REF)) * 1000.0 / _KJKG_PER_BTULBM
-    hb = (_ipoly(_B, x) - _ipoly(_B, _TZ_REF)) * 1000.0 / _KJKG_PER_BTULBM
+    ha = (_ipoly(_A, x) - _IA_REF) * 1000.0 / _KJKG_PER_BTULBM
+    hb = (_ipoly(_B, x) - _IB_REF) * 1000.0 / _KJKG_PER_BTULBM
     return ha, hb
 
 
@@ -176,10 +223,13 @@ def dh_dfar(T, far=0.0):
 
 
 # --- entropy function ----------------------------------------------------------------------------
+_IOA_REF, _IOB_REF = _ipoly_over_x(_A, _TZ_REF), _ipoly_over_x(_B, _TZ_REF)
+
+
 def _phi_parts(T):
     x = _tz(T)
-    pa = (_ipoly_over_x(_A, x) - _ipoly_over_x(_A, _TZ_REF)) / _KJKGK_PER_BTULBMR
-    pb = (_ipoly_over_x(_B, x) - _ipoly_over_x(_B, _TZ_REF)) / _KJKGK_PER_BTULBMR
+    pa = (_ipoly_over_x(_A, x) - _IOA_REF) / _KJKGK_PER_BTULBMR
+    pb = (_ipoly_over_x(_B, x) - _IOB_REF) / _KJKGK_PER_BTULBMR
     return pa, pb
 
 

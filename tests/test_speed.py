@@ -1,0 +1,75 @@
+"""Speed-ups that must not change results: the map cache, the unchanged-inputs test of the computed
+guesses, and a re-solve of an unchanged design that costs no Newton iteration."""
+import numpy as np
+import pytest
+
+from quadrotor_eap import npss_map
+from quadrotor_eap._guess import UNCHANGED_RTOL, inputs_unchanged
+from quadrotor_eap.model import QuadrotorModel
+from quadrotor_eap.npss_map import read_map, write_map
+
+
+def test_read_map_parses_once_and_returns_independent_copies(monkeypatch):
+    calls = []
+    orig = npss_map.parse_map
+
+    def counting(text, source="<string>"):
+        calls.append(source)
+        return orig(text, source)
+    monkeypatch.setattr(npss_map, "parse_map", counting)
+    npss_map._MAP_CACHE.clear()
+    a = read_map("hx_air_pgw30.map")
+    b = read_map("hx_air_pgw30.map")
+    assert len(calls) == 1
+    t = next(iter(a.tables))
+    np.testing.assert_array_equal(a.tables[t].values, b.tables[t].values)
+    a.tables[t].values[...] = -1.0          # a caller editing its copy edits its own
+    a.scalars["VolDes"] = 0.0
+    c = read_map("hx_air_pgw30.map")
+    assert c.scalars["VolDes"] == 0.64684
+    assert np.all(c.tables[t].values == b.tables[t].values) and not np.any(c.tables[t].values == -1.0)
+
+
+def test_read_map_parses_a_changed_file_again(tmp_path):
+    m = read_map("hx_air_pgw30.map")
+    path = tmp_path / "x.map"
+    write_map(m, path)
+    assert read_map(path).scalars["VolDes"] == 0.64684
+    m.scalars["VolDes"] = 0.5
+    m.scalars["Extra"] = 1.25                # a different size: a new cache key even in the same tick
+    write_map(m, path)
+    again = read_map(path)
+    assert again.scalars["VolDes"] == 0.5 and again.scalars["Extra"] == 1.25
+
+
+class _Sys:
+    pass
+
+
+def test_inputs_unchanged_up_to_round_off_only():
+    s = _Sys()
+    x = {"a": np.array([1.0, 2.0, 0.0]), "b": np.array([300.0])}
+    assert not inputs_unchanged(s, x)                           # first call: nothing recorded
+    assert inputs_unchanged(s, {"a": x["a"] * (1 + 0.1 * UNCHANGED_RTOL), "b": x["b"]})
+    assert not inputs_unchanged(s, {"a": x["a"] * (1 + 1e-9), "b": x["b"]})
+    assert not inputs_unchanged(s, {"a": np.array([1.0, 2.0, 1e-300]), "b": x["b"]})   # 0 stays exact
+    assert not inputs_unchanged(s, {"a": np.array([1.0, np.nan, 1e-300]), "b": x["b"]})
+    assert not inputs_unchanged(s, {"a": np.array([1.0, np.nan, 1e-300]), "b": x["b"]})   # NaN never equal
+
+
+@pytest.fixture(scope="module")
+def model():
+    return QuadrotorModel()
+
+
+def test_resolving_an_unchanged_design_costs_no_newton_iteration(model):
+    """Every group keeps its converged state when its external inputs are unchanged (round-off of an
+    upstream re-solve included), so a repeated solve only evaluates the residuals."""
+    first = model.run("h=0.5", cold=True)
+    again = model.run("h=0.5")
+    third = model.run("h=0.5")
+    assert first.converged and again.converged and third.converged
+    assert first.newton_iterations > 10
+    assert third.newton_iterations == 0
+    assert third.range_nmi == pytest.approx(first.range_nmi, rel=1e-12)
+    assert third.weight_tms_lbm == pytest.approx(first.weight_tms_lbm, rel=1e-12)
