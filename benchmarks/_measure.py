@@ -57,7 +57,7 @@ def switching() -> dict:
     return {"switching": statistics.median(ts)}
 
 
-def engine_point(n_warm: int = 50) -> dict:
+def _engine_point(n_warm: int, num_nodes: int, lean: bool) -> float:
     import numpy as np
     import openmdao.api as om
     from quadrotor_eap.config import Config
@@ -71,22 +71,42 @@ def engine_point(n_warm: int = 50) -> dict:
     des.set_val("T_amb", T, units="degR")
     des.set_val("P_amb", P, units="psi")
     des.run_model()
-    off = om.Problem(reports=False)
-    off.model.add_subsystem("eng", EngineOffDesign(num_nodes=1, config=cfg), promotes=["*"])
+
+    class Lean(om.Group):
+        def configure(self):
+            from quadrotor_eap.solvers import lean_linesearches
+            lean_linesearches(self)
+    off = om.Problem(Lean() if lean else om.Group(), reports=False)
+    off.model.add_subsystem("eng", EngineOffDesign(num_nodes=num_nodes, config=cfg), promotes=["*"])
     off.setup()
     for name, units in DESIGN_INPUTS:
         off.set_val(name, des.get_val(DESIGN_SOURCES[name], units=units), units=units)
     off.set_val("T_amb", T, units="degR")
     off.set_val("P_amb", P, units="psi")
     off.set_val("V", cfg.power.cruise_speed, units="kn")
-    off.set_val("shaft_power", cfg.power.cruise_power, units="hp")
+    spread = np.linspace(0.6, 1.0, num_nodes) if num_nodes > 1 else np.ones(1)
+    off.set_val("shaft_power", cfg.power.cruise_power * spread, units="hp")
     off.run_model()
     powers = cfg.power.cruise_power * (1.0 + 0.01 * np.sin(np.arange(n_warm)))
     t0 = time.perf_counter()
     for pw in powers:
-        off.set_val("shaft_power", pw, units="hp")
+        off.set_val("shaft_power", pw * spread, units="hp")
         off.run_model()
-    return {"engine_point": (time.perf_counter() - t0) / n_warm}
+    return (time.perf_counter() - t0) / n_warm
+
+
+def engine_point(n_warm: int = 50) -> dict:
+    """Warm off-design engine point (EngineOffDesign alone, as benchmarks/engine_point.py); also per
+    point of a 20-node vectorized solve and, where quadrotor_eap.solvers exists, with the lean line
+    searches the integrated model uses."""
+    out = {"engine_point": _engine_point(n_warm, 1, False),
+           "engine_point_nn20_per_point": _engine_point(n_warm // 2, 20, False) / 20}
+    try:
+        import quadrotor_eap.solvers  # noqa: F401
+        out["engine_point_lean"] = _engine_point(n_warm, 1, True)
+    except ImportError:
+        pass
+    return out
 
 
 def _cli(args: list[str], env_drop=("MPLBACKEND",)) -> float:

@@ -2,9 +2,10 @@
 
     python benchmarks/compare_outputs.py DIR_A DIR_B [--rtol 1e-9] [--atol 1e-12] [--skip solve_time_s ...]
 
-Files are matched by relative path; rows by position. Timing columns (``solve_time_s`` and any column
-ending in ``_time_s`` that measures wall time) are skipped by default; ``--strict-iterations`` also
-requires ``newton_iterations`` and ``attempts`` to be equal (by default they are reported, not failed).
+Files are matched by relative path; rows by position. Timing columns (``solve_time_s`` and the other wall-time
+columns) are skipped by default; ``--strict-iterations`` also requires ``newton_iterations`` and
+``attempts`` to be equal (by default they are reported, not failed); ``residual_norm`` (the round-off
+left after a converged solve) counts as equal when both values are below 1e-9.
 Exit status 0 when everything matches, 1 otherwise.
 """
 from __future__ import annotations
@@ -18,13 +19,18 @@ from pathlib import Path
 
 DEFAULT_SKIP = ("solve_time_s", "wall_time_s", "elapsed_s", "seconds")
 SOFT = ("newton_iterations", "attempts")
-#: compared (rtol, atol) but left out of the "largest relative difference": round-off by nature
+#: round-off by nature (the residual 2-norm left after a converged solve, ~1e-11): equal when both
+#: are below NOISE_ATOL, and left out of the "largest relative difference"
 NOISE = ("residual_norm",)
+NOISE_ATOL = 1e-9
 _WORST = {"rel": 0.0, "where": ""}
+#: the "largest relative difference" line looks at numbers of at least this magnitude (round-off
+#: residues such as an energy balance's 1e-16 closure error have no meaningful relative difference)
+TRACK_MIN = 1e-6
 
 
 def _track(a: float, b: float, where: str) -> None:
-    if math.isfinite(a) and math.isfinite(b) and a != b:
+    if math.isfinite(a) and math.isfinite(b) and a != b and max(abs(a), abs(b)) >= TRACK_MIN:
         r = abs(a - b) / max(abs(a), abs(b))
         if r > _WORST["rel"]:
             _WORST.update(rel=r, where=where)
@@ -71,6 +77,8 @@ def compare_csv(pa: Path, pb: Path, rtol, atol, skip, strict_iter, out):
             n += 1
             if c not in SOFT + NOISE:
                 _track(fa, fb, f"{pa.name} row {i} {c}")
+            if c in NOISE and abs(fa) <= NOISE_ATOL and abs(fb) <= NOISE_ATOL:
+                continue
             if not _close(fa, fb, rtol, atol):
                 if c in SOFT and not strict_iter:
                     soft += 1
@@ -105,6 +113,8 @@ def compare_json(pa: Path, pb: Path, rtol, atol, skip, strict_iter, out):
             n += 1
             if leaf not in SOFT + NOISE:
                 _track(float(va), float(vb), f"{pa.name} {k}")
+            if leaf in NOISE and abs(float(va)) <= NOISE_ATOL and abs(float(vb)) <= NOISE_ATOL:
+                continue
             if not _close(float(va), float(vb), rtol, atol):
                 if leaf in SOFT and not strict_iter:
                     soft += 1
@@ -150,7 +160,7 @@ def main(argv=None) -> int:
     print(f"{len(files) - len(missing)} files, {tot_n} numbers compared at rtol {args.rtol:g}: "
           f"{'all equal' if not tot_bad and not missing else f'{tot_bad} differ'}"
           + (f"; {tot_soft} iteration-count differences (reported only)" if tot_soft else ""))
-    print(f"largest relative difference {_WORST['rel']:.3g}" + (f" ({_WORST['where']})" if _WORST["where"] else ""))
+    print(f"largest relative difference (numbers >= {TRACK_MIN:g} in size) {_WORST['rel']:.3g}" + (f" ({_WORST['where']})" if _WORST["where"] else ""))
     return 0 if not tot_bad and not missing else 1
 
 

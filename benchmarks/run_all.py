@@ -33,6 +33,8 @@ MEASURES = (
     ("cold_s", "cold start (build + setup + first solve)", 1.76, None),
     ("design", "`quadrotor-eap design` whole process", 3.0, 1.5),
     ("engine_point", "warm off-design engine point", 0.057, 0.010),
+    ("engine_point_lean", "  same, with the model's lean line searches", None, 0.010),
+    ("engine_point_nn20_per_point", "  per point of a 20-node vectorized solve", None, None),
     ("study_all", "`study all` incl. figures", 43.0, 15.0),
     ("study_power-sensitivity", "power-sensitivity (33 designs), serial", 27.0, 6.0),
     ("study_grid", "`study grid` (495 designs), serial", None, 120.0),
@@ -89,7 +91,7 @@ def main(argv=None) -> int:
         b, t = res["before"].get(key), res["after"].get(key)
         if t is None and b is None:
             continue
-        ms = key == "engine_point"
+        ms = key.startswith("engine_point")
         sp = f"{b / t:.1f}x" if (b and t) else "-"
         met = "-" if (target is None or t is None) else ("yes" if t <= target else "no")
         rows.append(f"| {label} | {_fmt(today, ms)} | {_fmt(b, ms)} | {_fmt(t, ms)} | {sp} | "

@@ -204,6 +204,18 @@ class QuadrotorModel:
             self._problems[with_tms] = p
         return self._problems[with_tms]
 
+    def adopt(self, p: om.Problem) -> None:
+        """Use ``p``, a set-up Problem of ``QuadrotorSystem(config=self.config)`` whose default initial
+        state was recorded as ``p._qe_cold`` (a sweep's, see ``studies``), instead of building one;
+        the next :meth:`run` starts from that default state (cold)."""
+        if not isinstance(p.model, QuadrotorSystem) or p.model.options["config"] is not self.config \
+                or not hasattr(p, "_qe_cold"):
+            raise ConfigError("QuadrotorModel.adopt: needs a set-up Problem of QuadrotorSystem with this "
+                              "model's Config and its recorded default state")
+        p._qe_last_ok = False
+        count_newton_iterations(p)
+        self._problems[bool(p.model.options["with_tms"])] = p
+
     # ---- running -----------------------------------------------------------------------------
     def run(self, arch: Architecture | str | float = "all-electric", power_scale: float | None = None,
             inputs: dict[str, Any] | None = None, cold: bool = False) -> DesignResult:

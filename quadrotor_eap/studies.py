@@ -141,8 +141,11 @@ def _run_cases(idx, cases, rows, model, cfg, out, name, tag, rank, size, progres
     """Run this rank's cases on one Problem (see :func:`sweep_designs`)."""
     comm = parallel.self_comm() if size > 1 else None
     suffix = tag
-    prob = om.Problem(QuadrotorSystem(config=cfg), comm=comm, reports=False)
     sub = [cases[i] for i in idx]
+    if size == 1:
+        prob = _sweep_problem(cfg, {k for c in sub for k in c.inputs()})
+    else:
+        prob = om.Problem(QuadrotorSystem(config=cfg), comm=comm, reports=False)
     t_case = {}
 
     def row_fn(p, k, ok, reason, sub=sub, t_case=t_case):
@@ -159,13 +162,16 @@ def _run_cases(idx, cases, rows, model, cfg, out, name, tag, rank, size, progres
             forget(p)
 
     def after_setup(p):
-        p._qe_cold = p.model._outputs.asarray().copy()
+        if not hasattr(p, "_qe_cold"):     # a reused Problem keeps the state captured after its setup
+            p._qe_cold = p.model._outputs.asarray().copy()
         count_newton_iterations(p)
 
     def reset(p):
         p.model._outputs.set_val(p._qe_cold)
         forget(p)
 
+    if hasattr(prob, "_qe_cold"):          # a reused Problem: start from its default state
+        reset(prob)
     show = progress and rank == 0
     if show:
         sys.stderr.write(f"{name}{suffix}: {len(sub)} cases{f' (rank 0 of {size})' if size > 1 else ''}\n")
@@ -181,6 +187,27 @@ def _run_cases(idx, cases, rows, model, cfg, out, name, tag, rank, size, progres
         row = dict(row)
         row["case"] = k
         rows[k] = row
+
+
+#: the serial sweep Problem of the last Config used, reused by the next sweep with the same Config
+#: object (``study all`` runs five sweeps and tms-points on one set-up Problem instead of six);
+#: every case starts from the state captured after its setup, so a case's numbers are those of a
+#: fresh Problem
+_SWEEP_PROBLEM: list = []
+
+
+def _sweep_problem(cfg: Config, names: set[str]) -> om.Problem:
+    """The cached serial sweep Problem when it has this Config and was set up with design variables
+    covering ``names`` (the case inputs); else a new Problem, which becomes the cached one."""
+    if _SWEEP_PROBLEM and _SWEEP_PROBLEM[0] is cfg:
+        p = _SWEEP_PROBLEM[1]
+        if p._metadata is None or p._metadata.get("setup_status", 0) == 0:
+            return p
+        if names <= set(p.model.get_design_vars(recurse=True, use_prom_ivc=True)):
+            return p
+    prob = om.Problem(QuadrotorSystem(config=cfg), reports=False)
+    _SWEEP_PROBLEM[:] = [cfg, prob]
+    return prob
 
 
 def _truthy(v) -> bool:
@@ -282,6 +309,8 @@ def study_tms_points(out, cfg, progress=True, resume=False):
     if not parallel.is_root():   # one design: rank 0 alone
         return None
     m = QuadrotorModel(cfg)
+    if _SWEEP_PROBLEM and _SWEEP_PROBLEM[0] is cfg and hasattr(_SWEEP_PROBLEM[1], "_qe_cold"):
+        m.adopt(_SWEEP_PROBLEM[1])         # the sweeps' set-up Problem (study all): no new setup
     r = m.run("all-electric")
     if not r.converged:
         raise ConfigError(f"tms-points: the all-electric design did not converge ({r.reason})")

@@ -200,6 +200,9 @@ def run_sweep(prob: om.Problem, cases: Sequence[dict[str, Any]], labels: Sequenc
     ``columns`` names (instead of reading each Column's variable) for every case, failed ones
     included: it must itself return NaN for a failed solve's numbers (flags such as a status or a
     residual norm may be given); a non-empty ``"reason"`` in it replaces the driver's reason.
+
+    ``prob`` may also be a Problem already set up by an earlier ``run_sweep`` whose design variables
+    include every case input: it is then reused without a new setup (``after_setup`` still runs).
     """
     if len(labels) != len(cases):
         raise ValueError("run_sweep: labels and cases must have the same length")
@@ -218,7 +221,16 @@ def run_sweep(prob: om.Problem, cases: Sequence[dict[str, Any]], labels: Sequenc
 
     driver = SweepDriver()
     prob.driver = driver
+    # a Problem set up by an earlier sweep is reused as it is (final_setup sets up the new driver
+    # and recorder); its design variables were declared then and must cover this sweep's inputs
+    is_setup = prob._metadata is not None and prob._metadata.get("setup_status", 0) > 0
+    declared = set(prob.model.get_design_vars(recurse=True, use_prom_ivc=True)) if is_setup else set()
     for n in names:
+        if n in declared:
+            continue
+        if is_setup:
+            raise ValueError(f"run_sweep: the Problem is already set up without the design variable {n!r}; "
+                             "build a new Problem for this sweep")
         prob.model.add_design_var(n)
     if case_file is not None:
         case_file = Path(case_file)

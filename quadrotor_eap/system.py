@@ -57,6 +57,7 @@ from .mission.c_rate import CRate
 from .mission.profile import MissionProfile, build_profile
 from .mission.range import Range
 from .mission.storage_balance import EnergyStorageBalance
+from .solvers import lean_linesearches
 from .vehicle.node_demand import NodeDemand
 from .vehicle.rotor_calibration import RotorCalibration
 
@@ -280,6 +281,11 @@ class QuadrotorSystem(om.Group):
                                     cfg.value("tms.motor_loop_pump_inlet_temperature", "degR"), units="degR")
             self.set_input_defaults("T_pump_in_battery_design",
                                     cfg.value("tms.battery_loop_pump_inlet_temperature", "degR"), units="degR")
+
+
+    def configure(self):
+        # solver set-up: the same Newton steps with fewer residual evaluations (quadrotor_eap.solvers)
+        lean_linesearches(self)
 
 
 def set_architecture(prob: om.Problem, arch: Architecture, prefix: str = "") -> None:

@@ -73,3 +73,105 @@ def test_resolving_an_unchanged_design_costs_no_newton_iteration(model):
     assert third.newton_iterations == 0
     assert third.range_nmi == pytest.approx(first.range_nmi, rel=1e-12)
     assert third.weight_tms_lbm == pytest.approx(first.weight_tms_lbm, rel=1e-12)
+
+
+# ---- lean line searches: the same iterates with fewer residual evaluations ----------------------
+import openmdao.api as om  # noqa: E402
+
+from quadrotor_eap.solvers import ArmijoGoldsteinNoReeval, BoundsEnforceOnly, lean_linesearches  # noqa: E402
+
+
+class _Cubic(om.ImplicitComponent):
+    """R = x^3 - a x - 1 with bounds on x; counts residual evaluations."""
+
+    def setup(self):
+        self.add_input("a", 2.0)
+        self.add_output("x", 6.0, lower=1.2, upper=8.0)
+        self.declare_partials("x", ["x", "a"])
+        self.n_apply = 0
+
+    def apply_nonlinear(self, inputs, outputs, residuals):
+        self.n_apply += 1
+        x = outputs["x"]
+        residuals["x"] = x ** 3 - inputs["a"] * x - 1.0
+
+    def linearize(self, inputs, outputs, J):
+        J["x", "x"] = 3.0 * outputs["x"] ** 2 - inputs["a"]
+        J["x", "a"] = -outputs["x"]
+
+
+class _Lean(om.Group):
+    def configure(self):
+        lean_linesearches(self)
+
+
+def _cubic_problem(ls_cls, lean):
+    p = om.Problem(_Lean() if lean else om.Group(), reports=False)
+    g = p.model.add_subsystem("g", om.Group())
+    g.add_subsystem("c", _Cubic())
+    g.nonlinear_solver = om.NewtonSolver(solve_subsystems=False, maxiter=50, atol=1e-14, rtol=1e-14, iprint=-1)
+    g.nonlinear_solver.linesearch = ls_cls(bound_enforcement="scalar")
+    g.linear_solver = om.DirectSolver()
+    p.setup()
+    p.run_model()
+    return p, g
+
+
+@pytest.mark.parametrize("stock", [om.BoundsEnforceLS, om.ArmijoGoldsteinLS])
+def test_lean_linesearches_take_the_same_steps_with_fewer_evaluations(stock):
+    ps, gs = _cubic_problem(stock, lean=False)
+    pl, gl = _cubic_problem(stock, lean=True)
+    assert type(gl.nonlinear_solver.linesearch) is {om.BoundsEnforceLS: BoundsEnforceOnly,
+                                                    om.ArmijoGoldsteinLS: ArmijoGoldsteinNoReeval}[stock]
+    assert gl.nonlinear_solver.linesearch.options["bound_enforcement"] == "scalar"
+    xs, xl = ps.get_val("g.c.x")[0], pl.get_val("g.c.x")[0]
+    assert xl == xs                                     # bit for bit
+    assert abs(xl ** 3 - 2.0 * xl - 1.0) < 1e-12
+    assert gl.nonlinear_solver._iter_count == gs.nonlinear_solver._iter_count > 2
+    n = gs.nonlinear_solver._iter_count
+    assert gs.c.n_apply - gl.c.n_apply == (2 * n if stock is om.BoundsEnforceLS else n)
+
+
+def test_near_unchanged_is_per_variable():
+    s = _Sys()
+    a = {"q": np.array([0.0, 100.0, 50.0]), "w": np.array([2.0])}
+    assert not inputs_unchanged(s, a, near=0.01)
+    # a node going from 0 to 0.5 (0.5 % of the variable's size) is a small change of the variable
+    assert inputs_unchanged(s, {"q": np.array([0.5, 100.0, 50.0]), "w": np.array([2.0])}, near=0.01)
+    assert not inputs_unchanged(s, {"q": np.array([0.5, 100.0, 50.0]), "w": np.array([2.1])}, near=0.01)
+
+
+def test_sweeps_with_one_config_reuse_one_problem_and_give_a_fresh_problems_numbers(tmp_path):
+    from quadrotor_eap import studies
+    from quadrotor_eap.config import Config
+    from quadrotor_eap.configurations import by_name, hybrid
+    from quadrotor_eap.studies import Case, sweep_designs
+    cfg = Config()
+    sweep_designs([Case(hybrid(0.3, cfg))], tmp_path / "a", "a", cfg, progress=False, record=False)
+    first = studies._SWEEP_PROBLEM[1]
+    cases = [Case(by_name("all-electric", cfg)), Case(hybrid(0.3, cfg), power_scale=1.05)]
+    reused = sweep_designs(cases, tmp_path / "b", "b", cfg, progress=False, record=False)
+    assert studies._SWEEP_PROBLEM[1] is first
+    fresh_cfg = Config()
+    fresh = sweep_designs([Case(by_name("all-electric", fresh_cfg)), Case(hybrid(0.3, fresh_cfg), power_scale=1.05)],
+                          tmp_path / "c", "c", fresh_cfg, progress=False, record=False)
+    assert studies._SWEEP_PROBLEM[1] is not first
+    for r, f in zip(reused, fresh):
+        assert r["converged"] and f["converged"]
+        for k in ("range_nmi", "weight_tms_lbm", "weight_battery_lbm", "weight_fuel_lbm", "c_rate_max"):
+            assert r[k] == f[k], k
+        assert r["newton_iterations"] == f["newton_iterations"]
+
+
+def test_a_sweep_with_other_inputs_gets_its_own_problem(tmp_path):
+    from quadrotor_eap import studies
+    from quadrotor_eap.config import Config
+    from quadrotor_eap.configurations import hybrid
+    from quadrotor_eap.studies import Case, sweep_designs
+    cfg = Config()
+    studies._SWEEP_PROBLEM[:] = []
+    sweep_designs([Case(hybrid(0.5, cfg))], tmp_path / "a", "a", cfg, progress=False, record=False)
+    first = studies._SWEEP_PROBLEM[1]
+    rows = sweep_designs([Case(hybrid(0.5, cfg), extra=(("battery_specific_energy", 450.0),))],
+                         tmp_path / "b", "b", cfg, progress=False, record=False)
+    assert studies._SWEEP_PROBLEM[1] is not first and rows[0]["converged"]

@@ -160,6 +160,55 @@ _DERIVED = {id(c): (_dpoly_c(c), _ipoly_c(c), _ipoly_over_x_c(c)) for c in (_A, 
 _COEF = {id(c): tuple(float(v) for v in c) for c in (_A, _B) + tuple(a for d in _DERIVED.values() for a in d)}
 
 
+def _pair_coef(ca, cb):
+    """Coefficients of two polynomials stacked for one Horner pass (the shorter padded with leading
+    zeros at the top degree: 0 * x + c exactly equals c, so each row is bit-identical to _poly)."""
+    n = max(len(ca), len(cb))
+    pad = lambda c: np.concatenate([np.asarray(c, dtype=float), np.zeros(n - len(c))])  # noqa: E731
+    return np.stack([pad(ca), pad(cb)], axis=1)          # shape (n, 2)
+
+
+def _poly_pair(C, x):
+    """``(_poly(ca, x), _poly(cb, x))`` for the stacked coefficients ``C`` (see _pair_coef) in one
+    Horner pass over a (2, ...) array: half the numpy calls, the same operations per element."""
+    xa = np.asarray(x)
+    if xa.dtype.kind == "f" and xa.size <= _SMALL:
+        return _poly_pair_small(C, xa)
+    sh = (2,) + (1,) * xa.ndim
+    out = C[-1].reshape(sh) * xa + C[-2].reshape(sh)
+    for ci in C[-3::-1]:
+        out *= xa
+        out += ci.reshape(sh)
+    return out[0], out[1]
+
+
+#: arrays up to this size take the scalar Horner loop (numpy's per-call cost dominates there)
+_SMALL = 12
+_PAIR_TUPLES: dict[int, tuple[tuple[float, ...], tuple[float, ...]]] = {}
+
+
+def _poly_pair_small(C, xa):
+    """_poly_pair of a small real array by Python float arithmetic: the same IEEE double operations
+    in the same order per element (bit-identical), without numpy's per-call overhead."""
+    tc = _PAIR_TUPLES.get(id(C))
+    if tc is None:
+        tc = _PAIR_TUPLES[id(C)] = (tuple(float(v) for v in C[::-1, 0]), tuple(float(v) for v in C[::-1, 1]))
+    ca, cb = tc
+    ra, rb = [], []
+    for v in xa.ravel().tolist():
+        a = ca[0] * v + ca[1]
+        for c in ca[2:]:
+            a = a * v + c
+        b = cb[0] * v + cb[1]
+        for c in cb[2:]:
+            b = b * v + c
+        ra.append(a)
+        rb.append(b)
+    if xa.ndim == 0:
+        return np.float64(ra[0]), np.float64(rb[0])
+    return np.array(ra).reshape(xa.shape), np.array(rb).reshape(xa.shape)
+
+
 def _tz(T):
     return T * (_K_PER_R / 1000.0)
 
@@ -171,20 +220,26 @@ def _ff(far):
 
 _TZ_REF = _tz(T_REF)
 
+# stacked (A, B) coefficients: cp, d cp / dT, h and phi (polynomial part) in one Horner pass each
+_P_CP = _pair_coef(_A, _B)
+_P_DCP = _pair_coef(_DERIVED[id(_A)][0], _DERIVED[id(_B)][0])
+_P_H = _pair_coef(_DERIVED[id(_A)][1], _DERIVED[id(_B)][1])
+_P_PHI = _pair_coef(_DERIVED[id(_A)][2], _DERIVED[id(_B)][2])
+
 
 # --- cp --------------------------------------------------------------------------------------
 def cp(T, far=0.0):
     """Specific heat at constant pressure, Btu/(lbm*degR)."""
     _check(T, far)
-    x = _tz(T)
-    return (_poly(_A, x) + _ff(far)[0] * _poly(_B, x)) / _KJKGK_PER_BTULBMR
+    pa, pb = _poly_pair(_P_CP, _tz(T))
+    return (pa + _ff(far)[0] * pb) / _KJKGK_PER_BTULBMR
 
 
 def dcp_dT(T, far=0.0):
     """d cp / d T, Btu/(lbm*degR^2)."""
     _check(T, far)
-    x = _tz(T)
-    return (_dpoly(_A, x) + _ff(far)[0] * _dpoly(_B, x)) * (_K_PER_R / 1000.0) / _KJKGK_PER_BTULBMR
+    da, db = _poly_pair(_P_DCP, _tz(T))
+    return (da + _ff(far)[0] * db) * (_K_PER_R / 1000.0) / _KJKGK_PER_BTULBMR
 
 
 def dcp_dfar(T, far=0.0):
@@ -198,9 +253,9 @@ _IA_REF, _IB_REF = _ipoly(_A, _TZ_REF), _ipoly(_B, _TZ_REF)
 
 
 def _h_parts(T):
-    x = _tz(T)
-    ha = (_ipoly(_A, x) - _IA_REF) * 1000.0 / _KJKG_PER_BTULBM
-    hb = (_ipoly(_B, x) - _IB_REF) * 1000.0 / _KJKG_PER_BTULBM
+    ia, ib = _poly_pair(_P_H, _tz(T))
+    ha = (ia - _IA_REF) * 1000.0 / _KJKG_PER_BTULBM
+    hb = (ib - _IB_REF) * 1000.0 / _KJKG_PER_BTULBM
     return ha, hb
 
 
@@ -228,8 +283,10 @@ _IOA_REF, _IOB_REF = _ipoly_over_x(_A, _TZ_REF), _ipoly_over_x(_B, _TZ_REF)
 
 def _phi_parts(T):
     x = _tz(T)
-    pa = (_ipoly_over_x(_A, x) - _IOA_REF) / _KJKGK_PER_BTULBMR
-    pb = (_ipoly_over_x(_B, x) - _IOB_REF) / _KJKGK_PER_BTULBMR
+    qa, qb = _poly_pair(_P_PHI, x)
+    lx = np.log(x)
+    pa = (_A[0] * lx + qa - _IOA_REF) / _KJKGK_PER_BTULBMR
+    pb = (_B[0] * lx + qb - _IOB_REF) / _KJKGK_PER_BTULBMR
     return pa, pb
 
 

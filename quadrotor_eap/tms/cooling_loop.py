@@ -55,7 +55,7 @@ from .inlet import Inlet
 from .loop_closure import LoopClosure
 from .puller_fan import PullerFan
 from .temperature_limits import TemperatureLimits
-from .._guess import inputs_unchanged
+from .._guess import NEAR_RTOL, inputs_unchanged
 
 __all__ = ["CoolingLoop", "CoolingLoopDesign", "CoolingLoopOffDesign", "MOTOR_LOOP", "battery_loop_limits"]
 
@@ -407,8 +407,10 @@ class CoolingLoopOffDesign(_LoopGroup):
 
     def guess_nonlinear(self, inputs, outputs, residuals):
         """Air flow from the sized nozzle at the inlet + fan pressure (HX drop neglected); loop
-        temperature from the design AU and Eq. 14 at that flow."""
-        if inputs_unchanged(self, inputs):   # converged state of the same inputs: keep it
+        temperature from the design AU and Eq. 14 at that flow. Not applied when no external input
+        moved by more than NEAR_RTOL (1 %) since the last call: inside the coupled thermal Newton
+        the outer step has already moved this loop's state, which this estimate would throw away."""
+        if inputs_unchanged(self, inputs, near=NEAR_RTOL):   # (nearly) the same inputs: keep the state
             return
         if self.under_complex_step:   # keep the converged complex iterate (complex-step totals)
             return
