@@ -64,7 +64,8 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--before", default="/tmp/speed-before")
     ap.add_argument("--skip-before", action="store_true")
-    ap.add_argument("--grid", action="store_true")
+    ap.add_argument("--grid", action="store_true", help="also time `study grid` (this tree)")
+    ap.add_argument("--grid-before", action="store_true", help="and on the baseline too (minutes)")
     ap.add_argument("--out", default=None, help="keep the study outputs here (default: a temporary folder)")
     ap.add_argument("--json", default=None, help="write the numbers here")
     a = ap.parse_args(argv)
@@ -74,10 +75,11 @@ def main(argv=None) -> int:
     work = Path(a.out) if a.out else Path(tempfile.mkdtemp(prefix="qe_bench_"))
     jobs = [["warm"], ["switching"], ["engine_point"], ["design"], ["study", "all"],
             ["study", "power-sensitivity"]] + ([["study", "grid"]] if a.grid else [])
+    after_only = set() if a.grid_before else {("study", "grid")}
     res = {"before": {}, "after": {}}
     for job in jobs:
         for tag, tree in (("before", before), ("after", TREE)):
-            if tree is None:
+            if tree is None or (tag == "before" and tuple(job) in after_only):
                 continue
             args = list(job)
             if job[0] == "study":
