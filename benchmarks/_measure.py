@@ -109,10 +109,24 @@ def engine_point(n_warm: int = 50) -> dict:
     return out
 
 
+def _tree() -> str:
+    import quadrotor_eap
+    return os.path.dirname(os.path.dirname(os.path.abspath(quadrotor_eap.__file__)))
+
+
 def _cli(args: list[str], env_drop=("MPLBACKEND",)) -> float:
+    """Wall time of ``python -m quadrotor_eap ARGS``, run in the tree this process imported (``-m``
+    puts the working directory first on sys.path, before PYTHONPATH)."""
     env = {k: v for k, v in os.environ.items() if k not in env_drop}
+    tree = _tree()
+    env["PYTHONPATH"] = tree
     t0 = time.perf_counter()
-    subprocess.run([sys.executable, "-m", "quadrotor_eap", *args], check=True, env=env,
+    r = subprocess.run([sys.executable, "-c", "import sys, quadrotor_eap; print(quadrotor_eap.__file__)"],
+                       env=env, cwd=tree, capture_output=True, text=True, check=True)
+    if not os.path.abspath(r.stdout.strip()).startswith(tree + os.sep):
+        raise RuntimeError(f"the CLI would import {r.stdout.strip()}, not the tree {tree}")
+    t0 = time.perf_counter()
+    subprocess.run([sys.executable, "-m", "quadrotor_eap", *args], check=True, env=env, cwd=tree,
                    stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     return time.perf_counter() - t0
 
@@ -130,6 +144,5 @@ if __name__ == "__main__":
     fn = {"warm": warm, "switching": switching, "engine_point": engine_point, "design": design,
           "study": study}[what]
     res = fn(*sys.argv[2:])
-    import quadrotor_eap
-    res["tree"] = os.path.dirname(os.path.dirname(os.path.abspath(quadrotor_eap.__file__)))
+    res["tree"] = _tree()
     print(json.dumps(res))

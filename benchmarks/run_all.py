@@ -72,7 +72,7 @@ def main(argv=None) -> int:
     before = None if a.skip_before else Path(a.before)
     if before is not None and not (before / "quadrotor_eap").is_dir():
         sys.exit(f"no baseline checkout in {before} (git worktree add {before} 7ef8325), or --skip-before")
-    work = Path(a.out) if a.out else Path(tempfile.mkdtemp(prefix="qe_bench_"))
+    work = Path(a.out).resolve() if a.out else Path(tempfile.mkdtemp(prefix="qe_bench_"))
     jobs = [["warm"], ["switching"], ["engine_point"], ["design"], ["study", "all"],
             ["study", "power-sensitivity"]] + ([["study", "grid"]] if a.grid else [])
     after_only = set() if a.grid_before else {("study", "grid")}
