@@ -101,11 +101,8 @@ def engine_point(n_warm: int = 50) -> dict:
     searches the integrated model uses."""
     out = {"engine_point": _engine_point(n_warm, 1, False),
            "engine_point_nn20_per_point": _engine_point(n_warm // 2, 20, False) / 20}
-    try:
-        import quadrotor_eap.solvers  # noqa: F401
+    if os.path.isfile(os.path.join(_tree(), "quadrotor_eap", "solvers.py")):   # not in the baseline
         out["engine_point_lean"] = _engine_point(n_warm, 1, True)
-    except ImportError:
-        pass
     return out
 
 
