@@ -18,14 +18,7 @@ import sys
 import time
 from pathlib import Path
 
-# Before OpenMDAO is imported: its modOpt driver asks matplotlib for its backend at import time,
-# which, with no backend chosen, imports pyplot (~1 s). The command line only writes PNG files
-# (figures.py draws with Agg anyway); a backend chosen by the user's MPLBACKEND is kept.
-os.environ.setdefault("MPLBACKEND", "Agg")
-os.environ.setdefault("OPENMDAO_REPORTS", "0")
-
-from .config import ConfigError, load_config  # noqa: E402
-from .model import POWER_SCALE_RANGE  # noqa: E402
+from .config import ConfigError, load_config
 
 def _cmd_config(args) -> int:
     cfg = load_config(args.config_file)
@@ -140,6 +133,7 @@ def _number(lo: float | None = None, hi: float | None = None, what: str = "a num
 
 def build_parser() -> argparse.ArgumentParser:
     from . import __version__
+    from .model import POWER_SCALE_RANGE
     p = _Parser(prog="quadrotor-eap", description=__doc__.split("\n\n")[0])
     p.add_argument("--version", action="version", version=f"quadrotor-eap {__version__}")
     sub = p.add_subparsers(dest="command", required=True, parser_class=_Parser)
@@ -196,6 +190,12 @@ def build_parser() -> argparse.ArgumentParser:
 def main(argv: list[str] | None = None) -> int:
     """Run the command line; returns the exit code (0 ok, 1 a design did not converge, 2 bad input,
     130 interrupted)."""
+    # The command line's own process settings, made when it runs (importing this module changes
+    # nothing): no OpenMDAO automatic reports, and the Agg backend before OpenMDAO is imported (its
+    # driver module asks matplotlib for a backend at import, which with none chosen imports pyplot,
+    # ~1 s; the CLI only writes PNG files). A user's own MPLBACKEND / OPENMDAO_REPORTS is kept.
+    os.environ.setdefault("MPLBACKEND", "Agg")
+    os.environ.setdefault("OPENMDAO_REPORTS", "0")
     try:
         args = build_parser().parse_args(argv)
     except SystemExit as exc:          # argparse: bad flag (2) or --help (0)
