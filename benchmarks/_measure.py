@@ -58,36 +58,11 @@ def switching() -> dict:
 
 
 def _engine_point(n_warm: int, num_nodes: int) -> float:
-    import numpy as np
-    import openmdao.api as om
-    from quadrotor_eap.config import Config
-    from quadrotor_eap.engine import DESIGN_INPUTS, DESIGN_SOURCES, EngineDesign, EngineOffDesign
-    cfg = Config()
-    t_isa = 518.67 - 0.00356616 * cfg.design.altitude
-    T, P = t_isa + cfg.design.powertrain_delta_isa, 14.696 * (t_isa / 518.67) ** 5.2559
-    des = om.Problem(reports=False)
-    des.model.add_subsystem("eng", EngineDesign(config=cfg), promotes=["*"])
-    des.setup()
-    des.set_val("T_amb", T, units="degR")
-    des.set_val("P_amb", P, units="psi")
-    des.run_model()
-    off = om.Problem(reports=False)
-    off.model.add_subsystem("eng", EngineOffDesign(num_nodes=num_nodes, config=cfg), promotes=["*"])
-    off.setup()
-    for name, units in DESIGN_INPUTS:
-        off.set_val(name, des.get_val(DESIGN_SOURCES[name], units=units), units=units)
-    off.set_val("T_amb", T, units="degR")
-    off.set_val("P_amb", P, units="psi")
-    off.set_val("V", cfg.power.cruise_speed, units="kn")
-    spread = np.linspace(0.6, 1.0, num_nodes) if num_nodes > 1 else np.ones(1)
-    off.set_val("shaft_power", cfg.power.cruise_power * spread, units="hp")
+    sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+    from engine_point import build, warm_time   # the same set-up as benchmarks/engine_point.py
+    _des, off = build(num_nodes)
     off.run_model()
-    powers = cfg.power.cruise_power * (1.0 + 0.01 * np.sin(np.arange(n_warm)))
-    t0 = time.perf_counter()
-    for pw in powers:
-        off.set_val("shaft_power", pw * spread, units="hp")
-        off.run_model()
-    return (time.perf_counter() - t0) / n_warm
+    return warm_time(off, n_warm, num_nodes)
 
 
 def engine_point(n_warm: int = 50) -> dict:
