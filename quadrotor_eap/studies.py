@@ -379,6 +379,10 @@ def study_assumptions(out, cfg, progress=True, resume=False):
     if not parallel.is_root():
         return None
     return assumptions_study(out, cfg, progress=progress)
+def study_engine_part_power(out, cfg, progress=True, resume=False):
+    """Issue 16: engine part power from the component maps, both engine architectures."""
+    from .engine_part_power import study_engine_part_power as run
+    return run(out, cfg, progress=progress) if parallel.is_root() else None
 
 
 def study_all(out, cfg, progress=True, resume=False):
@@ -438,6 +442,8 @@ STUDIES: dict[str, tuple[Callable, str]] = {
     "conventions": (study_conventions, "headline ranges under the paper's open conventions"),
     "assumptions": (study_assumptions, "leverage of our assumptions: battery specific power, engine calibration, "
                                        "fuel heating value"),
+    "engine-part-power": (study_engine_part_power, "engine PSFC vs power (maps, fixed exhaust throat), single "
+                                                    "spool and free turbine; headline designs with each; envelope"),
     "all": (study_all, "the paper's studies (hybridization ... tms-effect), all figures, the comparison table"),
     "readme": (study_readme, "every study the README reports on (all, conventions, assumptions, dynamic, envelope, "
                              "optimization) and designs.json; then `quadrotor-eap report --readme README.md`"),

@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import numpy as np
+import openmdao.api as om
 
 from ..config import Config
 from ..properties import gas
@@ -20,10 +21,29 @@ def check_config(cfg: Config, who: str) -> None:
             raise ValueError(f"{who}: engine.{key} = {v} must be in (0, 1]")
     if not 0.0 <= e.combustor_pressure_loss < 1.0:
         raise ValueError(f"{who}: engine.combustor_pressure_loss = {e.combustor_pressure_loss} must be in [0, 1)")
+    if e.architecture not in ("single-spool", "free-turbine"):
+        raise ValueError(f"{who}: engine.architecture = {e.architecture!r} must be 'single-spool' or 'free-turbine'")
     if not e.exhaust_pressure_ratio > 1.0:
         raise ValueError(f"{who}: engine.exhaust_pressure_ratio = {e.exhaust_pressure_ratio} must be > 1")
     if not e.t4_design > 0.0 or not e.t4_max > 0.0:
         raise ValueError(f"{who}: engine.t4_design and engine.t4_max must be > 0 degR")
+
+
+#: Newton sub-solves of the engine groups (solve_subsystems=True): a forward pass through the elements
+#: in flow order before every Newton iteration (>= maxiter), so the explicit elements are re-evaluated
+#: from the unknowns (the balance outputs) and a map output (an efficiency, the interstage pressure)
+#: is never extrapolated linearly by a Newton step past what the map or the element allows; the
+#: Newton then works in the space of the balance unknowns, which the line search keeps in bounds.
+SUB_SOLVES = 100
+
+def line_search():
+    """Line search of the engine Newton solvers: the unknowns kept within their bounds (scalar
+    enforcement), and a step that makes an element reject its state (an AnalysisError: e.g. turbine
+    work below compressor work, an efficiency past 1 on a map extrapolation) is halved and retried
+    (``retry_on_analysis_error``). Armijo constant 0 (any step that does not raise is accepted), so a
+    full Newton step is taken whenever the elements accept it."""
+    return om.ArmijoGoldsteinLS(bound_enforcement="scalar", retry_on_analysis_error=True, c=0.0, rho=0.5,
+                                maxiter=12, iprint=-1, err_on_non_converge=False)
 
 
 # (promoted input name, config path) pairs shared by design and off design
@@ -53,3 +73,4 @@ def guess_far(T_amb, PR, eff_c, T4, eff_b, lhv):
     h3 = h2 + (gas.h(Ts, 0.0) - h2) / np.real(eff_c)
     h4 = gas.h(np.real(T4) + 0.0 * T_amb, 0.0)
     return np.clip((h4 - h3) / (np.real(eff_b) * np.real(lhv) - h4), 1e-3, 0.05)
+

@@ -13,13 +13,20 @@ from .inlet import Inlet
 from .nozzle import Nozzle
 from .shaft import Shaft
 from .size_effect import SizeEffect
+from .spool_balance import SpoolBalance
+from .interstage import InterstagePressure
+
+#: free-turbine engine: first guess of the gas-generator turbine's share of the log expansion (~0.6 at
+#: the paper's design point; the Newton is bounded to (0.02, 0.98), where both turbines expand)
+GG_EXPANSION_GUESS = 0.6
 from .turbine import Turbine
 from .._guess import inputs_unchanged
 
 
 class EngineDesign(om.Group):
     """Design point of the turboshaft (paper Sec. III.A: single spool, single-stage radial
-    compressor PR 8.5, T4 = 2200 degR, sized at top of climb for its share of the design power).
+    compressor PR 8.5, T4 = 2200 degR, sized at top of climb for its share of the design power; or a
+    free-power-turbine engine with the same design point, see below).
 
     The cycle is solved **per unit air mass flow**: station states, specific power and PSFC do not
     depend on size; then ``W = shaft_power / specific_power`` and ``fuel_flow = psfc *
@@ -27,9 +34,10 @@ class EngineDesign(om.Group):
     PSFC. One Newton unknown, the fuel-air ratio ``far`` (BalanceComp: T4 = t4_design); the size
     effect (efficiencies from the corrected flow, SizeEffect) closes a loop through ``W`` that the
     same Newton converges (one Newton over the whole small, tightly coupled group, DirectSolver;
-    solve_subsystems=True with max_sub_solves=0, i.e. one forward pass through the elements in
-    flow order before the first residual so the station states are consistent (the elements reject
-    non-physical upstream states), then pure Newton; BoundsEnforceLS keeps far within (1e-5, 0.06)).
+    solve_subsystems=True with a forward pass through the elements in flow order before every Newton
+    iteration (``_setup.SUB_SOLVES``), so the station states are consistent with the unknowns (the
+    elements reject non-physical upstream states); the line search (``_setup.line_search``)
+    keeps far within (1e-5, 0.06)).
 
     Inputs (promoted)
     -----------------
@@ -37,22 +45,30 @@ class EngineDesign(om.Group):
     T_amb, P_amb, V : ambient temperature (degR), pressure (psi), flight speed (kn)
     Configuration-set inputs (defaults from ``config``): PR, T4_design, ram_recovery,
     combustor_efficiency, combustor_pressure_loss, fuel_lhv, mechanical_efficiency,
-    exhaust_pressure_ratio, eff_c_ref, eff_t_ref, size_exponent, Wc_ref, Wc_floor, T_std, P_std,
-    weight_per_flow.
+    exhaust_pressure_ratio (design value: sizes the exhaust throat), eff_c_ref, eff_t_ref,
+    size_exponent, Wc_ref, Wc_floor, T_std, P_std, weight_per_flow.
 
     Outputs (promoted)
     ------------------
     W (lbm/s), fuel_flow (lbm/h), psfc (lbm/h/hp), specific_power (hp*s/lbm), far, mass (lbm),
     heat_loss (kW), Wc (corrected flow, lbm/s), eff_c, eff_t (design efficiencies);
     stations: inlet.Tt/Pt (2), comp.Tt_out/Pt_out (3), burner.Tt_out/Pt_out (4),
-    turb.Tt_out/Pt_out (5), turb.dh_is, nozzle.V_exit.
+    turb.Tt_out/Pt_out (5; free turbine: 45), turb.dh_is, nozzle.V_exit, nozzle.mass_flux; free
+    turbine also P45 (psi), gg_expansion, pt.Tt_out/Pt_out (5).
 
-    Design -> off-design connections (see :class:`EngineOffDesign`): inlet.Tt -> des_Tt2,
-    inlet.Pt -> des_Pt2, PR -> des_PR, burner.Tt_out -> des_T4, burner.Pt_out -> des_P4,
-    far -> des_far, turb.dh_is -> des_dh_is, specific_power -> des_specific_power,
-    eff_c -> des_eff_c, eff_t -> des_eff_t, shaft_power -> des_shaft_power.
-    (Corrected flow, turbine flow function and corrected speed enter off design as ratios to these
-    design states, so no absolute area is needed and a zero-size engine stays regular.)
+    **Free power turbine** (``engine.architecture = "free-turbine"``, issue 16): the gas-generator
+    turbine ``turb`` drives only the compressor (:class:`SpoolBalance`, Newton unknown
+    ``gg_expansion``, its share of the log expansion, :class:`InterstagePressure`), the power turbine
+    ``pt`` expands from P45 to the exhaust and delivers the shaft power (Shaft ``work_pt``). Same
+    design point (PR, T4, exhaust pressure ratio); both turbines at ``free_turbine_efficiency``
+    (calibrated to the single spool's design PSFC), size floor ``free_turbine_flow_floor``.
+
+    Design -> off-design connections: ``connect_design`` (see :class:`EngineOffDesign` and
+    ``DESIGN_SOURCES_BY_ARCH``): the inlet, burner and turbine-exit states, far, the design
+    efficiencies, the exhaust mass flux (which fixes the exhaust throat area per unit flow), the
+    specific power and the shaft power. Corrected flows, map coordinates and the throat enter off
+    design as ratios to these design states, so no absolute area is needed and a zero-size engine
+    stays regular.
 
     Options
     -------
@@ -66,6 +82,7 @@ class EngineDesign(om.Group):
         cfg = self.options["config"] or Config()
         _setup.check_config(cfg, "EngineDesign")
         e = cfg.engine
+        free = e.architecture == "free-turbine"
         self.add_subsystem("inlet", Inlet(), promotes_inputs=["T_amb", "P_amb", "V", "ram_recovery"])
         self.add_subsystem("size", SizeEffect(),
                            promotes_inputs=[("eff_c_ref", "eff_c_ref"), ("eff_t_ref", "eff_t_ref"),
@@ -78,8 +95,20 @@ class EngineDesign(om.Group):
                                             ("dPqP", "combustor_pressure_loss"), ("LHV", "fuel_lhv"),
                                             ("T4_max", "T4_design")],
                            promotes_outputs=["sizing_margin"])
-        self.add_subsystem("turb", Turbine(), promotes_inputs=["far", ("P_back", "P_amb"),
-                                                                "exhaust_pressure_ratio", ("eff", "eff_t")])
+        if free:
+            # gas-generator turbine expands to the interstage pressure P45 (a Newton unknown set by
+            # the spool balance); the power turbine from P45 to the exhaust
+            self.add_subsystem("interstage", InterstagePressure(), promotes_inputs=[("P_back", "P_amb"),
+                                                                                   "exhaust_pressure_ratio"],
+                               promotes_outputs=["P45"])
+            self.add_subsystem("turb", Turbine(), promotes_inputs=["far", ("eff", "eff_t")])
+            self.add_subsystem("spool", SpoolBalance(), promotes_inputs=["far", ("eff_mech", "mechanical_efficiency")])
+            self.add_subsystem("pt", Turbine(), promotes_inputs=["far", ("P_back", "P_amb"), "exhaust_pressure_ratio",
+                                                                  ("eff", "eff_t")])
+            self.set_input_defaults("turb.exhaust_pressure_ratio", 1.0)
+        else:
+            self.add_subsystem("turb", Turbine(), promotes_inputs=["far", ("P_back", "P_amb"),
+                                                                    "exhaust_pressure_ratio", ("eff", "eff_t")])
         self.add_subsystem("nozzle", Nozzle(), promotes_inputs=["far", "P_amb"])
         self.add_subsystem("shaft", Shaft(), promotes_inputs=["far", ("eff_mech", "mechanical_efficiency"),
                                                                "shaft_power"],
@@ -90,19 +119,30 @@ class EngineDesign(om.Group):
         bal = om.BalanceComp()
         bal.add_balance("far", val=0.0, lower=1e-5, upper=0.06, lhs_name="T4", rhs_name="T4_target",
                         units=None, eq_units="degR", normalize=True)
+        if free:
+            bal.add_balance("gg_expansion", val=0.0, lower=0.02, upper=0.98, lhs_name="spool_error", rhs_val=0.0)
         self.add_subsystem("balance", bal, promotes_inputs=[("T4_target", "T4_design")],
-                           promotes_outputs=["far"])
-        for a, b in (("inlet.Tt", "size.Tt_in"), ("inlet.Pt", "size.Pt_in"), ("inlet.Tt", "comp.Tt_in"),
-                     ("inlet.Pt", "comp.Pt_in"), ("comp.Tt_out", "burner.Tt_in"),
-                     ("comp.Pt_out", "burner.Pt_in"), ("burner.Tt_out", "turb.Tt_in"),
-                     ("burner.Pt_out", "turb.Pt_in"), ("turb.Tt_out", "nozzle.Tt_in"),
-                     ("turb.Pt_out", "nozzle.Pt_in"), ("comp.work", "shaft.work_c"),
-                     ("turb.work", "shaft.work_t"), ("burner.Tt_out", "balance.T4")):
+                           promotes_outputs=["far"] + (["gg_expansion"] if free else []))
+        last = "pt" if free else "turb"
+        conns = [("inlet.Tt", "size.Tt_in"), ("inlet.Pt", "size.Pt_in"), ("inlet.Tt", "comp.Tt_in"),
+                 ("inlet.Pt", "comp.Pt_in"), ("comp.Tt_out", "burner.Tt_in"),
+                 ("comp.Pt_out", "burner.Pt_in"), ("burner.Tt_out", "turb.Tt_in"),
+                 ("burner.Pt_out", "turb.Pt_in"), (f"{last}.Tt_out", "nozzle.Tt_in"),
+                 (f"{last}.Pt_out", "nozzle.Pt_in"), ("comp.work", "shaft.work_c"),
+                 ("turb.work", "shaft.work_t"), ("burner.Tt_out", "balance.T4")]
+        if free:
+            conns += [("P45", "turb.P_back"), ("burner.Pt_out", "interstage.P4"), ("gg_expansion", "interstage.x"),
+                      ("turb.Tt_out", "pt.Tt_in"), ("turb.Pt_out", "pt.Pt_in"),
+                      ("pt.work", "shaft.work_pt"), ("comp.work", "spool.work_c"), ("turb.work", "spool.work_t"),
+                      ("spool.spool_error", "balance.spool_error")]
+        for a, b in conns:
             self.connect(a, b)
         _setup.set_defaults(self, cfg, _setup.COMMON_INPUTS + (
             ("PR", "engine.pressure_ratio"), ("T4_design", "engine.t4_design"),
-            ("eff_c_ref", "engine.compressor_efficiency"), ("eff_t_ref", "engine.turbine_efficiency"),
-            ("Wc_ref", "engine.size_effect_reference_flow"), ("Wc_floor", "engine.size_effect_flow_floor"),
+            ("eff_c_ref", "engine.compressor_efficiency"),
+            ("eff_t_ref", "engine.free_turbine_efficiency" if free else "engine.turbine_efficiency"),
+            ("Wc_ref", "engine.size_effect_reference_flow"),
+            ("Wc_floor", "engine.free_turbine_flow_floor" if free else "engine.size_effect_flow_floor"),
             ("T_std", "engine.corrected_flow_T_std"), ("P_std", "engine.corrected_flow_P_std"),
             ("weight_per_flow", "engine.weight_per_airflow")), 1)
         self.set_input_defaults("size_exponent", val=e.size_effect_exponent if e.size_effects else 0.0)
@@ -111,8 +151,8 @@ class EngineDesign(om.Group):
 
         newton = self.nonlinear_solver = om.NewtonSolver(solve_subsystems=True, maxiter=30, iprint=-1,
                                                          atol=1e-10, rtol=1e-12, err_on_non_converge=True,
-                                                         max_sub_solves=0)
-        newton.linesearch = om.BoundsEnforceLS(bound_enforcement="scalar")
+                                                         max_sub_solves=_setup.SUB_SOLVES)
+        newton.linesearch = _setup.line_search()
         self.linear_solver = om.DirectSolver()
 
     def guess_nonlinear(self, inputs, outputs, residuals):
@@ -125,7 +165,10 @@ class EngineDesign(om.Group):
         sp_prev = np.real(outputs["specific_power"])
         if np.real(outputs["far"][0]) > 1e-5 and np.all(sp_prev > 0.0):
             outputs["W"] = np.real(inputs["shaft.shaft_power"]) / sp_prev
-        if np.real(outputs["far"][0]) <= 1e-5:   # first solve only: reused problems start from the last solution
+        first = np.real(outputs["far"][0]) <= 1e-5
+        if first:   # first solve only: reused problems start from the last solution
             outputs["far"] = _setup.guess_far(inputs["inlet.T_amb"], inputs["comp.PR"], inputs["size.eff_c_ref"],
                                               inputs["burner.T4_max"], inputs["burner.eff"],
                                               inputs["burner.LHV"])
+        if "gg_expansion" in outputs and (first or np.real(outputs["gg_expansion"][0]) <= 0.0):
+            outputs["gg_expansion"] = GG_EXPANSION_GUESS

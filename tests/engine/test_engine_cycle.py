@@ -71,24 +71,17 @@ def test_design_matches_hand_cycle_size_effects_off():
     assert p.get_val("burner.Tt_out", units="degR")[0] == pytest.approx(2200.0, rel=1e-10)
 
 
-def _energy_terms(p, pre=""):
+def _energy_terms(p, pre="", last="turb"):
     """Fuel heat, shaft power, exhaust enthalpy rise and losses (Btu/s) from a solved point."""
     g = lambda n, u=None: p.get_val(pre + n, units=u)  # noqa: E731
     W, f = g("W", "lbm/s"), g("far")
     lhv, eb = g("fuel_lhv", "Btu/lbm"), g("combustor_efficiency")
     fuel_heat = W * f * lhv
     shaft = g("shaft_power", "Btu/s")
-    # inlet is adiabatic: ht0 = h(Tt2); exhaust total enthalpy at the turbine exit (nozzle is ideal)
-    exhaust = W * ((1 + f) * gas.h(g("turb.Tt_out", "degR"), f) - gas.h(g("inlet.Tt", "degR"), 0.0))
+    # inlet is adiabatic: ht0 = h(Tt2); exhaust total enthalpy at the last turbine exit (nozzle is ideal)
+    exhaust = W * ((1 + f) * gas.h(g(f"{last}.Tt_out", "degR"), f) - gas.h(g("inlet.Tt", "degR"), 0.0))
     losses = (1 - eb) * fuel_heat + g("heat_loss", "Btu/s")
     return fuel_heat, shaft, exhaust, losses
-
-
-def test_energy_balance_design():
-    p = design_problem()
-    p.run_model()
-    q, s, x, l = _energy_terms(p)
-    assert np.all(np.abs(q - (s + x + l)) <= 1e-8 * q)
 
 
 def test_paper_psfc_anchors_size_effects_on():
@@ -141,6 +134,13 @@ def test_bad_config_raises_value_error():
 # ------------------------------------------------------------------------------------------------
 # off design
 # ------------------------------------------------------------------------------------------------
+ARCHS = ("single-spool", "free-turbine")
+
+
+def arch_cfg(arch):
+    return Config().with_overrides({"engine.architecture": arch})
+
+
 def paired_problem(nn, design_power=607.0, cfg=None):
     p = om.Problem(reports=False)
     m = p.model
@@ -157,41 +157,101 @@ def paired_problem(nn, design_power=607.0, cfg=None):
     return p
 
 
-def test_off_design_at_design_reproduces_design():
-    p = paired_problem(1)
+@pytest.mark.parametrize("arch", ARCHS)
+def test_design_energy_balance_and_psfc(arch):
+    """Energy closure of the design cycle to 1e-10; design PSFC of both architectures on the paper's
+    0.62 (the free-turbine efficiency is calibrated to the single spool's design PSFC)."""
+    cfg = arch_cfg(arch)
+    p = design_problem(cfg)
+    p.run_model()
+    q, s, x, l = _energy_terms(p, last="pt" if arch == "free-turbine" else "turb")
+    assert np.all(np.abs(q - (s + x + l)) <= 1e-10 * q)
+    assert p.get_val("psfc")[0] == pytest.approx(0.6147, abs=2e-4)
+    if arch == "free-turbine":     # gas-generator turbine drives the compressor exactly
+        em, f = cfg.engine.mechanical_efficiency, p.get_val("far")[0]
+        assert em * (1 + f) * p.get_val("turb.work")[0] == pytest.approx(p.get_val("comp.work")[0], rel=1e-10)
+
+
+@pytest.mark.parametrize("arch", ARCHS)
+def test_off_design_at_design_reproduces_design(arch):
+    cfg = arch_cfg(arch)
+    p = paired_problem(1, cfg=cfg)
     p.set_val("off.T_amb", T_DES, units="degR")
     p.set_val("off.P_amb", P_DES, units="psi")
     p.set_val("off.V", V_DES, units="kn")
     p.set_val("off.shaft_power", 607.0, units="hp")
     p.run_model()
-    for n in ("psfc", "W", "fuel_flow", "far", "heat_loss", "burner.Tt_out", "comp.Tt_out", "turb.Tt_out"):
-        # design/off-design consistency: two Newton solves (atol 1e-10); measured 1.7e-12 (psfc)
+    names = ["psfc", "W", "fuel_flow", "far", "heat_loss", "burner.Tt_out", "burner.Pt_out", "comp.Tt_out",
+             "turb.Tt_out", "turb.Pt_out", "nozzle.mass_flux", "eff_c", "eff_t", "specific_power"]
+    if arch == "free-turbine":
+        names += ["pt.Tt_out", "pt.Pt_out", "P45"]
+    for n in names:
         assert p.get_val("off." + n)[0] == pytest.approx(p.get_val("des." + n)[0], rel=1e-10), n
     assert p.get_val("off.PR")[0] == pytest.approx(8.5, rel=1e-10)
+    assert p.get_val("off.exhaust_pressure_ratio")[0] == pytest.approx(cfg.engine.exhaust_pressure_ratio, rel=1e-10)
+    assert p.get_val("off.Rline")[0] == pytest.approx(2.0, rel=1e-10)      # the map's design R-line
+    if arch == "free-turbine":
+        assert p.get_val("off.N_gg")[0] == pytest.approx(1.0, rel=1e-10)
 
 
-def test_part_power_psfc_rises_and_energy_balance():
+#: measured (issue 16, maps from maps/make_engine_maps.py): PSFC at 54 % power / design at cruise
+#: conditions, and the exhaust pressure ratio there
+PART_POWER = {"single-spool": (1.336, 1.0354), "free-turbine": (1.240, 1.0250)}
+
+
+@pytest.mark.parametrize("arch", ARCHS)
+def test_part_power_psfc_rises_and_energy_balance(arch):
+    cfg = arch_cfg(arch)
     T6, P6 = isa(6050.0, 27.0)
-    p = paired_problem(4)
-    p.set_val("off.T_amb", [T_DES, T_DES, T_DES, T6], units="degR")
-    p.set_val("off.P_amb", [P_DES, P_DES, P_DES, P6], units="psi")
+    T10, P10 = isa(10000.0, 27.0)
+    p = paired_problem(4, cfg=cfg)
+    p.set_val("off.T_amb", [T_DES, T10, T10, T6], units="degR")
+    p.set_val("off.P_amb", [P_DES, P10, P10, P6], units="psi")
     p.set_val("off.V", [V_DES, 92.2, 92.2, 0.0], units="kn")
     p.set_val("off.shaft_power", [607.0, 450.0, 325.4, 432.0], units="hp")
     p.run_model()
     psfc = p.get_val("off.psfc")
     assert psfc[0] < psfc[1] < psfc[2]                  # PSFC rises as power falls
-    rise = psfc[2] / psfc[0] - 1.0
-    assert 0.05 < rise < 0.6                             # measured ~ +33 % at 54 % power (see report)
+    ratio, npr = PART_POWER[arch]
+    des = p.get_val("des.psfc")[0]
+    assert psfc[2] / des == pytest.approx(ratio, abs=0.01)
+    # fixed exhaust throat: the exhaust pressure ratio falls with the flow
+    e = p.get_val("off.exhaust_pressure_ratio")
+    assert e[2] == pytest.approx(npr, abs=0.002) and e[2] < e[1] < cfg.engine.exhaust_pressure_ratio
     assert np.all(p.get_val("off.sizing_margin") >= -1e-6)
-    q, s, x, l = _energy_terms(p, "off.")
-    assert np.all(np.abs(q - (s + x + l)) <= 1e-8 * q)
+    assert np.all(p.get_val("off.SMN") > 0.15)          # away from surge on the constant-speed line
+    q, s, x, l = _energy_terms(p, "off.", last="pt" if arch == "free-turbine" else "turb")
+    assert np.all(np.abs(q - (s + x + l)) <= 1e-10 * q)
     data = p.check_totals(of=["off.psfc", "off.fuel_flow"], wrt=["off.shaft_power", "P_des", "off.T_amb"],
                           method="cs", out_stream=None)
     assert_check_totals(data, atol=1e-9, rtol=1e-6)
 
 
-def test_power_limited_point_flagged():
-    p = paired_problem(1)
+@pytest.mark.parametrize("arch", ARCHS)
+def test_envelope_coarse_cold_start(arch):
+    """Cold start from the computed guesses at the corners of 15-100 % power x 0-10,000 ft x
+    ISA-40..+60 degF plus mid points (all nodes in one vectorised solve, so one failing node fails it;
+    the full envelope, each point on its own, is the engine-part-power study). T4-limited points are
+    solved and flagged, not failed."""
+    import itertools
+    import warnings
+    from quadrotor_eap.engine_part_power import _solve_nodes
+    pts = list(itertools.product((0.15, 1.0), (0.0, 10000.0), (-40.0, 60.0))) + [(0.5, 5000.0, 20.0)]
+    fr, alt, dT = (np.array(v) for v in zip(*pts))
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", UserWarning)     # map extrapolation notices at 15 % power
+        rows = _solve_nodes(arch_cfg(arch), fr, alt, dT, 0.0)
+    assert all(r["converged"] for r in rows), [r["reason"] for r in rows if not r["converged"]]
+    assert max(r["max_residual"] for r in rows) < 1e-9
+    hot_toc = [r for r in rows if r["power_fraction"] == 1.0 and r["altitude_ft"] == 10000.0
+               and r["delta_isa_degF"] == 60.0]
+    assert hot_toc[0]["t4_limited"] and hot_toc[0]["t4_margin_degR"] < 0.0     # flagged, not failed
+    assert sum(r["t4_limited"] for r in rows) >= 1 and not all(r["t4_limited"] for r in rows)
+
+
+@pytest.mark.parametrize("arch", ARCHS)
+def test_power_limited_point_flagged(arch):
+    p = paired_problem(1, cfg=arch_cfg(arch))
     p.set_val("off.T_amb", T_DES, units="degR")
     p.set_val("off.P_amb", P_DES, units="psi")
     p.set_val("off.V", V_DES, units="kn")
@@ -200,8 +260,9 @@ def test_power_limited_point_flagged():
     assert p.get_val("off.sizing_margin")[0] < 0.0          # needs T4 > t4_max: power-limited
 
 
-def test_zero_size_engine_off_design_regular():
-    p = paired_problem(2, design_power=0.0)
+@pytest.mark.parametrize("arch", ARCHS)
+def test_zero_size_engine_off_design_regular(arch):
+    p = paired_problem(2, design_power=0.0, cfg=arch_cfg(arch))
     p.set_val("off.T_amb", T_DES, units="degR")
     p.set_val("off.P_amb", P_DES, units="psi")
     p.set_val("off.V", [V_DES, 92.2], units="kn")
@@ -212,9 +273,10 @@ def test_zero_size_engine_off_design_regular():
     assert p.get_val("des.mass")[0] == 0.0
 
 
-def test_zero_demand_on_real_engine_is_engine_off():
+@pytest.mark.parametrize("arch", ARCHS)
+def test_zero_demand_on_real_engine_is_engine_off(arch):
     """Zero demand (e.g. an engine-backup node) = engine off: zero fuel, finite PSFC, no singular solve."""
-    p = paired_problem(3)
+    p = paired_problem(3, cfg=arch_cfg(arch))
     p.set_val("off.T_amb", T_DES, units="degR")
     p.set_val("off.P_amb", P_DES, units="psi")
     p.set_val("off.V", 92.2, units="kn")
@@ -226,3 +288,23 @@ def test_zero_demand_on_real_engine_is_engine_off():
     assert p.get_val("off.load_eff")[1] == pytest.approx(0.05, rel=0.01)      # held at min_load
     assert p.get_val("off.load_eff")[2] == pytest.approx(325.4 / 607.0, rel=1e-8)
     assert 0.0 < ff[1] < ff[2]
+
+
+def test_architecture_choice_validated():
+    with pytest.raises(Exception, match="architecture"):
+        Config().with_overrides({"engine.architecture": "two-spool"})
+
+
+def test_engine_part_power_study_registered_and_table(tmp_path):
+    """The study is registered; its figure and markdown table are written from rows (no solve here:
+    the solves are covered above and by the study itself)."""
+    from quadrotor_eap.engine_part_power import ARCHITECTURES, _md_table, plot_part_power
+    from quadrotor_eap.studies import STUDIES
+    assert "engine-part-power" in STUDIES
+    rows = [{"architecture": a, "condition": c, "power_fraction": f, "psfc": 0.6 / f ** 0.3, "converged": True}
+            for a in ARCHITECTURES for c in ("hover", "climb", "cruise") for f in (0.2, 0.6, 1.0)]
+    plot_part_power(rows, tmp_path / "f.png")
+    assert (tmp_path / "f.png").stat().st_size > 10_000
+    md = _md_table([{"configuration": "all-engine", "architecture": "single-spool", "range_nmi": 296.8,
+                     "psfc_design": 0.6147, "fuel_mass": 1923.7, "status": "converged", "reason": ""}])
+    assert "| all-engine | single-spool | 296.8 | 0.615 | 1923.7 | converged |  |" in md
