@@ -278,7 +278,7 @@ class TMSConfig:
 @dataclass(frozen=True)
 class EngineConfig:
     """Turboshaft engine (paper Sec. III.A)."""
-    pressure_ratio: float = q(8.5, None, "compressor pressure ratio (single-stage radial)", lo=1.0,
+    pressure_ratio: float = q(8.5, None, "compressor pressure ratio (two centrifugal stages: maps/compressor_cc2.map)", lo=1.0,
                               source="paper Sec. III.A")
     t4_design: float = q(2200.0, "degR", "design turbine inlet temperature", source="paper Sec. III.A")
     t4_max: float = q(2200.0, "degR", "largest turbine inlet temperature allowed off design (engine.sizing_margin "
@@ -287,8 +287,9 @@ class EngineConfig:
                             source="assumption: subsonic pitot inlet, 0.98-0.995 typical (Walsh & Fletcher ch. 5)")
     compressor_efficiency: float = q(0.78, None, "compressor isentropic efficiency at the size-effect reference "
                                      "corrected flow (= the design value when size_effects is off)",
-                                     kind="efficiency", source="assumption: single-stage radial at PR 8.5 "
-                                     "(high loading for one stage), 0.76-0.82")
+                                     kind="efficiency", source="calibrated (with turbine_efficiency, the size effect and "
+                                     "the exhaust pressure ratio) to the paper's design PSFC 0.62 at 607 hp, 0.65 at "
+                                     "325 hp (MODEL_NOTES sec. 6); textbook 0.76-0.82 for PR 8.5 centrifugal")
     turbine_efficiency: float = q(0.85, None, "turbine isentropic efficiency at the size-effect reference "
                                   "corrected flow (= the design value when size_effects is off)",
                                   kind="efficiency", source="assumption: uncooled ('minimal cooling flow', "

@@ -263,6 +263,16 @@ def study_engine_part_power(out, cfg: Config | None = None, progress: bool = Tru
     return summary
 
 
+def write_architectures(out, cfg: Config | None = None, progress: bool = False) -> Path:
+    """Only the ``engine_architectures.csv`` table (for ``study readme`` and the README block
+    ``engine``, :func:`quadrotor_eap.report.block_engine`); returns its path."""
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    rows = headline_architectures(out, cfg, progress)
+    _write(rows, out / "engine_architectures.csv")
+    return out / "engine_architectures.csv"
+
+
 def cfg_fraction(cfg: Config) -> float:
     """Cruise power / design power (the all-engine cruise point, ~54 %)."""
     return cfg.value("power.cruise_power", "hp") / cfg.value("power.climb_power", "hp")

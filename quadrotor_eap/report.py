@@ -667,12 +667,33 @@ def block_solvers(o: Outputs) -> str:
     return "\n".join(lines)
 
 
+def block_engine(o: Outputs) -> str:
+    """Issue 16: the headline configurations with each engine architecture (``engine_architectures.csv``
+    of ``quadrotor-eap study engine-part-power``; ``study readme`` writes it)."""
+    rows = o.rows("engine_architectures")
+    if not rows:
+        raise KeyError("engine_architectures.csv: run `quadrotor-eap study readme` (or engine-part-power)")
+    by = {(r["configuration"], r["architecture"]): r for r in rows}
+    archs = list(dict.fromkeys(r["architecture"] for r in rows))
+    confs = list(dict.fromkeys(r["configuration"] for r in rows))
+    lines = ["| configuration | " + " | ".join(f"range {a}, nmi" for a in archs) + " | "
+             + " | ".join(f"design PSFC {a}" for a in archs) + " |",
+             "| --- |" + " ---: |" * (2 * len(archs))]
+    for c in confs:
+        rr = [by.get((c, a), {}) for a in archs]
+        rng = [(_g(float(r["range_nmi"])) if r.get("status", "") in ("ok", "converged", "") else
+                f"{r.get('status')}: {r.get('reason')}") if r else "" for r in rr]
+        psfc = [_g(float(r["psfc_design"])) if r else "" for r in rr]
+        lines.append(f"| {c} | " + " | ".join(rng) + " | " + " | ".join(psfc) + " |")
+    return "\n".join(lines)
+
+
 #: README blocks: name -> renderer(Outputs) -> markdown
 BLOCKS: dict[str, Callable[[Outputs], str]] = {
     "comparison": block_comparison, "backups": block_backups, "differences": block_differences,
     "calibration": block_calibration, "leverage": block_leverage, "conventions": block_conventions,
     "dynamic": block_dynamic, "envelope": block_envelope, "optimization": block_optimization,
-    "solvers": block_solvers,
+    "solvers": block_solvers, "engine": block_engine,
 }
 
 

@@ -420,6 +420,8 @@ def study_readme(out, cfg, progress=True, resume=False):
         run_optimization(prob, cfg=cfg, json_path=Path(out) / f"optimize-{prob}.json", out_dir=out, verbose=False)
     write_designs(out, cfg)
     write_comparison(out)
+    from .engine_part_power import write_architectures    # README block `engine` (issue 16)
+    write_architectures(out, cfg, progress)
     if progress:
         sys.stderr.write(f"study readme: {time.perf_counter() - t0:.1f} s\n")
     return None
