@@ -68,8 +68,10 @@ Turbine (axial, repeating stages, constant mean radius), per blade row, mean lin
   ch. 3). Flow parameter ``WpMap = W sqrt(Tt_in)/Pt_in`` (SI units, kg/s K**0.5/kPa).
 
 Speed lines: corrected speed relative to design (``NcMap``/``NpMap`` = 1 at design). Compressor
-R-lines: ``RlineMap`` 1 on the surge line, 3 at choke, 2 at the design flow fraction of the design
-speed line (``f = (1+a) t / (1+a t)`` of ``t = (R-1)/2``, the same flow fractions on every speed line).
+R-lines: ``RlineMap`` 1 on the surge line, 3 at choke, spaced by arc length along each speed line in
+normalised (flow / choke flow, (PR-1) / (PR_surge-1)) coordinates, so the steep choke end of a line
+gets its share of R-lines; R-line 2 at the design point's arc fraction of the design speed line
+(arc fraction ``f = (1+a) t / (1+a t)`` of ``t = (R-1)/2``, the same fractions on every speed line).
 """
 from __future__ import annotations
 
@@ -365,19 +367,30 @@ def compressor_map():
             m_s = minimize_scalar(lambda x: -comp.run(x, N)["PR"], bounds=(lo_, hi_), method="bounded",
                                   options=dict(xatol=1e-12)).x
         lines[N] = (m_s, m_c)
-    m_s1, m_c1 = lines[1.0]
-    tau = (m_d - m_s1) / (m_c1 - m_s1)
+    # R-lines by arc length along each speed line (normalised flow m/m_choke and pressure rise
+    # (PR-1)/(PR_surge-1)), so the steep choke end of a line gets its share of R-lines
+    arcs = {}
+    for N, (m_s, m_c) in lines.items():
+        u = np.linspace(0.0, 1.0, 1201)
+        ms = m_s + (m_c - m_s) * (1.0 - (1.0 - u) ** 3)          # clustered towards choke
+        ms[-1] = m_c * (1 - 1e-9)
+        pr = np.array([comp.run(x, N)["PR"] for x in ms])
+        x, y = ms / m_c, (pr - 1.0) / (pr[0] - 1.0)
+        sl = np.concatenate([[0.0], np.cumsum(np.hypot(np.diff(x), np.diff(y)))])
+        arcs[N] = (ms, sl / sl[-1])
+    ms1, s1 = arcs[1.0]
+    tau = float(np.interp(m_d, ms1, s1))
     if not 0.05 < tau < 0.95:
-        raise RuntimeError(f"design flow at {tau:.3f} of the design speed line's surge-choke range")
+        raise RuntimeError(f"design flow at {tau:.3f} of the design speed line's surge-choke arc")
     Wc, PRt, EFF = (np.zeros((len(SPEEDS_C), len(RLINES))) for _ in range(3))
+    a_ = (2 * tau - 1) / (1 - tau)
+    t = (RLINES - 1.0) / 2.0
+    f = (1 + a_) * t / (1 + a_ * t)              # arc fraction of each R-line: 0, tau at R = 2, 1
     for a, N in enumerate(SPEEDS_C):
-        m_s, m_c = lines[N]
-        t = (RLINES - 1.0) / 2.0
-        # monotone rational map through (0, 0), (0.5, tau), (1, 1)
-        a_ = (2 * tau - 1) / (1 - tau)
-        f = (1 + a_) * t / (1 + a_ * t)
-        for b, x in enumerate(m_s + f * (m_c - m_s)):
-            x = min(x, m_c * (1 - 1e-9))
+        ms, sf = arcs[N]
+        for b, x in enumerate(np.interp(f, sf, ms)):
+            if N == 1.0 and RLINES[b] == 2.0:
+                x = m_d                           # the design point exactly
             r = comp.run(x, N)
             Wc[a, b], PRt[a, b], EFF[a, b] = x, r["PR"], r["eff"]
     return comp, tau, dict(WcMap=Wc, PRmap=PRt, effMap=EFF), notes
@@ -615,7 +628,7 @@ def _table(name, args, grids, values):
                     values=np.asarray(values, float), signature=args)
 
 
-def _r(a, digits=6):
+def _r(a, digits=9):
     return np.array([float(f"{v:.{digits}g}") for v in np.ravel(a)]).reshape(np.shape(a))
 
 
@@ -636,8 +649,8 @@ def build_maps():
         "2000). Surge line (RlineMap = 1):",
         "peak pressure ratio of each speed line; RlineMap = 3: choke (first throat at Mach 1).",
         f"Design (NcMap 1, RlineMap 2): PR {d['PR']:.4f}, efficiency {d['eff']:.4f} (stage 1 PR "
-        f"{d['stage1']['PR']:.3f}, stage 2 PR {d['stage2']['PR']:.3f}); design flow at {tau:.3f} of",
-        f"the surge-to-choke flow range of the design speed line. Tip speeds {s1.U2:.0f} / {s2.U2:.0f} m/s,",
+        f"{d['stage1']['PR']:.3f}, stage 2 PR {d['stage2']['PR']:.3f}); design point at {tau:.3f} of",
+        f"the surge-to-choke arc of the design speed line (R-lines spaced by arc length). Tip speeds {s1.U2:.0f} / {s2.U2:.0f} m/s,",
         f"backsweep 35 deg, 17 blades, Wiesner slip {s1.sigma:.4f}. WcMap: kg/s per kg/s of design flow.",
         f"Sources: {CITE}.",
     ] + notes

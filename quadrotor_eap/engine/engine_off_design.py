@@ -323,6 +323,11 @@ class EngineOffDesign(om.Group):
         ok = np.abs(span) > 1e-9
         w = np.where(ok, (L_new - L_prev) / np.where(ok, span, 1.0), 1.0)
         w = np.where(w < 0.0, 1.0, w)          # load falling: start from the design point
+        # a tiny load change (e.g. a finite-difference step): keep the last state, so that Newton takes
+        # its (quadratically converging) step from a residual of the size of the change; the secant guess
+        # can land inside atol with an error proportional to the change, which a central difference of
+        # the system totals then sees (measured: d range/d h at h = 0.05 off by 3.4e-6 relative)
+        w = np.where(np.abs(L_new - L_prev) < 1e-4, 0.0, w)
         bounds = {"Rline": RLINE_BOUNDS, "far": FAR_BOUNDS, "exhaust_pressure_ratio": NPR_BOUNDS,
                   "gg_expansion": GGX_BOUNDS, "N_gg": NGG_BOUNDS}
         for name, d in des.items():

@@ -25,8 +25,8 @@ def generated(tmp_path_factory):
 
 @pytest.mark.parametrize("name", MAPS)
 def test_committed_map_equals_generator_output(generated, name):
-    """Same scalars, grids and values (6 significant digits are written; allow one unit in the last
-    digit for a different platform's last-bit rounding of the mean-line solves), same header text."""
+    """Same scalars, grids and values (9 significant digits are written; the mean-line solves converge
+    to ~1e-13, so allow 1e-7 for a different platform's rounding), same header text."""
     a, b = read_map(maps_path(name)), read_map(generated / name)
     assert a.scalars == b.scalars
     assert a.tables.keys() == b.tables.keys()
@@ -35,7 +35,7 @@ def test_committed_map_equals_generator_output(generated, name):
         assert t.args == u.args
         for g, h in zip(t.grids, u.grids):
             np.testing.assert_array_equal(g, h)
-        np.testing.assert_allclose(t.values, u.values, rtol=2e-6, atol=0.0)
+        np.testing.assert_allclose(t.values, u.values, rtol=1e-7, atol=0.0)
     head = lambda p: [ln for ln in p.read_text().splitlines() if ln.startswith("//")]  # noqa: E731
     assert head(maps_path(name)) == head(generated / name)
 
