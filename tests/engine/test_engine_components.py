@@ -123,7 +123,7 @@ def test_nozzle_mass_flux_by_hand():
 def test_compressor_map_reads_design_point_and_margins():
     """At the map's design point (NcMapDes, RlineMapDes) the scaled map returns the design values; the
     surge margin is that of the generated compressor_cc2 map's 100 % speed line (corrected flow 1 and
-    PR 8.5 at R-line 2, 0.6508832 and 9.4017025 on the surge line R-line 1 = peak PR of the speed
+    PR 8.5 at R-line 2, 0.650883196 and 9.4017025 on the surge line R-line 1 = peak PR of the speed
     line, 1.03958795 at choke R-line 3; NPSS definitions)."""
     vals = dict(Tt_in=510.0, Pt_in=10.0, Rline=2.0, Tt_in_des=510.0, Pt_in_des=10.0, PR_des=8.5, eff_des=0.78,
                 N_rel=1.0)
@@ -132,7 +132,7 @@ def test_compressor_map_reads_design_point_and_margins():
     assert np.allclose(p.get_val("PR"), 8.5, rtol=1e-14) and np.allclose(p.get_val("eff"), 0.78, rtol=1e-14)
     assert np.allclose(p.get_val("W_rel"), 1.0, rtol=1e-14)
     pr_stall = 1.0 + 7.5 * (9.4017025 - 1.0) / 7.5
-    assert np.allclose(p.get_val("SMN"), (1.0 / 0.6508832) / (8.5 / pr_stall) - 1.0, rtol=1e-12)
+    assert np.allclose(p.get_val("SMN"), (1.0 / 0.650883196) / (8.5 / pr_stall) - 1.0, rtol=1e-12)
     assert np.allclose(p.get_val("choke_margin"), 1.03958795 / 1.0 - 1.0, rtol=1e-12)
 
 
