@@ -39,6 +39,9 @@ ENGINE_CALIBRATION = {
     "engine.size_effect_exponent": "the PSFC rise from 607 hp to 325 hp, " + _PSFC,
     "engine.exhaust_pressure_ratio": _PSFC,
     "engine.fuel_lhv": _PSFC + "; PSFC ~ 1 / LHV",
+    # issue 16: the free-turbine engine (engine.architecture = "free-turbine") only
+    "engine.free_turbine_efficiency": "free-turbine engine only: its design PSFC at 607 hp equal to the single "
+                                      "spool's, " + _PSFC,
 }
 
 #: textbook values (uncalibrated): (label, config overrides, where the value comes from)

@@ -314,8 +314,12 @@ class EngineConfig:
                                     source="Moody (1926) scale formula, exponent 1/4 on diameter, D ~ sqrt(Wc)")
     size_effect_reference_flow: float = q(10.0, "lbm/s", "corrected flow at which the reference efficiencies "
                                           "hold", source="assumption: ~1000 shp class turboshaft")
-    size_effect_flow_floor: float = q(0.1, "lbm/s", "smooth floor on corrected flow in the size correlation "
-                                      "(keeps h = 1 regular)", source="assumption: regularisation, << 60 hp engines")
+    size_effect_flow_floor: float = q(0.3, "lbm/s", "smooth floor on corrected flow in the size correlation "
+                                      "(keeps h = 1 regular)", source="assumption: regularisation; with the "
+                                      "map-based part power (issue 16) a zero-size engine at the former 0.1 lbm/s "
+                                      "cannot run its own cycle at min_load on an ISA-40 day (turbine work < "
+                                      "compressor work), at 0.3 it can (as free_turbine_flow_floor); h = 0.9 "
+                                      "design PSFC 0.845 -> 0.841")
     corrected_flow_T_std: float = q(518.67, "degR", "standard-day temperature of corrected flow",
                                     source="ISA sea level")
     corrected_flow_P_std: float = q(14.696, "psi", "standard-day pressure of corrected flow", source="ISA sea level")

@@ -681,8 +681,8 @@ def block_engine(o: Outputs) -> str:
              "| --- |" + " ---: |" * (2 * len(archs))]
     for c in confs:
         rr = [by.get((c, a), {}) for a in archs]
-        rng = [(_g(float(r["range_nmi"])) if r.get("status", "") in ("ok", "converged", "") else
-                f"{r.get('status')}: {r.get('reason')}") if r else "" for r in rr]
+        rng = [(_g(float(r["range_nmi"])) + ("" if r.get("status", "") in ("converged", "") else
+                                              f" ({r['status']}: {r.get('reason', '')})")) if r else "" for r in rr]
         psfc = [_g(float(r["psfc_design"])) if r else "" for r in rr]
         lines.append(f"| {c} | " + " | ".join(rng) + " | " + " | ".join(psfc) + " |")
     return "\n".join(lines)
