@@ -311,9 +311,8 @@ class Compressor:
         d1 = self.s1.design
         T02, P02 = d1["T0"], self._return(d1)
         self.s2 = CentrifugalStage(m, T02, P02, c["PR"] / (P02 / P01), c["eff_guess"], c)
-        self.s2_ratio = self.s2.omega / self.s1.omega   # same shaft: radius ratio fixes the speed ratio
-        # same shaft: stage 2 tip speed follows from its radius at the shaft speed; both stages are
-        # sized at the same shaft speed by choosing their radii (omega_2 = omega_1 after rescale)
+        # one shaft: both stages turn at the same fraction N of their design speed (the map is
+        # non-dimensional; each stage's absolute size only enters the disk-friction Reynolds number)
         self.design = self.run(m, 1.0)
 
     def _return(self, d):
