@@ -273,6 +273,43 @@ class TMSConfig:
     air_ducting_specific_weight: float = q(0.0, "s", "air ducting weight per unit design air flow, "
                                            "lbm/(lbm/s)", kind="nonnegative",
                                            source="assumption: no duct weight model in the paper")
+    # ---- full TMS costs (issue 17; MODEL_NOTES sec. 6): used when cost_accounting = "full" ----------
+    cost_accounting: str = choice("paper", ("paper", "full"),
+                                  "TMS costs the vehicle counts: 'paper' = HX cores + pumps and their power "
+                                  "(the paper's scope, every paper comparison); 'full' adds puller-fan mass, "
+                                  "inlet/air-duct mass, coolant inventory, the cooling air's momentum drag as "
+                                  "rotor shaft power, and runs pumps/fans only where the loop carries load",
+                                  source=NOTES + " sec. 6 (the TMS is not free); issue 17")
+    fan_specific_power: float = q(3.0, "kW/kg", "puller fan + its motor and controller: rated shaft power per "
+                                  "unit mass (fan mass = design-point fan power / this)",
+                                  source="assumption: electric ducted-fan units of 1-10 kW are 3-5 kW/kg for "
+                                  "fan + motor (manufacturer data), the lower end to cover controller and mount")
+    air_duct_wall_areal_density: float = q(0.5, "lbm/ft**2", "inlet + air-duct wall mass per unit wetted area",
+                                           source="first principles: 1.5 mm CFRP skin (1,600 kg/m**3) = "
+                                           "2.4 kg/m**2 = 0.49 lbm/ft**2, stiffeners neglected")
+    air_duct_length_ratio: float = q(4.0, None, "air path length / duct diameter (inlet, diffuser, HX "
+                                     "plenum, fan, nozzle); geometric similarity makes the duct mass "
+                                     "proportional to its cross-section",
+                                     source="assumption: short submerged inlet + diffuser ~2 D, plenum + "
+                                     "fan + nozzle ~2 D")
+    air_duct_velocity: float = q(100.0, "ft/s", "air velocity in the duct at the TMS design point (sets "
+                                 "the duct cross-section from the design air flow)",
+                                 source="assumption: inlet velocity ratio ~0.5 of the 188 ft/s design "
+                                 "flight speed (Seddon & Goldsmith, Intake Aerodynamics, ch. 1)")
+    hx_coolant_volume_fraction: float = q(0.15, None, "coolant-filled fraction of the HX core volume",
+                                          kind="fraction", source="assumption: plate-fin liquid/air HX, "
+                                          "liquid passages 10-20 % of the core (Kays & London, Compact Heat "
+                                          "Exchangers, surface data)")
+    coolant_line_length: float = q(15.0, "ft", "coolant line length per loop (supply + return)",
+                                   source="assumption: loads to HX ~7 ft each way on a 6-passenger "
+                                   "quadrotor (motor nacelle / battery bay to the HX inlet)")
+    coolant_line_velocity: float = q(6.0, "ft/s", "coolant velocity in the lines (sets the line bore from "
+                                     "the design coolant flow)", source="first principles: liquid-line "
+                                     "design velocity 1-3 m/s (erosion / pressure-drop practice)")
+    idle_load_threshold: float = q(1.0, "hp", "electrical shaft load below which a loop's pumps and fans "
+                                   "are off (smooth indicator L / sqrt(L**2 + d**2) on the load, full "
+                                   "accounting only)", source="assumption: regularisation, << the 43 hp "
+                                   "taxi load")
 
 
 @dataclass(frozen=True)

@@ -98,6 +98,8 @@ class QuadrotorSystem(om.Group):
         self.profile = prof
         nn = prof.num_nodes
         with_tms = self.options["with_tms"]
+        from .tms.full_accounting import is_full
+        full_costs = with_tms and is_full(cfg)   # tms.cost_accounting = "full" (issue 17)
 
         ivc = self.add_subsystem("inputs", om.IndepVarComp(), promotes=["*"])
         ivc.add_output("power_scale", cfg.value("power.power_scale"))
@@ -223,7 +225,14 @@ class QuadrotorSystem(om.Group):
             self.connect("electrical.battery_terminal_power", "aux.chain_power")
         self.connect("electrical.battery_heat", "aux.battery_heat")
         if with_tms:
-            thermal.connect("tms_counted.power_counted_ref", "aux.aux_power")
+            if full_costs:   # pumps and fans only where the loop carries load (full accounting)
+                from .tms.full_accounting import add_power_on_demand
+                gate_in, gate_out = add_power_on_demand(thermal, cfg, nn)
+                thermal.connect("tms_counted.power_counted_ref", gate_in)
+                self.connect("electric_share.reference_load", "tms_on_demand.load")
+                thermal.connect(gate_out, "aux.aux_power")
+            else:
+                thermal.connect("tms_counted.power_counted_ref", "aux.aux_power")
             thermal.connect("aux.battery_heat_total", "tms.battery_heat")
             newton = thermal.nonlinear_solver = om.NewtonSolver(solve_subsystems=True, maxiter=20, atol=1e-10,
                                                                 rtol=1e-12, iprint=-1, err_on_non_converge=True)
@@ -255,6 +264,13 @@ class QuadrotorSystem(om.Group):
         for f in ("fuel_reserve_at_rated_power", "battery_reserve_at_rated_power"):
             self.connect(f, f"storage.{f}")
 
+        # ---- full TMS costs (tms.cost_accounting = "full"): fan, duct, coolant masses; cooling drag
+        sources = {"fuel_flow": "engine.fuel_flow", "battery_power": "battery_actual.battery_power_total"}
+        if full_costs:
+            from .tms.full_accounting import add_full_tms_costs
+            sources.update(add_full_tms_costs(self, cfg, prof, loops))
+            masses.append("tms_full")
+
         # ---- drive train and hardware mass -----------------------------------------------------
         self.add_subsystem("drivetrain", Drivetrain(num_nodes=nn, config=cfg))
         self.connect("engine_design_power", "drivetrain.engine_rated_power")
@@ -268,14 +284,14 @@ class QuadrotorSystem(om.Group):
         self.add_subsystem("hardware", hw, promotes_outputs=["hardware_mass"])
         for m in masses:
             src = {"engine": "engine_design.mass", "tms": "tms_counted.mass_counted",
-                   "electrical": "electrical_actual.mass"}.get(m, f"{m}.mass")
+                   "electrical": "electrical_actual.mass", "tms_full": sources.get("mass")}.get(m, f"{m}.mass")
             self.connect(src, f"hardware.{m}_mass")
 
         # ---- energy storage, C-rate, range ------------------------------------------------------
         self.add_subsystem("storage", EnergyStorageBalance(config=cfg, profile=prof),
                            promotes_inputs=["hardware_mass", "battery_specific_energy"])
-        self.connect("engine.fuel_flow", "storage.fuel_flow")
-        self.connect("battery_actual.battery_power_total", "storage.battery_power")
+        self.connect(sources["fuel_flow"], "storage.fuel_flow")
+        self.connect(sources["battery_power"], "storage.battery_power")
         self.connect("battery_actual.battery_peak_power", "storage.battery_peak_power")
         ivc.add_output("battery_specific_power", cfg.value("electrical.battery_specific_power", "kW/kg"),
                        units="kW/kg")
