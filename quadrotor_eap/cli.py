@@ -54,6 +54,12 @@ def _cmd_optimize(args) -> int:
     cfg = load_config(args.config_file)
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
+    if not args.legacy:   # issue 17: the continuous architecture space with the full TMS costs
+        from .architecture_optimization import run_architecture
+        res = run_architecture(args.problem, cfg=cfg, json_path=args.json, out_dir=out)
+        if args.json:
+            print(f"wrote {args.json}")
+        return 0 if res.get("success") else 1
     res = run_optimization(args.problem, cfg=cfg, json_path=args.json, out_dir=out, h=args.hybridization)
     if args.json:
         print(f"wrote {args.json}")
@@ -150,8 +156,11 @@ def build_parser() -> argparse.ArgumentParser:
     d.add_argument("--json", metavar="FILE", help="write the result as JSON")
     d.set_defaults(func=_cmd_design)
 
-    o = sub.add_parser("optimize", help="SLSQP sizing with exact gradients (max-range or min-tms-weight)")
-    o.add_argument("--problem", choices=("max-range", "min-tms-weight"), default="max-range")
+    o = sub.add_parser("optimize", help="SLSQP over the architecture space with exact gradients and the full "
+                       "TMS costs (max-range, min-fuel, front, min-tms-weight)")
+    o.add_argument("--problem", choices=("max-range", "min-fuel", "front", "min-tms-weight"), default="max-range")
+    o.add_argument("--legacy", action="store_true", help="the h-only problems (max-range, min-tms-weight) with "
+                   "the paper's TMS accounting")
     o.add_argument("--hybridization", type=float, default=None, metavar="H",
                    help="start h (max-range, default 0.5) or the fixed h (min-tms-weight, default 1)")
     o.add_argument("--json", metavar="FILE", help="write the result as JSON")

@@ -74,6 +74,13 @@ class QuadrotorSystem(om.Group):
     config : Config
     with_tms : bool     include the cooling loops (default True; every configuration runs with them)
     profile : MissionProfile or None (default: build_profile(config))
+    storage_closure : "equality" (default: the stores fill the fixed weight) or "inequality" (cruise
+        time free, ``storage.closure_margin`` >= 0: minimum fuel at a required range, issue 17)
+
+    With ``tms.cost_accounting = "full"`` (issue 17; default "paper" leaves every number unchanged)
+    the fan, duct and coolant masses are added to the hardware, the cooling-air momentum drag is
+    flown as rotor shaft power, and pumps and fans run only where the chain carries load
+    (:mod:`quadrotor_eap.tms.full_accounting`).
 
     Main promoted inputs (set from an Architecture by :func:`set_architecture`)
     ------------------------------------------------------------------------
@@ -91,6 +98,8 @@ class QuadrotorSystem(om.Group):
         self.options.declare("config", default=None, types=(Config, type(None)))
         self.options.declare("with_tms", default=True, types=bool)
         self.options.declare("profile", default=None, types=(MissionProfile, type(None)))
+        self.options.declare("storage_closure", default="equality", values=("equality", "inequality"),
+                             desc="EnergyStorageBalance closure (inequality: cruise time free, margin >= 0)")
 
     def setup(self):
         cfg = self.options["config"] or Config()
@@ -288,7 +297,8 @@ class QuadrotorSystem(om.Group):
             self.connect(src, f"hardware.{m}_mass")
 
         # ---- energy storage, C-rate, range ------------------------------------------------------
-        self.add_subsystem("storage", EnergyStorageBalance(config=cfg, profile=prof),
+        storage = EnergyStorageBalance(config=cfg, profile=prof, closure=self.options["storage_closure"])
+        self.add_subsystem("storage", storage,
                            promotes_inputs=["hardware_mass", "battery_specific_energy"])
         self.connect(sources["fuel_flow"], "storage.fuel_flow")
         self.connect(sources["battery_power"], "storage.battery_power")

@@ -60,16 +60,25 @@ class EnergyStorageBalance(om.Group):
     Options
     -------
     config : Config (default: baseline); profile : MissionProfile (default: build_profile(config))
+    closure : "equality" (default, the paper's: the stores fill the fixed weight, the balance finds the
+        cruise time) or "inequality" (issue 17, minimum fuel at a required range: ``cruise_time`` is an
+        independent variable (an optimizer's design variable, output of the ``cruise_time_ivc``
+        IndepVarComp) and ``closure_margin = storage_mass_available - storage_mass_needed`` [lbm], the
+        unused fixed weight, must be >= 0)
     """
 
     def initialize(self):
         self.options.declare("config", default=None, types=(Config, type(None)))
         self.options.declare("profile", default=None, types=(MissionProfile, type(None)))
+        self.options.declare("closure", default="equality", values=("equality", "inequality"))
 
     def setup(self):
         cfg = self.options["config"] or Config()
         prof = self.options["profile"] or build_profile(cfg)
         self._profile = prof
+        if self.options["closure"] == "inequality":     # the cruise time is a design variable
+            ivc = self.add_subsystem("cruise_time_ivc", om.IndepVarComp(), promotes=["*"])
+            ivc.add_output("cruise_time", val=0.0, units="s")
         self.add_subsystem("segments", SegmentEnergy(num_nodes=prof.num_nodes, segment_nodes=prof.segment_nodes,
                                                      cruise_segments=prof.cruise_mask),
                            promotes=["*"])
@@ -79,10 +88,15 @@ class EnergyStorageBalance(om.Group):
                            promotes_inputs=[("fuel_used", "fuel_stored"), ("battery_energy_used", "battery_energy_stored"),
                                             ("battery_peak_power", "battery_power_required"), "*"],
                            promotes_outputs=["*"])
-        bal = om.BalanceComp()
-        bal.add_balance("cruise_time", val=0.0, units="s", eq_units="lbm", lhs_name="storage_mass_needed",
-                        rhs_name="storage_mass_available", normalize=True)
-        self.add_subsystem("balance", bal, promotes=["*"])
+        if self.options["closure"] == "inequality":
+            margin = om.AddSubtractComp("closure_margin", ["storage_mass_available", "storage_mass_needed"],
+                                        scaling_factors=[1.0, -1.0], units="lbm")
+            self.add_subsystem("closure", margin, promotes=["*"])
+        else:
+            bal = om.BalanceComp()
+            bal.add_balance("cruise_time", val=0.0, units="s", eq_units="lbm", lhs_name="storage_mass_needed",
+                            rhs_name="storage_mass_available", normalize=True)
+            self.add_subsystem("balance", bal, promotes=["*"])
         self.set_input_defaults("segment_fixed_time", prof.segment_fixed_time, units="s")
         self.set_input_defaults("battery_accounting_efficiency", battery_accounting_efficiency(cfg))
         self.set_input_defaults("battery_specific_energy", cfg.value("electrical.battery_specific_energy"),
@@ -92,6 +106,8 @@ class EnergyStorageBalance(om.Group):
                                 units="lbm")
         # solve_subsystems: the explicit chain is evaluated before each linearization, so a
         # power-limited battery start (flat residual in an unevaluated chain) cannot arise
+        if self.options["closure"] == "inequality":     # no unknown: explicit chain
+            return
         self.nonlinear_solver = om.NewtonSolver(solve_subsystems=True, maxiter=20, iprint=-1, atol=1e-10,
                                                 rtol=1e-12, err_on_non_converge=True)
         self.linear_solver = om.DirectSolver()
@@ -100,8 +116,9 @@ class EnergyStorageBalance(om.Group):
         """Start Newton at the root of the energy-limited (linear) problem, computed from the inputs:
         needed(t) = fixed-segment fuel and energy + n_cruise * t * (cruise fuel flow + cruise battery
         energy rate). This is the exact answer unless the battery is power-limited, and it keeps the
-        start out of the region where a power-limited battery makes the residual flat in t."""
-        if np.iscomplexobj(outputs["cruise_time"]):
+        start out of the region where a power-limited battery makes the residual flat in t.
+        (Not with ``closure = "inequality"``: the cruise time is then an independent variable.)"""
+        if self.options["closure"] == "inequality" or np.iscomplexobj(outputs["cruise_time"]):
             return
         prof = self._profile
         seg_nodes, crz = prof.segment_nodes, prof.cruise_mask

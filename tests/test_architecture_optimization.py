@@ -1,0 +1,114 @@
+"""Architecture optimization (issue 17): its components, the storage closure inequality, the problem
+set-up and the totals through the whole full-accounting model against complex step."""
+import numpy as np
+import openmdao.api as om
+import pytest
+from openmdao.utils.assert_utils import assert_check_partials
+
+from quadrotor_eap.architecture_optimization import (ARCH_VARS, ArchitectureModel, NodeShares, RatingMargins,
+                                                     SHARE_GROUPS, TemperatureCross, build_architecture_problem,
+                                                     set_architecture_design)
+from quadrotor_eap.configurations import by_name
+from quadrotor_eap.mission.profile import NODE_NAMES
+
+
+def _comp(comp, **vals):
+    p = om.Problem(reports=False)
+    p.model.add_subsystem("c", comp, promotes=["*"])
+    p.setup(force_alloc_complex=True)
+    for k, v in vals.items():
+        p.set_val(k, v)
+    p.run_model()
+    return p
+
+
+def _cs(p):
+    assert_check_partials(p.check_partials(method="cs", compact_print=True, out_stream=None), atol=1e-12, rtol=1e-10)
+
+
+def test_node_shares_rating_margins_temperature_cross():
+    vals = {g: 0.1 * (i + 1) for i, (g, _n) in enumerate(SHARE_GROUPS)}
+    p = _comp(NodeShares(node_names=NODE_NAMES, groups=SHARE_GROUPS), **vals)
+    np.testing.assert_allclose(p.get_val("battery_share"), [0.1, 0.2, 0.3, 0.4, 0.5], rtol=1e-15)
+    _cs(p)
+    p = _comp(RatingMargins(num_nodes=2), engine_power=[100.0, 300.0], electric_power=[50.0, 10.0],
+              engine_design_power=250.0, electrical_design_power=60.0)
+    np.testing.assert_allclose(p.get_val("engine_margin"), [150.0, -50.0])
+    np.testing.assert_allclose(p.get_val("electric_margin"), [10.0, 50.0])
+    _cs(p)
+    p = _comp(TemperatureCross(), T_pump_in=564.67, exhaust_delta_t=30.0, T_amb=532.0)
+    assert p.get_val("cross")[0] == pytest.approx(2.67, abs=1e-10)
+    _cs(p)
+    with pytest.raises(ValueError, match="cover every node"):
+        _comp(NodeShares(node_names=NODE_NAMES, groups=SHARE_GROUPS[1:]))
+
+
+@pytest.fixture(scope="module")
+def models():
+    eq = om.Problem(ArchitectureModel(), reports=False)
+    eq.setup()
+    iq = om.Problem(ArchitectureModel(closure="inequality"), reports=False)
+    iq.setup()
+    return eq, iq
+
+
+def test_closure_inequality_matches_the_balance(models):
+    """With the balance's cruise time, the inequality closure leaves zero margin; 10 min less cruise
+    leaves the unused storage as margin (> 0) and the same hardware."""
+    eq, iq = models
+    arch = by_name("peaker-electric")
+    for p in (eq, iq):
+        set_architecture_design(p, arch)
+    eq.run_model()
+    t = eq.get_val("storage.cruise_time", "min")[0]
+    iq.set_val("storage.cruise_time", t, units="min")
+    iq.run_model()
+    assert abs(iq.get_val("storage.closure_margin", "lbm")[0]) < 1e-6
+    assert iq.get_val("range.range", "nmi")[0] == pytest.approx(eq.get_val("range.range", "nmi")[0], rel=1e-10)
+    iq.set_val("storage.cruise_time", t - 10.0, units="min")
+    iq.run_model()
+    m = iq.get_val("storage.closure_margin", "lbm")[0]
+    ff = eq.get_val("drag_charge.fuel_flow_total", "lbm/h")[3]          # cruise fuel flow, both flights
+    assert m == pytest.approx(2 * ff * 10.0 / 60.0, rel=1e-6)            # the peaker's cruise is engine-only
+    assert eq.get_val("range.range", "nmi")[0] > 280.0                     # full costs: ~296 nmi
+
+
+def test_problem_setup():
+    p = build_architecture_problem("min-fuel")
+    dvs = p.model.get_design_vars()
+    assert set(a[0] for a in ARCH_VARS) <= set(dvs) and "storage.cruise_time" in dvs
+    cons = p.model.get_constraints()
+    for c in ("storage.closure_margin", "range.range", "engine.sizing_margin", "ratings.engine_margin",
+              "ratings.electric_margin", "cross_motor.cross", "margins.margin_battery"):
+        assert c in cons, c
+    assert cons["range.range"]["lower"] == pytest.approx(37.5)            # mission.ndarc_flight_distance
+    p.run_model()                                # the start flies exactly the design range
+    assert p.get_val("range.range", "nmi")[0] == pytest.approx(37.5, rel=1e-10)
+
+
+def test_totals_complex_step_full_accounting():
+    """Totals of the full-accounting architecture model agree with complex step through the whole model."""
+    p = om.Problem(ArchitectureModel(closure="inequality"), reports=False)
+    wrt = ["engine_sizing_fraction", "electrical_sizing_fraction", "share_hover", "share_cruise",
+           "exhaust_delta_t_battery", "fan_pressure_ratio_motor", "storage.cruise_time"]
+    for d in wrt:
+        p.model.add_design_var(d)
+    p.model.add_objective("storage.fuel_mass")
+    for r in ("storage.closure_margin", "range.range", "tms_cost.total", "margins.margin_driver",
+              "engine.sizing_margin"):
+        p.model.add_constraint(r, lower=0.0)
+    p.setup(force_alloc_complex=True)
+    p.set_val("storage.cruise_time", 30.0, units="min")
+    p.run_model()
+    data = p.check_totals(method="cs", out_stream=None)
+    worst, n_nonzero = 0.0, 0
+    for key, d in data.items():
+        J, Jcs = d["J_fwd"], d["J_fd"]
+        scale = float(np.abs(Jcs).max())
+        if scale < 1e-9:
+            assert np.abs(J).max() < 1e-10, key
+            continue
+        n_nonzero += 1
+        worst = max(worst, float(np.abs(J - Jcs).max()) / scale)
+    assert worst < 1e-9, worst
+    assert n_nonzero >= 25
