@@ -320,6 +320,8 @@ def build_architecture_problem(problem: str = "max-range", cfg: Config | None = 
                 range_min = _rule_range_full(cfg)
             p.model.add_constraint("range.range", lower=float(range_min), units="nmi", ref=100.0)
     p.setup()
+    p.set_val("storage.battery_mass_smoothing", full_config(cfg).value("mission.optimizer_battery_mass_smoothing", "kg"),
+              units="kg")
     if ineq:      # a start that meets the range: cruise time from the range constraint
         p.set_val("storage.cruise_time", _cruise_time_for(p, range_min if range_min is not None else design_range(cfg)),
                   units="min")
@@ -652,7 +654,7 @@ def run_architecture(problem: str = "max-range", cfg: Config | None = None, json
 
 def front(cfg: Config | None = None, ranges=None, maxiter: int = 80, verbose: bool = False) -> dict:
     """Minimum fuel (design mission: two flights of range R + reserve) over a sweep of R: each point
-    from the previous optimum (warm) and from the first start; the better is kept."""
+    from the previous optimum (warm); from the first start when that fails (or for the first point)."""
     cfg = cfg or Config()
     if ranges is None:
         ranges = (37.5, 60.0, 100.0, 150.0, 200.0, 250.0, 290.0)
@@ -664,6 +666,8 @@ def front(cfg: Config | None = None, ranges=None, maxiter: int = 80, verbose: bo
                 continue
             _p, r = solve("front", cfg, start=st, range_min=float(R), maxiter=maxiter, label=label)
             cands.append(r)
+            if r["success"]:          # the warm start converged: no second start needed
+                break
         ok = [c for c in cands if c["success"]] or cands
         best = min(ok, key=lambda c: c["objective"]["optimum"])
         warm = {k: best["design_optimum"][k] for k in [a[0] for a in ARCH_VARS]} if best["success"] else warm

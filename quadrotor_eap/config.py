@@ -103,6 +103,11 @@ class MissionConfig:
     hover_altitude: float = q(6025.0, "ft", "altitude of the hover mission node (segments 2, 3, 6, 7, 8 fly "
                               "6,000-6,050 ft; one node at their mean)", kind="nonnegative",
                               source=T1 + "; node choice: assumption")
+    optimizer_battery_mass_smoothing: float = q(
+        2.0, "kg", "width d of the storage's smooth max between the energy- and power-limited battery mass "
+        "in the architecture optimizer (the model's own default is 1e-6 kg); mass error <= d/2 at the kink",
+        source="assumption: numerical smoothing so SLSQP sees a C1 objective where a peaker's battery is "
+        "both power- and energy-limited (issue 17)")
     battery_usable_fraction: float = q(1.0, None, "fraction of the battery capacity that may be drawn "
                                        "(capacity = energy drawn / this)", kind="efficiency",
                                        source="assumption: the paper states no usable window; 1.0 is "

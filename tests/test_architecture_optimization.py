@@ -110,5 +110,5 @@ def test_totals_complex_step_full_accounting():
             continue
         n_nonzero += 1
         worst = max(worst, float(np.abs(J - Jcs).max()) / scale)
-    assert worst < 1e-9, worst
+    assert worst < 1e-10, worst          # measured 3.3e-12
     assert n_nonzero >= 25
