@@ -41,7 +41,17 @@ Problems (:func:`run_architecture`)
                    design flight distance (``mission.ndarc_flight_distance``, 37.5 nmi into the headwind)
     ``front``      min-fuel over a sweep of the range constraint (fuel vs range), with the paper's six
                    configurations evaluated on the same axes
-Each optimum is run from several starts (:data:`STARTS`) and the spread is reported.
+    ``min-tms-weight``  all-electric fixed: minimize the full TMS weight cost over the TMS choices (range
+                   >= the range at the paper's TMS rules); reports the marginal cost of every part
+Each optimum is run from several starts (:data:`STARTS`) and the spread is reported; a run that fails
+(an ``AnalysisError`` at a trial point, or SLSQP stopping on a line-search failure) is restarted from
+its best feasible recorded iterate. The storage's energy/power battery-mass max is smoothed over
+``mission.optimizer_battery_mass_smoothing`` (2 kg) so SLSQP sees a C1 objective at the peaker's kink.
+The optimum of max-range / min-fuel is flown through the dynamic thermal mission
+(:func:`dynamic_check`, hot day, the optimum's own loop sizing and fan pressure ratios).
+
+Measured (2 shared cores): max-range 4 starts ~95 s, min-fuel ~50 s, min-tms-weight ~25 s, front
+(7 ranges) ~90 s wall; one model evaluation ~0.05-0.3 s, one total-derivative solve ~0.07 s.
 """
 from __future__ import annotations
 
@@ -63,12 +73,14 @@ from .optimize import (CONTINUOUS_NODES, LOOPS, MARGINS, TMS_DESIGN_VARS, ColdRe
 
 os.environ.setdefault("OPENMDAO_REPORTS", "0")
 
-__all__ = ["NodeShares", "RatingMargins", "ArchitectureModel", "build_architecture_problem", "run_architecture",
-           "ARCH_PROBLEMS", "SHARE_GROUPS", "ARCH_VARS", "STARTS", "full_config", "paper_points"]
+__all__ = ["NodeShares", "RatingMargins", "TemperatureCross", "ArchitectureModel", "build_architecture_problem",
+           "solve", "multistart", "front", "run_architecture", "paper_points", "dynamic_check", "marginal_costs",
+           "set_architecture_design", "full_config", "ARCH_PROBLEMS", "SHARE_GROUPS", "ARCH_VARS", "STARTS"]
 
 ARCH_PROBLEMS = ("max-range", "min-fuel", "front", "min-tms-weight")
 #: node-type share variables and the nodes each drives
-SHARE_GROUPS = (("share_taxi", ("taxi",)), ("share_hover", ("hover",)), ("share_climb", ("climb",)), ("share_cruise", ("cruise",)),
+SHARE_GROUPS = (("share_taxi", ("taxi",)), ("share_hover", ("hover",)), ("share_climb", ("climb",)),
+                ("share_cruise", ("cruise",)),
                 ("share_reserve", ("reserve",)))
 #: (name, lower, upper, units, ref0, ref)
 ARCH_VARS = (("engine_sizing_fraction", 0.0, 1.0, None, 0.0, 1.0),
@@ -320,8 +332,8 @@ def build_architecture_problem(problem: str = "max-range", cfg: Config | None = 
                 range_min = _rule_range_full(cfg)
             p.model.add_constraint("range.range", lower=float(range_min), units="nmi", ref=100.0)
     p.setup()
-    p.set_val("storage.battery_mass_smoothing", full_config(cfg).value("mission.optimizer_battery_mass_smoothing", "kg"),
-              units="kg")
+    smooth = full_config(cfg).value("mission.optimizer_battery_mass_smoothing", "kg")
+    p.set_val("storage.battery_mass_smoothing", smooth, units="kg")
     if ineq:      # a start that meets the range: cruise time from the range constraint
         p.set_val("storage.cruise_time", _cruise_time_for(p, range_min if range_min is not None else design_range(cfg)),
                   units="min")
@@ -386,7 +398,8 @@ def paper_points(cfg: Config | None = None, range_nmi: float | None = None) -> d
             set_architecture_design(p, arch)
             _set_rules(p, cfg)
         eq.run_model()
-        row.update(range_nmi=float(_val(eq, "range.range", "nmi")[0]), fuel_at_max_range_lbm=float(_val(eq, "storage.fuel_mass", "lbm")[0]),
+        row.update(range_nmi=float(_val(eq, "range.range", "nmi")[0]),
+                   fuel_at_max_range_lbm=float(_val(eq, "storage.fuel_mass", "lbm")[0]),
                    battery_at_max_range_lbm=float(_val(eq, "storage.battery_mass", "lbm")[0]),
                    hardware_mass_lbm=float(_val(eq, "hardware_mass", "lbm")[0]),
                    tms_full_extra_mass_lbm=float(_val(eq, "tms_full_mass.mass", "lbm")[0]),
@@ -673,8 +686,8 @@ def front(cfg: Config | None = None, ranges=None, maxiter: int = 80, verbose: bo
         warm = {k: best["design_optimum"][k] for k in [a[0] for a in ARCH_VARS]} if best["success"] else warm
         pts.append({"range_min_nmi": float(R), "success": best["success"], "fuel_lbm": best["objective"]["optimum"],
                     "range_nmi": best["optimum"]["range_nmi"], "margin_lbm": best["optimum"]["storage_margin_lbm"],
-                    "design": best["design_optimum"], "candidates": [(c["start"], c["success"], c["objective"]["optimum"])
-                                                                     for c in cands],
+                    "design": best["design_optimum"],
+                    "candidates": [(c["start"], c["success"], c["objective"]["optimum"]) for c in cands],
                     "runtime_s": sum(c["runtime_s"] for c in cands)})
         if verbose:
             print(f"  front R >= {R:6.1f} nmi: fuel {best['objective']['optimum']:8.2f} lbm "
@@ -703,9 +716,11 @@ def dynamic_check(p: om.Problem, cfg: Config | None = None) -> dict:
         heat[n] = {"driver": float(_val(p, "electrical_actual.driver_heat", "kW")[i]) / n_rot,
                    "motor": float(_val(p, "electrical_actual.motor_heat", "kW")[i]) / n_rot,
                    "battery": float(_val(p, "battery_actual.battery_heat_total", "kW")[i])}
-    design = SizedDesign(configuration="architecture optimum", cruise_time_s=float(_val(p, "storage.cruise_time", "s")[0]),
-                         heat_kW=heat, motor_mass_lbm=size * float(_val(p, "system.electrical.points.motor.mass", "lbm")[0]) / n_rot,
-                         driver_mass_lbm=size * float(_val(p, "system.electrical.points.driver.mass", "lbm")[0]) / n_rot,
+    unit_mass = {k: size * float(_val(p, f"system.electrical.points.{k}.mass", "lbm")[0]) / n_rot
+                 for k in ("motor", "driver")}
+    design = SizedDesign(configuration="architecture optimum",
+                         cruise_time_s=float(_val(p, "storage.cruise_time", "s")[0]),
+                         heat_kW=heat, motor_mass_lbm=unit_mass["motor"], driver_mass_lbm=unit_mass["driver"],
                          battery_mass_lbm=float(_val(p, "storage.battery_mass", "lbm")[0]), loops=loops, n_rotors=n_rot)
     dm = DynamicMission(design, cfg, day="hot")
     for name in LOOPS:   # the optimum's own fan pressure ratio
@@ -795,10 +810,13 @@ def summary(res: dict) -> str:
         L.append(f"  dynamic mission: {'all limits met' if d.get('all_ok') else d.get('skipped', 'LIMIT EXCEEDED')}")
     if "front" in res:
         for q in res["front"]:
-            L.append(f"  R >= {q['range_min_nmi']:6.1f} nmi: fuel {q['fuel_lbm']:8.2f} lbm, margin {q['margin_lbm']:7.2f} lbm"
+            L.append(f"  R >= {q['range_min_nmi']:6.1f} nmi: fuel {q['fuel_lbm']:8.2f} lbm, "
+                     f"margin {q['margin_lbm']:7.2f} lbm"
                      f"{'' if q['success'] else '  FAILED'}")
     if "marginal_costs" in res:
-        L.append("  marginal costs at the optimum (lbm per unit): HX+pumps | fans+ducts+coolant | battery for energy | total")
+        L.append("  marginal costs at the optimum (lbm per unit): HX+pumps | fans+ducts+coolant | "
+                 "battery for energy | total")
         for x, m in res["marginal_costs"].items():
-            L.append(f"    {x:28s} " + " | ".join(f"{m[v]:+9.4f}" for _l, v in COST_PARTS) + f" | {m['tms_cost.total']:+9.4f}")
+            L.append(f"    {x:28s} " + " | ".join(f"{m[v]:+9.4f}" for _l, v in COST_PARTS)
+                     + f" | {m['tms_cost.total']:+9.4f}")
     return "\n".join(L)

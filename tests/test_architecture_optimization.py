@@ -112,3 +112,11 @@ def test_totals_complex_step_full_accounting():
         worst = max(worst, float(np.abs(J - Jcs).max()) / scale)
     assert worst < 1e-10, worst          # measured 3.3e-12
     assert n_nonzero >= 25
+
+
+def test_cli_optimize_problems():
+    from quadrotor_eap.cli import build_parser
+    for prob in ("max-range", "min-fuel", "front", "min-tms-weight"):
+        a = build_parser().parse_args(["optimize", "--problem", prob])
+        assert a.problem == prob and not a.legacy
+    assert build_parser().parse_args(["optimize", "--legacy"]).legacy
