@@ -609,25 +609,54 @@ def block_envelope(o: Outputs) -> str:
             f"all groups. Outcomes: {cls}.")
 
 
+def _constraint_label(c: dict) -> str:
+    return f"{c['constraint']}{' (' + c['node'] + ')' if c.get('node') else ''}"
+
+
 def block_optimization(o: Outputs) -> str:
+    """The architecture problems (issue 17) from ``architecture-<problem>.json`` of ``study readme``."""
     out = []
-    for prob, what in (("max-range", "range over hybridization and the TMS design choices (exhaust air temperature "
-                                     "rise, fan pressure ratio, pump-inlet coolant temperature of each loop type) "
-                                     "subject to every temperature limit at every mission node"),
-                       ("min-tms-weight", "all-electric, TMS weight plus the battery weight its pump and fan energy "
-                                          "costs, at a range no shorter than with the paper's rules")):
-        d = o.json(f"optimize-{prob}")
+    for prob, what in (("max-range", "range at the fixed 2524 lbm powertrain weight"),
+                       ("min-fuel", "fuel for the design mission (two 37.5 nmi flights into the headwind + the "
+                                    "reserve), the range held, the storage closure an inequality")):
+        d = o.json(f"architecture-{prob}")
         if d is None:
-            raise KeyError(f"optimize-{prob}.json: run `quadrotor-eap study readme`")
-        ob = d["objective"]
-        bounds = [f"{k} at its {v['at_bound']} bound {v[v['at_bound'] if v['at_bound'] in ('lower', 'upper') else 'after']:g}"
-                  for k, v in d["design_variables"].items() if v.get("at_bound")]
-        active = [f"{c['constraint']}{' in ' + c['node'] if c.get('node') else ''}" for c in d["active_constraints"]
-                  if c["constraint"] not in d["design_variables"]]
-        out.append(f"- **{prob}**: {what}. {ob['name']} {_g(ob['before'], 4)} -> {_g(ob['after'], 4)} {ob['units']} in "
-                   f"{d['iterations']} SLSQP iterations ({'converged' if d['success'] else 'NOT converged'}). Active "
-                   f"constraints: {', '.join(active) or 'none'}; design variables on a bound: "
-                   f"{', '.join(bounds) or 'none'}.")
+            raise KeyError(f"architecture-{prob}.json: run `quadrotor-eap study readme`")
+        b, c = d["best"], d["comparison"]
+        x = b["design_optimum"]
+        shares = ", ".join(f"{k[6:]} {_g(v, 3)}" for k, v in x.items() if k.startswith("share_"))
+        dyn = d.get("dynamic_check", {})
+        lim = dyn.get("limits", {})
+        peaks = "; ".join(f"{k.replace('_', ' ')} {_g(v['peak_degF'], 3)} degF (limit {_g(v['limit_degF'], 3)})"
+                          for k, v in lim.items() if k in ("battery_continuous", "driver", "motor"))
+        extra = ""
+        if prob == "min-fuel":
+            extra = (f" All-engine burns {_g(c['all_engine_fuel_lbm'], 4)} lbm: the optimum saves "
+                     f"{_g(c['fuel_saved_vs_all_engine_lbm'], 4)} lbm "
+                     f"({_g(100 * c['fuel_saved_vs_all_engine_fraction'], 3)} %).")
+        out.append(
+            f"- **{prob}**: {what}. {b['objective']['name']} {_g(b['objective']['optimum'], 5)} {c['units']} "
+            f"({'converged' if b['success'] else 'NOT converged'}, {b['iterations']} SLSQP iterations from "
+            f"the start `{b['start']}`) against {_g(c['paper_objective'], 5)} {c['units']} for the best paper "
+            f"configuration on this objective ({c['best_paper_configuration']}, full TMS costs, paper TMS "
+            f"rules).{extra} Engine sized at {_g(x['engine_sizing_fraction'], 3)} and the electrical chain at "
+            f"{_g(x['electrical_sizing_fraction'], 3)} of the design power; battery share {shares}. Active: "
+            f"{', '.join(_constraint_label(a) for a in b['active_constraints']) or 'none'}. Dynamic thermal "
+            f"mission (hot day): {'every limit met' if dyn.get('all_ok') else dyn.get('skipped', 'a LIMIT EXCEEDED')}"
+            f"{' (' + peaks + ')' if peaks else ''}.")
+    d = o.json("architecture-min-tms-weight")
+    if d is None:
+        raise KeyError("architecture-min-tms-weight.json: run `quadrotor-eap study readme`")
+    b, mc = d["best"], d["marginal_costs"]
+    x = b["design_optimum"]
+    interior = [k for k in x if not any(a["constraint"] == k for a in b["active_constraints"])]
+    out.append(
+        f"- **min-tms-weight** (all-electric, full TMS cost = HX + pumps + fans + ducts + coolant + the battery "
+        f"mass of the TMS's energy and its cooling drag): {_g(d['rule']['tms_weight_cost_lbm'], 4)} lbm with "
+        f"the paper's rules -> {_g(b['objective']['optimum'], 4)} lbm ({'converged' if b['success'] else 'NOT converged'}). "
+        f"Interior: " + ", ".join(f"{k} = {_g(x[k], 4)} (d cost/dx {_g(mc[k]['tms_cost.total'], 2)} "
+                                   f"{mc[k]['units']})" for k in interior)
+        + f". Active: {', '.join(_constraint_label(a) for a in b['active_constraints']) or 'none'}.")
     return "\n".join(out)
 
 

@@ -404,7 +404,7 @@ def study_all(out, cfg, progress=True, resume=False):
 
 def study_readme(out, cfg, progress=True, resume=False):
     """Every study the README reports on, then ``designs.json`` (see :mod:`quadrotor_eap.report`)."""
-    from .optimize import run_optimization
+    from .architecture_optimization import STARTS, run_architecture
     from .report import write_comparison, write_designs
     t0 = time.perf_counter()
     study_all(out, cfg, progress, resume)
@@ -414,10 +414,11 @@ def study_readme(out, cfg, progress=True, resume=False):
         run_study(name, out, cfg=cfg, progress=progress, resume=resume)
     if not parallel.is_root():
         return None
-    for prob in ("max-range", "min-tms-weight"):
+    for prob in ("max-range", "min-fuel", "min-tms-weight"):   # one start each (the CLI runs four)
         if progress:
             sys.stderr.write(f"study readme: optimize {prob}\n")
-        run_optimization(prob, cfg=cfg, json_path=Path(out) / f"optimize-{prob}.json", out_dir=out, verbose=False)
+        run_architecture(prob, cfg=cfg, json_path=Path(out) / f"architecture-{prob}.json", out_dir=out,
+                         starts=STARTS[:1], verbose=False)
     write_designs(out, cfg)
     write_comparison(out)
     from .engine_part_power import write_architectures    # README block `engine` (issue 16)
