@@ -21,7 +21,7 @@ os.environ.setdefault("OPENMDAO_REPORTS", "0")
 
 import openmdao.api as om  # noqa: E402
 
-from quadrotor_eap.optimize import MARGINS, SizingModel  # noqa: E402
+from quadrotor_eap.app.optimization import MARGINS, SizingModel  # noqa: E402
 
 DVS = ["h", "power_scale", "exhaust_delta_t_motor", "exhaust_delta_t_battery", "fan_pressure_ratio_motor",
        "fan_pressure_ratio_battery", "T_pump_in_motor_design", "T_pump_in_battery_design",

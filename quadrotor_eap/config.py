@@ -22,9 +22,10 @@ from __future__ import annotations
 import dataclasses
 import math
 import tomllib
+from collections.abc import Mapping
 from dataclasses import dataclass, field, fields
 from pathlib import Path
-from typing import Any, Mapping
+from typing import Any
 
 from openmdao.utils.units import convert_units, is_compatible, valid_units
 
@@ -97,7 +98,7 @@ class MissionConfig:
     headwind: float = q(10.0, "kn", "headwind on climb and cruise (ground speed = airspeed - headwind)",
                         kind="nonnegative", source="paper Sec. III, " + NOTES)
     delta_isa: float = q(27.0, "degR", "mission points fly at ISA + this (temperature difference)",
-                         kind="real", source=NOTES + " sec. 3")
+                         kind="real", lo=-90.0, hi=90.0, source=NOTES + " sec. 3")
     ndarc_flight_distance: float = q(37.5, "nmi", "NDARC design flight distance (reference only)",
                                      source="paper Sec. III")
     hover_altitude: float = q(6025.0, "ft", "altitude of the hover mission node (segments 2, 3, 6, 7, 8 fly "
@@ -129,7 +130,6 @@ class PowerConfig:
     cruise_speed: float = q(92.2, "kn", "cruise (best range) airspeed", source=T2)
     hover_thrust: float = q(1462.0, "lbf", "hover thrust (per rotor)", source=T3)
     climb_thrust: float = q(1564.0, "lbf", "climb thrust (per rotor)", source=T3)
-    design_thrust: float = q(1564.0, "lbf", "design thrust (per rotor)", source=T3)
     power_scale: float = q(1.0, None, "multiplies every power demand (sensitivity study: 0.9-1.1)",
                            lo=0.1, hi=3.0, source="paper Table 5")
     n_rotors: float = q(4.0, None, "rotors (each with a motor, a driver and a motor cooling loop)",
@@ -145,8 +145,9 @@ class DesignConfig:
     altitude: float = q(10000.0, "ft", "design point: top of climb", kind="nonnegative", source="paper Sec. III")
     speed: float = q(111.4, "kn", "design point airspeed (climb speed)", source=T2)
     powertrain_delta_isa: float = q(27.0, "degR", "powertrain sizing day: ISA + this", kind="real",
-                                    source="paper Sec. III")
-    tms_delta_isa: float = q(49.0, "degR", "TMS sizing day: ISA + this", kind="real", source="paper Sec. III")
+                                    lo=-90.0, hi=90.0, source="paper Sec. III")
+    tms_delta_isa: float = q(49.0, "degR", "TMS sizing day: ISA + this", kind="real", lo=-90.0, hi=90.0,
+                             source="paper Sec. III")
 
 
 @dataclass(frozen=True)
@@ -155,9 +156,11 @@ class ElectricalConfig:
     bus_voltage: float = q(1000.0, "V", "battery / DC bus voltage", source=T3)
     battery_efficiency: float = q(0.944, None, "battery efficiency at the design discharge", kind="efficiency",
                                   source=T3)
-    battery_specific_energy: float = q(400.0, "W*h/kg", "battery pack specific energy", source=T3)
+    battery_specific_energy: float = q(400.0, "W*h/kg", "battery pack specific energy", lo=50.0, hi=2000.0,
+                                       source=T3)
     battery_specific_power: float = q(2.0, "kW/kg", "battery pack specific power (power-limited mass); "
-                                      "not in the paper: a stated assumption", source="assumption")
+                                      "not in the paper: a stated assumption", lo=0.05, hi=50.0,
+                                      source="assumption")
     motor_specific_power: float = q(13.0, "kW/kg", "electric machine specific power", source=T3)
     motor_efficiency: float = q(0.96, None, "electric machine efficiency at its rating", kind="efficiency",
                                 source=T3)
@@ -278,7 +281,7 @@ class TMSConfig:
 @dataclass(frozen=True)
 class EngineConfig:
     """Turboshaft engine (paper Sec. III.A)."""
-    pressure_ratio: float = q(8.5, None, "compressor pressure ratio (single-stage radial)", lo=1.0,
+    pressure_ratio: float = q(8.5, None, "compressor pressure ratio (single-stage radial)", lo=1.0001, hi=50.0,
                               source="paper Sec. III.A")
     t4_design: float = q(2200.0, "degR", "design turbine inlet temperature", source="paper Sec. III.A")
     t4_max: float = q(2200.0, "degR", "largest turbine inlet temperature allowed off design (engine.sizing_margin "
@@ -519,7 +522,7 @@ class Config:
 
     # ---- construction ----------------------------------------------------------------------------
     @classmethod
-    def from_dict(cls, data: Mapping[str, Any], base: "Config | None" = None) -> "Config":
+    def from_dict(cls, data: Mapping[str, Any], base: Config | None = None) -> Config:
         """Overrides as ``{section: {key: value}}`` (or flat ``{"section.key": value}``)."""
         base = base if base is not None else cls()
         nested: dict[str, dict[str, Any]] = {}
@@ -538,7 +541,7 @@ class Config:
             kw[sec] = _build_section(sec, SECTIONS[sec], vals, getattr(base, sec))
         return dataclasses.replace(base, **kw)
 
-    def with_overrides(self, data: Mapping[str, Any]) -> "Config":
+    def with_overrides(self, data: Mapping[str, Any]) -> Config:
         """A copy with overrides applied (same forms as :meth:`from_dict`)."""
         return Config.from_dict(data, base=self)
 

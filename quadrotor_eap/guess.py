@@ -86,8 +86,10 @@ def inputs_unchanged(system, inputs, near: float | None = None) -> bool:
         return bool(np.all(dv <= near * sv))
 
 
-def forget(problem) -> None:
-    """Invalidate the recorded inputs of every system (call after restoring a cold initial state)."""
-    for s in problem.model.system_iter(recurse=True, include_self=True):
+def forget(problem_or_system) -> None:
+    """Invalidate the recorded inputs of every system of a Problem's model, or of a system and its
+    subsystems (call after restoring a cold initial state)."""
+    root = getattr(problem_or_system, "model", problem_or_system)
+    for s in root.system_iter(recurse=True, include_self=True):
         if hasattr(s, _ATTR):
             delattr(s, _ATTR)

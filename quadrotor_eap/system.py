@@ -36,8 +36,7 @@ into the inputs of the same Problem, for every configuration including the all-e
 electrical chain (``electrical``) and the cooling loops (``tms``) are solved at the reference size
 (the full design power) and scaled to the configuration's electrical size by ``electric_share``,
 ``electrical_actual``, ``tms_flow``/``*_pump`` and ``tms_counted``
-(:mod:`quadrotor_eap.electrical.size_scaling`). ``with_tms=False`` (option) leaves the cooling loops
-out altogether, e.g. for an engine-only study.
+(:mod:`quadrotor_eap.electrical.size_scaling`).
 """
 from __future__ import annotations
 
@@ -57,6 +56,9 @@ from .mission.c_rate import CRate
 from .mission.profile import MissionProfile, build_profile
 from .mission.range import Range
 from .mission.storage_balance import EnergyStorageBalance
+from .tms.accounting import TMSAccounting
+from .tms.coolant_pump import CoolantPump
+from .tms.tms import TMS
 from .vehicle.node_demand import NodeDemand
 from .vehicle.rotor_calibration import RotorCalibration
 
@@ -72,7 +74,6 @@ class QuadrotorSystem(om.Group):
     Options
     -------
     config : Config
-    with_tms : bool     include the cooling loops (default True; every configuration runs with them)
     profile : MissionProfile or None (default: build_profile(config))
 
     Main promoted inputs (set from an Architecture by :func:`set_architecture`)
@@ -89,7 +90,6 @@ class QuadrotorSystem(om.Group):
 
     def initialize(self):
         self.options.declare("config", default=None, types=(Config, type(None)))
-        self.options.declare("with_tms", default=True, types=bool)
         self.options.declare("profile", default=None, types=(MissionProfile, type(None)))
 
     def setup(self):
@@ -97,7 +97,6 @@ class QuadrotorSystem(om.Group):
         prof = self.options["profile"] or build_profile(cfg)
         self.profile = prof
         nn = prof.num_nodes
-        with_tms = self.options["with_tms"]
 
         ivc = self.add_subsystem("inputs", om.IndepVarComp(), promotes=["*"])
         ivc.add_output("power_scale", cfg.value("power.power_scale"))
@@ -173,45 +172,41 @@ class QuadrotorSystem(om.Group):
         # the loops' own Newton solvers (reference size throughout) -------------------------------
         masses = ["drivetrain", "engine", "electrical"]
         thermal = self.add_subsystem("thermal", om.Group(), promotes=["*"])
-        if with_tms:
-            from .tms.accounting import TMSAccounting
-            from .tms.coolant_pump import CoolantPump
-            from .tms.tms import TMS
-            thermal.add_subsystem("tms", TMS(num_nodes=nn, config=cfg),
-                                  promotes_inputs=["T_pump_in_motor_design", "T_pump_in_battery_design"])
-            self.connect("atm_design.T", "tms.T_amb_design", src_indices=[1])
-            self.connect("atm_design.P", "tms.P_amb_design", src_indices=[1])
-            self.connect("design_V", "tms.V_design")
-            for q in ("driver_heat", "motor_heat", "battery_heat"):
-                self.connect(f"electrical.sizing.{q}", f"tms.{q}_design", src_indices=[0])
-            for q in ("driver_heat", "motor_heat"):
-                self.connect(f"electrical.{q}", f"tms.{q}")
-            self.connect("atm.T", "tms.T_amb")
-            self.connect("atm.P", "tms.P_amb")
-            self.connect("node_V", "tms.V")
-            self.connect("fan_on", "tms.fan_on")
-            loops = (("motor", float(cfg.value("power.n_rotors"))), ("battery", 1.0))
-            # the pump weight is not homogeneous in size: evaluate it at the actual coolant flow
-            thermal.add_subsystem("tms_flow", ExtensiveScale(quantities=tuple((f"W_{lp}", "lbm/s", 1)
-                                                                            for lp, _ in loops)))
-            self.connect("electric_share.size_fraction", "tms_flow.size_fraction")
-            for lp, _n in loops:
-                thermal.connect(f"tms.{lp}_design.W_coolant", f"tms_flow.W_{lp}_ref")
-                thermal.add_subsystem(f"{lp}_pump", CoolantPump(num_nodes=1))
-                thermal.connect(f"tms_flow.W_{lp}", f"{lp}_pump.W")
-                thermal.connect(f"tms.{lp}_design.coolant_props.rho", f"{lp}_pump.rho")
-            thermal.add_subsystem("tms_counted", TMSAccounting(num_nodes=nn, loops=loops),
-                                  promotes_inputs=[("weight_factor", "tms_weight_factor"),
-                                                   ("power_factor", "tms_power_factor")])
-            self.connect("electric_share.size_fraction", "tms_counted.size_fraction")
-            for lp, _n in loops:
-                thermal.connect(f"tms.{lp}_design.mass", f"tms_counted.{lp}_mass_ref")
-                thermal.connect(f"tms.{lp}_design.pump.mass", f"tms_counted.{lp}_pump_mass_ref")
-                thermal.connect(f"{lp}_pump.mass", f"tms_counted.{lp}_pump_mass")
-            thermal.connect("tms.power_draw", "tms_counted.power_draw_ref")
-            ivc.add_output("tms_weight_factor", 1.0)
-            ivc.add_output("tms_power_factor", 1.0)
-            masses.append("tms")
+        thermal.add_subsystem("tms", TMS(num_nodes=nn, config=cfg),
+                              promotes_inputs=["T_pump_in_motor_design", "T_pump_in_battery_design"])
+        self.connect("atm_design.T", "tms.T_amb_design", src_indices=[1])
+        self.connect("atm_design.P", "tms.P_amb_design", src_indices=[1])
+        self.connect("design_V", "tms.V_design")
+        for q in ("driver_heat", "motor_heat", "battery_heat"):
+            self.connect(f"electrical.sizing.{q}", f"tms.{q}_design", src_indices=[0])
+        for q in ("driver_heat", "motor_heat"):
+            self.connect(f"electrical.{q}", f"tms.{q}")
+        self.connect("atm.T", "tms.T_amb")
+        self.connect("atm.P", "tms.P_amb")
+        self.connect("node_V", "tms.V")
+        self.connect("fan_on", "tms.fan_on")
+        loops = (("motor", float(cfg.value("power.n_rotors"))), ("battery", 1.0))
+        # the pump weight is not homogeneous in size: evaluate it at the actual coolant flow
+        thermal.add_subsystem("tms_flow", ExtensiveScale(quantities=tuple((f"W_{lp}", "lbm/s", 1)
+                                                                        for lp, _ in loops)))
+        self.connect("electric_share.size_fraction", "tms_flow.size_fraction")
+        for lp, _n in loops:
+            thermal.connect(f"tms.{lp}_design.W_coolant", f"tms_flow.W_{lp}_ref")
+            thermal.add_subsystem(f"{lp}_pump", CoolantPump(num_nodes=1))
+            thermal.connect(f"tms_flow.W_{lp}", f"{lp}_pump.W")
+            thermal.connect(f"tms.{lp}_design.coolant_props.rho", f"{lp}_pump.rho")
+        thermal.add_subsystem("tms_counted", TMSAccounting(num_nodes=nn, loops=loops),
+                              promotes_inputs=[("weight_factor", "tms_weight_factor"),
+                                               ("power_factor", "tms_power_factor")])
+        self.connect("electric_share.size_fraction", "tms_counted.size_fraction")
+        for lp, _n in loops:
+            thermal.connect(f"tms.{lp}_design.mass", f"tms_counted.{lp}_mass_ref")
+            thermal.connect(f"tms.{lp}_design.pump.mass", f"tms_counted.{lp}_pump_mass_ref")
+            thermal.connect(f"{lp}_pump.mass", f"tms_counted.{lp}_pump_mass")
+        thermal.connect("tms.power_draw", "tms_counted.power_draw_ref")
+        ivc.add_output("tms_weight_factor", 1.0)
+        ivc.add_output("tms_power_factor", 1.0)
+        masses.append("tms")
         # battery power and heat with the pumps and fans, at the reference size
         thermal.add_subsystem("aux", AuxiliaryLoad(num_nodes=nn))
         # the electrical model already counts the battery loss (chemical power); the mission's
@@ -222,13 +217,12 @@ class QuadrotorSystem(om.Group):
         else:
             self.connect("electrical.battery_terminal_power", "aux.chain_power")
         self.connect("electrical.battery_heat", "aux.battery_heat")
-        if with_tms:
-            thermal.connect("tms_counted.power_counted_ref", "aux.aux_power")
-            thermal.connect("aux.battery_heat_total", "tms.battery_heat")
-            newton = thermal.nonlinear_solver = om.NewtonSolver(solve_subsystems=True, maxiter=20, atol=1e-10,
-                                                                rtol=1e-12, iprint=-1, err_on_non_converge=True)
-            newton.linesearch = om.BoundsEnforceLS()
-            thermal.linear_solver = om.DirectSolver()
+        thermal.connect("tms_counted.power_counted_ref", "aux.aux_power")
+        thermal.connect("aux.battery_heat_total", "tms.battery_heat")
+        newton = thermal.nonlinear_solver = om.NewtonSolver(solve_subsystems=True, maxiter=20, atol=1e-10,
+                                                            rtol=1e-12, iprint=-1, err_on_non_converge=True)
+        newton.linesearch = om.BoundsEnforceLS()
+        thermal.linear_solver = om.DirectSolver()
         ivc.add_output("battery_accounting_efficiency", 1.0)
         self.connect("battery_accounting_efficiency", "storage.battery_accounting_efficiency")
         # extensive electrical quantities at the actual size
@@ -290,11 +284,10 @@ class QuadrotorSystem(om.Group):
 
         self.set_input_defaults("battery_specific_energy", cfg.value("electrical.battery_specific_energy"),
                                 units=cfg.units("electrical.battery_specific_energy"))
-        if with_tms:
-            self.set_input_defaults("T_pump_in_motor_design",
-                                    cfg.value("tms.motor_loop_pump_inlet_temperature", "degR"), units="degR")
-            self.set_input_defaults("T_pump_in_battery_design",
-                                    cfg.value("tms.battery_loop_pump_inlet_temperature", "degR"), units="degR")
+        self.set_input_defaults("T_pump_in_motor_design",
+                                cfg.value("tms.motor_loop_pump_inlet_temperature", "degR"), units="degR")
+        self.set_input_defaults("T_pump_in_battery_design",
+                                cfg.value("tms.battery_loop_pump_inlet_temperature", "degR"), units="degR")
 
 
 def set_architecture(prob: om.Problem, arch: Architecture, prefix: str = "") -> None:

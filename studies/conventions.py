@@ -4,6 +4,6 @@
 """
 import sys
 
-from quadrotor_eap.studies import run_study
+from quadrotor_eap.app.studies import run_study
 
 run_study("conventions", sys.argv[1] if len(sys.argv) > 1 else "study_out")

@@ -4,7 +4,7 @@ Usage: python studies/dynamic.py [out_dir]   (default: dynamic_out/)
 """
 import sys
 
-from quadrotor_eap.dynamic import dynamic_study
+from quadrotor_eap.app.dynamic_study import dynamic_study
 
 if __name__ == "__main__":
     res = dynamic_study(sys.argv[1] if len(sys.argv) > 1 else "dynamic_out")

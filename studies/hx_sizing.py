@@ -4,7 +4,7 @@ Usage: python studies/hx_sizing.py [out_dir]   (default: hx_sizing_out/)
 """
 import sys
 
-from quadrotor_eap.tms.hx_sizing import hx_sizing_study
+from quadrotor_eap.app.hx_sizing import hx_sizing_study
 
 if __name__ == "__main__":
     res = hx_sizing_study(sys.argv[1] if len(sys.argv) > 1 else "hx_sizing_out")

@@ -1,8 +1,8 @@
-"""Optimizer-driven sizing (issue 8): thin script over :func:`quadrotor_eap.optimize.run_optimization`.
+"""Optimizer-driven sizing (issue 8): thin script over :func:`quadrotor_eap.app.optimization.run_optimization`.
 
 Usage:  /work/venv/bin/python studies/optimize_sizing.py [--problem max-range|min-tms-weight|both]
                                                         [--out DIR] [--json FILE]
-Writes ``optimize_<problem>.json`` and ``optimize_<problem>.png`` (convergence history) into DIR
+Writes ``optimize-<problem>.json`` and ``optimize-<problem>.png`` (convergence history) into DIR
 (default ``studies/out``) unless --json names the file (one problem only).
 """
 from __future__ import annotations
@@ -11,7 +11,7 @@ import argparse
 import sys
 from pathlib import Path
 
-from quadrotor_eap.optimize import PROBLEMS, run_optimization
+from quadrotor_eap.app.optimization import PROBLEMS, run_optimization
 
 
 def main(argv=None) -> int:
@@ -25,7 +25,7 @@ def main(argv=None) -> int:
         ap.error("--json needs a single --problem")
     ok = True
     for prob in problems:
-        js = a.json or str(Path(a.out) / f"optimize_{prob}.json")
+        js = a.json or str(Path(a.out) / f"optimize-{prob}.json")
         ok &= run_optimization(prob, json_path=js, out_dir=a.out)["success"]
     return 0 if ok else 1
 

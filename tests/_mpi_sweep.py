@@ -1,8 +1,8 @@
 """Run by tests/test_mpi.py under ``mpiexec -n 2`` (and serially): a small sweep with one failing case."""
 import sys
 
+from quadrotor_eap.app.studies import Case, sweep_designs
 from quadrotor_eap.configurations import by_name
-from quadrotor_eap.studies import Case, sweep_designs
 
 
 def cases():

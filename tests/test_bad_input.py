@@ -4,7 +4,7 @@ traceback, a NaN result or a silent default."""
 import numpy as np
 import pytest
 
-from quadrotor_eap.cli import main
+from quadrotor_eap.app.cli import main
 from quadrotor_eap.config import Config, ConfigError, load_config
 from quadrotor_eap.model import QuadrotorModel
 
@@ -120,14 +120,14 @@ def test_api_config_override_out_of_range():
 
 
 def test_envelope_bad_size():
-    from quadrotor_eap.envelope import envelope_cases
+    from quadrotor_eap.app.envelope import envelope_cases
     with pytest.raises(ConfigError, match=r"n_lhs must be an integer >= 0"):
         envelope_cases(n_lhs=-3)
 
 
 def test_sweep_case_input_out_of_range(tmp_path):
+    from quadrotor_eap.app.studies import Case, sweep_designs
     from quadrotor_eap.configurations import hybrid
-    from quadrotor_eap.studies import Case, sweep_designs
     bad = Case(hybrid(0.5), extra=(("battery_specific_energy", 5000.0),))
     with pytest.raises(ConfigError, match=r"battery_specific_energy .*\[50, 2000\] W\*h/kg"):
         sweep_designs([bad], tmp_path, "bad", progress=False)
@@ -141,3 +141,67 @@ def test_a_failed_solve_is_a_result_not_a_crash(model):
     assert "cruise time" in r.reason
     assert np.isnan(r.range_nmi) and np.isnan(r.weight_battery_lbm)
     assert r.residual_norm < 1e-6            # the solve itself converged: the case is infeasible
+
+
+# ---- every command: bad arguments and bad TOML, one line on stderr, exit 2 ------------------------
+BAD_TOML = {
+    "nan": "[electrical]\nbattery_specific_energy = nan\n",
+    "out-of-range": "[electrical]\nbattery_specific_energy = 5000\n",
+    "wrong-type": "[power]\npower_scale = \"big\"\n",
+    "unknown-key": "[engine]\nturbo_boost = 2\n",
+    "engine-pressure-ratio-1": "[engine]\npressure_ratio = 1.0\n",
+}
+#: every command of the CLI with the arguments that reach its TOML file (fast: each fails before a solve)
+COMMANDS = (("design",), ("optimize",), ("n2",), ("config",), ("study", "peaker"))
+
+
+@pytest.mark.parametrize("kind", list(BAD_TOML))
+@pytest.mark.parametrize("command", COMMANDS, ids=lambda c: c[0])
+def test_every_command_rejects_bad_toml_in_one_line(tmp_path, capsys, command, kind):
+    f = tmp_path / f"{kind}.toml"
+    f.write_text(BAD_TOML[kind])
+    extra = ("--out", str(tmp_path / "out")) if command[0] == "study" else ()
+    code, err = _cli(capsys, *command, "--config-file", str(f), *extra)
+    lines = [ln for ln in err.splitlines() if ln.strip()]
+    assert code == 2, err
+    assert len(lines) == 1 and "Traceback" not in err, err
+    key = next(ln.split("=")[0].strip() for ln in BAD_TOML[kind].splitlines() if "=" in ln)
+    assert key in lines[0], (key, lines[0])
+
+
+@pytest.mark.parametrize("argv, word", [
+    (("optimize", "--hybridization", "5"), "--hybridization"),
+    (("optimize", "--hybridization", "nan"), "--hybridization"),
+    (("optimize", "--problem", "min-cost"), "--problem"),
+    (("design", "--power-scale", "nan"), "--power-scale"),
+    (("design", "--power-scale", "inf"), "--power-scale"),
+    (("n2", "--bogus"), "--bogus"),
+    (("config", "--config-file"), "--config-file"),
+    (("report", "--out", "/no/such/folder"), "/no/such/folder"),
+    (("report", "--check"), "--check"),
+    (("study", "tms-points", "--resume"), "--resume"),
+    (("study", "hx-sizing", "--resume"), "--resume"),
+    (("study", "dynamic", "--resume"), "--resume"),
+])
+def test_every_command_rejects_bad_arguments_in_one_line(tmp_path, capsys, argv, word):
+    if argv[0] == "report" and "--check" in argv:
+        (tmp_path / "r").mkdir()
+        argv = ("report", "--out", str(tmp_path / "r"), "--check")
+    if argv[0] == "study":
+        argv = (*argv, "--out", str(tmp_path / "s"))
+    code, err = _cli(capsys, *argv)
+    lines = [ln for ln in err.splitlines() if ln.strip()]
+    assert code == 2, err
+    assert len(lines) == 1 and "Traceback" not in err, err
+    assert word in lines[0], (word, lines[0])
+
+
+def test_api_and_toml_share_the_bounds_of_an_input():
+    """battery_specific_energy: the same range in a TOML override and in run(inputs=...)."""
+    from quadrotor_eap.inputs import bounds
+    b = bounds("battery_specific_energy")
+    assert (b.lo, b.hi) == (50.0, 2000.0)
+    with pytest.raises(ConfigError, match=r"\[50, 2000\]"):
+        QuadrotorModel().run("all-electric", inputs={"battery_specific_energy": 5000.0})
+    with pytest.raises(ConfigError, match="<= 2000"):
+        Config().with_overrides({"electrical.battery_specific_energy": 5000.0})

@@ -1,7 +1,7 @@
 """The command line: design JSON keys, n2, config listing, hx-sizing study."""
 import json
 
-from quadrotor_eap.cli import main
+from quadrotor_eap.app.cli import main
 
 REQUIRED = ("range_nmi", "weight_gearbox_lbm", "weight_engine_lbm", "weight_electrical_lbm", "weight_tms_lbm",
             "weight_battery_lbm", "weight_fuel_lbm", "weight_powertrain_lbm", "psfc_design_lbm_per_hp_hr",
@@ -50,7 +50,7 @@ def test_config_listing(capsys):
 
 def test_hx_sizing_study(tmp_path):
     assert main(["study", "hx-sizing", "--out", str(tmp_path), "--quiet"]) == 0
-    assert (tmp_path / "hx_sizing.csv").is_file() and (tmp_path / "hx_sizing.png").is_file()
+    assert (tmp_path / "hx-sizing.csv").is_file() and (tmp_path / "hx-sizing.png").is_file()
     assert (tmp_path / "fig15_hx_maps.png").is_file()
 
 
@@ -59,7 +59,7 @@ def test_thin_study_script_matches_the_cli(tmp_path):
     import sys
     from pathlib import Path
 
-    from quadrotor_eap.studies import read_csv
+    from quadrotor_eap.app.studies import read_csv
     root = Path(__file__).resolve().parents[1]
     r = subprocess.run([sys.executable, str(root / "studies" / "backup.py"), str(tmp_path / "s")],
                        capture_output=True, text=True, timeout=300)

@@ -17,7 +17,7 @@ def test_paper_defaults_with_units():
 
 
 def test_every_field_has_units_doc_and_source():
-    for path, value, units, doc, source in Config().rows():
+    for path, _value, _units, doc, source in Config().rows():
         assert doc, f"{path} has no doc"
         assert source, f"{path} has no source"
 

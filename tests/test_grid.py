@@ -1,7 +1,7 @@
 """The grid study (a small version): cases, CSV, heat map; range rises with battery specific energy."""
 import pytest
 
-from quadrotor_eap.grid import grid_study
+from quadrotor_eap.app.grid import grid_study
 
 
 def test_small_grid(tmp_path):
@@ -15,8 +15,8 @@ def test_small_grid(tmp_path):
 
 
 def test_grid_case_count():
+    from quadrotor_eap.app.grid import grid_cases
     from quadrotor_eap.config import Config
-    from quadrotor_eap.grid import grid_cases
     assert len(grid_cases(Config())) == 11 * 5 * 3 * 3
     with pytest.raises(ValueError):
         grid_cases(Config(), h=(1.5,))

@@ -6,11 +6,18 @@ import openmdao.api as om
 import pytest
 from openmdao.utils.assert_utils import assert_check_partials
 
+from quadrotor_eap.app.optimization import (
+    MARGINS,
+    PROBLEMS,
+    HybridizationMap,
+    MissionTemperatureMargins,
+    SizingModel,
+    TMSWeightCost,
+    run_optimization,
+)
 from quadrotor_eap.config import Config
 from quadrotor_eap.mission.profile import build_profile
 from quadrotor_eap.model import QuadrotorModel
-from quadrotor_eap.optimize import (MARGINS, PROBLEMS, HybridizationMap, MissionTemperatureMargins,
-                                    SizingModel, TMSWeightCost, run_optimization)
 
 
 def _comp_problem(comp, **vals):
@@ -94,7 +101,7 @@ def test_run_optimization(problem, tmp_path):
     data = json.loads(js.read_text())
     for k in ("success", "objective", "design_variables", "active_constraints", "iterations"):
         assert k in data
-    assert (tmp_path / f"optimize_{problem}.png").stat().st_size > 1000
+    assert (tmp_path / f"optimize-{problem}.png").stat().st_size > 1000
     o = res["objective"]
     opt = res["optimum"]
     # every temperature limit at every node is met at the optimum

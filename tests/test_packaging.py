@@ -24,7 +24,7 @@ def test_version_flag_and_license_match_the_project_metadata(capsys):
     from pathlib import Path
 
     from quadrotor_eap import __version__
-    from quadrotor_eap.cli import main
+    from quadrotor_eap.app.cli import main
     root = Path(__file__).resolve().parents[1]
     meta = tomllib.loads((root / "pyproject.toml").read_text())["project"]
     assert __version__ == meta["version"]
@@ -35,3 +35,42 @@ def test_version_flag_and_license_match_the_project_metadata(capsys):
     assert capsys.readouterr().out.strip() == f"quadrotor-eap {meta['version']}"
     assert meta["license"]["text"] == "Apache-2.0"
     assert "Apache License" in (root / "LICENSE").read_text() and "Version 2.0" in (root / "LICENSE").read_text()
+
+
+def test_importing_the_package_changes_nothing_in_the_process():
+    """No os.environ writes (OPENMDAO_REPORTS, MPLBACKEND) when any module is imported; the command
+    line makes its own settings in main()."""
+    import subprocess
+    import sys
+    code = ("import os, importlib, pkgutil; before = dict(os.environ); import quadrotor_eap; "
+            "[importlib.import_module(m.name) for m in pkgutil.walk_packages(quadrotor_eap.__path__, 'quadrotor_eap.') "
+            "if not m.name.endswith('__main__')]; "
+            "print('same' if dict(os.environ) == before else 'changed')")
+    env = {k: v for k, v in __import__("os").environ.items() if k not in ("OPENMDAO_REPORTS", "MPLBACKEND")}
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env, timeout=120)
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.strip() == "same"
+
+
+def test_progress_is_a_bar_on_a_terminal_and_one_line_per_case_otherwise():
+    import io
+
+    from quadrotor_eap.app.sweep import Progress
+
+    class Tty(io.StringIO):
+        def isatty(self):
+            return True
+
+    plain = io.StringIO()
+    p = Progress("peaker", 2, stream=plain)
+    p.update(0, True, "", 0)
+    p.update(1, False, "AnalysisError: x", 1)
+    p.close()
+    lines = plain.getvalue().splitlines()
+    assert len(lines) == 2 and lines[0].startswith("peaker: case 0 (1/2, ") and lines[0].endswith(" ok")
+    assert lines[1].endswith("FAILED: AnalysisError: x") and "\r" not in plain.getvalue()
+    tty = Tty()
+    p = Progress("peaker", 2, stream=tty)
+    p.update(0, True, "", 0)
+    p.close()
+    assert "\r" in tty.getvalue() and "1/2" in tty.getvalue()       # tqdm's bar, redrawn in place

@@ -18,7 +18,7 @@ import openmdao.api as om
 import pytest
 from openmdao.utils.assert_utils import assert_check_partials
 
-from quadrotor_eap.optimize import SizingModel
+from quadrotor_eap.app.optimization import SizingModel
 
 #: (component, (of, wrt)) pairs on a map breakpoint at the design point (see the module docstring)
 KINKS = {("system.thermal.tms.motor_design.loop.hx.air_side", ("AUqV", "T")),

@@ -46,8 +46,8 @@ def test_h_and_phi_are_integrals_of_cp():
     """h = int cp dT and phi = int cp/T dT from the 518.67 degR reference (numerical quadrature),
     and central finite differences of h and phi give cp and cp/T."""
     for T, far in zip(T_GRID, FAR_GRID):
-        h_q = quad(lambda t: gas.cp(t, far), gas.T_REF, T, epsabs=1e-12)[0]
-        phi_q = quad(lambda t: gas.cp(t, far) / t, gas.T_REF, T, epsabs=1e-14)[0]
+        h_q = quad(lambda t, far=far: gas.cp(t, far), gas.T_REF, T, epsabs=1e-12)[0]
+        phi_q = quad(lambda t, far=far: gas.cp(t, far) / t, gas.T_REF, T, epsabs=1e-14)[0]
         assert gas.h(T, far) == pytest.approx(h_q, rel=1e-10, abs=1e-10)
         assert gas.phi(T, far) == pytest.approx(phi_q, rel=1e-10, abs=1e-13)
         d = 1e-3
@@ -164,7 +164,7 @@ def test_coolant_smooth_across_212F():
         assert v2[0] == pytest.approx(v1[0], rel=1e-5), name
         assert s2[0] == pytest.approx(s1[0], rel=1e-4), name
         # curvature: its change across the seam is no larger than across 1 degF inside the range
-        def curv(Tc):
+        def curv(Tc, name=name):
             s = tab.evaluate(np.array([Tc - 0.25, Tc + 0.25]))[name][1]
             return (s[1] - s[0]) / 0.5
         jump_seam = abs(curv(T0 + 0.5) - curv(T0 - 0.5))

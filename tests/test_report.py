@@ -2,7 +2,7 @@
 one, and a README without a block the report knows (or with an unknown one) is an error."""
 import pytest
 
-from quadrotor_eap import report
+from quadrotor_eap.app import report
 
 
 def _readme(tmp_path, names, body="old"):

@@ -4,6 +4,7 @@ equals an uninterrupted run's."""
 import csv
 import math
 import os
+import re
 import signal
 import subprocess
 import sys
@@ -12,7 +13,7 @@ from pathlib import Path
 
 import pytest
 
-from quadrotor_eap.cli import main
+from quadrotor_eap.app.cli import main
 
 STUDY = "hybridization"
 N_CASES = 11
@@ -95,7 +96,7 @@ def _same_numbers(a, b, key):
 
 @pytest.fixture(scope="module")
 def reference(tmp_path_factory):
-    from quadrotor_eap.studies import run_study
+    from quadrotor_eap.app.studies import run_study
     out = tmp_path_factory.mktemp("reference")
     run_study(STUDY, out, progress=False, plot=False)      # the CLI's computation, without figures
     return out
@@ -121,7 +122,8 @@ def test_kill_then_ctrl_c_then_resume_equals_an_uninterrupted_run(tmp_path, refe
     proc = _launch(out, "--resume")
     _o, err = proc.communicate(timeout=120)
     assert proc.returncode == 0, err
-    done = [ln for ln in err.replace("\r", "\n").splitlines() if ln.strip().startswith("case ")]
+    # not a terminal: one plain line per finished case ("NAME: case i (k/n, t s) ok")
+    done = [ln for ln in err.splitlines() if re.match(r"^\S+: case \d+ \(\d+/\d+, ", ln)]
     assert len(done) == n_missing, (n_missing, done)
     final = {r["label"]: r for r in _rows(out / f"{STUDY}.csv")}
     for lab, r in second.items():       # finished work kept byte for byte (timings included); the
@@ -152,7 +154,7 @@ def test_resume_drops_a_row_cut_short(tmp_path):
     import numpy as np
     import openmdao.api as om
 
-    from quadrotor_eap.sweep import Column, run_sweep
+    from quadrotor_eap.app.sweep import Column, run_sweep
 
     def prob():
         p = om.Problem(reports=False)

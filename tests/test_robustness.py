@@ -6,9 +6,9 @@ import math
 import numpy as np
 import pytest
 
-from quadrotor_eap.envelope import envelope_study, reason_class, summarize
+from quadrotor_eap.app.envelope import envelope_study, reason_class, summarize
+from quadrotor_eap.app.studies import read_csv
 from quadrotor_eap.model import QuadrotorModel, check_solution, resolve_architecture
-from quadrotor_eap.studies import read_csv
 
 
 @pytest.fixture(scope="module")
@@ -43,7 +43,7 @@ def test_warm_and_cold_give_the_same_design(model):
 def test_result_flags_against_the_problem(model):
     """The flags read independently from the solved problem."""
     r = model.run("peaker-electric", cold=True)
-    p = model.problem(True)
+    p = model.problem()
     margin = p.get_val("engine.sizing_margin", units="degR")
     running = p.get_val("split.engine_power", units="hp") > 0.0
     assert r.converged and r.residual_norm < 1e-10 and r.newton_iterations > 0   # README: envelope largest 1e-10
@@ -65,7 +65,7 @@ def test_result_flags_against_the_problem(model):
 def test_check_solution_catches_nan_and_residuals(model):
     r = model.run("h=0.5", cold=True)
     assert r.converged
-    p = model.problem(True)
+    p = model.problem()
     ok, _ = check_solution(p)
     assert ok
     good = p.get_val("storage.cruise_time").copy()
@@ -105,7 +105,7 @@ def test_small_envelope_every_feasible_case_converges(tmp_path):
     # the h = 1, ISA-40, x1.3, 250 Wh/kg corner has no energy left for a cruise
     corner = [r for r in rows if r["label"] == "h=1 x1.3 ISA-40 250Wh/kg"][0]
     assert corner["status"] == "infeasible" and "cruise time" in corner["reason"]
-    assert (tmp_path / "envelope_summary.txt").read_text().startswith("envelope: 20 cases")
+    assert (tmp_path / "envelope-summary.txt").read_text().startswith("envelope: 20 cases")
     assert summarize(rows)["n_feasible_converged"] == sm["n_feasible_converged"]
 
 

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from quadrotor_eap import npss_map
-from quadrotor_eap._guess import UNCHANGED_RTOL, inputs_unchanged
+from quadrotor_eap.guess import UNCHANGED_RTOL, inputs_unchanged
 from quadrotor_eap.model import QuadrotorModel
 from quadrotor_eap.npss_map import read_map, write_map
 
@@ -85,20 +85,20 @@ def test_near_unchanged_is_per_variable():
 
 
 def test_sweeps_with_one_config_reuse_one_problem_and_give_a_fresh_problems_numbers(tmp_path):
-    from quadrotor_eap import studies
+    from quadrotor_eap.app.studies import Case, SweepSession, sweep_designs
     from quadrotor_eap.config import Config
     from quadrotor_eap.configurations import by_name, hybrid
-    from quadrotor_eap.studies import Case, sweep_designs
     cfg = Config()
-    sweep_designs([Case(hybrid(0.3, cfg))], tmp_path / "a", "a", cfg, progress=False, record=False)
-    first = studies._SWEEP_PROBLEM[1]
+    session = SweepSession()
+    sweep_designs([Case(hybrid(0.3, cfg))], tmp_path / "a", "a", cfg, progress=False, record=False, session=session)
+    first = session.runner
     cases = [Case(by_name("all-electric", cfg)), Case(hybrid(0.3, cfg), power_scale=1.05)]
-    reused = sweep_designs(cases, tmp_path / "b", "b", cfg, progress=False, record=False)
-    assert studies._SWEEP_PROBLEM[1] is first
+    reused = sweep_designs(cases, tmp_path / "b", "b", cfg, progress=False, record=False, session=session)
+    assert session.runner is first
     fresh_cfg = Config()
     fresh = sweep_designs([Case(by_name("all-electric", fresh_cfg)), Case(hybrid(0.3, fresh_cfg), power_scale=1.05)],
-                          tmp_path / "c", "c", fresh_cfg, progress=False, record=False)
-    assert studies._SWEEP_PROBLEM[1] is not first
+                          tmp_path / "c", "c", fresh_cfg, progress=False, record=False, session=session)
+    assert session.runner is not first
     for r, f in zip(reused, fresh):
         assert r["converged"] and f["converged"]
         for k in ("range_nmi", "weight_tms_lbm", "weight_battery_lbm", "weight_fuel_lbm", "c_rate_max"):
@@ -107,14 +107,13 @@ def test_sweeps_with_one_config_reuse_one_problem_and_give_a_fresh_problems_numb
 
 
 def test_a_sweep_with_other_inputs_gets_its_own_problem(tmp_path):
-    from quadrotor_eap import studies
+    from quadrotor_eap.app.studies import Case, SweepSession, sweep_designs
     from quadrotor_eap.config import Config
     from quadrotor_eap.configurations import hybrid
-    from quadrotor_eap.studies import Case, sweep_designs
     cfg = Config()
-    studies._SWEEP_PROBLEM[:] = []
-    sweep_designs([Case(hybrid(0.5, cfg))], tmp_path / "a", "a", cfg, progress=False, record=False)
-    first = studies._SWEEP_PROBLEM[1]
+    session = SweepSession()
+    sweep_designs([Case(hybrid(0.5, cfg))], tmp_path / "a", "a", cfg, progress=False, record=False, session=session)
+    first = session.runner
     rows = sweep_designs([Case(hybrid(0.5, cfg), extra=(("battery_specific_energy", 450.0),))],
-                         tmp_path / "b", "b", cfg, progress=False, record=False)
-    assert studies._SWEEP_PROBLEM[1] is not first and rows[0]["converged"]
+                         tmp_path / "b", "b", cfg, progress=False, record=False, session=session)
+    assert session.runner is not first and rows[0]["converged"]

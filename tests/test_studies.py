@@ -4,9 +4,9 @@ import math
 
 import pytest
 
+from quadrotor_eap.app.paper import PAPER
+from quadrotor_eap.app.studies import Case, read_csv, run_study, sweep_designs
 from quadrotor_eap.configurations import by_name
-from quadrotor_eap.paper import PAPER
-from quadrotor_eap.studies import Case, read_csv, run_study, sweep_designs
 
 
 @pytest.fixture(scope="module")

@@ -2,10 +2,11 @@
 import csv
 
 import numpy as np
+import openmdao
 import openmdao.api as om
 import pytest
 
-from quadrotor_eap.sweep import Column, read_cases, run_sweep
+from quadrotor_eap.app.sweep import Column, read_cases, run_sweep
 
 
 class SqrtComp(om.ExplicitComponent):
@@ -71,3 +72,51 @@ def test_resume_runs_only_missing_cases(tmp_path):
     assert [r["y"] for r in res.rows] == pytest.approx([1.0, 2.0, 3.0, 4.0])
     rows = list(csv.DictReader((tmp_path / "r.csv").open()))
     assert [int(r["case"]) for r in rows] == [0, 1, 2, 3]
+
+
+def _upstream_cases(driver_factory, tmp_path, name):
+    p = _problem()
+    p.model.add_design_var("x")
+    p.model.add_objective("y")
+    p.driver = driver_factory()
+    p.driver.add_recorder(om.SqliteRecorder(str(tmp_path / f"{name}.db")))
+    p.setup()
+    p.run_driver()
+    p.cleanup()
+    cr = om.CaseReader(str(tmp_path / f"{name}.db"))
+    return [cr.get_case(c) for c in cr.list_cases("driver", recurse=False, out_stream=None)]
+
+
+def test_upstream_doedriver_records_a_failed_case_as_successful(tmp_path, capsys):
+    """Pins the upstream behaviour SweepDriver works around (its ``_get_recorder_metadata``
+    override): OpenMDAO 3.45's DOEDriver records a case whose solve raised AnalysisError as
+    successful (3.35's, the lower bound, still recorded it as failed); the case holds the previous
+    case's outputs in both. The two ends of the supported range are pinned (CI runs both); when
+    the 3.45 assertion fails, upstream records failures truthfully again (see also the next test)."""
+    cases = _upstream_cases(lambda: om.DOEDriver(om.ListGenerator([[("x", 4.0)], [("x", -1.0)], [("x", 9.0)]])),
+                            tmp_path, "doe")
+    success = [bool(c.success) for c in cases]
+    if openmdao.__version__.startswith("3.45."):
+        assert success == [True, True, True]           # the failed case says success
+    elif openmdao.__version__.startswith("3.35."):
+        assert success == [True, False, True]
+    assert float(cases[1].get_val("y")[0]) == pytest.approx(2.0, abs=1e-12)  # case 0's outputs
+    # SweepDriver on the same cases: the failure is recorded as one, with a one-line reason
+    res = run_sweep(_problem(), [{"x": 4.0}, {"x": -1.0}, {"x": 9.0}], [{}, {}, {}], [Column("y", "y")],
+                    tmp_path / "s.csv", case_file=tmp_path / "s.db", progress=False)
+    got = read_cases(res.case_file)
+    assert [c["success"] for c in got] == [True, False, True]
+    assert "x = -1 < 0" in got[1]["msg"] and "\n" not in got[1]["msg"]
+
+
+@pytest.mark.skipif(not hasattr(om, "AnalysisDriver"), reason="om.AnalysisDriver is new in OpenMDAO 3.36")
+def test_upstream_analysisdriver_flags_failures_but_keeps_stale_outputs(tmp_path):
+    """Why the sweeps do not use om.AnalysisDriver (3.36+): it does record a failed case's success
+    flag truthfully, but its message is a whole traceback and the case holds the previous case's
+    outputs; it has no post-solve check (a NaN or residual above tolerance counts as success) and no
+    cold retry, and it does not exist in 3.35, the lower bound of the supported range."""
+    cases = _upstream_cases(lambda: om.AnalysisDriver(samples=[{"x": {"val": v}} for v in (4.0, -1.0, 9.0)]),
+                            tmp_path, "ad")
+    assert [bool(c.success) for c in cases] == [True, False, True]
+    assert "Traceback" in cases[1].msg and cases[1].msg.count("\n") > 3
+    assert float(cases[1].get_val("y")[0]) == pytest.approx(2.0, abs=1e-12)   # stale: case 0's y

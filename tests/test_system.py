@@ -3,10 +3,10 @@ the paper's headline ranges are reproduced within the stated tolerances."""
 import numpy as np
 import pytest
 
+from quadrotor_eap.app.paper import PAPER
 from quadrotor_eap.configurations import by_name
 from quadrotor_eap.mission.profile import build_profile
 from quadrotor_eap.model import QuadrotorModel
-from quadrotor_eap.paper import PAPER
 
 CONFIGS = ["all-engine", "all-electric", "h=0.5", "peaker-electric", "peaker-engine", "backup-electric",
            "backup-engine"]

@@ -25,7 +25,7 @@ import openmdao.api as om
 import pytest
 from openmdao.utils.assert_utils import assert_check_totals
 
-from quadrotor_eap.optimize import MARGINS, SizingModel
+from quadrotor_eap.app.optimization import MARGINS, SizingModel
 
 DVS = ["h", "power_scale", "exhaust_delta_t_motor", "exhaust_delta_t_battery", "fan_pressure_ratio_motor",
        "fan_pressure_ratio_battery", "T_pump_in_motor_design", "T_pump_in_battery_design",

@@ -19,9 +19,9 @@ import csv
 import sys
 from pathlib import Path
 
-from .config import Config
-from .model import QuadrotorModel
+from ..config import Config
 from .paper import PAPER
+from .runner import QuadrotorModel
 
 __all__ = ["BATTERY_SPECIFIC_POWERS", "ENGINE_CALIBRATION", "ENGINE_TEXTBOOK", "paper_implied_specific_power",
            "assumptions_study"]

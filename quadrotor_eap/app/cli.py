@@ -18,7 +18,8 @@ import sys
 import time
 from pathlib import Path
 
-from .config import ConfigError, load_config
+from ..config import ConfigError, load_config
+
 
 def _cmd_config(args) -> int:
     cfg = load_config(args.config_file)
@@ -39,7 +40,7 @@ def _arch_arg(args) -> str:
 
 
 def _cmd_design(args) -> int:
-    from .model import QuadrotorModel
+    from .runner import QuadrotorModel
     cfg = load_config(args.config_file)
     res = QuadrotorModel(cfg).run(_arch_arg(args), power_scale=args.power_scale)
     print(res.summary())
@@ -50,7 +51,7 @@ def _cmd_design(args) -> int:
 
 
 def _cmd_optimize(args) -> int:
-    from .optimize import run_optimization
+    from .optimization.problems import run_optimization
     cfg = load_config(args.config_file)
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
@@ -63,10 +64,10 @@ def _cmd_optimize(args) -> int:
 def _cmd_n2(args) -> int:
     import openmdao.api as om
 
-    from .model import QuadrotorModel
+    from .runner import QuadrotorModel
     cfg = load_config(args.config_file)
     m = QuadrotorModel(cfg)
-    p = m.problem(with_tms=True)
+    p = m.problem()
     om.n2(p, outfile=args.out, show_browser=False)
     print(f"wrote {args.out}")
     return 0
@@ -132,27 +133,28 @@ def _number(lo: float | None = None, hi: float | None = None, what: str = "a num
 
 
 def build_parser() -> argparse.ArgumentParser:
-    from . import __version__
-    from .model import POWER_SCALE_RANGE
+    from .. import __version__
+    from ..inputs import HYBRIDIZATION_RANGE, POWER_SCALE_RANGE
     p = _Parser(prog="quadrotor-eap", description=__doc__.split("\n\n")[0])
     p.add_argument("--version", action="version", version=f"quadrotor-eap {__version__}")
     sub = p.add_subparsers(dest="command", required=True, parser_class=_Parser)
 
     d = sub.add_parser("design", help="size and fly one configuration")
-    d.add_argument("--hybridization", type=_number(0.0, 1.0, "a hybridization"), metavar="H",
+    d.add_argument("--hybridization", type=_number(*HYBRIDIZATION_RANGE, "a hybridization"), metavar="H",
                    help="battery share of the power, 0 (all engine) to 1 (all electric); default 1")
     d.add_argument("--config", metavar="NAME",
                    help="peaker-electric, peaker-engine, backup-electric, backup-engine (or all-engine, "
                         "all-electric, h=H)")
     d.add_argument("--power-scale", type=_number(POWER_SCALE_RANGE[0], POWER_SCALE_RANGE[1], "a power scale"),
-                   default=None, metavar="S", help="multiplies every power demand (%g to %g)" % POWER_SCALE_RANGE)
+                   default=None, metavar="S",
+                   help=f"multiplies every power demand ({POWER_SCALE_RANGE[0]:g} to {POWER_SCALE_RANGE[1]:g})")
     d.add_argument("--config-file", metavar="FILE.toml", help="TOML overrides of the assumptions")
     d.add_argument("--json", metavar="FILE", help="write the result as JSON")
     d.set_defaults(func=_cmd_design)
 
     o = sub.add_parser("optimize", help="SLSQP sizing with exact gradients (max-range or min-tms-weight)")
     o.add_argument("--problem", choices=("max-range", "min-tms-weight"), default="max-range")
-    o.add_argument("--hybridization", type=float, default=None, metavar="H",
+    o.add_argument("--hybridization", type=_number(*HYBRIDIZATION_RANGE, "a hybridization"), default=None, metavar="H",
                    help="start h (max-range, default 0.5) or the fixed h (min-tms-weight, default 1)")
     o.add_argument("--json", metavar="FILE", help="write the result as JSON")
     o.add_argument("--out", default="optimize_out", metavar="DIR", help="folder of the convergence plot")

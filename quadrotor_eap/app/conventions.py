@@ -12,8 +12,8 @@ from __future__ import annotations
 import csv
 from pathlib import Path
 
-from .config import Config
-from .model import QuadrotorModel
+from ..config import Config
+from .runner import QuadrotorModel
 
 __all__ = ["VARIANTS", "conventions_study"]
 

@@ -9,9 +9,8 @@ from pathlib import Path
 
 import numpy as np
 
-from quadrotor_eap.config import Config
-
-from .mission import DynamicMission, SizedDesign, simulate_with_thermostat
+from ..config import Config
+from ..dynamic.mission import DynamicMission, SizedDesign, simulate_with_thermostat
 
 __all__ = ["dynamic_study"]
 
@@ -85,9 +84,9 @@ def dynamic_study(out_dir, cfg: Config | None = None, configurations=("all-elect
     """For each configuration: size the steady design, fly the dynamic mission on the hot day
     (``mission.delta_isa``) and on the cold day (``thermal_mass.cold_day_delta_isa``) with the
     hot-day TMS, and (``thermostat``) on the cold day with an on/off coolant bypass. Writes
-    ``dynamic_<config>_<case>.csv`` time histories, ``dynamic_<config>.png`` (temperatures vs time
-    with the limits), ``dynamic_summary.csv`` and ``dynamic_summary.json``; returns the summary."""
-    from quadrotor_eap.model import QuadrotorModel
+    ``dynamic-<config>-<case>.csv`` time histories, ``dynamic-<config>.png`` (temperatures vs time
+    with the limits), ``dynamic-summary.csv`` and ``dynamic-summary.json``; returns the summary."""
+    from .runner import QuadrotorModel
 
     cfg = cfg if cfg is not None else Config()
     out = Path(out_dir)
@@ -109,7 +108,7 @@ def dynamic_study(out_dir, cfg: Config | None = None, configurations=("all-elect
                     runs["cold + bypass"] = res
                     cases.append(("cold + bypass", res, {"passes": passes, "converged": ok}))
             for case, res, extra in cases:
-                p = out / f"dynamic_{_slug(name)}_{_slug(case.replace(' + ', '_'))}.csv"
+                p = out / f"dynamic-{_slug(name)}-{_slug(case.replace(' + ', '_'))}.csv"
                 p.write_text(res.csv_text())
                 summary["paths"].append(str(p))
                 summary["rows"] += _summary_rows(res, case)
@@ -117,15 +116,15 @@ def dynamic_study(out_dir, cfg: Config | None = None, configurations=("all-elect
                                        "min_air_flow_lbm_s": {lp: float(np.min(res.series[f"{lp}_air_flow_lbm_s"]))
                                                               for lp in design.loops},
                                        "warnings": sorted({str(w.message)[:160] for w in caught})[:5]}
-        png = out / f"dynamic_{_slug(name)}.png"
+        png = out / f"dynamic-{_slug(name)}.png"
         _plot(png, f"{design.configuration}: dynamic thermal mission (hot ISA{days[0][1]:+g}, cold "
                    f"ISA{days[1][1]:+g} degF; TMS sized hot)", runs, cfg)
         summary["paths"].append(str(png))
         summary["configurations"][name] = info
-    with open(out / "dynamic_summary.csv", "w", newline="") as f:
+    with open(out / "dynamic-summary.csv", "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=list(summary["rows"][0]))
         w.writeheader()
         w.writerows(summary["rows"])
-    (out / "dynamic_summary.json").write_text(json.dumps(summary["configurations"], indent=1, default=float))
-    summary["paths"] += [str(out / "dynamic_summary.csv"), str(out / "dynamic_summary.json")]
+    (out / "dynamic-summary.json").write_text(json.dumps(summary["configurations"], indent=1, default=float))
+    summary["paths"] += [str(out / "dynamic-summary.csv"), str(out / "dynamic-summary.json")]
     return summary

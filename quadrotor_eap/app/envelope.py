@@ -21,13 +21,13 @@ infeasible with the reason*, not counted as solver failures. With ``design_follo
 two design points move by the same offset (the vehicle is re-sized for each day).
 
 Cases: the 16 corners of the box plus a Latin hypercube (scipy ``qmc.LatinHypercube``, fixed
-seed), all run through :func:`quadrotor_eap.studies.sweep_designs` (one Problem per topology,
+seed), all run through :func:`quadrotor_eap.app.designs.sweep_designs` (one reused Problem,
 per-case CSV rows, ``resume``) with ``cold=True``: every case starts from the default initial state,
 never from the previous case's solution.
 
 Outputs in ``DIR``: ``envelope.csv`` (one row per case: inputs, ``converged``, ``status``
-(converged / infeasible / failed), ``reason``, flags and results), ``envelope_summary.json`` and
-``envelope_summary.txt`` (converged fraction of the feasible cases, median Newton iterations,
+(converged / infeasible / failed), ``reason``, flags and results), ``envelope-summary.json`` and
+``envelope-summary.txt`` (converged fraction of the feasible cases, median Newton iterations,
 every non-converged or infeasible case with its reason).
 """
 from __future__ import annotations
@@ -41,9 +41,9 @@ from typing import Any
 
 import numpy as np
 
-from .config import Config, ConfigError
-from .configurations import hybrid
-from .mission.profile import build_profile
+from ..config import Config, ConfigError
+from ..configurations import hybrid
+from ..mission.profile import build_profile
 
 __all__ = ["ENVELOPE", "envelope_cases", "envelope_study", "summarize", "reason_class"]
 
@@ -58,7 +58,7 @@ SEED = 20261213
 def envelope_cases(n_lhs: int = DEFAULT_LHS, corners: bool = True, seed: int = SEED,
                    cfg: Config | None = None, design_follows: bool = False):
     """The case list (``studies.Case``) of the envelope study: corners + a Latin hypercube."""
-    from .studies import Case
+    from .designs import Case
     if isinstance(n_lhs, bool) or not isinstance(n_lhs, int) or n_lhs < 0:
         raise ConfigError(f"envelope: n_lhs must be an integer >= 0, got {n_lhs!r}")
     cfg = cfg or Config()
@@ -164,7 +164,7 @@ def envelope_study(out_dir: str | Path, cfg: Config | None = None, progress: boo
     rows under ``"rows"``."""
     import time
 
-    from .studies import sweep_designs
+    from .designs import sweep_designs
     cfg = cfg or Config()
     cases = envelope_cases(n_lhs, corners, seed, cfg, design_follows)
     t0 = time.perf_counter()
@@ -172,10 +172,10 @@ def envelope_study(out_dir: str | Path, cfg: Config | None = None, progress: boo
     wall = time.perf_counter() - t0
     sm = summarize(rows)
     out = Path(out_dir)
-    (out / f"{name}_summary.json").write_text(json.dumps({**sm, "wall_time_s": wall, "design_follows": design_follows,
+    (out / f"{name}-summary.json").write_text(json.dumps({**sm, "wall_time_s": wall, "design_follows": design_follows,
                                                           "envelope": ENVELOPE}, indent=2) + "\n")
     text = _summary_text(sm, wall)
-    (out / f"{name}_summary.txt").write_text(text + "\n")
+    (out / f"{name}-summary.txt").write_text(text + "\n")
     if progress:
         sys.stderr.write(text + "\n")
     sm["rows"] = rows

@@ -14,7 +14,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from .npss_map import read_map  # noqa: E402
+from ..npss_map import read_map  # noqa: E402
 
 __all__ = ["plot_hx_maps"]
 
@@ -50,7 +50,7 @@ def plot_hx_maps(out_dir: str | Path, map_name: str = "hx_air_pgw30.map") -> Pat
 # study figures (read the study CSVs in a folder)
 # ---------------------------------------------------------------------------------------------------
 def _rows(out_dir, name):
-    from .studies import read_csv
+    from .designs import read_csv
     p = Path(out_dir) / f"{name}.csv"
     return read_csv(p) if p.is_file() else []
 

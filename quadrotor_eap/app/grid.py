@@ -14,8 +14,8 @@ from pathlib import Path
 
 import numpy as np
 
-from .config import Config
-from .configurations import hybrid
+from ..config import Config
+from ..configurations import hybrid
 
 __all__ = ["grid_cases", "grid_study", "plot_grid"]
 
@@ -26,8 +26,8 @@ E_SPEC = (300.0, 400.0, 500.0)
 
 
 def grid_cases(cfg: Config, h=H, scales=SCALES, isa=ISA, especs=E_SPEC):
-    from .mission.profile import build_profile
-    from .studies import Case
+    from ..mission.profile import build_profile
+    from .designs import Case
     nn = build_profile(cfg).num_nodes
     cases = []
     for dt in isa:
@@ -41,7 +41,7 @@ def grid_cases(cfg: Config, h=H, scales=SCALES, isa=ISA, especs=E_SPEC):
 
 
 def grid_study(out_dir, cfg: Config | None = None, progress: bool = True, resume: bool = False, **kw):
-    from .studies import sweep_designs
+    from .designs import sweep_designs
     cfg = cfg or Config()
     cases = grid_cases(cfg, **kw)
     rows = sweep_designs(cases, out_dir, "grid", cfg, progress, resume)

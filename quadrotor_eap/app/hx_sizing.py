@@ -14,11 +14,10 @@ from pathlib import Path
 import numpy as np
 import openmdao.api as om
 
-from quadrotor_eap.atmosphere import isa
-from quadrotor_eap.config import Config
-
-from .cooling_loop import CoolingLoopDesign
-from .heat_exchanger import hx_design_auqv, load_hx_map
+from ..atmosphere import isa
+from ..config import Config
+from ..tms.cooling_loop import CoolingLoopDesign
+from ..tms.heat_exchanger import hx_design_auqv, load_hx_map
 
 __all__ = ["hx_sizing_study"]
 
@@ -30,7 +29,7 @@ def _r2(x, y):
 
 
 def hx_sizing_study(out_dir, cfg: Config | None = None, heats_hp=None) -> dict:
-    """Run the Fig. 3 sweep; write ``hx_sizing.csv`` and ``hx_sizing.png`` into ``out_dir``.
+    """Run the Fig. 3 sweep; write ``hx-sizing.csv`` and ``hx-sizing.png`` into ``out_dir``.
 
     Returns a dict with arrays ``Q_hp``, ``volume_ft3``, ``AU_Btu_per_s_R``, ``weight_lbm``,
     ``AUqV_deviation`` (fraction), fits ``r2_AU``, ``r2_weight`` and the file ``paths``."""
@@ -65,7 +64,7 @@ def hx_sizing_study(out_dir, cfg: Config | None = None, heats_hp=None) -> dict:
                weight_lbm=a[:, 4], AUqV_deviation=a[:, 5])
     res["r2_AU"] = _r2(res["volume_ft3"], res["AU_Btu_per_s_R"])
     res["r2_weight"] = _r2(res["volume_ft3"], res["weight_lbm"])
-    csv_path, png_path = out / "hx_sizing.csv", out / "hx_sizing.png"
+    csv_path, png_path = out / "hx-sizing.csv", out / "hx-sizing.png"
     with open(csv_path, "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(["load_heat_hp", "Q_rejected_hp", "volume_ft3", "AU_Btu_per_s_R", "weight_lbm",

@@ -15,14 +15,15 @@ from __future__ import annotations
 import json
 import math
 import re
+from collections.abc import Callable
 from pathlib import Path
-from typing import Any, Callable
+from typing import Any
 
 import numpy as np
 
-from .config import Config
+from ..config import Config
+from .designs import read_csv
 from .paper import PAPER
-from .studies import read_csv
 
 __all__ = ["comparison_rows", "write_comparison", "update_readme", "render_blocks", "write_designs",
            "BLOCKS", "StaleReadme", "DETAIL_CONFIGURATIONS"]
@@ -82,9 +83,6 @@ class Outputs:
             raise KeyError(f"{self.dir}/designs.json has no design {key!r}: run `quadrotor-eap study readme`")
         return d[key]
 
-    def has(self, *names: str) -> bool:
-        return all((self.dir / n).is_file() for n in names)
-
 
 def _find(rows, **kw):
     for r in rows:
@@ -112,17 +110,13 @@ def _f(x: float, dec: int = 1) -> str:
     return "n/a" if x is None or not math.isfinite(x) else f"{x:,.{dec}f}"
 
 
-def _pct(a: float, b: float) -> str:
-    return f"{100 * (a - b) / b:+.1f} %"
-
-
 # ------------------------------------------------------------------------------------------------
 # designs.json: the headline designs with every breakdown the README quotes
 # ------------------------------------------------------------------------------------------------
 def write_designs(out_dir: str | Path, cfg: Config | None = None) -> Path:
     """Solve the :data:`DETAIL_CONFIGURATIONS` (cold) and write their results plus the breakdowns
     of :data:`DETAIL_VARS` to ``designs.json``."""
-    from .model import QuadrotorModel
+    from .runner import QuadrotorModel
     base = cfg or Config()
     models: dict[str, QuadrotorModel] = {}
     out = {}
@@ -135,7 +129,7 @@ def write_designs(out_dir: str | Path, cfg: Config | None = None) -> Path:
         d = json.loads(r.to_json())
         p = m.problem()
         det = {}
-        for i, (k, var, u) in enumerate(DETAIL_VARS):
+        for k, var, u in DETAIL_VARS:
             v = np.atleast_1d(p.get_val(var, units=u))
             det[k] = float(v[("hover", "climb", "cruise").index(k.rsplit("_", 1)[1])] if k.startswith("rotor_")
                            else v[0])
@@ -573,7 +567,7 @@ def block_conventions(o: Outputs) -> str:
 
 
 def block_dynamic(o: Outputs) -> str:
-    rows = o.rows("dynamic_summary")
+    rows = o.rows("dynamic-summary")
     cfg = Config()
     lim = cfg.limits
     lines = [f"| case | driver exit peak (limit {_g(lim.driver)} degF) | motor exit peak ({_g(lim.motor)}) | "
@@ -597,9 +591,9 @@ def block_dynamic(o: Outputs) -> str:
 
 
 def block_envelope(o: Outputs) -> str:
-    s = o.json("envelope_summary")
+    s = o.json("envelope-summary")
     if s is None:
-        raise KeyError("envelope_summary.json: run `quadrotor-eap study envelope`")
+        raise KeyError("envelope-summary.json: run `quadrotor-eap study envelope`")
     cls = "; ".join(f"{n} {k}" for k, n in sorted(s["classes"].items(), key=lambda kv: -kv[1]))
     return (f"`quadrotor-eap study envelope`: {s['n_cases']} cold-started designs over h 0-1, power scale 0.7-1.3, "
             f"mission-day ISA -40 to +60 degF and 250-600 Wh/kg: {s['n_failed']} solver failures, "
@@ -647,7 +641,7 @@ def block_solvers(o: Outputs) -> str:
     """Every Newton solver of the integrated model, read from a set-up Problem (public API)."""
     import openmdao.api as om
 
-    from .model import QuadrotorModel
+    from .runner import QuadrotorModel
     p = QuadrotorModel().problem()
     seen: dict[str, tuple] = {}
     for sys_ in p.model.system_iter(include_self=True, recurse=True, typ=om.Group):

@@ -3,16 +3,18 @@
 ``SweepDriver`` is an :class:`openmdao.api.DOEDriver` fed by a ``ListGenerator``. It differs from the
 stock driver in three ways that matter to users of a Newton-solved model:
 
-1. **Failures are recorded as failures.** In OpenMDAO 3.45 ``DOEDriver`` stores ``success``/``msg`` in
-   ``self._metadata`` but the recorder is handed fresh metadata (``create_local_meta``), so a case whose
-   solve raised is recorded as successful, with whatever outputs the previous case left. Here the
+1. **Failures are recorded as failures.** In OpenMDAO 3.45 ``DOEDriver`` stores ``success``/``msg``
+   for itself but the recorder is handed fresh metadata, so a case whose solve raised is recorded as
+   successful (3.35 still recorded it as failed), with whatever outputs the previous case left. (``om.AnalysisDriver``, new in 3.36, does
+   record the failure, but with a full traceback as its message, the previous case's outputs, and no
+   post-solve check or cold retry; it is not in 3.35.) Here the
    recorder metadata carries the real ``success`` flag and a one-line reason, and the CSV row of a
    failed case has no outputs (never the previous case's numbers).
 2. **A post-solve check** (``check(prob) -> (ok, reason)``) runs after every solve: a model that
    "converged" to NaN or with residuals above tolerance is a failure too.
 3. **Every finished case is on disk at once**: a CSV row is appended and flushed after each case, so
-   an interrupted sweep keeps its finished work, and a progress line (cases done/total, elapsed,
-   failures) is printed.
+   an interrupted sweep keeps its finished work; progress is shown (:class:`Progress`: a bar on a
+   terminal, one line per case otherwise).
 
 The case list is a list of dicts ``{promoted input name: value}``; each case also carries ``labels``
 (e.g. the configuration name) that go to the CSV as they are.
@@ -24,19 +26,19 @@ import math
 import os
 import sys
 import time
-import traceback
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Callable, Sequence
+from typing import Any
 
 import numpy as np
 import openmdao.api as om
 from openmdao.core.driver import RecordingDebugging
 from openmdao.utils.record_util import create_local_meta
 
-from .config import ConfigError
+from ..config import ConfigError
 
-__all__ = ["SweepDriver", "Column", "run_sweep", "SweepResult"]
+__all__ = ["SweepDriver", "Column", "run_sweep", "SweepResult", "Progress", "write_rows_atomic", "read_cases"]
 
 
 @dataclass(frozen=True)
@@ -59,6 +61,38 @@ def _one_line(exc: BaseException) -> str:
     return f"{type(exc).__name__}: {text}"[:300]
 
 
+class Progress:
+    """Progress of a sweep on stderr: a tqdm bar when stderr is a terminal, else one plain line per
+    finished case (``name: case i (k/n) ok|FAILED: reason``), which logs and CI keep readably."""
+
+    def __init__(self, name: str, total: int, stream=None):
+        self.name, self.total = name, total
+        self.stream = stream if stream is not None else sys.stderr
+        self.done = 0
+        self._t0 = time.perf_counter()
+        self._bar = None
+        isatty = getattr(self.stream, "isatty", None)
+        if isatty is not None and isatty():
+            from tqdm import tqdm
+            self._bar = tqdm(total=total or None, desc=name, unit="case", file=self.stream, leave=True)
+
+    def update(self, index: int, ok: bool, reason: str, n_failed: int) -> None:
+        self.done += 1
+        if self._bar is not None:
+            self._bar.set_postfix(failed=n_failed, refresh=False)
+            self._bar.update(1)
+            return
+        state = "ok" if ok else f"FAILED: {reason}"
+        self.stream.write(f"{self.name}: case {index} ({self.done}/{self.total or '?'}, "
+                          f"{time.perf_counter() - self._t0:.1f} s) {state}\n")
+        self.stream.flush()
+
+    def close(self) -> None:
+        if self._bar is not None:
+            self._bar.close()
+            self._bar = None
+
+
 class SweepDriver(om.DOEDriver):
     """DOE driver with truthful failure records, post-solve checks, per-case CSV rows and progress.
 
@@ -74,8 +108,23 @@ class SweepDriver(om.DOEDriver):
     row_writer : callable(index, ok, reason) or None
         Called after each case to persist its row.
     progress : bool
-        Print a progress line on stderr.
+        Show progress (see :class:`Progress`: a bar on a terminal, one line per case otherwise).
+
+    Overridden upstream hooks, and why (``tests/test_sweep.py::test_upstream_doedriver_records_a_failed_case_as_successful``
+    pins the upstream behaviour): ``_run_case`` (the per-case hook of DOEDriver: the check, the cold
+    retry, the row) and ``_get_recorder_metadata`` (DOEDriver hands the recorder fresh metadata, so a
+    failed case would be recorded as successful). After each case ``attempts`` is 1, or 2 when the
+    case was retried cold.
     """
+
+    def __init__(self, problem: om.Problem | None = None, **kwargs):
+        super().__init__(**kwargs)
+        self.problem = problem
+        self.attempts = 1
+        self.n_failed = 0
+        self.n_done = 0
+        self._case_meta = {"success": 1, "msg": ""}
+        self._progress: Progress | None = None
 
     def _declare_options(self):
         super()._declare_options()
@@ -86,37 +135,32 @@ class SweepDriver(om.DOEDriver):
         self.options.declare("progress", default=True, types=bool)
         self.options.declare("n_cases", default=0, types=int)
         self.options.declare("case_indices", default=None, allow_none=True)
-
-    def _setup_driver(self, problem):
-        super()._setup_driver(problem)
-        self._metadata = create_local_meta("")
-        self.n_failed = 0
-        self.n_done = 0
-        self._t0 = time.perf_counter()
+        self.options.declare("name", default="sweep", types=str)
 
     def run(self):
         self.n_failed = 0
         self.n_done = 0
-        self._t0 = time.perf_counter()
-        out = super().run()
-        if self.options["progress"]:
-            sys.stderr.write("\n")
-        return out
+        self._progress = Progress(self.options["name"], self.options["n_cases"]) if self.options["progress"] else None
+        try:
+            return super().run()
+        finally:
+            if self._progress is not None:
+                self._progress.close()
 
     def _run_case(self, case):
-        prob = self._problem()
+        prob = self.problem
         idx_list = self.options["case_indices"]
         index = idx_list[self.iter_count] if idx_list is not None else self.iter_count
         if self.options["before_case"] is not None:
             self.options["before_case"](prob, index)
+
         def set_case():
             for dv_name, dv_val in case:
-                val = dv_val.flatten() if isinstance(dv_val, np.ndarray) else dv_val
-                self._set_design_var(dv_name, val)
+                prob.set_val(dv_name, dv_val.flatten() if isinstance(dv_val, np.ndarray) else dv_val)
 
         def attempt():
             try:
-                self._run_solve_nonlinear()
+                prob.model.run_solve_nonlinear()
                 if self.options["check"] is not None:
                     return self.options["check"](prob)
                 return True, ""
@@ -124,32 +168,27 @@ class SweepDriver(om.DOEDriver):
                 return False, _one_line(exc)
 
         set_case()
-        prob._qe_attempts = 1
+        self.attempts = 1
         with RecordingDebugging(self._get_name(), self.iter_count, self):
             ok, reason = attempt()
             if not ok and self.options["reset"] is not None:
-                prob._qe_attempts = 2
+                self.attempts = 2
                 self.options["reset"](prob)
                 set_case()
                 ok, reason2 = attempt()
                 reason = "" if ok else reason2
-            self._metadata = create_local_meta("")
-            self._metadata["success"] = int(bool(ok))
-            self._metadata["msg"] = reason
+            self._case_meta = {"success": int(bool(ok)), "msg": reason}
         self.n_done += 1
         self.n_failed += 0 if ok else 1
         if self.options["row_writer"] is not None:
             self.options["row_writer"](index, ok, reason)
-        if self.options["progress"]:
-            n = self.options["n_cases"] or "?"
-            el = time.perf_counter() - self._t0
-            sys.stderr.write(f"\r  case {self.n_done}/{n}  elapsed {el:6.1f} s  failed {self.n_failed}")
-            sys.stderr.flush()
+        if self._progress is not None:
+            self._progress.update(index, ok, reason, self.n_failed)
 
     def _get_recorder_metadata(self, case_name):
         meta = create_local_meta(case_name)
-        meta["success"] = self._metadata.get("success", 1)
-        meta["msg"] = self._metadata.get("msg", "")
+        meta["success"] = self._case_meta["success"]
+        meta["msg"] = self._case_meta["msg"]
         return meta
 
 
@@ -190,7 +229,8 @@ def run_sweep(prob: om.Problem, cases: Sequence[dict[str, Any]], labels: Sequenc
               row_fn: Callable[[om.Problem, int, bool, str], dict[str, Any]] | None = None,
               reset: Callable[[om.Problem], None] | None = None,
               record_includes: Sequence[str] | None = None,
-              after_setup: Callable[[om.Problem], None] | None = None) -> SweepResult:
+              after_setup: Callable[[om.Problem], None] | None = None, set_up: bool = False,
+              name: str | None = None) -> SweepResult:
     """Run ``cases`` on the (not yet set up) ``prob`` with a :class:`SweepDriver`.
 
     Every key of a case must be a promoted input of the model; it is declared as a design variable so
@@ -201,8 +241,9 @@ def run_sweep(prob: om.Problem, cases: Sequence[dict[str, Any]], labels: Sequenc
     included: it must itself return NaN for a failed solve's numbers (flags such as a status or a
     residual norm may be given); a non-empty ``"reason"`` in it replaces the driver's reason.
 
-    ``prob`` may also be a Problem already set up by an earlier ``run_sweep`` whose design variables
-    include every case input: it is then reused without a new setup (``after_setup`` still runs).
+    ``set_up``: ``prob`` is already set up (by an earlier sweep or by the caller) with design variables
+    covering every case input; it is then reused without a new setup (``after_setup`` still runs).
+    ``name`` labels the progress display (default: the CSV's stem).
     """
     if len(labels) != len(cases):
         raise ValueError("run_sweep: labels and cases must have the same length")
@@ -216,19 +257,21 @@ def run_sweep(prob: om.Problem, cases: Sequence[dict[str, Any]], labels: Sequenc
     if resume and csv_path.is_file():
         done = _read_finished(csv_path, header, labels)
         # rewrite what survived (drops a row cut short by a kill) so new rows append cleanly
-        _write_rows_atomic(csv_path, header, [done[i] for i in sorted(done)])
+        write_rows_atomic(csv_path, header, [done[i] for i in sorted(done)])
     todo = [i for i in range(len(cases)) if i not in done]
 
-    driver = SweepDriver()
+    # a SweepDriver already in place (set before the setup, so that under MPI it set up its
+    # communicator) is reused; its recorders were closed by the sweep that used it last
+    driver = prob.driver if isinstance(prob.driver, SweepDriver) else SweepDriver(prob)
+    driver.problem = prob
     prob.driver = driver
-    # a Problem set up by an earlier sweep is reused as it is (final_setup sets up the new driver
-    # and recorder); its design variables were declared then and must cover this sweep's inputs
-    is_setup = prob._metadata is not None and prob._metadata.get("setup_status", 0) > 0
-    declared = set(prob.model.get_design_vars(recurse=True, use_prom_ivc=True)) if is_setup else set()
+    # a Problem set up earlier is reused as it is (final_setup sets up the new driver and recorder);
+    # its design variables were declared then and must cover this sweep's inputs
+    declared = set(prob.model.get_design_vars(recurse=True, use_prom_ivc=True)) if set_up else set()
     for n in names:
         if n in declared:
             continue
-        if is_setup:
+        if set_up:
             raise ValueError(f"run_sweep: the Problem is already set up without the design variable {n!r}; "
                              "build a new Problem for this sweep")
         prob.model.add_design_var(n)
@@ -285,9 +328,10 @@ def run_sweep(prob: om.Problem, cases: Sequence[dict[str, Any]], labels: Sequenc
     driver.options["progress"] = progress
     driver.options["n_cases"] = len(todo)
     driver.options["case_indices"] = todo
+    driver.options["name"] = name or csv_path.stem
     t0 = time.perf_counter()
     try:
-        if prob._metadata is None or prob._metadata.get("setup_status", 0) == 0:
+        if not set_up:
             prob.setup()
         prob.final_setup()
         if after_setup is not None:
@@ -295,7 +339,7 @@ def run_sweep(prob: om.Problem, cases: Sequence[dict[str, Any]], labels: Sequenc
         prob.run_driver()
     finally:
         fh.close()
-        prob.cleanup()
+        prob.driver.cleanup()   # closes the case file; the model's own recorders stay (a reused Problem)
     wall = time.perf_counter() - t0
     rows: list[dict[str, Any]] = []
     for i in range(len(cases)):
@@ -305,13 +349,14 @@ def run_sweep(prob: om.Problem, cases: Sequence[dict[str, Any]], labels: Sequenc
             rows.append(_parse_row(done[i], header))
     # rewrite the CSV in case order (resume may have appended out of order), atomically: a kill
     # during the rewrite leaves the complete previous file
-    _write_rows_atomic(csv_path, header, rows)
+    write_rows_atomic(csv_path, header, rows)
     n_failed = sum(1 for r in rows if not _truthy(r["converged"]))
     return SweepResult(rows=rows, csv_path=csv_path, case_file=case_file, n_failed=n_failed, wall_time=wall)
 
 
-def _write_rows_atomic(path: Path, header: list[str], rows: list[dict[str, Any]]) -> None:
-    """Write ``rows`` to ``path`` through a temporary file and an atomic rename."""
+def write_rows_atomic(path: Path, header: list[str], rows: list[dict[str, Any]]) -> None:
+    """Write ``rows`` (dicts; floats as ``repr``, non-finite as empty) to the CSV ``path`` through a
+    temporary file and an atomic rename: a kill during the write leaves the previous file whole."""
     tmp = path.with_name(path.name + ".tmp")
     with tmp.open("w", newline="") as out:
         w = csv.DictWriter(out, fieldnames=header)
@@ -386,7 +431,3 @@ def read_cases(case_file: str | Path) -> list[dict[str, Any]]:
         c = cr.get_case(cid)
         out.append(dict(name=cid, success=bool(c.success), msg=c.msg, outputs=c.outputs))
     return out
-
-
-def format_exception_brief() -> str:  # pragma: no cover - debugging aid
-    return traceback.format_exc(limit=2)

@@ -3,9 +3,8 @@ from .backward_euler import BackwardEulerIntegrator
 from .coolant_reservoir import CoolantReservoir
 from .mission import (DynamicMission, DynamicResult, DynamicThermalMission, LoopSizing, SizedDesign,
                       ThermalMissionHistory, build_history, simulate, simulate_with_thermostat, thermostat_schedule)
-from .study import dynamic_study
 from .transient_cooling_loop import TransientCoolingLoop
 
 __all__ = ["BackwardEulerIntegrator", "CoolantReservoir", "DynamicMission", "DynamicResult", "DynamicThermalMission",
            "LoopSizing", "SizedDesign", "ThermalMissionHistory", "TransientCoolingLoop", "build_history",
-           "dynamic_study", "simulate", "simulate_with_thermostat", "thermostat_schedule"]
+           "simulate", "simulate_with_thermostat", "thermostat_schedule"]

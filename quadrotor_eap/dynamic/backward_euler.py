@@ -4,7 +4,7 @@ from __future__ import annotations
 import numpy as np
 import openmdao.api as om
 
-from quadrotor_eap.tms._common import real
+from quadrotor_eap.tms import real
 
 __all__ = ["BackwardEulerIntegrator"]
 

@@ -5,7 +5,7 @@ import numpy as np
 import openmdao.api as om
 
 from quadrotor_eap.properties.coolant import load_table
-from quadrotor_eap.tms._common import BTU_S_PER_KW, declare_coolant_table, real
+from quadrotor_eap.tms import BTU_S_PER_KW, declare_coolant_table, real
 
 __all__ = ["CoolantReservoir"]
 

@@ -21,7 +21,6 @@ well mixed at the pump inlet. Initial condition: every mass at the ground ambien
 from __future__ import annotations
 
 import dataclasses
-
 import math
 from dataclasses import dataclass, field
 
@@ -29,6 +28,7 @@ import numpy as np
 import openmdao.api as om
 from openmdao.utils.units import convert_units
 
+from quadrotor_eap import limits as limits_table
 from quadrotor_eap.atmosphere import isa
 from quadrotor_eap.config import Config
 from quadrotor_eap.mission.profile import build_profile
@@ -62,7 +62,7 @@ class LoopSizing:
               "T_air_in": "degR", "T1_des": "degR"}
 
     @classmethod
-    def from_problem(cls, p: om.Problem, prefix: str, last_load: str) -> "LoopSizing":
+    def from_problem(cls, p: om.Problem, prefix: str, last_load: str) -> LoopSizing:
         g = lambda n, u: float(np.atleast_1d(p.get_val(f"{prefix}.{n}", units=u))[0])  # noqa: E731
         kw = {k: g(k, u) for k, u in cls._UNITS.items() if k != "T1_des"}
         return cls(T1_des=g(f"T_{last_load}_out", "degR"), **kw)
@@ -87,7 +87,7 @@ class SizedDesign:
     n_rotors: float = 4.0
 
     @classmethod
-    def from_model(cls, model, arch) -> "SizedDesign":
+    def from_model(cls, model, arch) -> SizedDesign:
         """Run ``model`` (a QuadrotorModel) for ``arch`` and read the sized design."""
         res = model.run(arch)
         if not res.converged:
@@ -135,7 +135,7 @@ class ThermalMissionHistory:
     def num_nodes(self) -> int:
         return len(self.t)
 
-    def window(self, i0: int, i1: int) -> "ThermalMissionHistory":
+    def window(self, i0: int, i1: int) -> ThermalMissionHistory:
         """Steps ``i0 .. i1-1`` (times stay mission times)."""
         sl = slice(i0, i1)
         return ThermalMissionHistory(t=self.t[sl], dt=self.dt[sl], segment=self.segment[sl], label=self.label[sl],
@@ -145,7 +145,7 @@ class ThermalMissionHistory:
                                      delta_isa_degR=self.delta_isa_degR, T_ground=self.T_ground)
 
     @staticmethod
-    def concatenate(parts) -> "ThermalMissionHistory":
+    def concatenate(parts) -> ThermalMissionHistory:
         parts = list(parts)
         cat = lambda a: np.concatenate([getattr(h, a) for h in parts])  # noqa: E731
         return ThermalMissionHistory(t=cat("t"), dt=cat("dt"), segment=cat("segment"),
@@ -325,7 +325,7 @@ class DynamicMission:
         for name in self.loops:
             for ld, _path in LOOP_LOADS[name](self.cfg):
                 p.set_val(f"{name}_loop.{ld}_loss", h.heat_kW[ld], units="kW")
-            self.prob.model._get_subsystem(f"{name}_loop").reset_guess()
+            getattr(self.prob.model, f"{name}_loop").reset_guess()
 
     def solve(self, bypass: dict | None = None, init: dict | None = None) -> dict:
         """Solve; returns the raw per-loop arrays (``raw[loop][key]``, SI-free: degR, kW, lbm/s)."""
@@ -390,10 +390,8 @@ class DynamicMission:
             limits[f"{name}_coolant_max"] = {"limit_degF": lim.coolant, "peak_degF": float(all_st.max()),
                                              "time_s": tmax, "longest_s": lmax, "ok": tmax == 0.0,
                                              "_col": all_st.max(axis=0)}
-        short = convert_units(10.0, "min", "s")      # Table 4: the short-term battery limit, < 10 minutes
-        checks = [("driver", "motor", "driver", lim.driver), ("motor", "motor", "motor", lim.motor),
-                  ("battery_continuous", "battery", "battery", lim.battery_continuous),
-                  ("battery_short_term", "battery", "battery", lim.battery_short_term)]
+        short = convert_units(limits_table.SHORT_TERM_MINUTES, "min", "s")   # Table 4: short-term battery limit
+        checks = limits_table.limit_table(cfg)
         for key, loop, ld, L in checks:
             col = f"{loop}_coolant_{ld}_out_degF"
             if col not in series:
@@ -410,7 +408,7 @@ class DynamicMission:
             limits["driver_min"] = {"limit_degF": Ld, "min_degF": float(np.min(series["motor_coolant_driver_out_degF"])),
                                     "time_s": tot, "longest_s": longest, "ok": tot == 0.0,
                                     "_col": series["motor_coolant_driver_out_degF"]}
-        for key, v in limits.items():       # mission time at the end of the last step beyond the limit
+        for v in limits.values():           # mission time at the end of the last step beyond the limit
             col = v.pop("_col")
             beyond = col > v["limit_degF"] if "peak_degF" in v else col < v["limit_degF"]
             v["last_beyond_s"] = float(h.t[beyond][-1]) if beyond.any() else 0.0

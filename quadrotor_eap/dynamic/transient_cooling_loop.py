@@ -25,8 +25,8 @@ import numpy as np
 import openmdao.api as om
 
 from quadrotor_eap.tms.coolant_load import CoolantLoad
+from quadrotor_eap.tms.cooling_loop import CoolingLoop, LoopGroup, nozzle_flux
 from quadrotor_eap.tms.heat_exchanger import load_hx_map
-from quadrotor_eap.tms.cooling_loop import CoolingLoop, _LoopGroup, _nozzle_flux
 from quadrotor_eap.tms.loop_closure import LoopClosure
 
 from .backward_euler import BackwardEulerIntegrator
@@ -35,7 +35,7 @@ from .coolant_reservoir import CoolantReservoir
 __all__ = ["TransientCoolingLoop"]
 
 
-class TransientCoolingLoop(_LoopGroup):
+class TransientCoolingLoop(LoopGroup):
     """One cooling loop over ``num_nodes`` backward-Euler time steps (see module docstring).
 
     Inputs (promoted; vectors over the steps unless noted)
@@ -130,5 +130,5 @@ class TransientCoolingLoop(_LoopGroup):
         pre = 1.0 + g["fan_on"] * (g["fan_pressure_ratio"] - 1.0)
         Pn = (g["Pt"] - g["air_duct_dP"] - g["dP2_des"]) * pre
         if np.all(Pn > g["P_amb"]):
-            outputs["W_air"] = self._val(inputs, "A_nozzle") * _nozzle_flux(Pn, g["Tt"], g["P_amb"],
+            outputs["W_air"] = self._val(inputs, "A_nozzle") * nozzle_flux(Pn, g["Tt"], g["P_amb"],
                                                                             g["nozzle_discharge_coefficient"])

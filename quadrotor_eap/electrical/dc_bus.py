@@ -2,8 +2,8 @@
 import numpy as np
 import openmdao.api as om
 
+from ..guess import inputs_unchanged
 from ._perunit import check_positive, safe_ratio, who
-from .._guess import inputs_unchanged
 
 
 class DCBus(om.ImplicitComponent):

@@ -1,30 +1,11 @@
-"""Shared set-up of the engine groups: configuration checks, defaults and initial guesses."""
+"""Shared set-up of the engine groups: defaults and initial guesses (the configuration's values are
+validated once, by :class:`~quadrotor_eap.config.Config`: kinds and bounds of every engine field)."""
 from __future__ import annotations
 
 import numpy as np
 
 from ..config import Config
 from ..properties import gas
-
-
-def check_config(cfg: Config, who: str) -> None:
-    """ValueError naming the configuration key when an engine value is non-physical (the Config
-    already validates kinds and bounds; this repeats the checks the cycle depends on)."""
-    e = cfg.engine
-    if not e.pressure_ratio > 1.0:
-        raise ValueError(f"{who}: engine.pressure_ratio = {e.pressure_ratio} must be > 1")
-    for key in ("ram_recovery", "compressor_efficiency", "turbine_efficiency", "combustor_efficiency",
-                "mechanical_efficiency"):
-        v = getattr(e, key)
-        if not 0.0 < v <= 1.0:
-            raise ValueError(f"{who}: engine.{key} = {v} must be in (0, 1]")
-    if not 0.0 <= e.combustor_pressure_loss < 1.0:
-        raise ValueError(f"{who}: engine.combustor_pressure_loss = {e.combustor_pressure_loss} must be in [0, 1)")
-    if not e.exhaust_pressure_ratio > 1.0:
-        raise ValueError(f"{who}: engine.exhaust_pressure_ratio = {e.exhaust_pressure_ratio} must be > 1")
-    if not e.t4_design > 0.0 or not e.t4_max > 0.0:
-        raise ValueError(f"{who}: engine.t4_design and engine.t4_max must be > 0 degR")
-
 
 # (promoted input name, config path) pairs shared by design and off design
 COMMON_INPUTS = (

@@ -7,7 +7,7 @@ import openmdao.api as om
 from . import _thermo as th
 
 
-def _lin(*terms):
+def linear_combination(*terms):
     """Sum of (coefficient, partial-dict) pairs into one partial dict."""
     out = {}
     for c, d in terms:
@@ -122,15 +122,15 @@ class CompressorMap(th.CachedState, om.ExplicitComponent):
         r, Nc, A, y, Wc, Wrel, eff = self._cached_state(i)
         T, Td, b, s = i["Tt_in"], i["Tt_in_des"], i["speed_exponent"], i["speedline_slope"]
         dr = {"Tt_in": -r / (2.0 * T), "Tt_in_des": r / (2.0 * Td)}
-        dNc = _lin((i["N_rel"], dr), (1.0, {"N_rel": r}))
-        dA = _lin((b * A / Nc, dNc), (1.0, {"PR_des": Nc ** b, "speed_exponent": A * np.log(Nc)}))
-        dy = _lin(((i["PR"] - 1.0) / A ** 2, dA), (1.0, {"PR": -1.0 / A}))
-        dWc = _lin((1.0 + s * y, dNc), (Nc * s, dy), (1.0, {"speedline_slope": Nc * y}))
+        dNc = linear_combination((i["N_rel"], dr), (1.0, {"N_rel": r}))
+        dA = linear_combination((b * A / Nc, dNc), (1.0, {"PR_des": Nc ** b, "speed_exponent": A * np.log(Nc)}))
+        dy = linear_combination(((i["PR"] - 1.0) / A ** 2, dA), (1.0, {"PR": -1.0 / A}))
+        dWc = linear_combination((1.0 + s * y, dNc), (Nc * s, dy), (1.0, {"speedline_slope": Nc * y}))
         pr = i["Pt_in"] / i["Pt_in_des"]
-        dW = _lin((pr * r, dWc), (pr * Wc, dr),
+        dW = linear_combination((pr * r, dWc), (pr * Wc, dr),
                   (1.0, {"Pt_in": Wc * r / i["Pt_in_des"], "Pt_in_des": -Wrel / i["Pt_in_des"]}))
         kc, kn, ed = i["loss_flow"], i["loss_speed"], i["eff_des"]
-        de = _lin((-2.0 * ed * kc * y, dy), (-2.0 * ed * kn * (Nc - 1.0), dNc),
+        de = linear_combination((-2.0 * ed * kc * y, dy), (-2.0 * ed * kn * (Nc - 1.0), dNc),
                   (1.0, {"eff_des": eff / ed, "loss_flow": -ed * y ** 2, "loss_speed": -ed * (Nc - 1.0) ** 2}))
         for name, d in (("Nc_rel", dNc), ("Wc_rel", dWc), ("W_rel", dW), ("eff", de)):
             for k, v in d.items():

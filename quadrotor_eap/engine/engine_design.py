@@ -5,6 +5,7 @@ import numpy as np
 import openmdao.api as om
 
 from ..config import Config
+from ..guess import inputs_unchanged
 from . import _setup
 from .combustor import Combustor
 from .compressor import Compressor
@@ -14,7 +15,6 @@ from .nozzle import Nozzle
 from .shaft import Shaft
 from .size_effect import SizeEffect
 from .turbine import Turbine
-from .._guess import inputs_unchanged
 
 
 class EngineDesign(om.Group):
@@ -64,7 +64,6 @@ class EngineDesign(om.Group):
 
     def setup(self):
         cfg = self.options["config"] or Config()
-        _setup.check_config(cfg, "EngineDesign")
         e = cfg.engine
         self.add_subsystem("inlet", Inlet(), promotes_inputs=["T_amb", "P_amb", "V", "ram_recovery"])
         self.add_subsystem("size", SizeEffect(),

@@ -15,7 +15,7 @@ from .nozzle import Nozzle
 from .shaft import Shaft
 from .turbine import Turbine
 from .turbine_map import TurbineMap
-from .._guess import inputs_unchanged
+from ..guess import inputs_unchanged
 #: bounds of the off-design unknowns (BoundsEnforceLS; also clip the computed initial guess)
 PR_BOUNDS = (1.05, 30.0)
 FAR_BOUNDS = (1e-5, 0.06)
@@ -102,7 +102,6 @@ class EngineOffDesign(om.Group):
     def setup(self):
         nn = self.options["num_nodes"]
         cfg = self.options["config"] or Config()
-        _setup.check_config(cfg, "EngineOffDesign")
         self.add_subsystem("inlet", Inlet(num_nodes=nn), promotes_inputs=["T_amb", "P_amb", "V", "ram_recovery"])
         self.add_subsystem("cmap", CompressorMap(num_nodes=nn),
                            promotes_inputs=["PR", "N_rel", ("speedline_slope", "compressor_speedline_slope"),
@@ -209,7 +208,7 @@ class EngineOffDesign(om.Group):
         pr = np.real(outputs["PR"])
         far = np.real(outputs["far"])
         first = pr < 1.0
-        k = self._get_subsystem("load").options["floor_sharpness"]
+        k = self.load.options["floor_sharpness"]
         P = np.real(inputs["load.shaft_power"])
         Pd = np.real(inputs["load.shaft_power_des"])
         fl = np.real(inputs["load.power_floor"])

@@ -6,7 +6,7 @@ import openmdao.api as om
 
 from ..properties import gas
 from . import _thermo as th
-from .compressor_map import _lin
+from .compressor_map import linear_combination
 
 
 class TurbineMap(th.CachedState, om.ExplicitComponent):
@@ -115,10 +115,10 @@ class TurbineMap(th.CachedState, om.ExplicitComponent):
                "P_back": -cps * d["lnpr"] / i["P_back"],
                "exhaust_pressure_ratio": -cps * d["lnpr"] / i["exhaust_pressure_ratio"],
                "far": gas.dh_dfar(T, f) - cps * d["far"] - gas.dh_dfar(Ts, f)}
-        dnu = _lin((-nu / (2.0 * dh), ddh), (1.0, {"dh_is_des": nu / (2.0 * i["dh_is_des"]),
+        dnu = linear_combination((-nu / (2.0 * dh), ddh), (1.0, {"dh_is_des": nu / (2.0 * i["dh_is_des"]),
                                                     "N_rel": nu / i["N_rel"]}))
         ed, kt = i["eff_des"], i["loss_velocity_ratio"]
-        de = _lin((-2.0 * ed * kt * (nu - 1.0), dnu),
+        de = linear_combination((-2.0 * ed * kt * (nu - 1.0), dnu),
                   (1.0, {"eff_des": eff / ed, "loss_velocity_ratio": -ed * (nu - 1.0) ** 2}))
         for k, v in dnu.items():
             J["velocity_ratio", k] = v

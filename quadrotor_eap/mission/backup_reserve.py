@@ -35,7 +35,7 @@ class BackupReserve(om.ExplicitComponent):
     ------
     segment_fuel : (num_segments,) [lbm]            fuel drawn in each segment
     segment_battery_energy : (num_segments,) [kW*h] battery energy drawn in each segment
-    segment_time : (num_segments,) [s]        segment durations (the reserve's is used)  
+    segment_time : (num_segments,) [s]        segment durations (the reserve's is used)
     fuel_used : [lbm]                               mission fuel (flights + reserve)
     battery_energy_used : [kW*h]                    mission battery energy (flights + reserve)
     backup_fuel_flow : [lbm/h]                      engine fuel flow at its rated power (design point)

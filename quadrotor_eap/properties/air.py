@@ -52,7 +52,7 @@ class AirProperties(om.ExplicitComponent):
 
     def _guard(self, inputs):
         try:
-            gas._check(inputs["T"], inputs["far"])
+            gas.check_range(inputs["T"], inputs["far"])
         except gas.PropertyRangeError as err:
             raise om.AnalysisError(f"{self.msginfo}: inputs 'T' / 'far': {err}") from None
 

@@ -95,8 +95,9 @@ def _out_of_range(x, lo, hi) -> bool:
     return xa.size > 0 and not (lo <= xa.min() and xa.max() <= hi)
 
 
-def _check(T=None, far=None):
-    """Range checks on real inputs only (complex-step perturbations are not range-checked)."""
+def check_range(T=None, far=None):
+    """Range checks on real inputs only (complex-step perturbations are not range-checked): a
+    PropertyRangeError naming the variable when T or far is outside the tables."""
     if T is not None and _out_of_range(T, T_MIN, T_MAX):
         Ta = np.asarray(T, dtype=float)
         bad = Ta[~((Ta >= T_MIN) & (Ta <= T_MAX))]
@@ -136,11 +137,6 @@ def _ipoly_c(c):
 
 def _ipoly_over_x_c(c):
     return np.concatenate([[0.0], c[1:] / np.arange(1, len(c))])
-
-
-def _dpoly(c, x):
-    """d/dx sum c_i x^i."""
-    return _poly(_DERIVED[id(c)][0] if id(c) in _DERIVED else _dpoly_c(c), x)
 
 
 def _ipoly(c, x):
@@ -230,21 +226,21 @@ _P_PHI = _pair_coef(_DERIVED[id(_A)][2], _DERIVED[id(_B)][2])
 # --- cp --------------------------------------------------------------------------------------
 def cp(T, far=0.0):
     """Specific heat at constant pressure, Btu/(lbm*degR)."""
-    _check(T, far)
+    check_range(T, far)
     pa, pb = _poly_pair(_P_CP, _tz(T))
     return (pa + _ff(far)[0] * pb) / _KJKGK_PER_BTULBMR
 
 
 def dcp_dT(T, far=0.0):
     """d cp / d T, Btu/(lbm*degR^2)."""
-    _check(T, far)
+    check_range(T, far)
     da, db = _poly_pair(_P_DCP, _tz(T))
     return (da + _ff(far)[0] * db) * (_K_PER_R / 1000.0) / _KJKGK_PER_BTULBMR
 
 
 def dcp_dfar(T, far=0.0):
     """d cp / d far, Btu/(lbm*degR)."""
-    _check(T, far)
+    check_range(T, far)
     return _ff(far)[1] * _poly(_B, _tz(T)) / _KJKGK_PER_BTULBMR + 0.0 * T
 
 
@@ -261,7 +257,7 @@ def _h_parts(T):
 
 def h(T, far=0.0):
     """Specific enthalpy, Btu/lbm, zero at T_REF = 518.67 degR for every far."""
-    _check(T, far)
+    check_range(T, far)
     ha, hb = _h_parts(T)
     return ha + _ff(far)[0] * hb
 
@@ -273,7 +269,7 @@ def dh_dT(T, far=0.0):
 
 def dh_dfar(T, far=0.0):
     """d h / d far, Btu/lbm."""
-    _check(T, far)
+    check_range(T, far)
     return _ff(far)[1] * _h_parts(T)[1]
 
 
@@ -292,7 +288,7 @@ def _phi_parts(T):
 
 def phi(T, far=0.0):
     """Entropy function phi = integral_{T_REF}^{T} cp/T dT, Btu/(lbm*degR); ln(P2/P1) = dphi/R."""
-    _check(T, far)
+    check_range(T, far)
     pa, pb = _phi_parts(T)
     return pa + _ff(far)[0] * pb
 
@@ -304,7 +300,7 @@ def dphi_dT(T, far=0.0):
 
 def dphi_dfar(T, far=0.0):
     """d phi / d far, Btu/(lbm*degR)."""
-    _check(T, far)
+    check_range(T, far)
     return _ff(far)[1] * _phi_parts(T)[1]
 
 
@@ -314,13 +310,13 @@ _RU_BTU = 8.314462618 / _KJKGK_PER_BTULBMR  # Btu/(lbm R) * (g/mol): R = _RU_BTU
 
 def R_gas(far=0.0):
     """Specific gas constant of air (far = 0) or its Jet-A combustion products, Btu/(lbm*degR)."""
-    _check(None, far)
+    check_range(None, far)
     return _RU_BTU * (_N_AIR + far * _DN_FAR) / (1.0 + far)
 
 
 def dR_dfar(far=0.0):
     """d R / d far, Btu/(lbm*degR)."""
-    _check(None, far)
+    check_range(None, far)
     return _RU_BTU * (_DN_FAR - _N_AIR) / (1.0 + far) ** 2
 
 
@@ -346,7 +342,7 @@ def dgamma_dfar(T, far=0.0):
 def _newton(f, df, target, far, T0, what):
     target = np.asarray(target, dtype=float)
     far = np.asarray(far, dtype=float)
-    _check(None, far)
+    check_range(None, far)
     # h and phi increase monotonically with T (cp > 0): the target must lie between the range ends
     f_lo, f_hi = f(T_MIN, far), f(T_MAX, far)
     if np.any(~np.isfinite(target)) or np.any(target < f_lo) or np.any(target > f_hi):
@@ -362,7 +358,7 @@ def _newton(f, df, target, far, T0, what):
             break
     else:
         raise PropertyRangeError(f"{what}: Newton inverse did not converge")
-    _check(T, far)
+    check_range(T, far)
     return T
 
 

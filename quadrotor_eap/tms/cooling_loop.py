@@ -59,7 +59,7 @@ from .inlet import Inlet
 from .loop_closure import LoopClosure
 from .puller_fan import PullerFan
 from .temperature_limits import TemperatureLimits
-from .._guess import NEAR_RTOL, inputs_unchanged
+from ..guess import NEAR_RTOL, inputs_unchanged
 
 __all__ = ["CoolingLoop", "CoolingLoopDesign", "CoolingLoopOffDesign", "MOTOR_LOOP", "battery_loop_limits"]
 
@@ -222,13 +222,13 @@ def _air_inlet(T_amb, P_amb, V_fts, eta):
     return Tt, P_amb + eta * (P_amb * (Tt / T_amb) ** (g / (g - 1.0)) - P_amb)
 
 
-def _nozzle_flux(Pt, Tt, Ps, Cd):
+def nozzle_flux(Pt, Tt, Ps, Cd):
     """Mass flow per unit throat area (lbm/s per inch**2), same relation as ``ExhaustNozzle``."""
     f = nozzle_flow_function(Ps / Pt, gas.gamma(Tt))[0]
     return Cd * P_MASS_PER_PSI * FT2_PER_IN2 * Pt * f / np.sqrt(gas.R_gas(0.0) * CP_FT2_PER_BTU * Tt)
 
 
-class _LoopGroup(om.Group):
+class LoopGroup(om.Group):
     """Common options and input access of the design and off-design groups."""
 
     def initialize(self):
@@ -278,7 +278,7 @@ def _load_src(name):
     raise KeyError(name)
 
 
-class CoolingLoopDesign(_LoopGroup):
+class CoolingLoopDesign(LoopGroup):
     """Sizes one cooling loop at its design point (see module docstring). num_nodes must be 1.
 
     Inputs (promoted): ``T_pump_in`` (degF/degR, design variable, default from config per loop type),
@@ -381,13 +381,13 @@ class CoolingLoopDesign(_LoopGroup):
         Pn = (Pt - g["air_duct_dP"] - g["dP2_des"]) * pre
         Tn = T_target * pre ** ((gas.gamma(T_target) - 1.0) / gas.gamma(T_target))
         if Pn > g["P_amb"]:
-            outputs["A_nozzle"] = Wa / _nozzle_flux(Pn, Tn, g["P_amb"], g["nozzle_discharge_coefficient"])
+            outputs["A_nozzle"] = Wa / nozzle_flux(Pn, Tn, g["P_amb"], g["nozzle_discharge_coefficient"])
         outputs["W_coolant"] = Wc
         outputs["V_hx"] = Vhx
         outputs["W_air"] = Wa
 
 
-class CoolingLoopOffDesign(_LoopGroup):
+class CoolingLoopOffDesign(LoopGroup):
     """One cooling loop off design, vectorized over ``num_nodes`` (see module docstring).
 
     Inputs (promoted, per node): from the design group ``W_coolant``, ``V_hx``, ``A_nozzle``,
@@ -424,7 +424,7 @@ class CoolingLoopOffDesign(_LoopGroup):
         ok = Pn > g["P_amb"]
         if not np.all(ok):
             return                        # no forward flow estimate: keep the current iterate
-        Wa = A * _nozzle_flux(Pn, g["Tt"], g["P_amb"], g["nozzle_discharge_coefficient"])
+        Wa = A * nozzle_flux(Pn, g["Tt"], g["P_amb"], g["nozzle_discharge_coefficient"])
         Wc = self._val(inputs, "W_coolant")
         cp = coolant_props(self._val(inputs, "T1_des"))["cp"]
         hx_map = load_hx_map(self._cfg().get("tms.hx_map"))

@@ -1,7 +1,7 @@
 """Paper Fig. 3: AU and weight linear in volume over 25-275 hp."""
 from pathlib import Path
 
-from quadrotor_eap.tms.hx_sizing import hx_sizing_study
+from quadrotor_eap.app.hx_sizing import hx_sizing_study
 
 
 def test_hx_sizing_study(tmp_path):

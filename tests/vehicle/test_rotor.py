@@ -1,4 +1,4 @@
-"""RotorPower (momentum theory, energy approach), RotorCalibration and PowerDemand."""
+"""RotorPower (momentum theory, energy approach) and RotorCalibration."""
 import numpy as np
 import openmdao.api as om
 import pytest
@@ -6,7 +6,7 @@ from openmdao.utils.assert_utils import assert_check_partials, assert_near_equal
 
 from quadrotor_eap.config import Config
 from quadrotor_eap.mission.atmosphere import isa
-from quadrotor_eap.vehicle import PowerDemand, RotorCalibration, RotorPower, calibration_conditions, rotor_disk_area
+from quadrotor_eap.vehicle import RotorCalibration, RotorPower, calibration_conditions, rotor_disk_area
 
 HP = om.convert_units(1.0, "hp", "ft*lbf/s")  # OpenMDAO: 1 hp = 745.7 W (550 ft*lbf/s to 2e-7)
 KT = 1852.0 / 0.3048 / 3600.0  # ft/s per knot (1 nmi = 1852 m)
@@ -110,17 +110,6 @@ def test_calibration_power_scale_independent_and_follows_thrust():
     base.setup()
     base.run_model()
     assert p.get_val("efficiency")[0] > base.get_val("efficiency")[0]
-
-
-def test_power_demand():
-    p = om.Problem(reports=False)
-    p.model.add_subsystem("d", PowerDemand(num_nodes=3), promotes=["*"])
-    p.setup(force_alloc_complex=True)
-    p.set_val("base_power", [432.0, 607.0, 325.4], units="hp")
-    p.set_val("power_scale", 1.1)
-    p.run_model()
-    assert_near_equal(p.get_val("shaft_power", "hp"), [475.2, 667.7, 357.94], 1e-12)
-    assert_check_partials(p.check_partials(method="cs", compact_print=True, out_stream=None), atol=1e-10, rtol=1e-8)
 
 
 def test_openmdao_horsepower_convention():

@@ -1,0 +1,267 @@
+"""Sweeps of designs on one reused Problem: a :class:`Case` is one design (a configuration, a power
+scale, extra labelled inputs); :func:`sweep_designs` runs a list of them with
+:class:`quadrotor_eap.app.sweep.SweepDriver` (an OpenMDAO DOE driver with a ListGenerator), recording
+to ``DIR/NAME.db`` and writing one row per case to ``DIR/NAME.csv``: the case inputs, a ``converged``
+column with its ``reason``, and the keys of ``quadrotor-eap design --json`` as columns. A failed case
+is recorded as failed and the sweep goes on.
+
+Every sweep builds **one Problem** (every configuration is data written into its inputs; the
+all-engine case included: the electrical chain and its cooling loops are solved at the reference size
+and scaled to zero, ``quadrotor_eap.electrical.size_scaling``).
+"""
+from __future__ import annotations
+
+import csv
+import math
+import sys
+import time
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import openmdao.api as om
+
+from ..config import Config, ConfigError
+from ..configurations import Architecture
+from ..inputs import check_input
+from ..system import QuadrotorSystem
+from . import parallel
+from .result import RESULT_KEYS
+from .runner import DesignRunner
+from .sweep import Column, SweepDriver, run_sweep, write_rows_atomic
+
+__all__ = ["Case", "sweep_designs", "SweepSession", "read_csv", "write_csv", "CASE_INPUTS", "RESULT_COLUMNS"]
+
+CASE_INPUTS = ("engine_sizing_fraction", "electrical_sizing_fraction", "battery_share",
+               "fuel_reserve_at_rated_power", "battery_reserve_at_rated_power", "power_scale",
+               "tms_weight_factor", "tms_power_factor")
+#: CSV columns read from each converged case (the design JSON keys)
+RESULT_COLUMNS = tuple(k for k in RESULT_KEYS if k not in ("converged", "reason"))
+
+
+
+@dataclass(frozen=True)
+class Case:
+    """One design of a sweep: a configuration, a power scale and extra labelled inputs."""
+    arch: Architecture
+    power_scale: float = 1.0
+    tms_weight_factor: float = 1.0
+    tms_power_factor: float = 1.0
+    label: str = ""
+    extra: tuple = ()          # ((promoted input, value), ...) set on top of the configuration
+
+
+    def inputs(self) -> dict[str, Any]:
+        d = {"engine_sizing_fraction": self.arch.engine_sizing_fraction,
+             "electrical_sizing_fraction": self.arch.electrical_sizing_fraction,
+             "battery_share": np.asarray(self.arch.battery_shares(), dtype=float),
+             "fuel_reserve_at_rated_power": self.arch.fuel_reserve_at_rated_power,
+             "battery_reserve_at_rated_power": self.arch.battery_reserve_at_rated_power,
+             "power_scale": float(self.power_scale)}
+        d["tms_weight_factor"] = float(self.tms_weight_factor)
+        d["tms_power_factor"] = float(self.tms_power_factor)
+        d.update(dict(self.extra))
+        return d
+
+    def labels(self) -> dict[str, Any]:
+        lab = {"label": self.label or self.arch.name, "configuration": self.arch.name,
+               "case_hybridization": "" if self.arch.hybridization is None else self.arch.hybridization,
+               "case_power_scale": self.power_scale, "case_tms_weight_factor": self.tms_weight_factor,
+               "case_tms_power_factor": self.tms_power_factor}
+        for k, v in self.extra:      # extra inputs: the value (the first entry of a uniform array)
+            a = np.atleast_1d(np.asarray(v, dtype=float))
+            lab[f"case_{k}"] = float(a[0]) if np.all(a == a[0]) else " ".join(repr(float(x)) for x in a)
+        return lab
+
+
+def sweep_designs(cases: list[Case], out_dir: str | Path, name: str, cfg: Config | None = None,
+                  progress: bool = True, resume: bool = False, cold: bool = True,
+                  record: bool = True, session: SweepSession | None = None) -> list[dict[str, Any]] | None:
+    """Run ``cases`` on one reused Problem and write ``DIR/NAME.csv``; returns the rows in case order.
+
+    The rows go to ``DIR/NAME.part.csv`` as they finish (flushed per case), so
+    an interrupted sweep keeps its finished cases; ``resume`` runs only the missing ones (nothing at
+    all when ``NAME.csv`` already holds these cases). After a complete run the part files are
+    removed. ``cold`` (default): every case starts from the default initial state, so a case's
+    result does not depend on its neighbours, on the case order or on the MPI rank that runs it (9 %
+    slower than warm starts); ``cold=False`` starts from the previous case's solution, with a cold
+    retry of a failed attempt. ``record``: also write the SQLite case file ``DIR/NAME.db``.
+    ``session``: reuse its set-up Problem when it fits (see :class:`SweepSession`).
+
+    Under ``mpiexec -n N`` (see :mod:`quadrotor_eap.parallel`) each rank runs the cases ``i % N ==
+    rank`` on its own serial Problem (``MPI.COMM_SELF``), with its own ``.rank<r>`` part CSV and case
+    file; rank 0 gathers the rows and writes ``NAME.csv`` (other ranks return None)."""
+    cfg = cfg or Config()
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    final = out / f"{name}.csv"
+    if resume and final.is_file():
+        rows = _complete_rows(final, cases)
+        if rows is not None:       # a finished sweep of these cases: nothing to do
+            _tidy(out, name)
+            if progress:
+                sys.stderr.write(f"{name}: all {len(rows)} cases already in {final}; nothing to run\n")
+            return rows
+    for c in cases:
+        if not isinstance(c, Case):
+            raise ConfigError(f"{name}: cases must be studies.Case objects, got {type(c).__name__}")
+        check_input("power_scale", c.power_scale)
+        for k, v in (("tms_weight_factor", c.tms_weight_factor), ("tms_power_factor", c.tms_power_factor),
+                     *c.extra):
+            check_input(k, v)
+    rank, size = parallel.rank_size()
+    mine = set(parallel.my_cases(len(cases)))
+    tag = f".rank{rank}" if size > 1 else ""
+    idx = [i for i in range(len(cases)) if i in mine]
+    rows: dict[int, dict[str, Any]] = {}
+    t_start = time.perf_counter()
+    try:
+        if idx:
+            _run_cases(idx, cases, rows, cfg, out, name, tag, rank, size, progress, resume, cold, record,
+                       session)
+    except Exception as exc:   # never leave the other ranks waiting in the gather
+        if size == 1:
+            raise
+        sys.stderr.write(f"{name}: rank {rank} stopped: {type(exc).__name__}: {exc}\n")
+    gathered, missing = parallel.gather_rows(rows, len(cases))
+    if gathered is None:       # not rank 0
+        return None
+    if missing:
+        raise RuntimeError(f"{name}: cases {missing} produced no row (a rank stopped; see its message); the "
+                           f"finished cases are in {out}/{name}*.part.csv, rerun with --resume")
+    ordered = gathered
+    write_csv(ordered, final)
+    _tidy(out, name)           # every case is in NAME.csv: the part files go
+    if progress:
+        nf = sum(1 for r in ordered if not _truthy(r["converged"]))
+        sys.stderr.write(f"{name}: {len(ordered)} cases in {time.perf_counter() - t_start:.1f} s, {nf} failed"
+                         f"{f' on {size} ranks' if size > 1 else ''} -> {out / (name + '.csv')}\n")
+    return ordered
+
+
+def _run_cases(idx, cases, rows, cfg, out, name, tag, rank, size, progress, resume, cold, record, session):
+    """Run this rank's cases on one Problem (see :func:`sweep_designs`)."""
+    sub = [cases[i] for i in idx]
+    names = {k for c in sub for k in c.inputs()}
+    runner = session.runner_for(cfg, names) if (session is not None and size == 1) else None
+    if runner is None:
+        comm = parallel.self_comm() if size > 1 else None
+        prob = om.Problem(QuadrotorSystem(config=cfg), comm=comm, reports=False)
+        prob.driver = SweepDriver(prob)      # in place at the setup (its MPI communicator)
+        for n in sorted(names):
+            prob.model.add_design_var(n)
+        prob.setup()
+        runner = DesignRunner(prob, cfg)
+        if session is not None and size == 1:
+            session.keep(cfg, runner)
+    prob = runner.problem
+    t_case = {}
+
+    def row_fn(p, k, ok, reason, sub=sub, t_case=t_case):
+        c = sub[k]
+        runner.attempts = p.driver.attempts
+        r = runner.result(c.arch, c.power_scale, ok, reason, time.perf_counter() - t_case.get(k, 0.0))
+        return r.flat()
+
+    def before(p, k, t_case=t_case):
+        t_case[k] = time.perf_counter()
+        runner.start_case()
+        if cold:
+            runner.reset()
+
+    runner.reset()                          # a reused Problem: start from its default state
+    show = progress and rank == 0
+    if show:
+        sys.stderr.write(f"{name}{tag}: {len(sub)} cases{f' (rank 0 of {size})' if size > 1 else ''}\n")
+    res = run_sweep(prob, [c.inputs() for c in sub], [c.labels() for c in sub],
+                    [Column(k, k) for k in RESULT_COLUMNS], out / f"{name}{tag}.part.csv",
+                    case_file=out / f"{name}{tag}.db" if record else None, check=runner.check,
+                    before_case=before, progress=show, resume=resume, row_fn=row_fn,
+                    reset=None if cold else (lambda p: runner.reset()),   # a cold case is not retried from the same start
+                    record_includes=["range.range", "hardware_mass", "storage.*", "c_rate.c_rate_max"],
+                    set_up=True, name=f"{name}{tag}")
+    for k, row in zip(idx, res.rows):
+        row = dict(row)
+        row["case"] = k
+        rows[k] = row
+
+
+class SweepSession:
+    """The set-up sweep Problem (its :class:`~quadrotor_eap.app.runner.DesignRunner`) shared by the
+    sweeps of one run: ``study all`` runs five sweeps and tms-points on one set-up Problem instead of
+    six. A sweep reuses it when it has the same Config object and design variables covering the
+    sweep's case inputs; every case starts from the state captured after its setup, so a case's
+    numbers are those of a fresh Problem."""
+
+    def __init__(self):
+        self.config: Config | None = None
+        self.runner: DesignRunner | None = None
+
+    def runner_for(self, cfg: Config, names: set[str]) -> DesignRunner | None:
+        """The kept runner when it fits ``cfg`` and the case inputs ``names``, else None."""
+        if self.runner is None or self.config is not cfg:
+            return None
+        if names <= set(self.runner.problem.model.get_design_vars(recurse=True, use_prom_ivc=True)):
+            return self.runner
+        return None
+
+    def keep(self, cfg: Config, runner: DesignRunner) -> None:
+        self.config, self.runner = cfg, runner
+
+
+def _truthy(v) -> bool:
+    return v is True or str(v).strip().lower() in ("true", "1")
+
+
+def write_csv(rows: list[dict[str, Any]], path: Path) -> None:
+    """Write rows (dicts; the header is every key in first-seen order), atomically: a temporary file
+    renamed over ``path``."""
+    header = list(dict.fromkeys(k for r in rows for k in r)) if rows else []
+    write_rows_atomic(path, header, rows)
+
+
+def _tidy(out: Path, name: str) -> None:
+    for pat in (f"{name}.part.csv", f"{name}.part.csv.tmp", f"{name}.rank*.part.csv", f"{name}.rank*.part.csv.tmp"):
+        for f in out.glob(pat):
+            f.unlink()
+
+
+def _complete_rows(path: Path, cases: list[Case]) -> list[dict[str, Any]] | None:
+    """The rows of ``path`` if it holds exactly these cases (same labels, in order), else None."""
+    try:
+        rows = read_csv(path)
+    except (OSError, ValueError, csv.Error):
+        return None
+    if len(rows) != len(cases):
+        return None
+    for r, c in zip(rows, cases):
+        for k, v in c.labels().items():
+            got = r.get(k)
+            if isinstance(v, str) and v == "":
+                same = isinstance(got, float) and math.isnan(got)
+            elif isinstance(v, str) or isinstance(got, str):
+                same = str(got) == str(v)
+            else:
+                same = isinstance(got, float) and got == float(v)
+            if not same:
+                return None
+    return rows
+
+
+def read_csv(path: str | Path) -> list[dict[str, Any]]:
+    """Rows of a study CSV with numbers as floats (empty -> NaN) and ``converged`` as bool."""
+    out = []
+    with Path(path).open(newline="") as fh:
+        for row in csv.DictReader(fh):
+            r: dict[str, Any] = {}
+            for k, v in row.items():
+                if k == "converged":
+                    r[k] = _truthy(v)
+                    continue
+                try:
+                    r[k] = float(v) if v != "" else float("nan")
+                except ValueError:
+                    r[k] = v
+            out.append(r)
+    return out

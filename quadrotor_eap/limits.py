@@ -1,0 +1,82 @@
+"""The Table 4 temperature limits of the coolant leaving each load, defined once.
+
+Which load exit is held to which limit at which mission node: the driver and motor exits to their
+own limits everywhere; the battery exit to the continuous limit (113 degF) at the continuous nodes
+(cruise, reserve: each flown longer than the 10-minute short-term rating, Table 4 footnote) and to the
+short-term limit (140 degF) at the short ones (taxi, hover, climb), MODEL_NOTES sec. 3; every exit
+also to the coolant limit. Used by the design checks (``quadrotor_eap.app.checks``) and the
+optimizer's margin constraints (``quadrotor_eap.app.optimization``); the time-domain mission
+(``quadrotor_eap.dynamic``) checks the same limits over time (:func:`limit_table`,
+``SHORT_TERM_MINUTES``).
+"""
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+
+import numpy as np
+
+from .config import Config
+
+__all__ = ["CONTINUOUS_NODES", "LOAD_EXITS", "SHORT_TERM_MINUTES", "continuous_flags", "exit_limits", "limit_table",
+           "violations"]
+
+#: nodes flown for longer than the 10-minute short-term battery rating (Table 4 footnote)
+CONTINUOUS_NODES = ("cruise", "reserve")
+
+#: (load, exit temperature in the TMS, LimitsConfig field of its limit; None: the battery's
+#: continuous / short-term pair by node)
+LOAD_EXITS = (("driver", "tms.motor_loop.T_driver_out", "driver"),
+              ("motor", "tms.motor_loop.T_motor_out", "motor"),
+              ("battery", "tms.battery_loop.T_battery_out", None))
+
+#: the battery's short-term limit covers stretches shorter than this (Table 4 footnote), min
+SHORT_TERM_MINUTES = 10.0
+
+#: an exit counts as above its limit beyond this (degF): round-off of a converged solve
+TOLERANCE_DEGF = 1e-6
+
+
+def continuous_flags(node_names: Sequence[str]) -> tuple[bool, ...]:
+    """Per node: True where the battery is held to its continuous limit."""
+    return tuple(n in CONTINUOUS_NODES for n in node_names)
+
+
+def exit_limits(cfg: Config, node_names: Sequence[str]) -> dict[str, np.ndarray]:
+    """Per load (``LOAD_EXITS``): its own exit limit at every node, degF."""
+    lim = cfg.limits
+    nn = len(node_names)
+    out = {}
+    for load, _var, fld in LOAD_EXITS:
+        if fld is None:
+            out[load] = np.array([lim.battery_continuous if c else lim.battery_short_term
+                                  for c in continuous_flags(node_names)])
+        else:
+            out[load] = np.full(nn, float(getattr(lim, fld)))
+    return out
+
+
+def violations(exit_temperatures: Mapping[str, np.ndarray], cfg: Config, node_names: Sequence[str]) -> list[str]:
+    """Every load exit above its limit or the coolant limit, as "what T > limit at nodes" strings
+    (empty: every limit met). ``exit_temperatures``: {load: degF at every node} of the loads present."""
+    own = exit_limits(cfg, node_names)
+    out = []
+    for load, _var, _fld in LOAD_EXITS:
+        if load not in exit_temperatures:
+            continue
+        T = np.atleast_1d(np.asarray(exit_temperatures[load], dtype=float))
+        for what, lm in ((load, own[load]), (f"{load} coolant", np.full(len(node_names), cfg.limits.coolant))):
+            bad = T > lm + TOLERANCE_DEGF
+            if np.any(bad):
+                out.append(f"{what} exit {np.max(T[bad]):.1f} degF > {np.max(lm[bad]):g} degF at "
+                           + ", ".join(n for n, b in zip(node_names, bad) if b))
+    return out
+
+
+def limit_table(cfg: Config) -> tuple[tuple[str, str, str, float], ...]:
+    """Every load-exit limit of Table 4 as ``(key, loop, load, limit degF)``: the driver and motor
+    exits of the motor loop, the battery exit's continuous and short-term limits (the coolant limit
+    applies to every exit besides)."""
+    lim = cfg.limits
+    return (("driver", "motor", "driver", lim.driver), ("motor", "motor", "motor", lim.motor),
+            ("battery_continuous", "battery", "battery", lim.battery_continuous),
+            ("battery_short_term", "battery", "battery", lim.battery_short_term))
