@@ -2,7 +2,6 @@
 import csv
 
 import numpy as np
-import openmdao
 import openmdao.api as om
 import pytest
 
@@ -89,17 +88,13 @@ def _upstream_cases(driver_factory, tmp_path, name):
 
 def test_upstream_doedriver_records_a_failed_case_as_successful(tmp_path, capsys):
     """Pins the upstream behaviour SweepDriver works around (its ``_get_recorder_metadata``
-    override): OpenMDAO 3.45's DOEDriver records a case whose solve raised AnalysisError as
-    successful (3.35's, the lower bound, still recorded it as failed); the case holds the previous
-    case's outputs in both. The two ends of the supported range are pinned (CI runs both); when
-    the 3.45 assertion fails, upstream records failures truthfully again (see also the next test)."""
+    override): OpenMDAO's DOEDriver (3.37 and 3.45, the ends of the supported range, both run by CI)
+    records a case whose solve raised AnalysisError as successful, with the previous case's outputs.
+    When this test fails, upstream records failures truthfully and the override may go (see also
+    the next test)."""
     cases = _upstream_cases(lambda: om.DOEDriver(om.ListGenerator([[("x", 4.0)], [("x", -1.0)], [("x", 9.0)]])),
                             tmp_path, "doe")
-    success = [bool(c.success) for c in cases]
-    if openmdao.__version__.startswith("3.45."):
-        assert success == [True, True, True]           # the failed case says success
-    elif openmdao.__version__.startswith("3.35."):
-        assert success == [True, False, True]
+    assert [bool(c.success) for c in cases] == [True, True, True]           # the failed case says success
     assert float(cases[1].get_val("y")[0]) == pytest.approx(2.0, abs=1e-12)  # case 0's outputs
     # SweepDriver on the same cases: the failure is recorded as one, with a one-line reason
     res = run_sweep(_problem(), [{"x": 4.0}, {"x": -1.0}, {"x": 9.0}], [{}, {}, {}], [Column("y", "y")],
@@ -109,12 +104,11 @@ def test_upstream_doedriver_records_a_failed_case_as_successful(tmp_path, capsys
     assert "x = -1 < 0" in got[1]["msg"] and "\n" not in got[1]["msg"]
 
 
-@pytest.mark.skipif(not hasattr(om, "AnalysisDriver"), reason="om.AnalysisDriver is new in OpenMDAO 3.36")
 def test_upstream_analysisdriver_flags_failures_but_keeps_stale_outputs(tmp_path):
-    """Why the sweeps do not use om.AnalysisDriver (3.36+): it does record a failed case's success
-    flag truthfully, but its message is a whole traceback and the case holds the previous case's
-    outputs; it has no post-solve check (a NaN or residual above tolerance counts as success) and no
-    cold retry, and it does not exist in 3.35, the lower bound of the supported range."""
+    """Why the sweeps do not use om.AnalysisDriver: it does record a failed case's success flag
+    truthfully (3.37 and 3.45), but its message is a whole traceback and the case holds the previous
+    case's outputs, and it has no post-solve check (a NaN or a residual above tolerance counts as
+    success) and no cold retry of a failed case."""
     cases = _upstream_cases(lambda: om.AnalysisDriver(samples=[{"x": {"val": v}} for v in (4.0, -1.0, 9.0)]),
                             tmp_path, "ad")
     assert [bool(c.success) for c in cases] == [True, False, True]

@@ -3,11 +3,11 @@
 ``SweepDriver`` is an :class:`openmdao.api.DOEDriver` fed by a ``ListGenerator``. It differs from the
 stock driver in three ways that matter to users of a Newton-solved model:
 
-1. **Failures are recorded as failures.** In OpenMDAO 3.45 ``DOEDriver`` stores ``success``/``msg``
+1. **Failures are recorded as failures.** In OpenMDAO 3.37-3.45 ``DOEDriver`` stores ``success``/``msg``
    for itself but the recorder is handed fresh metadata, so a case whose solve raised is recorded as
-   successful (3.35 still recorded it as failed), with whatever outputs the previous case left. (``om.AnalysisDriver``, new in 3.36, does
-   record the failure, but with a full traceback as its message, the previous case's outputs, and no
-   post-solve check or cold retry; it is not in 3.35.) Here the
+   successful, with whatever outputs the previous case left. (``om.AnalysisDriver`` does record the
+   failure, but with a full traceback as its message, the previous case's outputs, and no post-solve
+   check or cold retry.) Here the
    recorder metadata carries the real ``success`` flag and a one-line reason, and the CSV row of a
    failed case has no outputs (never the previous case's numbers).
 2. **A post-solve check** (``check(prob) -> (ok, reason)``) runs after every solve: a model that
