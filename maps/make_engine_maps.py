@@ -363,7 +363,7 @@ def compressor_map():
             # refine the peak (golden section on PR)
             from scipy.optimize import minimize_scalar
             lo_, hi_ = ms[max(i - 1, 0)], ms[min(i + 1, len(ms) - 1)]
-            m_s = minimize_scalar(lambda x: -comp.run(x, N)["PR"], bounds=(lo_, hi_), method="bounded",
+            m_s = minimize_scalar(lambda x, N=N: -comp.run(x, N)["PR"], bounds=(lo_, hi_), method="bounded",
                                   options=dict(xatol=1e-12)).x
         lines[N] = (m_s, m_c)
     # R-lines by arc length along each speed line (normalised flow m/m_choke and pressure rise
@@ -402,7 +402,7 @@ class AxialTurbine:
     def __init__(self, d):
         self.d = d
         gam, cp = GAS
-        n, psi, phi = d["stages"], d["psi"], d["phi"]
+        n, psi = d["stages"], d["psi"]
         self.gam, self.cp, self.k = gam, cp, gam / (gam - 1)
         eff = TURB_EFF_GUESS
         for _ in range(100):
@@ -435,7 +435,7 @@ class AxialTurbine:
     def _row(self, j, m, T0in, P0in, Cu_in, Cx_in, p_exit, N, size=False):
         """Row j: inlet absolute total (T0in, P0in) and velocities; exit static pressure p_exit.
         Returns (residual of continuity, exit state dict)."""
-        gam, cp, k = self.gam, self.cp, self.k
+        cp, k = self.cp, self.k
         kind, ain, aex = self.rows[j]
         U = self.U * N if kind == "R" else 0.0
         # inlet in the row frame
@@ -474,11 +474,11 @@ class AxialTurbine:
 
     def run_design(self):
         d = self.d
-        gam, cp, k = self.gam, self.cp, self.k
+        cp, k = self.cp, self.k
         self.areas = [None] * len(self.rows)
         T0, P0, Cu, Cx = d["T0"], d["P0"], 0.0, self.Cx_des
         # design: exit static pressure of each row from the design triangles
-        for j, (kind, ain, aex) in enumerate(self.rows):
+        for j, (kind, _ain, aex) in enumerate(self.rows):
             U = self.U if kind == "R" else 0.0
             Vu = Cu - U
             T_in = T0 - (Cx ** 2 + Cu ** 2) / (2 * cp)
@@ -543,13 +543,13 @@ class AxialTurbine:
     def design_guess(self):
         """Unknowns (log m, log pressure drops) of the design point."""
         d = self.d
-        gam, cp, k = self.gam, self.cp, self.k
+        cp, k = self.cp, self.k
         st_T = d["T0"] - self.Cx_des ** 2 / (2 * cp)
         st_p = d["P0"] * (st_T / d["T0"]) ** k
         self._rho_in_des = st_p / (R_GAS * st_T)
         T0, P0, Cu, Cx = d["T0"], d["P0"], 0.0, self.Cx_des
         ps = []
-        for j, (kind, ain, aex) in enumerate(self.rows):
+        for j, (kind, _ain, aex) in enumerate(self.rows):
             U = self.U if kind == "R" else 0.0
             T_in = T0 - (Cx ** 2 + Cu ** 2) / (2 * cp)
             T0f = T_in + (Cx ** 2 + (Cu - U) ** 2) / (2 * cp)

@@ -5,6 +5,6 @@ engines, the headline configurations with each architecture, and the cold-start 
 """
 import sys
 
-from quadrotor_eap.studies import run_study
+from quadrotor_eap.app.studies import run_study
 
 run_study("engine-part-power", sys.argv[1] if len(sys.argv) > 1 else "study_out")

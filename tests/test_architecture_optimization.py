@@ -5,7 +5,7 @@ import openmdao.api as om
 import pytest
 from openmdao.utils.assert_utils import assert_check_partials
 
-from quadrotor_eap.architecture_optimization import (ARCH_VARS, ArchitectureModel, NodeShares, RatingMargins,
+from quadrotor_eap.app.optimization.architecture import (ARCH_VARS, ArchitectureModel, NodeShares, RatingMargins,
                                                      SHARE_GROUPS, TemperatureCross, build_architecture_problem,
                                                      set_architecture_design)
 from quadrotor_eap.configurations import by_name
@@ -115,7 +115,7 @@ def test_totals_complex_step_full_accounting():
 
 
 def test_cli_optimize_problems():
-    from quadrotor_eap.cli import build_parser
+    from quadrotor_eap.app.cli import build_parser
     for prob in ("max-range", "min-fuel", "front", "min-tms-weight"):
         a = build_parser().parse_args(["optimize", "--problem", prob])
         assert a.problem == prob and not a.legacy

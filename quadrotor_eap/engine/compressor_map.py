@@ -8,7 +8,7 @@ from . import _thermo as th
 from ._map_table import MapTables, load_map
 
 
-def _lin(*terms):
+def linear_combination(*terms):
     """Sum of (coefficient, partial-dict) pairs into one partial dict."""
     out = {}
     for c, d in terms:
@@ -139,32 +139,32 @@ class CompressorMap(th.CachedState, om.ExplicitComponent):
         r, Nc, x, R, tab, stall, choke, eff, Wc = self._cached_state(i)
         T, Td = i["Tt_in"], i["Tt_in_des"]
         dr = {"Tt_in": -r / (2.0 * T), "Tt_in_des": r / (2.0 * Td)}
-        dNc = _lin((i["N_rel"], dr), (1.0, {"N_rel": r}))
-        dx = _lin((self._nc0, dNc))
+        dNc = linear_combination((i["N_rel"], dr), (1.0, {"N_rel": r}))
+        dx = linear_combination((self._nc0, dNc))
 
         def dtab(v):   # partial dict of a looked-up value (value, d/dx, d/dR)
-            return _lin((v[1], dx), (1.0, {"Rline": v[2]}))
+            return linear_combination((v[1], dx), (1.0, {"Rline": v[2]}))
 
         def dtab_x(v):   # at a fixed R-line
-            return _lin((v[1], dx))
+            return linear_combination((v[1], dx))
 
         den = self._des["PRmap"] - 1.0
         k = (i["PR_des"] - 1.0) / den
         PR = 1.0 + k * (tab["PRmap"][0] - 1.0)
         PRs = 1.0 + k * (stall["PRmap"][0] - 1.0)
-        dPR = _lin((k, dtab(tab["PRmap"])), (1.0, {"PR_des": (tab["PRmap"][0] - 1.0) / den}))
-        dPRs = _lin((k, dtab_x(stall["PRmap"])), (1.0, {"PR_des": (stall["PRmap"][0] - 1.0) / den}))
-        dWc = _lin((1.0 / self._des["WcMap"], dtab(tab["WcMap"])))
+        dPR = linear_combination((k, dtab(tab["PRmap"])), (1.0, {"PR_des": (tab["PRmap"][0] - 1.0) / den}))
+        dPRs = linear_combination((k, dtab_x(stall["PRmap"])), (1.0, {"PR_des": (stall["PRmap"][0] - 1.0) / den}))
+        dWc = linear_combination((1.0 / self._des["WcMap"], dtab(tab["WcMap"])))
         pr = i["Pt_in"] / i["Pt_in_des"]
         W = Wc * pr * r
-        dW = _lin((pr * r, dWc), (Wc * pr, dr), (1.0, {"Pt_in": Wc * r / i["Pt_in_des"],
+        dW = linear_combination((pr * r, dWc), (Wc * pr, dr), (1.0, {"Pt_in": Wc * r / i["Pt_in_des"],
                                                           "Pt_in_des": -W / i["Pt_in_des"]}))
-        de = _lin((i["eff_des"] / self._des["effMap"], dtab(tab["effMap"])), (1.0, {"eff_des": eff / i["eff_des"]}))
+        de = linear_combination((i["eff_des"] / self._des["effMap"], dtab(tab["effMap"])), (1.0, {"eff_des": eff / i["eff_des"]}))
         wm, ws = tab["WcMap"][0], stall["WcMap"][0]
         S = (wm / ws) * (PRs / PR)
-        dS = _lin((S / wm, dtab(tab["WcMap"])), (-S / ws, dtab_x(stall["WcMap"])), (S / PRs, dPRs), (-S / PR, dPR))
+        dS = linear_combination((S / wm, dtab(tab["WcMap"])), (-S / ws, dtab_x(stall["WcMap"])), (S / PRs, dPRs), (-S / PR, dPR))
         C = choke[0] / wm
-        dC = _lin((1.0 / wm, dtab_x(choke)), (-C / wm, dtab(tab["WcMap"])))
+        dC = linear_combination((1.0 / wm, dtab_x(choke)), (-C / wm, dtab(tab["WcMap"])))
         for name, d in (("Nc_rel", dNc), ("PR", dPR), ("Wc_rel", dWc), ("W_rel", dW), ("eff", de),
                         ("SMN", dS), ("choke_margin", dC)):
             for kk, v in d.items():

@@ -5,6 +5,7 @@ import numpy as np
 import openmdao.api as om
 
 from ..config import Config
+from ..guess import inputs_unchanged
 from . import _setup
 from .combustor import Combustor
 from .compressor import Compressor
@@ -15,12 +16,11 @@ from .shaft import Shaft
 from .size_effect import SizeEffect
 from .spool_balance import SpoolBalance
 from .interstage import InterstagePressure
+from .turbine import Turbine
 
 #: free-turbine engine: first guess of the gas-generator turbine's share of the log expansion (~0.6 at
 #: the paper's design point; the Newton is bounded to (0.02, 0.98), where both turbines expand)
 GG_EXPANSION_GUESS = 0.6
-from .turbine import Turbine
-from .._guess import inputs_unchanged
 
 
 class EngineDesign(om.Group):
@@ -80,7 +80,6 @@ class EngineDesign(om.Group):
 
     def setup(self):
         cfg = self.options["config"] or Config()
-        _setup.check_config(cfg, "EngineDesign")
         e = cfg.engine
         free = e.architecture == "free-turbine"
         self.add_subsystem("inlet", Inlet(), promotes_inputs=["T_amb", "P_amb", "V", "ram_recovery"])

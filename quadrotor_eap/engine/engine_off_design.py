@@ -19,7 +19,7 @@ from .shaft import Shaft
 from .spool_balance import SpoolBalance
 from .turbine import Turbine
 from .turbine_map import TurbineMap
-from .._guess import inputs_unchanged
+from ..guess import inputs_unchanged
 from ..properties import gas
 from . import _thermo as th
 
@@ -140,7 +140,6 @@ class EngineOffDesign(om.Group):
     def setup(self):
         nn = self.options["num_nodes"]
         cfg = self.options["config"] or Config()
-        _setup.check_config(cfg, "EngineOffDesign")
         e = cfg.engine
         free = e.architecture == "free-turbine"
         self._free = free
@@ -308,7 +307,7 @@ class EngineOffDesign(om.Group):
         T2d = np.real(inputs["cmap.Tt_in_des"])
         if np.any(T <= 0.0) or np.any(T2d <= 0.0):
             return   # Inlet raises the clear error
-        k = self._get_subsystem("load").options["floor_sharpness"]
+        k = self.load.options["floor_sharpness"]
         P = np.real(inputs["load.shaft_power"])
         Pd = np.real(inputs["load.shaft_power_des"])
         fl = np.real(inputs["load.power_floor"])

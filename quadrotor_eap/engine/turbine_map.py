@@ -6,7 +6,7 @@ import openmdao.api as om
 
 from . import _thermo as th
 from ._map_table import MapTables, load_map
-from .compressor_map import _lin
+from .compressor_map import linear_combination
 
 
 class TurbineMap(th.CachedState, om.ExplicitComponent):
@@ -121,19 +121,19 @@ class TurbineMap(th.CachedState, om.ExplicitComponent):
         Pout, PR, PRd, r, x, kp, y, wp, ef, eff, q = self._cached_state(i)
         T, Td = i["Tt_in"], i["Tt_in_des"]
         dr = {"Tt_in": -r / (2.0 * T), "Tt_in_des": r / (2.0 * Td)}
-        dNp = _lin((i["N_rel"], dr), (1.0, {"N_rel": r}))
-        dx = _lin((self._np0, dNp))
+        dNp = linear_combination((i["N_rel"], dr), (1.0, {"N_rel": r}))
+        dx = linear_combination((self._np0, dNp))
         dPR = {"Pt_in": 1.0 / Pout, "P_back": -PR / i["P_back"],
                "exhaust_pressure_ratio": -PR / i["exhaust_pressure_ratio"]}
         dPRd = {"Pt_in_des": 1.0 / i["Pt_out_des"], "Pt_out_des": -PRd / i["Pt_out_des"]}
-        dy = _lin((kp, dPR), (-(PR - 1.0) * kp / (PRd - 1.0), dPRd))
-        dwp = _lin((wp[1], dx), (wp[2], dy))
-        def_ = _lin((ef[1], dx), (ef[2], dy))
-        de = _lin((i["eff_des"] / self._des["effMap"], def_), (1.0, {"eff_des": eff / i["eff_des"]}))
+        dy = linear_combination((kp, dPR), (-(PR - 1.0) * kp / (PRd - 1.0), dPRd))
+        dwp = linear_combination((wp[1], dx), (wp[2], dy))
+        def_ = linear_combination((ef[1], dx), (ef[2], dy))
+        de = linear_combination((i["eff_des"] / self._des["effMap"], def_), (1.0, {"eff_des": eff / i["eff_des"]}))
         F = i["W_rel"] * q * self._des["WpMap"] / wp[0]
-        dq = _lin((-q / r, dr), (1.0, {"far": q / (1.0 + i["far"]), "far_des": -q / (1.0 + i["far_des"]),
+        dq = linear_combination((-q / r, dr), (1.0, {"far": q / (1.0 + i["far"]), "far_des": -q / (1.0 + i["far_des"]),
                                        "Pt_in_des": q / i["Pt_in_des"], "Pt_in": -q / i["Pt_in"]}))
-        dF = _lin((F / q, dq), (-F / wp[0], dwp), (1.0, {"W_rel": q * self._des["WpMap"] / wp[0]}))
+        dF = linear_combination((F / q, dq), (-F / wp[0], dwp), (1.0, {"W_rel": q * self._des["WpMap"] / wp[0]}))
         for name, d in (("Np_rel", dNp), ("PR", dPR), ("eff", de), ("flow_error", dF)):
             for kk, v in d.items():
                 J[name, kk] = v

@@ -235,7 +235,7 @@ def test_envelope_coarse_cold_start(arch):
     solved and flagged, not failed."""
     import itertools
     import warnings
-    from quadrotor_eap.engine_part_power import _solve_nodes
+    from quadrotor_eap.app.engine_part_power import _solve_nodes
     pts = list(itertools.product((0.15, 1.0), (0.0, 10000.0), (-40.0, 60.0))) + [(0.5, 5000.0, 20.0)]
     fr, alt, dT = (np.array(v) for v in zip(*pts))
     with warnings.catch_warnings():
@@ -298,8 +298,8 @@ def test_architecture_choice_validated():
 def test_engine_part_power_study_registered_and_table(tmp_path):
     """The study is registered; its figure and markdown table are written from rows (no solve here:
     the solves are covered above and by the study itself)."""
-    from quadrotor_eap.engine_part_power import ARCHITECTURES, _md_table, plot_part_power
-    from quadrotor_eap.studies import STUDIES
+    from quadrotor_eap.app.engine_part_power import ARCHITECTURES, _md_table, plot_part_power
+    from quadrotor_eap.app.studies import STUDIES
     assert "engine-part-power" in STUDIES
     rows = [{"architecture": a, "condition": c, "power_fraction": f, "psfc": 0.6 / f ** 0.3, "converged": True}
             for a in ARCHITECTURES for c in ("hover", "climb", "cruise") for f in (0.2, 0.6, 1.0)]

@@ -24,9 +24,9 @@ from pathlib import Path
 import numpy as np
 import openmdao.api as om
 
-from .atmosphere import isa
-from .config import Config
-from .engine import EngineDesign, EngineOffDesign, connect_design
+from ..atmosphere import isa
+from ..config import Config
+from ..engine import EngineDesign, EngineOffDesign, connect_design
 
 __all__ = ["ARCHITECTURES", "POWER_FRACTIONS", "engine_pair", "conditions", "part_power_curves",
            "envelope", "headline_architectures", "study_engine_part_power"]
@@ -90,7 +90,7 @@ def _max_residual(p: om.Problem) -> np.ndarray:
 def _cold(p: om.Problem) -> None:
     """Back to the cold state: the off-design unknowns at their zero initial values (guess_nonlinear
     then computes the starting point from the inputs, as on a first solve)."""
-    from ._guess import forget
+    from ..guess import forget
     for n, _ in p.model.off.list_outputs(out_stream=None, prom_name=False):
         if n.startswith("balance."):
             p.set_val("off." + n, 0.0)
@@ -165,8 +165,8 @@ HEADLINE = ("all-engine", "peaker-electric", "peaker-engine", "backup-electric",
 
 def headline_architectures(out: Path, cfg: Config | None = None, progress: bool = False) -> list[dict]:
     """The headline configurations and the hybridization sweep with each engine architecture."""
-    from .configurations import by_name, hybrid
-    from .studies import HYBRIDIZATION_GRID, Case, sweep_designs
+    from ..configurations import by_name, hybrid
+    from .designs import HYBRIDIZATION_GRID, Case, sweep_designs
     rows = []
     for arch in ARCHITECTURES:
         c = _cfg(cfg, arch)
@@ -265,7 +265,7 @@ def study_engine_part_power(out, cfg: Config | None = None, progress: bool = Tru
 
 def write_architectures(out, cfg: Config | None = None, progress: bool = False) -> Path:
     """Only the ``engine_architectures.csv`` table (for ``study readme`` and the README block
-    ``engine``, :func:`quadrotor_eap.report.block_engine`); returns its path."""
+    ``engine``, :func:`quadrotor_eap.app.report.block_engine`); returns its path."""
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     rows = headline_architectures(out, cfg, progress)

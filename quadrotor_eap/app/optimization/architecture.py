@@ -4,7 +4,7 @@ The paper's six configurations are points of a continuous space: how large the e
 sizing fraction), how large the electrical chain is (electrical sizing fraction), and who supplies
 the power at each mission node (the battery share at taxi, hover, climb, cruise and the reserve).
 SLSQP (ScipyOptimizeDriver, exact totals through every Newton Jacobian) moves those seven
-numbers and the six TMS design choices of :mod:`quadrotor_eap.optimize` (exhaust air temperature
+numbers and the six TMS design choices of :mod:`quadrotor_eap.app.optimization.problems` (exhaust air temperature
 rise, fan pressure ratio, design pump-inlet temperature of each loop type) with the full TMS cost
 accounting (``tms.cost_accounting = "full"``: fan, duct and coolant masses, the cooling-air
 momentum drag as rotor power, pumps and fans on demand).
@@ -25,7 +25,7 @@ Design variables and their bounds (each bound has a physical meaning)
         for the whole design (climb) power, the largest demand (a larger one only carries weight)
     ``share_taxi``, ``share_hover``, ``share_climb``, ``share_cruise``, ``share_reserve`` in [0, 1]: the
         battery supplies none / all of the shaft power at that node type
-    TMS choices: :data:`quadrotor_eap.optimize.TMS_DESIGN_VARS` (their bounds are stated there; the
+    TMS choices: :data:`quadrotor_eap.app.optimization.problems.TMS_DESIGN_VARS` (their bounds are stated there; the
         report says which are active)
     ``storage.cruise_time`` (min-fuel only, closure inequality) >= 0
 
@@ -64,14 +64,14 @@ from typing import Any
 import numpy as np
 import openmdao.api as om
 
-from .config import Config
-from .configurations import by_name, hybrid
-from .electrical.size_scaling import ExtensiveScale
-from .mission.profile import build_profile
-from .optimize import (CONTINUOUS_NODES, LOOPS, MARGINS, TMS_DESIGN_VARS, ColdRestartRunOnce,
-                       DrivenQuadrotorSystem, MissionTemperatureMargins, TMSWeightCost, baseline_design)
-
-os.environ.setdefault("OPENMDAO_REPORTS", "0")
+from ...config import Config
+from ...configurations import by_name, hybrid
+from ...electrical.size_scaling import ExtensiveScale
+from ...limits import CONTINUOUS_NODES
+from ...mission.profile import build_profile
+from .components import (LOOPS, ColdRestartRunOnce, DrivenQuadrotorSystem, MissionTemperatureMargins,
+                         TMSWeightCost, baseline_design)
+from .problems import MARGINS, TMS_DESIGN_VARS
 
 __all__ = ["NodeShares", "RatingMargins", "TemperatureCross", "ArchitectureModel", "build_architecture_problem",
            "solve", "multistart", "front", "run_architecture", "paper_points", "dynamic_check", "marginal_costs",
@@ -658,8 +658,8 @@ def run_architecture(problem: str = "max-range", cfg: Config | None = None, json
         raise ValueError(f"architecture problem must be one of {ARCH_PROBLEMS}, got {problem!r}")
     res["runtime_s"] = time.perf_counter() - t0
     if json_path is not None:
-        from .model import _jsonable
-        Path(json_path).write_text(json.dumps(_jsonable(res), indent=1) + "\n")
+        from ..result import jsonable
+        Path(json_path).write_text(json.dumps(jsonable(res), indent=1) + "\n")
     if verbose:
         print(summary(res))
     return res
@@ -698,7 +698,7 @@ def front(cfg: Config | None = None, ranges=None, maxiter: int = 80, verbose: bo
 def dynamic_check(p: om.Problem, cfg: Config | None = None) -> dict:
     """Fly the optimum (left in ``p``) through the dynamic thermal mission (hot day) with its own TMS
     design and report every limit check in time."""
-    from .dynamic.mission import DynamicMission, LoopSizing, SizedDesign, LOOP_LOADS
+    from ...dynamic.mission import DynamicMission, LoopSizing, SizedDesign, LOOP_LOADS
     cfg = full_config(cfg)
     size = float(_val(p, "electric_share.size_fraction")[0])
     if size <= 1e-9:

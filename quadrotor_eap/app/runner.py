@@ -1,0 +1,372 @@
+"""Running designs: a :class:`DesignRunner` owns one set-up Problem of the integrated system and its
+run state (the default initial state, the warm/cold retry, the Newton iteration count, the residual
+norm of the last solve); :class:`QuadrotorModel` is the Python API on top of it.
+
+>>> from quadrotor_eap.model import QuadrotorModel
+>>> m = QuadrotorModel()                      # paper baseline configuration
+>>> r = m.run("all-electric")                 # or an Architecture, "h=0.3", "peaker-engine", ...
+>>> r.range_nmi, r.weight_tms_lbm, r.converged
+
+A :class:`QuadrotorModel` keeps one set-up :class:`openmdao.api.Problem` and reuses it for every
+configuration and power scale: a configuration is data written into the inputs (the all-engine case
+too: the electrical chain and its loops are solved at the reference size and scaled to zero).
+"""
+from __future__ import annotations
+
+import dataclasses
+import time
+from typing import Any
+
+import numpy as np
+import openmdao.api as om
+from openmdao.recorders.case_recorder import CaseRecorder
+
+from ..config import Config, ConfigError
+from ..configurations import Architecture, by_name
+from ..guess import forget
+from ..inputs import check_input, check_number
+from ..system import QuadrotorSystem, set_architecture
+from .checks import classify, output_names, solution_check, solution_flags
+from .result import DesignResult
+
+__all__ = ["QuadrotorModel", "DesignRunner", "NewtonCounter", "resolve_architecture", "TMS_NODE_VARS",
+           "TMS_DESIGN_VARS", "SOLVE_ERRORS", "brief"]
+
+#: exceptions of a failed solve: a case that raises one is a failed case with its reason, never a
+#: crash of a sweep (a singular Jacobian is a RuntimeError, a property out of range a ValueError)
+SOLVE_ERRORS = (om.AnalysisError, RuntimeError, ValueError, ArithmeticError, np.linalg.LinAlgError)
+
+
+def resolve_architecture(arch: Architecture | str | float, cfg: Config | None = None) -> Architecture:
+    """An Architecture from itself, a name (``by_name``) or a hybridization number."""
+    if isinstance(arch, Architecture):
+        return arch
+    if isinstance(arch, (int, float, np.floating, np.integer)) and not isinstance(arch, bool):
+        arch = f"h={float(arch)!r}"
+    if isinstance(arch, str):
+        try:
+            return by_name(arch, cfg)
+        except ValueError as exc:
+            raise ConfigError(f"configuration: {exc}") from None
+    raise ConfigError(f"configuration: expected a name, a hybridization or an Architecture, got {arch!r}")
+
+
+
+# (label, variable, units, extensive) read at every node when the TMS exists; the loops are solved at
+# the reference electrical size, so extensive quantities (flows, power, mass) are scaled by the
+# electrical size fraction (quadrotor_eap.electrical.size_scaling); temperatures are not
+TMS_NODE_VARS = (
+    ("motor_coolant_T_pump_in_degF", "tms.motor_loop.T_pump_in", "degF", False),
+    ("driver_out_degF", "tms.motor_loop.T_driver_out", "degF", False),
+    ("motor_out_degF", "tms.motor_loop.T_motor_out", "degF", False),
+    ("motor_loop_air_flow_lbm_s", "tms.motor_loop.W_air", "lbm/s", True),
+    ("battery_coolant_T_pump_in_degF", "tms.battery_loop.T_pump_in", "degF", False),
+    ("battery_out_degF", "tms.battery_loop.T_battery_out", "degF", False),
+    ("battery_loop_air_flow_lbm_s", "tms.battery_loop.W_air", "lbm/s", True),
+    ("tms_power_kW", "tms.power_draw", "kW", True),
+)
+TMS_DESIGN_VARS = (
+    ("motor_loop_coolant_flow_lbm_s", "tms.motor_design.W_coolant", "lbm/s", True),
+    ("motor_loop_air_flow_design_lbm_s", "tms.motor_design.W_air", "lbm/s", True),
+    ("motor_loop_hx_volume_ft3", "tms.motor_design.V_hx", "ft**3", True),
+    ("motor_loop_pump_mass_lbm", "motor_pump.mass", "lbm", False),
+    ("battery_loop_coolant_flow_lbm_s", "tms.battery_design.W_coolant", "lbm/s", True),
+    ("battery_loop_air_flow_design_lbm_s", "tms.battery_design.W_air", "lbm/s", True),
+    ("battery_loop_hx_volume_ft3", "tms.battery_design.V_hx", "ft**3", True),
+    ("battery_loop_pump_mass_lbm", "battery_pump.mass", "lbm", False),
+)
+
+
+class NewtonCounter(CaseRecorder):
+    """Counts the iterations of every :class:`openmdao.api.NewtonSolver` of a Problem.
+
+    A case recorder (the public recording interface) attached to each Newton solver that records
+    nothing: OpenMDAO hands it one solver iteration per Newton step. Attach it before the Problem's
+    ``final_setup`` (recorders are started there); ``count`` is the total since the last ``reset``."""
+
+    def __init__(self):
+        super().__init__(record_viewer_data=False)
+        self.count = 0
+
+    @classmethod
+    def attach(cls, p: om.Problem) -> NewtonCounter:
+        """A counter attached to every NewtonSolver of the set-up (not yet final-set-up) ``p``."""
+        c = cls()
+        for sys_ in p.model.system_iter(include_self=True, recurse=True):
+            s = sys_.nonlinear_solver
+            if isinstance(s, om.NewtonSolver):
+                for opt in ("record_abs_error", "record_rel_error", "record_inputs", "record_outputs",
+                            "record_solver_residuals"):
+                    s.recording_options[opt] = False
+                try:
+                    s.add_recorder(c)
+                except RuntimeError:
+                    # OpenMDAO refuses any solver recorder once mpi4py is active, even on the serial
+                    # (COMM_SELF) Problem each rank of a sweep runs: register it directly there (the
+                    # one private access of the counter; tests/test_mpi.py compares the counts with
+                    # a serial run)
+                    if p.comm.size > 1:
+                        raise
+                    s._rec_mgr.append(c)
+        return c
+
+    def reset(self) -> None:
+        self.count = 0
+
+    # the recorder interface: nothing is stored. A Newton solver records its iterations under its
+    # class name and its sub-solves (guess, hybrid sub-solve) as "Newton_subsolve": only the former
+    # are Newton steps. The base class routes the call and sets the iteration coordinate
+    # ("...|<name>|<count>") before record_iteration_solver.
+    def record_iteration_solver(self, recording_requester, data, metadata):
+        if self._iteration_coordinate.rsplit("|", 2)[-2] == type(recording_requester).__name__:
+            self.count += 1
+
+    def record_iteration_driver(self, recording_requester, data, metadata):
+        pass
+
+    def record_iteration_system(self, recording_requester, data, metadata):
+        pass
+
+    def record_iteration_problem(self, recording_requester, data, metadata):
+        pass
+
+    def record_derivatives_driver(self, recording_requester, data, metadata):
+        pass
+
+    def record_metadata_system(self, system, run_number=None):
+        pass
+
+    def record_metadata_solver(self, solver, run_number=None):
+        pass
+
+    def record_viewer_data(self, model_viewer_data):
+        pass
+
+
+class DesignRunner:
+    """One set-up Problem of :class:`~quadrotor_eap.system.QuadrotorSystem` and its run state.
+
+    Build it after ``problem.setup()``; it attaches the Newton counter and calls ``final_setup``
+    (again, for a Problem a sweep will drive: its ``final_setup`` keeps the counter). Its state:
+    ``cold_state`` (every output's default initial value, captured at construction), ``last_ok``
+    (the last solve converged: the next may start warm), ``attempts`` (of the last case),
+    ``residual_norm`` (after the last check), ``newton`` (iterations of the current case)."""
+
+    def __init__(self, problem: om.Problem, config: Config):
+        self.problem = problem
+        self.config = config
+        self.newton = NewtonCounter.attach(problem)
+        problem.final_setup()
+        self.cold_state = self._output_vector().asarray().copy()
+        self.last_ok = False
+        self.attempts = 1
+        self.residual_norm = float("nan")
+
+    def reset(self) -> None:
+        """Restore the default initial state of every output (a cold start; independent variables
+        too, so callers set their inputs after this)."""
+        self._output_vector().set_val(self.cold_state)
+        forget(self.problem)
+
+    def _output_vector(self):
+        return self.problem.model.get_nonlinear_vectors()[1]
+
+    def start_case(self) -> None:
+        """Zero the per-case counters (a failed case must not report the previous case's numbers)."""
+        self.newton.reset()
+        self.residual_norm = float("nan")
+        self.attempts = 1
+
+    def check(self, p: om.Problem | None = None) -> tuple[bool, str]:
+        """:func:`~quadrotor_eap.app.checks.solution_check` of the solved Problem, keeping its
+        residual norm (the form a sweep's ``check`` takes)."""
+        c = solution_check(self.problem)
+        self.residual_norm = c.residual_norm
+        return c.ok, c.reason
+
+    def solve(self) -> tuple[bool, str]:
+        """``run_model`` and :meth:`check`; a failed solve gives ``(False, its one-line reason)``."""
+        self.residual_norm = float("nan")   # never the previous solve's
+        try:
+            self.problem.run_model()
+            return self.check()
+        except SOLVE_ERRORS as exc:
+            return False, brief(exc)
+
+    def result(self, arch: Architecture, scale: float, ok: bool, reason: str, dt: float) -> DesignResult:
+        """The :class:`DesignResult` of the case just solved (NaN numbers when it failed)."""
+        p = self.problem
+        g = _getter(p)
+        size = float(g("electric_share.size_fraction")[0])
+        has_tms = "tms.mass" in output_names(p) and size > 0.0   # no electrical system, no cooling loops
+        nodes = {}
+        names = p.model.profile.node_names
+        per_node = [("demand_hp", "split.demand", "hp"), ("engine_power_hp", "split.engine_power", "hp"),
+                    ("electric_power_hp", "split.electric_power", "hp"),
+                    ("fuel_flow_lbm_h", "engine.fuel_flow", "lbm/h"), ("psfc", "engine.psfc", "lbm/h/hp"),
+                    ("battery_power_kW", "battery_actual.battery_power_total", "kW"),
+                    ("c_rate_1_h", "c_rate.c_rate", "1/h"),
+                    ("driver_heat_kW", "electrical_actual.driver_heat", "kW"),
+                    ("motor_heat_kW", "electrical_actual.motor_heat", "kW"),
+                    ("battery_heat_kW", "battery_actual.battery_heat_total", "kW")]
+        per_node = [(lab, var, u, False) for lab, var, u in per_node]
+        if has_tms:
+            per_node += list(TMS_NODE_VARS)
+        outs = output_names(p)
+        for i, n in enumerate(names):
+            nodes[n] = {lab: float(g(var, u)[i]) * (size if ext else 1.0)
+                        for lab, var, u, ext in per_node if var in outs}
+        tms = {}
+        if has_tms:
+            tms = {lab: float(g(var, u)[0]) * (size if ext else 1.0)
+                   for lab, var, u, ext in TMS_DESIGN_VARS if var in outs}
+        flags = solution_flags(p, self.config) if ok else {}
+        limits_ok = flags.get("temperature_limits_ok", False)
+        fuel = float(g("storage.fuel_mass", "lbm")[0])
+        batt = float(g("storage.battery_mass", "lbm")[0])
+        hw = float(g("hardware_mass", "lbm")[0])
+        res = DesignResult(
+            configuration=arch.name, hybridization=arch.hybridization, power_scale=scale,
+            converged=bool(ok), reason=reason,
+            range_nmi=float(g("range.range", "nmi")[0]),
+            weight_gearbox_lbm=float(g("drivetrain.mass", "lbm")[0]),
+            weight_engine_lbm=float(g("engine_design.mass", "lbm")[0]),
+            weight_electrical_lbm=float(g("electrical_actual.mass", "lbm")[0]),
+            weight_tms_lbm=float(g("tms_counted.mass", "lbm")[0]) if has_tms else 0.0,
+            weight_battery_lbm=batt, weight_fuel_lbm=fuel, weight_powertrain_lbm=hw + fuel + batt,
+            weight_hardware_lbm=hw,
+            psfc_design_lbm_per_hp_hr=float(g("engine_design.psfc", "lbm/h/hp")[0]) if arch.has_engine
+            else float("nan"),
+            c_rate_max=float(g("c_rate.c_rate_max", "1/h")[0]),
+            cruise_time_min=float(g("storage.cruise_time", "min")[0]),
+            battery_capacity_kwh=float(g("storage.battery_capacity", "kW*h")[0]),
+            engine_design_power_hp=float(g("engine_design_power", "hp")[0]),
+            electrical_design_power_hp=float(g("electrical_design_power", "hp")[0]),
+            tms_power_max_kw=float(np.max(g("tms_counted.power_draw", "kW"))) if has_tms else 0.0,
+            temperature_limits_ok=bool(limits_ok), solve_time_s=dt, nodes=nodes, tms=tms,
+            power_limited=bool(flags.get("power_limited", False)),
+            engine_power_limited=bool(flags.get("engine_power_limited", False)),
+            battery_power_limited=bool(flags.get("battery_power_limited", False)),
+            battery_power_ok=bool(flags.get("battery_power_ok", True)),
+            engine_design_fuel_flow_lbm_h=float(g("engine_design.fuel_flow", "lbm/h")[0]),
+            reserve_fuel_lbm=float(g("storage.fuel_stored", "lbm")[0]
+                                   - np.sum(g("storage.segment_fuel", "lbm")[~p.model.profile.reserve_mask])),
+            reserve_battery_energy_kwh=float(g("storage.battery_energy_stored", "kW*h")[0] - np.sum(
+                g("storage.segment_battery_energy", "kW*h")[~p.model.profile.reserve_mask])),
+            battery_power_required_kw=float(flags.get("battery_power_required_kw", float("nan"))),
+            battery_power_capability_kw=float(flags.get("battery_power_capability_kw", float("nan"))),
+            engine_t4_margin_min_degR=float(flags.get("engine_t4_margin_min_degR", float("nan"))),
+            residual_norm=float(self.residual_norm),
+            newton_iterations=int(self.newton.count),
+            attempts=int(self.attempts))
+        res.status, res.reason = classify(ok, reason, flags)
+        if not ok:  # never report a failed solve's numbers as results
+            for f in dataclasses.fields(res):
+                if f.type == "float" and f.name not in ("power_scale", "hybridization", "solve_time_s",
+                                                        "residual_norm"):
+                    setattr(res, f.name, float("nan"))
+            res.nodes = {n: {k: float("nan") for k in v} for n, v in res.nodes.items()}
+            res.tms = {k: float("nan") for k in res.tms}
+        return res
+
+
+class QuadrotorModel:
+    """The integrated model with one reused Problem (a :class:`DesignRunner`).
+
+    Parameters
+    ----------
+    config : Config or None       assumptions (default: the paper's)
+    """
+
+    def __init__(self, config: Config | None = None):
+        if config is not None and not isinstance(config, Config):
+            raise ConfigError(f"QuadrotorModel: config must be a quadrotor_eap.config.Config (or None for the "
+                              f"paper baseline), got {type(config).__name__}")
+        self.config = config if config is not None else Config()
+        self._runner: DesignRunner | None = None
+
+    # ---- problems ----------------------------------------------------------------------------
+    @property
+    def runner(self) -> DesignRunner:
+        """The runner of the model's Problem (built on first use)."""
+        if self._runner is None:
+            p = om.Problem(QuadrotorSystem(config=self.config), reports=False)
+            p.setup()
+            self._runner = DesignRunner(p, self.config)
+        return self._runner
+
+    def problem(self) -> om.Problem:
+        """The set-up Problem (built on first use)."""
+        return self.runner.problem
+
+    def adopt(self, runner: DesignRunner) -> None:
+        """Use ``runner`` (e.g. a sweep's, see ``studies``: a set-up Problem of
+        ``QuadrotorSystem(config=self.config)``) instead of building a Problem; the next :meth:`run`
+        starts from its default state (cold)."""
+        if not isinstance(runner, DesignRunner) or runner.config is not self.config \
+                or not isinstance(runner.problem.model, QuadrotorSystem):
+            raise ConfigError("QuadrotorModel.adopt: needs a DesignRunner of QuadrotorSystem with this model's Config")
+        runner.last_ok = False
+        self._runner = runner
+
+    # ---- running -----------------------------------------------------------------------------
+    def run(self, arch: Architecture | str | float = "all-electric", power_scale: float | None = None,
+            inputs: dict[str, Any] | None = None, cold: bool = False) -> DesignResult:
+        """Solve one configuration; never raises for a failed solve (the result says why).
+
+        ``cold`` starts from the default initial state instead of the last converged solution."""
+        arch = resolve_architecture(arch, self.config)
+        scale = check_number("power_scale", self.config.power.power_scale if power_scale is None else power_scale)
+        if inputs is not None and not isinstance(inputs, dict):
+            raise ConfigError(f"inputs: expected a dict {{promoted input name: value}}, got {type(inputs).__name__}")
+        for k, v in (inputs or {}).items():
+            check_input(k, v)
+        r = self.runner
+        p = r.problem
+        t0 = time.perf_counter()
+        r.start_case()
+        # Warm start from the last converged solution; a failed attempt is retried once from the
+        # default initial state (cold), so no case inherits a previous failure's iterates.
+        attempts = (False, True) if (r.last_ok and not cold) else (True,)
+        ok, reason = False, ""
+        n_attempts = 0
+        for cold_start in attempts:
+            n_attempts += 1
+            if cold_start:
+                r.reset()
+            set_architecture(p, arch)
+            p.set_val("power_scale", scale)
+            for k, v in (inputs or {}).items():
+                _set_input(p, k, v)
+            ok, reason = r.solve()
+            if ok:
+                break
+        r.last_ok = ok
+        r.attempts = n_attempts
+        return r.result(arch, scale, ok, reason, time.perf_counter() - t0)
+
+
+def _getter(p: om.Problem):
+    def g(name, units=None):
+        return np.atleast_1d(p.get_val(name, units=units))
+    return g
+
+
+def brief(exc: BaseException) -> str:
+    """One line of an exception: its type and the last line of its message (at most 300 characters)."""
+    lines = [ln for ln in str(exc).strip().splitlines() if ln.strip()]
+    return f"{type(exc).__name__}: {lines[-1] if lines else ''}"[:300]
+
+
+def _set_input(p: om.Problem, name: str, value: Any) -> None:
+    """``p.set_val`` with a clear one-line error for an unknown input name or a non-finite value."""
+    check_input(name, value)
+    try:
+        cur = np.asarray(p.get_val(name))
+    except KeyError:
+        raise ConfigError(f"inputs: unknown model input {name!r}") from None
+    arr = np.asarray(value, dtype=float)
+    if arr.size not in (1, cur.size):
+        raise ConfigError(f"inputs: {name} takes one value or {cur.size} (shape {cur.shape}), got {arr.size}")
+    p.set_val(name, value)
+
