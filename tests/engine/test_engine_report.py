@@ -6,7 +6,7 @@ import csv
 
 import pytest
 
-from quadrotor_eap import report
+from quadrotor_eap.app import report
 
 FIELDS = ("configuration", "architecture", "range_nmi", "psfc_design", "fuel_mass", "status", "reason")
 

@@ -1,4 +1,7 @@
 """Full TMS costs (issue 17): component partials (complex step), the formulas, and the system wiring."""
+import json
+from pathlib import Path
+
 import numpy as np
 import openmdao.api as om
 import pytest
@@ -108,4 +111,6 @@ def test_full_accounting_system(full_problem):
     set_architecture(p, hybrid(0.0, cfg))
     p.run_model()
     assert abs(p.get_val("tms_full_mass.mass", "lbm")[0]) < 1e-12
-    assert_near_equal(p.get_val("range.range", "nmi")[0], 277.948477, 1e-7)   # = paper accounting
+    frozen = json.loads((Path(__file__).parents[1] / "data" / "regression.json").read_text())
+    paper_accounting = frozen["designs"]["h=0.0"]["range_nmi"]     # the frozen default (paper) accounting
+    assert_near_equal(p.get_val("range.range", "nmi")[0], paper_accounting, 1e-7)

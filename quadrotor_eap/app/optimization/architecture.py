@@ -218,7 +218,7 @@ class ArchitectureModel(om.Group):
                 dv.add_output(name, val, units=units)
         self.add_subsystem("shares", NodeShares(node_names=prof.node_names, groups=SHARE_GROUPS),
                            promotes_inputs=[g for g, _n in SHARE_GROUPS], promotes_outputs=["battery_share"])
-        self.add_subsystem("system", DrivenQuadrotorSystem(config=cfg, with_tms=True, profile=prof,
+        self.add_subsystem("system", DrivenQuadrotorSystem(config=cfg, profile=prof,
                                                            storage_closure=self.options["closure"]),
                            promotes=["*"])
         self.connect("battery_specific_energy", "electrical.battery_specific_energy")
