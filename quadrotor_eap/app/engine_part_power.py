@@ -2,14 +2,14 @@
 for both engine architectures (``engine.architecture``), and how much the paper's conclusions depend
 on it.
 
-* ``engine_part_power.csv``: PSFC vs shaft-power fraction (20-100 % of the design power) at the
+* ``engine-part-power.csv``: PSFC vs shaft-power fraction (20-100 % of the design power) at the
   hover, climb and cruise conditions of the mission (ISA + ``mission.delta_isa``), both architectures,
   with T4, the exhaust pressure ratio, the component efficiencies and the compressor surge/choke
-  margins; figure ``engine_part_power.png`` with the paper's PSFC anchors marked (0.62 at 607 hp: the
+  margins; figure ``engine-part-power.png`` with the paper's PSFC anchors marked (0.62 at 607 hp: the
   all-engine design; 0.65 at 325 hp: the cruise-sized engine of the peakers, at its own design).
-* ``engine_architectures.csv``: the headline configurations (all-engine, peaker-electric,
+* ``engine-architectures.csv``: the headline configurations (all-engine, peaker-electric,
   peaker-engine, both backups, the hybridization sweep) run with each architecture.
-* ``engine_envelope.csv``: robustness, every off-design point cold-started from the computed guesses
+* ``engine-envelope.csv``: robustness, every off-design point cold-started from the computed guesses
   over 15-100 % power x 0-10,000 ft x ISA-40..+60 degF, both architectures (converged, largest
   residual, T4-limited flag).
 """
@@ -172,7 +172,7 @@ def headline_architectures(out: Path, cfg: Config | None = None, progress: bool 
         c = _cfg(cfg, arch)
         cases = [Case(by_name(n, c), label=n) for n in HEADLINE]
         cases += [Case(hybrid(h, c), label=f"h={h:g}") for h in HYBRIDIZATION_GRID if 0.0 < h < 1.0]
-        res = sweep_designs(cases, out, f"engine_architectures_{arch}", c, progress, False)
+        res = sweep_designs(cases, out, f"engine-architectures-{arch}", c, progress, False)
         for case, r in zip(cases, res):
             rows.append({"configuration": case.label or case.arch.name, "architecture": arch,
                          "range_nmi": r.get("range_nmi", math.nan),
@@ -236,21 +236,15 @@ def study_engine_part_power(out, cfg: Config | None = None, progress: bool = Tru
     out.mkdir(parents=True, exist_ok=True)
     t0 = time.perf_counter()
     curves = part_power_curves(cfg)
-    _write(curves, out / "engine_part_power.csv")
-    plot_part_power(curves, out / "engine_part_power.png", cfg)
-    summary = {}
-    for arch in ARCHITECTURES:
-        c = _cfg(cfg, arch)
-        cr = conditions(c)["cruise"]
-        r = _solve_nodes(c, cfg_fraction(c), cr[0], cr[1], cr[2])[0]
-        summary[arch] = {"psfc_design": r["psfc_design"], "psfc_ratio_cruise_54": r["psfc_ratio"],
-                         "exhaust_pressure_ratio_54": r["exhaust_pressure_ratio"], "T4_54": r["T4_degR"]}
+    _write(curves, out / "engine-part-power.csv")
+    plot_part_power(curves, out / "engine-part-power.png", cfg)
+    summary = cruise_summary(cfg)
     arch_rows = headline_architectures(out, cfg, progress)
-    _write(arch_rows, out / "engine_architectures.csv")
-    (out / "engine_architectures.md").write_text(_md_table(arch_rows) + "\n")
+    _write(arch_rows, out / "engine-architectures.csv")
+    (out / "engine-architectures.md").write_text(_md_table(arch_rows) + "\n")
     if full_envelope:
         env = envelope(cfg)
-        _write(env, out / "engine_envelope.csv")
+        _write(env, out / "engine-envelope.csv")
         for arch in ARCHITECTURES:
             e = [r for r in env if r["architecture"] == arch]
             summary[arch].update(envelope_cases=len(e), envelope_converged=sum(r["converged"] for r in e),
@@ -263,14 +257,31 @@ def study_engine_part_power(out, cfg: Config | None = None, progress: bool = Tru
     return summary
 
 
+def cruise_summary(cfg: Config | None = None) -> dict[str, dict[str, float]]:
+    """Per architecture: design PSFC, PSFC at the all-engine cruise point (~54 % power, 10,000 ft) over
+    the design PSFC, the exhaust pressure ratio and T4 there."""
+    summary = {}
+    for arch in ARCHITECTURES:
+        c = _cfg(cfg, arch)
+        cr = conditions(c)["cruise"]
+        r = _solve_nodes(c, cfg_fraction(c), cr[0], cr[1], cr[2])[0]
+        summary[arch] = {"power_fraction": cfg_fraction(c), "psfc_design": r["psfc_design"],
+                         "psfc_ratio_cruise_54": r["psfc_ratio"],
+                         "exhaust_pressure_ratio_54": r["exhaust_pressure_ratio"], "T4_54": r["T4_degR"]}
+    return summary
+
+
 def write_architectures(out, cfg: Config | None = None, progress: bool = False) -> Path:
-    """Only the ``engine_architectures.csv`` table (for ``study readme`` and the README block
-    ``engine``, :func:`quadrotor_eap.app.report.block_engine`); returns its path."""
+    """The ``engine-architectures.csv`` table and ``engine-cruise-summary.json`` (for ``study readme``
+    and the README block ``engine``, :func:`quadrotor_eap.app.report.block_engine`); returns the
+    table's path."""
+    import json
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
+    (out / "engine-cruise-summary.json").write_text(json.dumps(cruise_summary(cfg), indent=1) + "\n")
     rows = headline_architectures(out, cfg, progress)
-    _write(rows, out / "engine_architectures.csv")
-    return out / "engine_architectures.csv"
+    _write(rows, out / "engine-architectures.csv")
+    return out / "engine-architectures.csv"
 
 
 def cfg_fraction(cfg: Config) -> float:

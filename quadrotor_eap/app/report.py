@@ -691,15 +691,25 @@ def block_solvers(o: Outputs) -> str:
 
 
 def block_engine(o: Outputs) -> str:
-    """Issue 16: the headline configurations with each engine architecture (``engine_architectures.csv``
+    """Issue 16: the headline configurations with each engine architecture (``engine-architectures.csv``
     of ``quadrotor-eap study engine-part-power``; ``study readme`` writes it)."""
-    rows = o.rows("engine_architectures")
+    rows = o.rows("engine-architectures")
     if not rows:
-        raise KeyError("engine_architectures.csv: run `quadrotor-eap study readme` (or engine-part-power)")
+        raise KeyError("engine-architectures.csv: run `quadrotor-eap study readme` (or engine-part-power)")
     by = {(r["configuration"], r["architecture"]): r for r in rows}
     archs = list(dict.fromkeys(r["architecture"] for r in rows))
     confs = list(dict.fromkeys(r["configuration"] for r in rows))
-    lines = ["| configuration | " + " | ".join(f"range {a}, nmi" for a in archs) + " | "
+    lines = []
+    cs = o.json("engine-cruise-summary")
+    if cs is not None:
+        lines += ["| engine | design PSFC (lbm/h/hp) | PSFC at cruise / design | exhaust pressure ratio at cruise | "
+                  "T4 at cruise (degR) |", "| --- | ---: | ---: | ---: | ---: |"]
+        lines += [f"| {a} | {_g(v['psfc_design'], 4)} | {_g(v['psfc_ratio_cruise_54'], 4)} | "
+                  f"{_g(v['exhaust_pressure_ratio_54'], 5)} | {_g(v['T4_54'], 4)} |" for a, v in cs.items()]
+        frac = next(iter(cs.values()))["power_fraction"]
+        lines += ["", f"(cruise: the all-engine cruise point, {_g(100 * frac, 3)} % of the design power at 10,000 ft; "
+                  "design exhaust pressure ratio 1.04)", ""]
+    lines += ["| configuration | " + " | ".join(f"range {a}, nmi" for a in archs) + " | "
              + " | ".join(f"design PSFC {a}" for a in archs) + " |",
              "| --- |" + " ---: |" * (2 * len(archs))]
     for c in confs:

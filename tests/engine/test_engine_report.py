@@ -1,5 +1,5 @@
 """README block ``engine`` (issue 16): the headline configurations with each engine architecture,
-rendered from ``engine_architectures.csv``."""
+rendered from ``engine-architectures.csv``."""
 from __future__ import annotations
 
 import csv
@@ -16,7 +16,7 @@ def test_engine_block_renders_both_architectures(tmp_path):
             ("all-engine", "free-turbine", 299.52, 0.61468, 1923.7, "converged", ""),
             ("peaker-electric", "single-spool", 301.2, 0.658, 1653.1, "infeasible", "engine power-limited"),
             ("peaker-electric", "free-turbine", 300.3, 0.660, 1652.7, "infeasible", "engine power-limited")]
-    with (tmp_path / "engine_architectures.csv").open("w", newline="") as fh:
+    with (tmp_path / "engine-architectures.csv").open("w", newline="") as fh:
         w = csv.writer(fh)
         w.writerow(FIELDS)
         w.writerows(rows)
