@@ -17,7 +17,7 @@ import numpy as np
 
 from .config import Config
 
-__all__ = ["CONTINUOUS_NODES", "LOAD_EXITS", "SHORT_TERM_MINUTES", "continuous_flags", "exit_limits", "limit_table",
+__all__ = ["CONTINUOUS_NODES", "LOAD_EXITS", "MOTOR_LOOP", "battery_loop_limits", "SHORT_TERM_MINUTES", "continuous_flags", "exit_limits", "limit_table",
            "violations"]
 
 #: nodes flown for longer than the 10-minute short-term battery rating (Table 4 footnote)
@@ -34,6 +34,18 @@ SHORT_TERM_MINUTES = 10.0
 
 #: an exit counts as above its limit beyond this (degF): round-off of a converged solve
 TOLERANCE_DEGF = 1e-6
+
+
+#: the motor loop's loads in flow order, each with the configuration path of the limit its coolant exit
+#: is sized to (TMS sizing, ``quadrotor_eap.tms.cooling_loop``)
+MOTOR_LOOP = (("driver", "limits.driver"), ("motor", "limits.motor"))
+
+
+def battery_loop_limits(cfg: Config, design: bool = True) -> tuple:
+    """Battery loop spec: sized to ``tms.battery_design_limit`` on design; checked against the
+    continuous limit off design (MODEL_NOTES sec. 3)."""
+    which = cfg.get("tms.battery_design_limit") if design else "continuous"
+    return (("battery", f"limits.battery_{which}"),)
 
 
 def continuous_flags(node_names: Sequence[str]) -> tuple[bool, ...]:

@@ -43,6 +43,7 @@ import openmdao.api as om
 
 from quadrotor_eap.atmosphere import isa
 from quadrotor_eap.config import Config
+from quadrotor_eap.limits import MOTOR_LOOP, battery_loop_limits
 from quadrotor_eap.properties import gas
 from quadrotor_eap.properties.air import AirProperties
 from quadrotor_eap.properties.coolant import (CoolantProperties, coolant_enthalpy, coolant_props,
@@ -61,17 +62,9 @@ from .puller_fan import PullerFan
 from .temperature_limits import TemperatureLimits
 from ..guess import NEAR_RTOL, inputs_unchanged
 
+#: MOTOR_LOOP and battery_loop_limits (the loads of each loop and the Table 4 limit each is sized to)
+#: are defined once, in quadrotor_eap.limits, and re-exported here
 __all__ = ["CoolingLoop", "CoolingLoopDesign", "CoolingLoopOffDesign", "MOTOR_LOOP", "battery_loop_limits"]
-
-#: motor + driver loop: loads in flow order and the config path of each load's limit
-MOTOR_LOOP = (("driver", "limits.driver"), ("motor", "limits.motor"))
-
-
-def battery_loop_limits(cfg: Config, design: bool = True) -> tuple:
-    """Battery loop spec: sized to ``tms.battery_design_limit`` on design; checked against the
-    continuous limit off design (MODEL_NOTES sec. 3)."""
-    which = cfg.get("tms.battery_design_limit") if design else "continuous"
-    return (("battery", f"limits.battery_{which}"),)
 
 
 def _vec(nn, v):

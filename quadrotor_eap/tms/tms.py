@@ -74,26 +74,23 @@ class TMS(om.Group):
     -------
     num_nodes : int
     config : Config
-    motor_loops, battery_loop : bool, include these loops (a configuration without motors or
-        without battery has no such loop; a zero-load loop is omitted, never sized to zero)
+
+    Both loop types are always present: the integrated system solves the loops at the reference size
+    (the full design power) and scales them to the configuration's electrical size, so a configuration
+    without an electrical system has zero-size loops, never a loop sized to a zero load.
     """
 
     def initialize(self):
         self.options.declare("num_nodes", default=1, types=int, lower=1)
         self.options.declare("config", default=None, types=(Config, type(None)))
-        self.options.declare("motor_loops", default=True, types=bool)
-        self.options.declare("battery_loop", default=True, types=bool)
 
     def setup(self):
         nn = self.options["num_nodes"]
         cfg = self.options["config"] or Config()
         n_rot = cfg.value("power.n_rotors")
-        loops = []
-        if self.options["motor_loops"]:
-            loops.append(("motor", MOTOR_LOOP, MOTOR_LOOP, "tms.motor_loop_pump_inlet_temperature", n_rot))
-        if self.options["battery_loop"]:
-            loops.append(("battery", battery_loop_limits(cfg, True), battery_loop_limits(cfg, False),
-                          "tms.battery_loop_pump_inlet_temperature", 1.0))
+        loops = [("motor", MOTOR_LOOP, MOTOR_LOOP, "tms.motor_loop_pump_inlet_temperature", n_rot),
+                 ("battery", battery_loop_limits(cfg, True), battery_loop_limits(cfg, False),
+                  "tms.battery_loop_pump_inlet_temperature", 1.0)]
         amb = ["T_amb", "P_amb", "V"]
         for name, dloads, oloads, path, _n in loops:
             heats = [f"{ld}_heat" for ld, _p in dloads]
@@ -108,8 +105,6 @@ class TMS(om.Group):
             last = dloads[-1][0]
             self.connect(f"{name}_design.T_{last}_out", f"{name}_loop.T1_des", src_indices=z)
             self.set_input_defaults(f"T_pump_in_{name}_design", cfg.value(path, "degR"), units="degR")
-        if not loops:
-            raise ValueError(f"{self.msginfo}: no loop selected (motor_loops and battery_loop both False)")
         names = [lp[0] for lp in loops]
         self.add_subsystem("totals", TMSTotals(num_nodes=nn, loops=tuple((lp[0], lp[4]) for lp in loops)),
                            promotes_outputs=["mass", "power_draw"])

@@ -201,19 +201,6 @@ def test_tms_totals_partials():
     assert_check_partials(p.check_partials(method="cs", compact_print=True, out_stream=None), atol=1e-12, rtol=1e-8)
 
 
-def test_loop_without_load_is_omitted():
-    """h = 0 leaves the battery unloaded: its loop is omitted (option), not sized to a singular zero."""
-    drv, mot, _bat = all_electric_heats()
-    p = om.Problem(reports=False)
-    p.model.add_subsystem("tms", TMS(num_nodes=1, config=CFG, battery_loop=False), promotes=["*"])
-    p.setup()
-    p["driver_heat_design"], p["motor_heat_design"] = drv, mot
-    p["driver_heat"], p["motor_heat"] = drv, mot
-    p.run_model()
-    assert_near_equal(p["mass"], 4 * p["motor_design.mass"], 1e-14)
-    assert np.isfinite(p["power_draw"]).all()
-
-
 def test_pump_inlet_design_variable_optimum_near_default():
     """The design pump-inlet temperatures are design variables: minimizing TMS mass with SLSQP
     lands within a few degF of the configured 105 degF defaults (which are the reasoned minimum)."""
