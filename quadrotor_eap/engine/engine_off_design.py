@@ -74,6 +74,11 @@ def connect_design(model, design_path: str, off_design_path: str) -> None:
         model.connect(f"{design_path}.{DESIGN_SOURCES_BY_ARCH[arch][name]}", f"{off_design_path}.{name}")
 
 
+#: a load fall (fraction of the design matched load) below which a warm solve starts from the last
+#: state instead of the design point (guess_nonlinear)
+WARM_FALL = 0.05
+
+
 class EngineOffDesign(om.Group):
     """Off-design operation of the sized turboshaft (fixed geometry), from component maps.
 
@@ -295,7 +300,8 @@ class EngineOffDesign(om.Group):
 
         - load rising: the secant guess between the last state and the design point, so an unchanged
           load keeps its state exactly and a jump to the design load starts at the design point;
-        - load falling: the design point, as a cold start.
+        - load falling by less than ``WARM_FALL`` of the design load: the last state (it lies on the
+          high-power side of the new solution); falling further: the design point, as a cold start.
 
         From a part-load state below the solution, the first Newton step of the cycle can drive the
         turbine work under the compressor work (negative specific power); from the high-power side it
@@ -321,7 +327,10 @@ class EngineOffDesign(om.Group):
         span = 1.0 - L_prev
         ok = np.abs(span) > 1e-9
         w = np.where(ok, (L_new - L_prev) / np.where(ok, span, 1.0), 1.0)
-        w = np.where(w < 0.0, 1.0, w)          # load falling: start from the design point
+        # load falling a little: the last state, on the high-power side of the new solution; falling
+        # further: the design point (from far above, the first Newton step can overshoot the state
+        # into the region where an element rejects it; measured on the warm h sweep)
+        w = np.where(w < 0.0, np.where(L_prev - L_new < WARM_FALL, 0.0, 1.0), w)
         # a tiny load change (e.g. a finite-difference step): keep the last state, so that Newton takes
         # its (quadratically converging) step from a residual of the size of the change; the secant guess
         # can land inside atol with an error proportional to the change, which a central difference of
