@@ -81,7 +81,10 @@ def test_problem_setup():
     for c in ("storage.closure_margin", "range.range", "engine.sizing_margin", "ratings.engine_margin",
               "ratings.electric_margin", "cross_motor.cross", "margins.margin_battery"):
         assert c in cons, c
-    assert cons["range.range"]["lower"] == pytest.approx(37.5)            # mission.ndarc_flight_distance
+    # mission.ndarc_flight_distance; the metadata holds the bound unscaled (OpenMDAO 3.45) or scaled by
+    # the constraint's ref (3.37)
+    meta = cons["range.range"]
+    assert meta["lower"] in (pytest.approx(37.5), pytest.approx(37.5 / meta["ref"]))
     p.run_model()                                # the start flies exactly the design range
     assert p.get_val("range.range", "nmi")[0] == pytest.approx(37.5, rel=1e-10)
 
