@@ -1,0 +1,90 @@
+"""Transient TMS sizing (issue 20): its components (cs-checked partials), the model reproducing the
+steady TMS at the paper's rules, and the totals through the whole time history against complex step."""
+import numpy as np
+import openmdao.api as om
+import pytest
+from openmdao.utils.assert_utils import assert_check_partials
+
+from quadrotor_eap.architecture_optimization import full_config
+from quadrotor_eap.model import QuadrotorModel
+from quadrotor_eap.transient_tms import (KS_KEYS, TRANSIENT_VARS, DesignHeatScale, ResidenceMass,
+                                         SmoothTimeAbove, TMSBatteryPower, TransientData,
+                                         build_transient_problem, evaluate)
+
+
+def _comp(comp, **vals):
+    p = om.Problem(reports=False)
+    p.model.add_subsystem("c", comp, promotes=["*"])
+    p.setup(force_alloc_complex=True)
+    for k, v in vals.items():
+        p.set_val(k, v)
+    p.run_model()
+    return p
+
+
+def _cs(p, atol=1e-12, rtol=1e-10):
+    assert_check_partials(p.check_partials(method="cs", compact_print=True, out_stream=None), atol=atol, rtol=rtol)
+
+
+def test_components_values_and_partials():
+    p = _comp(DesignHeatScale(loads=("driver", "motor")), fraction=0.8, driver_heat_ref=6.0, motor_heat_ref=5.0)
+    assert p.get_val("driver_heat")[0] == pytest.approx(4.8, rel=1e-14)
+    assert p.get_val("motor_heat")[0] == pytest.approx(4.0, rel=1e-14)
+    _cs(p)
+    p = _comp(ResidenceMass(num_nodes=3), W_coolant=0.2, residence_time=20.0)
+    np.testing.assert_allclose(p.get_val("mass"), [4.0, 4.0, 4.0], rtol=1e-14)
+    _cs(p)
+    T = np.array([560.0, 572.67, 580.0, 600.0])
+    p = _comp(SmoothTimeAbove(num_nodes=4), T=T, dt=[10.0, 10.0, 5.0, 5.0], limit=572.67, width=0.5)
+    # 560: ~0; at the limit 10 s * s(3) = 9.526; well above: the full step
+    expect = np.sum(np.array([10.0, 10.0, 5.0, 5.0]) / (1 + np.exp(-(T - 572.67 + 1.5) / 0.5)))
+    assert p.get_val("time")[0] == pytest.approx(expect, rel=1e-9)
+    assert 19.5 < p.get_val("time")[0] < 19.53
+    _cs(p)
+    p = _comp(TMSBatteryPower(num_nodes=2, loops=(("motor", 4.0), ("battery", 1.0))), motor_power=[1.0, 2.0],
+              battery_power=[0.5, 0.5], drag_power=[0.0, 10.0], battery_share=[1.0, 0.5])
+    np.testing.assert_allclose(p.get_val("power"), [4.5, 8.5 + 5.0 * 0.745699872], rtol=1e-12)
+    _cs(p)
+    p = _comp(om.KSComp(width=3, upper=10.0, rho=4.0, units="degR"), g=np.array([[8.0, 9.5, 9.0]]))
+    assert -0.5 < p.get_val("KS")[0, 0] < -0.5 + np.log(3) / 4.0
+    _cs(p)
+
+
+@pytest.fixture(scope="module")
+def ae_data():
+    cfg = full_config()
+    return cfg, TransientData.from_model(QuadrotorModel(cfg), "all-electric")
+
+
+def test_steady_rules_reproduce_the_steady_tms(ae_data):
+    """Heat fractions 1 and the paper's design choices: the steady system's TMS masses exactly, and the
+    steady-sized TMS flown on the TMS sizing day (ISA+49) exceeds the driver limit in hover."""
+    cfg, data = ae_data
+    p = build_transient_problem(data, cfg, time_step=30.0)
+    p.run_model()
+    r = evaluate(p, cfg)
+    parts = r["mass_parts_lbm"]
+    assert parts["motor_hx_pump"] + parts["battery_hx_pump"] == pytest.approx(data.steady_counted_mass_lbm, rel=1e-8)
+    full = sum(v for k, v in parts.items() if not k.endswith("hx_pump"))
+    assert full == pytest.approx(data.steady_full_mass_lbm, rel=1e-8)
+    assert r["tms_mass_lbm"] == pytest.approx(88.97, abs=0.05)
+    assert not r["limits"]["driver"]["ok"] and r["limits"]["driver"]["peak_degF"] > 150.0
+    assert r["limits"]["battery_continuous"]["peak_degF"] == pytest.approx(111.2, abs=1.0)
+
+
+def test_totals_against_complex_step(ae_data):
+    """Exact totals through the time history (design Newton -> backward-Euler Newton -> costs, KS,
+    smooth time above) against complex step, at an off-baseline point with a long step (fast)."""
+    cfg, data = ae_data
+    p = build_transient_problem(data, cfg, time_step=60.0, force_alloc_complex=True, driver=True)
+    p.set_val("heat_fraction_motor", 1.1)
+    p.set_val("heat_fraction_battery", 0.7)
+    p.set_val("fan_pressure_ratio_battery", 1.03)
+    p.run_model()
+    of = ["tms_cost.total"] + [f"ks_{k}.KS" for k in KS_KEYS] + ["battery_time_above.time"]
+    wrt = [v[0] for v in TRANSIENT_VARS]
+    data_ = p.check_totals(of=of, wrt=wrt, method="cs", out_stream=None)
+    for key, d in data_.items():
+        J, Jcs = d["J_fwd"], d["J_fd"]
+        np.testing.assert_allclose(J, Jcs, rtol=2e-6, atol=1e-8 * max(1.0, np.abs(Jcs).max()), err_msg=str(key))
+    assert abs(data_[("tms_cost.total", "heat_fraction_motor")]["J_fwd"][0, 0]) > 10.0
