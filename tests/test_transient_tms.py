@@ -85,6 +85,6 @@ def test_totals_against_complex_step(ae_data):
     wrt = [v[0] for v in TRANSIENT_VARS]
     data_ = p.check_totals(of=of, wrt=wrt, method="cs", out_stream=None)
     for key, d in data_.items():
-        J, Jcs = d["J_fwd"], d["J_fd"]
+        J, Jcs = d["J_rev"] if "J_rev" in d else d["J_fwd"], d["J_fd"]
         np.testing.assert_allclose(J, Jcs, rtol=2e-6, atol=1e-8 * max(1.0, np.abs(Jcs).max()), err_msg=str(key))
-    assert abs(data_[("tms_cost.total", "heat_fraction_motor")]["J_fwd"][0, 0]) > 10.0
+    assert abs(data_[("tms_cost.total", "heat_fraction_motor")]["J_fd"][0, 0]) > 10.0
