@@ -54,6 +54,12 @@ def _cmd_optimize(args) -> int:
     cfg = load_config(args.config_file)
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
+    if args.problem == "transient-tms":   # issue 20: the TMS sized against the dynamic mission
+        from .transient_tms import run_transient
+        res = run_transient(cfg=cfg, json_path=args.json, out_dir=out, verbose=True)
+        if args.json:
+            print(f"wrote {args.json}")
+        return 0 if res.get("success") else 1
     if not args.legacy:   # issue 17: the continuous architecture space with the full TMS costs
         from .architecture_optimization import run_architecture
         res = run_architecture(args.problem, cfg=cfg, json_path=args.json, out_dir=out)
@@ -158,7 +164,8 @@ def build_parser() -> argparse.ArgumentParser:
 
     o = sub.add_parser("optimize", help="SLSQP over the architecture space with exact gradients and the full "
                        "TMS costs (max-range, min-fuel, front, min-tms-weight)")
-    o.add_argument("--problem", choices=("max-range", "min-fuel", "front", "min-tms-weight"), default="max-range")
+    o.add_argument("--problem", choices=("max-range", "min-fuel", "front", "min-tms-weight", "transient-tms"),
+                   default="max-range")
     o.add_argument("--legacy", action="store_true", help="the h-only problems (max-range, min-tms-weight) with "
                    "the paper's TMS accounting")
     o.add_argument("--hybridization", type=float, default=None, metavar="H",

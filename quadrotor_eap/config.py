@@ -493,10 +493,10 @@ class ThermalMassConfig:
     battery_short_term_duration: float = q(10.0, "min", "longest time the battery may run above its "
                                            "continuous limit (up to the short-term limit)", source="paper Table 4 "
                                            "(short term: < 10 minutes)")
-    ks_rho: float = q(4.0, "1/degR", "KS aggregation of a temperature limit over the time steps: "
+    ks_rho: float = q(20.0, "1/degR", "KS aggregation of a temperature limit over the time steps: "
                       "KS = max + ln(sum exp(rho (T - max)))/rho (conservative by at most ln(steps)/rho)",
-                      source="assumption: 1.5 degR bias at 400 steps; the exact peaks are reported")
-    time_above_width: float = q(0.5, "degR", "smooth time above the continuous battery limit: each step counts "
+                      source="assumption: < 0.4 degR bias up to 1600 steps; the exact peaks are reported")
+    time_above_width: float = q(0.25, "degR", "smooth time above the continuous battery limit: each step counts "
                                 "dt / (1 + exp(-(T - limit + 3 w) / w)) (>= 0.95 dt at the limit)",
                                 source="assumption: smoothing width of the duration rule")
 

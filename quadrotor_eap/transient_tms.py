@@ -55,8 +55,8 @@ import openmdao.api as om
 
 from .atmosphere import isa
 from .config import Config
-from .dynamic.mission import (LOOP_LOADS, DynamicThermalMission, SizedDesign, ThermalMissionHistory,
-                              build_history, time_above)
+from .dynamic.mission import (LOOP_LOADS, DynamicMission, DynamicThermalMission, LoopSizing, SizedDesign,
+                              ThermalMissionHistory, build_history, simulate_with_thermostat, time_above)
 from .optimize import TMS_DESIGN_VARS, TMSWeightCost, baseline_design
 from .tms.cooling_loop import MOTOR_LOOP, CoolingLoopDesign, battery_loop_limits
 from .tms.full_cost import AirDuctMass, CoolantInventoryMass, CoolingAirDrag, FanMass
@@ -66,7 +66,7 @@ from .vehicle.rotor_calibration import CALIBRATION_POINTS
 
 __all__ = ["DesignHeatScale", "ResidenceMass", "SmoothTimeAbove", "TMSBatteryPower", "TransientData",
            "TransientTMSModel", "build_transient_problem", "evaluate", "optimize_transient", "run_transient",
-           "TRANSIENT_VARS", "LOOPS"]
+           "transient_sized_design", "design_config", "cold_day_check", "TRANSIENT_VARS", "LOOPS", "KS_KEYS"]
 
 LOOPS = ("motor", "battery")
 _DEG_F = 459.67
@@ -497,23 +497,106 @@ def series(p: om.Problem) -> dict:
             "T_amb": h.T_amb - _DEG_F}
 
 
+def _best_feasible(rec: str, p: om.Problem, tol: float = 1e-6):
+    """Design variables (driver units) of the recorded driver iterate with the lowest objective whose
+    every constraint holds to ``tol`` (scaled), or None."""
+    cr = om.CaseReader(rec)
+    cons = p.model.get_constraints()
+    best = None
+    for cid in cr.list_cases("driver", recurse=False, out_stream=None):
+        c = cr.get_case(cid)
+        try:
+            vals = c.get_constraints(scaled=True)
+            obj = float(np.asarray(list(c.get_objectives(scaled=False).values())[0]).ravel()[0])
+        except Exception:   # noqa: BLE001 - an incomplete case (a failed evaluation)
+            continue
+        ok = all(float(np.max(np.asarray(v))) <= (cons[n]["upper"] if cons[n]["upper"] is not None else np.inf) + tol
+                 for n, v in vals.items())
+        if ok and np.isfinite(obj) and (best is None or obj < best[1]):
+            best = ({k: float(np.asarray(v).ravel()[0]) for k, v in c.get_design_vars(scaled=False).items()}, obj)
+    return best
+
+
 def optimize_transient(data: TransientData, cfg: Config, time_step: float | None = None, maxiter: int = 60,
-                       start: dict | None = None) -> tuple[om.Problem, dict]:
-    """Solve the transient sizing problem; returns the Problem (at the optimum) and a summary."""
-    p = build_transient_problem(data, cfg, time_step=time_step, driver=True, maxiter=maxiter)
-    if start:
-        set_design(p, start)
-    p.run_model()
+                       start: dict | None = None, restarts: int = 2) -> tuple[om.Problem, dict]:
+    """Solve the transient sizing problem (SLSQP) from ``start`` (default: the steady rules); returns
+    the Problem (at the optimum) and a summary. A run that fails (an ``AnalysisError`` at a trial
+    point, e.g. a design HX effectiveness >= 1) is restarted, up to ``restarts`` times, from its best
+    feasible recorded iterate."""
+    import os
+    import tempfile
+    tmp = tempfile.mkdtemp(prefix="qe_transient_")
     t0 = time.perf_counter()
-    fail = p.run_driver()
+    x, tries, nit = start, [], 0
+    for attempt in range(restarts + 1):
+        p = build_transient_problem(data, cfg, time_step=time_step, driver=True, maxiter=maxiter)
+        if x:
+            set_design(p, x)
+        rec = os.path.join(tmp, f"run{attempt}.sql")
+        p.driver.add_recorder(om.SqliteRecorder(rec))
+        try:
+            dres = p.run_driver()
+            sres = getattr(p.driver, "_scipy_optimize_result", None)
+            ok = bool(dres.success) and (sres is None or bool(sres.success))
+            nit += int(getattr(sres, "nit", 0) or 0)
+            msg = str(getattr(sres, "message", "")) or ("converged" if ok else "failed")
+        except om.AnalysisError as err:
+            ok, msg = False, f"AnalysisError: {str(err).splitlines()[-1][:160]}"
+        tries.append(msg)
+        if ok:
+            break
+        p.driver.cleanup()
+        best = _best_feasible(rec, p)
+        if best is None:
+            break
+        x = best[0]
+    if not ok and x:
+        set_design(p, x)
     wall = time.perf_counter() - t0
     p.run_model()
     res = evaluate(p, cfg)
-    res.update({"success": not fail.success if hasattr(fail, "success") else not fail,
-                "optimizer_wall_s": wall, "iterations": int(getattr(p.driver.result, "nit", -1) or -1)})
-    if hasattr(fail, "success"):
-        res["success"] = bool(fail.success)
+    res.update({"success": ok, "message": msg, "attempts": tries, "optimizer_wall_s": wall, "iterations": nit})
     return p, res
+
+
+def transient_sized_design(p: om.Problem) -> SizedDesign:
+    """The design of the solved transient problem ``p`` as a :class:`SizedDesign` (the same steady
+    design, its loops re-sized): fly it with :class:`~quadrotor_eap.dynamic.mission.DynamicMission`
+    or :func:`~quadrotor_eap.dynamic.mission.simulate_with_thermostat` (with a Config whose
+    ``tms.fan_pressure_ratio`` is the optimum's, see :func:`design_config`)."""
+    data = p.model.options["data"]
+    cfg = p.model.options["config"] or Config()
+    loops = {lp: LoopSizing.from_problem(p, f"{lp}_design", LOOP_LOADS[lp](cfg)[-1][0]) for lp in LOOPS}
+    return dataclasses.replace(data.design, loops=loops)
+
+
+def design_config(p: om.Problem, cfg: Config) -> Config:
+    """``cfg`` with the optimum's fan pressure ratio (``tms.fan_pressure_ratio``, one value for every
+    loop: raises if the loops' differ)."""
+    pr = {lp: float(np.asarray(p.get_val(f"fan_pressure_ratio_{lp}")).ravel()[0]) for lp in LOOPS}
+    if abs(pr["motor"] - pr["battery"]) > 1e-9:
+        raise ValueError(f"design_config: the loops' fan pressure ratios differ ({pr}); tms.fan_pressure_ratio is one")
+    return cfg.with_overrides({"tms": {"fan_pressure_ratio": pr["motor"]}})
+
+
+def cold_day_check(p: om.Problem, cfg: Config) -> dict:
+    """The solved design of ``p`` on the cold day (``thermal_mass.cold_day_delta_isa``), without and
+    with the on/off coolant bypass thermostat: the lowest coolant and driver-exit temperatures against
+    the freezing point and the driver minimum (a check: the thermostat schedule is discrete)."""
+    design = transient_sized_design(p)
+    try:
+        c = design_config(p, cfg)
+    except ValueError as err:
+        return {"skipped": str(err)}
+    dT = c.value("thermal_mass.cold_day_delta_isa", "degR")
+    out = {}
+    plain = DynamicMission(design, c, dT, day="cold").run()
+    bypassed, passes, ok = simulate_with_thermostat(design, c, dT, day="cold + bypass")
+    for case, res in (("cold", plain), ("cold + bypass", bypassed)):
+        out[case] = {k: {"limit_degF": v["limit_degF"], "min_degF": v["min_degF"], "time_beyond_s": v["time_s"],
+                         "ok": v["ok"]} for k, v in res.limits.items() if "min_degF" in v}
+    out["cold + bypass"]["thermostat"] = {"passes": passes, "converged": ok}
+    return out
 
 
 def _with_design(data: TransientData, cfg: Config, x: dict, delta_isa: float | None, time_step=None) -> dict:
@@ -550,7 +633,9 @@ def run_transient(configurations=("all-electric", "h=0.5"), cfg: Config | None =
                "steady_system_counted_mass_lbm": data.steady_counted_mass_lbm,
                "steady_system_full_mass_lbm": data.steady_full_mass_lbm,
                "steady_range_nmi": data.steady_range_nmi}
-        rec["range_gain"] = _range_gain(model, name, steady["tms_cost_lbm"] - opt["tms_cost_lbm"])
+        rec["range_gain"] = _range_gain(model, name, data.steady_counted_mass_lbm,
+                                        steady["tms_cost_lbm"] - opt["tms_cost_lbm"])
+        rec["cold_day"] = {"steady_sized": cold_day_check(p_st, cfg), "transient_sized": cold_day_check(p_opt, cfg)}
         conv = []
         for dt in time_steps:
             tc = time.perf_counter()
@@ -571,23 +656,24 @@ def run_transient(configurations=("all-electric", "h=0.5"), cfg: Config | None =
         plot(out, out["figure"], cfg)
     for rec in out["configurations"].values():
         rec.pop("_series", None)
+    out["success"] = all(r["transient_sized"]["sizing_day"]["success"] and r["transient_sized"]["sizing_day"]["all_ok"]
+                         and r["transient_sized"]["mission_day"]["all_ok"] for r in out["configurations"].values())
     if json_path is not None:
         Path(json_path).write_text(json.dumps(out, indent=1, default=float))
     return out
 
 
-def _range_gain(model, arch, cost_saved_lbm: float) -> dict:
+def _range_gain(model, arch, counted_mass_lbm: float, cost_saved_lbm: float) -> dict:
     """First-order range gain of a TMS ``cost_saved_lbm`` lighter: d(range)/d(TMS weight) of the steady
-    system (central difference of ``tms_weight_factor`` around 1) times the cost saved."""
-    ranges = []
-    for f in (0.9, 1.1):
-        r = model.run(arch, inputs={"tms_weight_factor": f})
-        ranges.append(r.range_nmi)
+    system (``tms_weight_factor`` 0.9 vs 1, it may not exceed 1; the closure is linear in the weight
+    there) times the weight saved."""
+    r1 = model.run(arch).range_nmi
+    r09 = model.run(arch, inputs={"tms_weight_factor": 0.9}).range_nmi
     model.run(arch)
-    counted = model.problem().get_val("tms_counted.mass", units="lbm")[0] / 1.0
-    dR_dm = (ranges[1] - ranges[0]) / (0.2 * float(counted))
+    dR_dm = (r1 - r09) / (0.1 * counted_mass_lbm)
     return {"d_range_d_tms_mass_nmi_per_lbm": dR_dm, "cost_saved_lbm": cost_saved_lbm,
-            "range_gain_nmi": -dR_dm * cost_saved_lbm}
+            "range_gain_nmi": -dR_dm * cost_saved_lbm, "steady_range_nmi": r1,
+            "method": "first order: d(range)/d(TMS weight) of the steady system x the full TMS cost saved"}
 
 
 def summary_lines(name: str, rec: dict) -> str:
