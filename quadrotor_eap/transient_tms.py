@@ -66,7 +66,7 @@ from .vehicle.rotor_calibration import CALIBRATION_POINTS
 
 __all__ = ["DesignHeatScale", "ResidenceMass", "SmoothTimeAbove", "TMSBatteryPower", "TransientData",
            "TransientTMSModel", "build_transient_problem", "evaluate", "optimize_transient", "run_transient",
-           "transient_sized_design", "design_config", "cold_day_check", "TRANSIENT_VARS", "LOOPS", "KS_KEYS"]
+           "transient_sized_design", "design_config", "cold_day_check", "exhaust_delta_t_upper", "TRANSIENT_VARS", "LOOPS", "KS_KEYS"]
 
 LOOPS = ("motor", "battery")
 _DEG_F = 459.67
@@ -412,6 +412,21 @@ def _init_states(p: om.Problem, data: TransientData, h: ThermalMissionHistory, c
             p.set_val(ml + f"T_{ld}_surface_init", T0, units="degR")
 
 
+#: share of the room between the loop's lowest design limit and the TMS design ambient that the
+#: design exhaust air temperature rise may take (its upper bound; above ~0.95 the design HX
+#: effectiveness reaches 1 and the sizing has no solution, a trial point SLSQP otherwise visits)
+EXHAUST_ROOM_SHARE = 0.75
+
+
+def exhaust_delta_t_upper(cfg: Config, loop: str) -> float:
+    """Upper bound of ``exhaust_delta_t_<loop>`` (degR): ``EXHAUST_ROOM_SHARE`` x (the loop's lowest
+    design limit - the TMS design ambient)."""
+    loads = MOTOR_LOOP if loop == "motor" else battery_loop_limits(cfg, True)
+    hot = min([cfg.value(path, "degR") for _ld, path in loads] + [cfg.value("limits.coolant", "degR")])
+    T_d = float(isa(cfg.value("design.altitude", "ft"), cfg.value("design.tms_delta_isa", "degR"))[0])
+    return EXHAUST_ROOM_SHARE * (hot - T_d)
+
+
 def build_transient_problem(data: TransientData, cfg: Config, delta_isa: float | None = None,
                             time_step: float | None = None, driver: bool = False,
                             maxiter: int = 60, force_alloc_complex: bool = False) -> om.Problem:
@@ -424,6 +439,8 @@ def build_transient_problem(data: TransientData, cfg: Config, delta_isa: float |
     if driver:
         p.driver = om.ScipyOptimizeDriver(optimizer="SLSQP", maxiter=maxiter, tol=1e-6, disp=False)
         for name, lo, hi, units, ref0, ref in TRANSIENT_VARS:
+            if name.startswith("exhaust_delta_t_"):
+                hi = min(hi, exhaust_delta_t_upper(cfg, name[len("exhaust_delta_t_"):]))
             p.model.add_design_var(name, lower=lo, upper=hi, units=units, ref0=ref0, ref=ref)
         p.model.add_objective("tms_cost.total", ref=50.0)
         for key in KS_KEYS:

@@ -88,3 +88,40 @@ def test_totals_against_complex_step(ae_data):
         J, Jcs = d["J_rev"] if "J_rev" in d else d["J_fwd"], d["J_fd"]
         np.testing.assert_allclose(J, Jcs, rtol=2e-6, atol=1e-8 * max(1.0, np.abs(Jcs).max()), err_msg=str(key))
     assert abs(data_[("tms_cost.total", "heat_fraction_motor")]["J_fd"][0, 0]) > 10.0
+
+
+def test_sized_design_flies_the_same_in_the_dynamic_mission(ae_data):
+    """The transient problem's loops, handed to DynamicMission as a SizedDesign, give the same time
+    history (the problem wires the sizing exactly as the dynamic mission does)."""
+    from quadrotor_eap.dynamic.mission import DynamicMission
+    from quadrotor_eap.transient_tms import design_config, transient_sized_design
+
+    cfg, data = ae_data
+    p = build_transient_problem(data, cfg, time_step=30.0)
+    p.set_val("heat_fraction_motor", 1.2)
+    p.set_val("heat_fraction_battery", 0.7)
+    p.set_val("exhaust_delta_t_motor", 35.0, units="degR")
+    p.run_model()
+    r = evaluate(p, cfg)
+    res = DynamicMission(transient_sized_design(p), design_config(p, cfg), 49.0,
+                         history=p._qe_history).run()
+    for key in ("driver", "motor", "battery_continuous"):
+        assert res.limits[key]["peak_degF"] == pytest.approx(r["limits"][key]["peak_degF"], abs=1e-6)
+        assert res.limits[key]["time_s"] == pytest.approx(r["limits"][key]["time_beyond_s"], abs=1e-9)
+
+
+def test_optimum_is_lighter_and_keeps_every_limit(ae_data):
+    """SLSQP at a 60 s step: converges, every limit holds in time (KS), the full cost is below the
+    steady-sized TMS's, and the driver limit is active."""
+    from quadrotor_eap.transient_tms import optimize_transient
+
+    cfg, data = ae_data
+    p, r = optimize_transient(data, cfg, time_step=60.0)
+    assert r["success"] and r["all_ok"]
+    st = build_transient_problem(data, cfg, time_step=60.0)
+    st.run_model()
+    steady = evaluate(st, cfg)
+    assert r["tms_cost_lbm"] < steady["tms_cost_lbm"] - 5.0
+    assert r["limits"]["driver"]["peak_degF"] == pytest.approx(140.0, abs=0.5)
+    assert r["battery_smooth_time_above_s"] <= 600.0 + 1e-3
+    assert r["limits"]["battery_continuous"]["longest_beyond_s"] < 600.0
