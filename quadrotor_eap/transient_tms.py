@@ -40,7 +40,20 @@ a step at the limit 0.95 of its length. The exact peaks and times above are repo
 
 Pumps and fans run at every step (both configurations here carry electrical load at every node, so
 ``PowerOnDemand`` is 1); the drag energy is charged to the battery in the node's battery share.
-The optimum is flown again on the mission day (``mission.delta_isa``) as a check.
+The optimum is flown again on the mission day (``mission.delta_isa``) and on the cold day (with and
+without the on/off bypass thermostat) as checks; the range gain is first order (d range / d TMS
+weight of the steady system times the cost saved).
+
+Bounds: the heat fractions in [0.2, 2]; the fan pressure ratio >= 1.01 (below it the hover fan
+cannot push the sized nozzle's air through the HX at V = 0); the exhaust temperature rise <=
+:data:`EXHAUST_ROOM_SHARE` of the loop's design room (a design HX effectiveness >= 1 has no sizing).
+A failed trial point (``AnalysisError``) restarts SLSQP from its best feasible recorded iterate.
+
+Measured (2 shared cores, 10 s step, hot sizing day ISA+49): all-electric full TMS cost 97.50 ->
+87.61 lbm (TMS 88.97 -> 81.87 lbm; the steady-sized TMS exceeds the 140 degF driver limit for 549 s
+in the climbs: the TOC point is not the climb's hottest, the climb starts 2000-4000 ft lower at the
+same heat), motor loops +21 % (heat fraction 1.21), battery loop -26 % (0.74); h = 0.5: 53.57 ->
+45.93 lbm. SLSQP ~30 iterations, 10-45 s; one model evaluation ~1.4 s, one totals solve ~0.2 s.
 """
 from __future__ import annotations
 
@@ -684,9 +697,9 @@ def _range_gain(model, arch, counted_mass_lbm: float, cost_saved_lbm: float) -> 
     """First-order range gain of a TMS ``cost_saved_lbm`` lighter: d(range)/d(TMS weight) of the steady
     system (``tms_weight_factor`` 0.9 vs 1, it may not exceed 1; the closure is linear in the weight
     there) times the weight saved."""
-    r1 = model.run(arch).range_nmi
+    r1 = model.run(arch, inputs={"tms_weight_factor": 1.0}).range_nmi
     r09 = model.run(arch, inputs={"tms_weight_factor": 0.9}).range_nmi
-    model.run(arch)
+    model.run(arch, inputs={"tms_weight_factor": 1.0})       # the set input persists in the Problem
     dR_dm = (r1 - r09) / (0.1 * counted_mass_lbm)
     return {"d_range_d_tms_mass_nmi_per_lbm": dR_dm, "cost_saved_lbm": cost_saved_lbm,
             "range_gain_nmi": -dR_dm * cost_saved_lbm, "steady_range_nmi": r1,
