@@ -51,8 +51,9 @@ A failed trial point (``AnalysisError``) restarts SLSQP from its best feasible r
 
 Measured (2 shared cores, 10 s step, hot sizing day ISA+49): all-electric full TMS cost 97.50 ->
 87.61 lbm (TMS 88.97 -> 81.87 lbm; the steady-sized TMS exceeds the 140 degF driver limit for 549 s
-in the climbs: the TOC point is not the climb's hottest, the climb starts 2000-4000 ft lower at the
-same heat), motor loops +21 % (heat fraction 1.21), battery loop -26 % (0.74); h = 0.5: 53.57 ->
+in the climbs, peak 156.3 degF: the TOC design point has the puller fan on, the mission climbs
+with it off (+13.3 degF; fan on in the climbs: 143.0), and the climb below TOC is hotter at the
+same heat (+2.6 degF; climbs at the TOC ambient with the fan on: 139.5)), motor loops +21 % (heat fraction 1.21), battery loop -26 % (0.74); h = 0.5: 53.57 ->
 45.93 lbm. SLSQP ~30 iterations, 10-45 s; one model evaluation ~1.4 s, one totals solve ~0.2 s.
 """
 from __future__ import annotations
