@@ -53,8 +53,9 @@ Measured (2 shared cores, 10 s step, hot sizing day ISA+49): all-electric full T
 87.61 lbm (TMS 88.97 -> 81.87 lbm; the steady-sized TMS exceeds the 140 degF driver limit for 549 s
 in the climbs, peak 156.3 degF: the TOC design point has the puller fan on, the mission climbs
 with it off (+13.3 degF; fan on in the climbs: 143.0), and the climb below TOC is hotter at the
-same heat (+2.6 degF; climbs at the TOC ambient with the fan on: 139.5)), motor loops +21 % (heat fraction 1.21), battery loop -26 % (0.74); h = 0.5: 53.57 ->
-45.93 lbm. SLSQP ~30 iterations, 10-45 s; one model evaluation ~1.4 s, one totals solve ~0.2 s.
+same heat (+2.6 degF; climbs at the TOC ambient with the fan on: 139.5)), motor loops +21 % (heat
+fraction 1.21), battery loop -26 % (0.74); h = 0.5: 53.57 -> 45.93 lbm. SLSQP ~30 iterations,
+10-45 s; one model evaluation ~1.4 s, one totals solve ~0.2 s.
 """
 from __future__ import annotations
 
@@ -80,7 +81,8 @@ from .vehicle.rotor_calibration import CALIBRATION_POINTS
 
 __all__ = ["DesignHeatScale", "ResidenceMass", "SmoothTimeAbove", "TMSBatteryPower", "TransientData",
            "TransientTMSModel", "build_transient_problem", "evaluate", "optimize_transient", "run_transient",
-           "transient_sized_design", "design_config", "cold_day_check", "exhaust_delta_t_upper", "TRANSIENT_VARS", "LOOPS", "KS_KEYS"]
+           "transient_sized_design", "design_config", "cold_day_check", "exhaust_delta_t_upper",
+           "TRANSIENT_VARS", "LOOPS", "KS_KEYS"]
 
 LOOPS = ("motor", "battery")
 _DEG_F = 459.67
@@ -254,8 +256,7 @@ class TransientData:
                 "battery": {"battery": size * float(g("tms.battery_heat_design", "kW")[0])}}
         names = p.model.profile.node_names
         share = dict(zip(names, g("battery_share")))
-        full = float(g("tms_full_mass.mass", "lbm")[0]) if "tms.cost_accounting" and \
-            model.config.get("tms.cost_accounting") == "full" else 0.0
+        full = float(g("tms_full_mass.mass", "lbm")[0]) if model.config.get("tms.cost_accounting") == "full" else 0.0
         return cls(design=design, design_heat_kW=heat, rotor_efficiency=g("rotor.efficiency"),
                    battery_share=share, steady_counted_mass_lbm=float(g("tms_counted.mass", "lbm")[0]),
                    steady_full_mass_lbm=full, steady_range_nmi=float(g("range.range", "nmi")[0]))
@@ -630,7 +631,8 @@ def cold_day_check(p: om.Problem, cfg: Config) -> dict:
     return out
 
 
-def _with_design(data: TransientData, cfg: Config, x: dict, delta_isa: float | None, time_step=None) -> dict:
+def _with_design(data: TransientData, cfg: Config, x: dict, delta_isa: float | None, time_step=None) -> om.Problem:
+    """The transient problem on the day ISA + ``delta_isa`` solved at the design ``x``."""
     p = build_transient_problem(data, cfg, delta_isa=delta_isa, time_step=time_step)
     set_design(p, x)
     p.run_model()
