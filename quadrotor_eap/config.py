@@ -493,6 +493,16 @@ class ThermalMassConfig:
     bypass_close_temperature: float = q(50.0, "degF", "thermostat: the bypass closes when the pump-inlet "
                                         "coolant rises above this (hysteresis band)", kind="real",
                                         source="assumption: 10 degF hysteresis")
+    # transient TMS sizing (issue 20, quadrotor_eap.app.optimization.transient)
+    battery_short_term_duration: float = q(10.0, "min", "longest time the battery may run above its "
+                                           "continuous limit (up to the short-term limit)", source="paper Table 4 "
+                                           "(short term: < 10 minutes)")
+    ks_rho: float = q(20.0, "1/degR", "KS aggregation of a temperature limit over the time steps: "
+                      "KS = max + ln(sum exp(rho (T - max)))/rho (conservative by at most ln(steps)/rho)",
+                      source="assumption: < 0.4 degR bias up to 1600 steps; the exact peaks are reported")
+    time_above_width: float = q(0.25, "degR", "smooth time above the continuous battery limit: each step counts "
+                                "dt / (1 + exp(-(T - limit + 3 w) / w)) (>= 0.95 dt at the limit)",
+                                source="assumption: smoothing width of the duration rule")
 
 
 SECTIONS: dict[str, type] = {

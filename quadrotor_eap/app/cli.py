@@ -60,6 +60,12 @@ def _cmd_optimize(args) -> int:
     if not args.legacy and args.hybridization is not None:
         raise ConfigError("optimize: --hybridization applies to the --legacy problems only (the architecture "
                           "problems move the sizing fractions and battery shares themselves)")
+    if args.problem == "transient-tms":   # issue 20: the TMS sized against the dynamic mission
+        from .optimization.transient import run_transient
+        res = run_transient(cfg=cfg, json_path=args.json, out_dir=out, verbose=True)
+        if args.json:
+            print(f"wrote {args.json}")
+        return 0 if res.get("success") else 1
     if not args.legacy:   # issue 17: the continuous architecture space with the full TMS costs
         from .optimization.architecture import run_architecture
         res = run_architecture(args.problem, cfg=cfg, json_path=args.json, out_dir=out)
@@ -164,8 +170,10 @@ def build_parser() -> argparse.ArgumentParser:
     d.set_defaults(func=_cmd_design)
 
     o = sub.add_parser("optimize", help="SLSQP over the architecture space with exact gradients and the full "
-                       "TMS costs (max-range, min-fuel, front, min-tms-weight)")
-    o.add_argument("--problem", choices=("max-range", "min-fuel", "front", "min-tms-weight"), default="max-range")
+                       "TMS costs (max-range, min-fuel, front, min-tms-weight), or the TMS sized against the dynamic mission "
+                       "(transient-tms)")
+    o.add_argument("--problem", choices=("max-range", "min-fuel", "front", "min-tms-weight", "transient-tms"),
+                   default="max-range")
     o.add_argument("--legacy", action="store_true", help="the h-only problems (max-range, min-tms-weight) with "
                    "the paper's TMS accounting")
     o.add_argument("--hybridization", type=_number(*HYBRIDIZATION_RANGE, "a hybridization"), default=None, metavar="H",
