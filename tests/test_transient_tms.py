@@ -5,7 +5,7 @@ import openmdao.api as om
 import pytest
 from openmdao.utils.assert_utils import assert_check_partials
 
-from quadrotor_eap.architecture_optimization import full_config
+from quadrotor_eap.app.optimization.architecture import full_config
 from quadrotor_eap.model import QuadrotorModel
 from quadrotor_eap.app.optimization.transient import (KS_KEYS, TRANSIENT_VARS, DesignHeatScale, ResidenceMass,
                                          SmoothTimeAbove, TMSBatteryPower, TransientData,
