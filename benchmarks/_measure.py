@@ -3,6 +3,7 @@ is first on PYTHONPATH (the working tree, or a baseline checkout); prints one JS
 
     python benchmarks/_measure.py warm|switching|engine_point|design|study NAME OUT_DIR
 """
+
 from __future__ import annotations
 
 import json
@@ -17,6 +18,7 @@ os.environ.setdefault("OPENMDAO_REPORTS", "0")
 
 def warm(repeats: int = 7) -> dict:
     from quadrotor_eap.model import QuadrotorModel
+
     m = QuadrotorModel()
     out = {}
     t0 = time.perf_counter()
@@ -45,6 +47,7 @@ def warm(repeats: int = 7) -> dict:
 
 def switching() -> dict:
     from quadrotor_eap.model import QuadrotorModel
+
     m = QuadrotorModel()
     m.run("all-electric")
     seq = ["h=0.2", "peaker-electric", "h=0.8", "backup-engine", "all-electric", "peaker-engine"] * 2
@@ -59,7 +62,8 @@ def switching() -> dict:
 
 def _engine_point(n_warm: int, num_nodes: int) -> float:
     sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-    from engine_point import build, warm_time   # the same set-up as benchmarks/engine_point.py
+    from engine_point import build, warm_time  # the same set-up as benchmarks/engine_point.py
+
     _des, off = build(num_nodes)
     off.run_model()
     return warm_time(off, n_warm, num_nodes)
@@ -68,12 +72,15 @@ def _engine_point(n_warm: int, num_nodes: int) -> float:
 def engine_point(n_warm: int = 50) -> dict:
     """Warm off-design engine point (EngineOffDesign alone, as benchmarks/engine_point.py); also per
     point of a 20-node vectorized solve."""
-    return {"engine_point": _engine_point(n_warm, 1),
-            "engine_point_nn20_per_point": _engine_point(n_warm // 2, 20) / 20}
+    return {
+        "engine_point": _engine_point(n_warm, 1),
+        "engine_point_nn20_per_point": _engine_point(n_warm // 2, 20) / 20,
+    }
 
 
 def _tree() -> str:
     import quadrotor_eap
+
     return os.path.dirname(os.path.dirname(os.path.abspath(quadrotor_eap.__file__)))
 
 
@@ -84,13 +91,25 @@ def _cli(args: list[str], env_drop=("MPLBACKEND",)) -> float:
     tree = _tree()
     env["PYTHONPATH"] = tree
     t0 = time.perf_counter()
-    r = subprocess.run([sys.executable, "-c", "import sys, quadrotor_eap; print(quadrotor_eap.__file__)"],
-                       env=env, cwd=tree, capture_output=True, text=True, check=True)
+    r = subprocess.run(
+        [sys.executable, "-c", "import sys, quadrotor_eap; print(quadrotor_eap.__file__)"],
+        env=env,
+        cwd=tree,
+        capture_output=True,
+        text=True,
+        check=True,
+    )
     if not os.path.abspath(r.stdout.strip()).startswith(tree + os.sep):
         raise RuntimeError(f"the CLI would import {r.stdout.strip()}, not the tree {tree}")
     t0 = time.perf_counter()
-    subprocess.run([sys.executable, "-m", "quadrotor_eap", *args], check=True, env=env, cwd=tree,
-                   stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    subprocess.run(
+        [sys.executable, "-m", "quadrotor_eap", *args],
+        check=True,
+        env=env,
+        cwd=tree,
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+    )
     return time.perf_counter() - t0
 
 
@@ -104,8 +123,7 @@ def study(name: str, out: str) -> dict:
 
 if __name__ == "__main__":
     what = sys.argv[1]
-    fn = {"warm": warm, "switching": switching, "engine_point": engine_point, "design": design,
-          "study": study}[what]
+    fn = {"warm": warm, "switching": switching, "engine_point": engine_point, "design": design, "study": study}[what]
     res = fn(*sys.argv[2:])
     res["tree"] = _tree()
     print(json.dumps(res))

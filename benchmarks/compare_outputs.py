@@ -8,6 +8,7 @@ columns) are skipped by default; ``--strict-iterations`` also requires ``newton_
 left after a converged solve) counts as equal when both values are below 1e-9.
 Exit status 0 when everything matches, 1 otherwise.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -70,7 +71,9 @@ def compare_csv(pa: Path, pb: Path, rtol, atol, skip, strict_iter, out):
             va, vb = a[c], b[c]
             fa, fb = _num(va), _num(vb)
             if fa is None or fb is None:
-                if va != vb and not (c == "reason" and fa is None and fb is None and va.split(":")[0] == vb.split(":")[0]):
+                if va != vb and not (
+                    c == "reason" and fa is None and fb is None and va.split(":")[0] == vb.split(":")[0]
+                ):
                     out.append(f"{pa.name} row {i} {c}: {va!r} vs {vb!r}")
                     bad += 1
                 continue
@@ -85,7 +88,9 @@ def compare_csv(pa: Path, pb: Path, rtol, atol, skip, strict_iter, out):
                     out.append(f"  (soft) {pa.name} row {i} {c}: {va} vs {vb}")
                 else:
                     bad += 1
-                    out.append(f"{pa.name} row {i} {c}: {va} vs {vb} (rel {abs(fa - fb) / max(abs(fa), abs(fb), 1e-300):.2e})")
+                    out.append(
+                        f"{pa.name} row {i} {c}: {va} vs {vb} (rel {abs(fa - fb) / max(abs(fa), abs(fb), 1e-300):.2e})"
+                    )
     return bad, soft, n
 
 
@@ -150,17 +155,24 @@ def main(argv=None) -> int:
         tot_bad += bad
         tot_soft += soft
         tot_n += n
-        print(f"{str(f):<40s} {n:7d} numbers  {'OK' if not bad else f'{bad} DIFFER'}"
-              + (f"  ({soft} iteration-count differences)" if soft else ""))
+        print(
+            f"{str(f):<40s} {n:7d} numbers  {'OK' if not bad else f'{bad} DIFFER'}"
+            + (f"  ({soft} iteration-count differences)" if soft else "")
+        )
     for line in out[:200]:
         if args.verbose or not line.startswith("  (soft)"):
             print(line)
     if missing:
         print("missing in B:", ", ".join(missing))
-    print(f"{len(files) - len(missing)} files, {tot_n} numbers compared at rtol {args.rtol:g}: "
-          f"{'all equal' if not tot_bad and not missing else f'{tot_bad} differ'}"
-          + (f"; {tot_soft} iteration-count differences (reported only)" if tot_soft else ""))
-    print(f"largest relative difference (numbers >= {TRACK_MIN:g} in size) {_WORST['rel']:.3g}" + (f" ({_WORST['where']})" if _WORST["where"] else ""))
+    print(
+        f"{len(files) - len(missing)} files, {tot_n} numbers compared at rtol {args.rtol:g}: "
+        f"{'all equal' if not tot_bad and not missing else f'{tot_bad} differ'}"
+        + (f"; {tot_soft} iteration-count differences (reported only)" if tot_soft else "")
+    )
+    print(
+        f"largest relative difference (numbers >= {TRACK_MIN:g} in size) {_WORST['rel']:.3g}"
+        + (f" ({_WORST['where']})" if _WORST["where"] else "")
+    )
     return 0 if not tot_bad and not missing else 1
 
 

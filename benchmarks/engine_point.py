@@ -7,6 +7,7 @@ independent Problem, and its sized values are fed in as inputs.
 
     /work/venv/bin/python benchmarks/engine_point.py
 """
+
 from __future__ import annotations
 
 import time
@@ -72,10 +73,12 @@ def main(n_warm: int = 50, num_nodes: int = 1) -> None:
     psfc_cruise = off.get_val("psfc")[-1]
     warm = warm_time(off, n_warm, num_nodes, cfg)
     print(f"design psfc {des.get_val('psfc')[0]:.4f} lbm/h/hp; cruise psfc {psfc_cruise:.4f}")
-    print(f"off-design engine, num_nodes={num_nodes}: cold {cold * 1e3:.1f} ms, warm {warm * 1e3:.2f} ms "
-          f"(mean of {n_warm}), cold/warm = {cold / warm:.1f}")
+    print(
+        f"off-design engine, num_nodes={num_nodes}: cold {cold * 1e3:.1f} ms, warm {warm * 1e3:.2f} ms "
+        f"(mean of {n_warm}), cold/warm = {cold / warm:.1f}"
+    )
 
 
 if __name__ == "__main__":
     main(num_nodes=1)
-    main(num_nodes=20)      # the same Newton solves every node at once: cost per point amortises
+    main(num_nodes=20)  # the same Newton solves every node at once: cost per point amortises

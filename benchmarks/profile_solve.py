@@ -3,6 +3,7 @@ every solve so that every solve is a real Newton solve); prints the top entries.
 
     python benchmarks/profile_solve.py [--n 4] [--top 25] [--sort tottime|cumtime]
 """
+
 from __future__ import annotations
 
 import argparse
@@ -18,8 +19,9 @@ CASES = ("h=0.2", "peaker-electric", "h=0.8", "all-electric", "backup-engine", "
 
 def profile(n: int = 4, top: int = 25, sort: str = "tottime", out=None) -> str:
     from quadrotor_eap.model import QuadrotorModel
+
     m = QuadrotorModel()
-    m.run("h=0.5")                       # cold start outside the profile
+    m.run("h=0.5")  # cold start outside the profile
     pr = cProfile.Profile()
     pr.enable()
     for i in range(n):

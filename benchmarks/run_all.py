@@ -10,6 +10,7 @@ of its own. Each measure runs in a fresh process, the baseline first, then this 
 also times ``study grid`` (495 designs; minutes). The profile of warm solves is printed by
 ``benchmarks/profile_solve.py``; the frozen-output comparison is ``benchmarks/compare_outputs.py``.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -43,8 +44,9 @@ MEASURES = (
 def _run(tree: Path, args: list[str]) -> dict:
     env = dict(os.environ, PYTHONPATH=str(tree), OPENMDAO_REPORTS="0")
     env.pop("MPLBACKEND", None)
-    r = subprocess.run([sys.executable, str(HERE / "_measure.py"), *args], env=env, capture_output=True,
-                       text=True, check=False)
+    r = subprocess.run(
+        [sys.executable, str(HERE / "_measure.py"), *args], env=env, capture_output=True, text=True, check=False
+    )
     if r.returncode != 0:
         raise RuntimeError(f"{args} in {tree} failed:\n{r.stderr[-2000:]}")
     res = json.loads(r.stdout.strip().splitlines()[-1])
@@ -72,8 +74,9 @@ def main(argv=None) -> int:
     if before is not None and not (before / "quadrotor_eap").is_dir():
         sys.exit(f"no baseline checkout in {before} (git worktree add {before} 7ef8325), or --skip-before")
     work = Path(a.out).resolve() if a.out else Path(tempfile.mkdtemp(prefix="qe_bench_"))
-    jobs = [["warm"], ["switching"], ["engine_point"], ["design"], ["study", "all"],
-            ["study", "power-sensitivity"]] + ([["study", "grid"]] if a.grid else [])
+    jobs = [["warm"], ["switching"], ["engine_point"], ["design"], ["study", "all"], ["study", "power-sensitivity"]] + (
+        [["study", "grid"]] if a.grid else []
+    )
     after_only = set() if a.grid_before else {("study", "grid")}
     res = {"before": {}, "after": {}}
     for job in jobs:
@@ -86,8 +89,10 @@ def main(argv=None) -> int:
             sys.stderr.write(f"  {tag:<6s} {' '.join(job)} ...\n")
             sys.stderr.flush()
             res[tag].update(_run(tree, args))
-    rows = ["| measure | issue: today | before (7ef8325, this machine) | after | speed-up | target | met |",
-            "| --- | ---: | ---: | ---: | ---: | ---: | :---: |"]
+    rows = [
+        "| measure | issue: today | before (7ef8325, this machine) | after | speed-up | target | met |",
+        "| --- | ---: | ---: | ---: | ---: | ---: | :---: |",
+    ]
     for key, label, today, target in MEASURES:
         b, t = res["before"].get(key), res["after"].get(key)
         if t is None and b is None:
@@ -95,8 +100,9 @@ def main(argv=None) -> int:
         ms = key.startswith("engine_point")
         sp = f"{b / t:.1f}x" if (b and t) else "-"
         met = "-" if (target is None or t is None) else ("yes" if t <= target else "no")
-        rows.append(f"| {label} | {_fmt(today, ms)} | {_fmt(b, ms)} | {_fmt(t, ms)} | {sp} | "
-                    f"{_fmt(target, ms)} | {met} |")
+        rows.append(
+            f"| {label} | {_fmt(today, ms)} | {_fmt(b, ms)} | {_fmt(t, ms)} | {sp} | {_fmt(target, ms)} | {met} |"
+        )
     print("\n".join(rows))
     if a.json:
         Path(a.json).write_text(json.dumps(res, indent=2) + "\n")

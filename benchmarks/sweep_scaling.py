@@ -5,6 +5,7 @@
 Runs the CLI in subprocesses (the honest end-to-end time a user sees, imports included) and prints
 seconds and the speed-up ratio. Needs the ``mpi`` extra for the parallel run.
 """
+
 import os
 import shutil
 import subprocess
@@ -26,9 +27,12 @@ def main(study: str = "power-sensitivity") -> dict:
         out = {"serial_s": _time([py, "-m", "quadrotor_eap", "study", study, "--out", f"{d}/s", "--quiet"])}
         print(f"{study:<20s} serial            {out['serial_s']:7.1f} s")
         if mpiexec:
-            out["mpi2_s"] = _time([mpiexec, "-n", "2", py, "-m", "quadrotor_eap", "study", study, "--out",
-                                   f"{d}/p", "--quiet"])
-            print(f"{study:<20s} mpiexec -n 2      {out['mpi2_s']:7.1f} s   speed-up {out['serial_s'] / out['mpi2_s']:.2f}x")
+            out["mpi2_s"] = _time(
+                [mpiexec, "-n", "2", py, "-m", "quadrotor_eap", "study", study, "--out", f"{d}/p", "--quiet"]
+            )
+            print(
+                f"{study:<20s} mpiexec -n 2      {out['mpi2_s']:7.1f} s   speed-up {out['serial_s'] / out['mpi2_s']:.2f}x"
+            )
         else:
             print("mpiexec not found: pip install -e '.[mpi]'")
         out["all_s"] = _time([py, "-m", "quadrotor_eap", "study", "all", "--out", f"{d}/a", "--quiet"])

@@ -3,6 +3,7 @@ configuration in a reused Problem. Prints seconds and the cold/warm ratio.
 
     python benchmarks/system_timing.py
 """
+
 import os
 import statistics
 import time
@@ -13,6 +14,7 @@ os.environ.setdefault("OPENMDAO_REPORTS", "0")
 def main(repeats: int = 7) -> dict:
     t0 = time.perf_counter()
     from quadrotor_eap.model import QuadrotorModel
+
     t_import = time.perf_counter() - t0
     t0 = time.perf_counter()
     m = QuadrotorModel()
@@ -43,8 +45,10 @@ def main(repeats: int = 7) -> dict:
     for k, v in out.items():
         if k.startswith("warm_"):
             print(f"{k[5:-2] + ' warm (median)':<31s} {v:7.3f} s   cold/warm = {cold / v:5.1f}")
-    print(f"{'another configuration (median)':<31s} {out['switching_s']:7.3f} s   cold/warm = "
-          f"{cold / out['switching_s']:5.1f}")
+    print(
+        f"{'another configuration (median)':<31s} {out['switching_s']:7.3f} s   cold/warm = "
+        f"{cold / out['switching_s']:5.1f}"
+    )
     return out
 
 

@@ -9,6 +9,7 @@ six temperature margins at five nodes) w.r.t. the nine design variables of the d
 energy). FD uses OpenMDAO's own ``approx_totals`` (forward, and central, relative step 1e-5) on an
 identical model, each perturbed solve warm-started from the converged point, as in an optimizer.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -23,9 +24,17 @@ import openmdao.api as om  # noqa: E402
 
 from quadrotor_eap.app.optimization import MARGINS, SizingModel  # noqa: E402
 
-DVS = ["h", "power_scale", "exhaust_delta_t_motor", "exhaust_delta_t_battery", "fan_pressure_ratio_motor",
-       "fan_pressure_ratio_battery", "T_pump_in_motor_design", "T_pump_in_battery_design",
-       "battery_specific_energy"]
+DVS = [
+    "h",
+    "power_scale",
+    "exhaust_delta_t_motor",
+    "exhaust_delta_t_battery",
+    "fan_pressure_ratio_motor",
+    "fan_pressure_ratio_battery",
+    "T_pump_in_motor_design",
+    "T_pump_in_battery_design",
+    "battery_specific_energy",
+]
 RESPONSES = ["hardware_mass", "tms_counted.mass", "tms_cost.total"] + [f"margins.{m}" for m in MARGINS]
 
 
@@ -70,8 +79,10 @@ def main(argv=None) -> dict:
     print(f"  one model solve (warm)            {res['model_run']:8.3f} s")
     print(f"  analytic (linear solve)           {res['analytic']:8.3f} s")
     for form in ("forward", "central"):
-        print(f"  finite differences, {form:8s}      {res[f'fd_{form}']:8.3f} s   "
-              f"ratio FD/analytic {res[f'fd_{form}'] / res['analytic']:6.1f}x")
+        print(
+            f"  finite differences, {form:8s}      {res[f'fd_{form}']:8.3f} s   "
+            f"ratio FD/analytic {res[f'fd_{form}'] / res['analytic']:6.1f}x"
+        )
     return res
 
 

@@ -73,6 +73,7 @@ normalised (flow / choke flow, (PR-1) / (PR_surge-1)) coordinates, so the steep 
 gets its share of R-lines; R-line 2 at the design point's arc fraction of the design speed line
 (arc fraction ``f = (1+a) t / (1+a t)`` of ``t = (R-1)/2``, the same fractions on every speed line).
 """
+
 from __future__ import annotations
 
 import math
@@ -82,38 +83,73 @@ import numpy as np
 from scipy.optimize import brentq, root
 
 HERE = Path(__file__).parent
-R_GAS = 287.05                  # J/(kg K)
-AIR = (1.4, 1005.0)             # gamma, cp
+R_GAS = 287.05  # J/(kg K)
+AIR = (1.4, 1005.0)  # gamma, cp
 GAS = (4.0 / 3.0, 1148.0)
 
-CITE = ("Galvas, NASA TN D-7487 (1973); Wiesner, ASME J. Eng. Power 89 (1967); Coppage et al., "
-        "WADC TR 55-257 (1956); Jansen (1967); Daily & Nece, ASME J. Basic Eng. 82 (1960); "
-        "Oh, Yoon & Chung, Proc. IMechE A 211 (1997); Aungier, Centrifugal Compressors (2000); "
-        "Dixon & Hall, Fluid Mechanics and Thermodynamics of Turbomachinery, 7th ed. (2014); "
-        "Wasserbauer & Glassman, NASA TN D-8063 (1975)")
+CITE = (
+    "Galvas, NASA TN D-7487 (1973); Wiesner, ASME J. Eng. Power 89 (1967); Coppage et al., "
+    "WADC TR 55-257 (1956); Jansen (1967); Daily & Nece, ASME J. Basic Eng. 82 (1960); "
+    "Oh, Yoon & Chung, Proc. IMechE A 211 (1997); Aungier, Centrifugal Compressors (2000); "
+    "Dixon & Hall, Fluid Mechanics and Thermodynamics of Turbomachinery, 7th ed. (2014); "
+    "Wasserbauer & Glassman, NASA TN D-8063 (1975)"
+)
 
 # ---------------------------------------------------------------------------------------------
 # compressor: design choices (textbook values; Dixon & Hall ch. 7, Aungier 2000)
 COMP = dict(
-    PR=8.5, eff_guess=0.80, m=1.0, T01=288.15, P01=101325.0,
-    stage_PR=(3.2, 8.5 / 3.2),     # front stage a little higher (it sees the cold air)
-    Z=17, beta2b=math.radians(35.0),   # blades, backsweep from radial
-    phi2=0.28,                     # Cm2 / U2 at the impeller exit
-    hub_tip=0.40, r1t_r2=0.62, M1rel_tip=0.85,  # inducer
-    Cf=0.005, L_Dh=3.0, k_diff=0.15, k_return=0.10,
-    M_throat_ind=0.70, M_throat_diff=0.65, mu=1.8e-5,
+    PR=8.5,
+    eff_guess=0.80,
+    m=1.0,
+    T01=288.15,
+    P01=101325.0,
+    stage_PR=(3.2, 8.5 / 3.2),  # front stage a little higher (it sees the cold air)
+    Z=17,
+    beta2b=math.radians(35.0),  # blades, backsweep from radial
+    phi2=0.28,  # Cm2 / U2 at the impeller exit
+    hub_tip=0.40,
+    r1t_r2=0.62,
+    M1rel_tip=0.85,  # inducer
+    Cf=0.005,
+    L_Dh=3.0,
+    k_diff=0.15,
+    k_return=0.10,
+    M_throat_ind=0.70,
+    M_throat_diff=0.65,
+    mu=1.8e-5,
 )
 SPEEDS_C = np.round(np.arange(0.40, 1.1501, 0.05), 4)
 RLINES = np.round(np.arange(1.0, 3.0001, 0.1), 4)
 
 # turbines: (name, design PR (total-to-total), stages, psi, phi, inlet T, description)
 TURBINES = {
-    "turbine_ax3.map": dict(PR=7.8, stages=3, psi=1.2, phi=0.6, T0=1222.0, P0=800e3,
-                            what="single-spool turbine: three axial repeating stages (TPE331-like)"),
-    "turbine_gg2.map": dict(PR=3.0, stages=2, psi=1.0, phi=0.55, T0=1222.0, P0=800e3,
-                            what="free-turbine engine, gas-generator turbine: two axial stages (Allison 250-like)"),
-    "turbine_pt2.map": dict(PR=2.6, stages=2, psi=1.0, phi=0.55, T0=1000.0, P0=270e3,
-                            what="free-turbine engine, power turbine: two axial stages (Allison 250-like)"),
+    "turbine_ax3.map": dict(
+        PR=7.8,
+        stages=3,
+        psi=1.2,
+        phi=0.6,
+        T0=1222.0,
+        P0=800e3,
+        what="single-spool turbine: three axial repeating stages (TPE331-like)",
+    ),
+    "turbine_gg2.map": dict(
+        PR=3.0,
+        stages=2,
+        psi=1.0,
+        phi=0.55,
+        T0=1222.0,
+        P0=800e3,
+        what="free-turbine engine, gas-generator turbine: two axial stages (Allison 250-like)",
+    ),
+    "turbine_pt2.map": dict(
+        PR=2.6,
+        stages=2,
+        psi=1.0,
+        phi=0.55,
+        T0=1000.0,
+        P0=270e3,
+        what="free-turbine engine, power turbine: two axial stages (Allison 250-like)",
+    ),
 }
 SPEEDS_T = np.round(np.arange(0.60, 1.5001, 0.1), 4)
 TURB_EFF_GUESS = 0.88
@@ -127,7 +163,7 @@ def _static_from_flux(m, A, T0, P0, gam, cp, Cu=0.0):
     k = gam / (gam - 1.0)
 
     def flux(Cm):
-        T = T0 - (Cm ** 2 + Cu ** 2) / (2 * cp)
+        T = T0 - (Cm**2 + Cu**2) / (2 * cp)
         if T <= 0:
             return -1.0, T, 0.0, 0.0
         p = P0 * (T / T0) ** k
@@ -135,8 +171,8 @@ def _static_from_flux(m, A, T0, P0, gam, cp, Cu=0.0):
         return rho * Cm * A - m, T, p, rho
 
     # max flux where the meridional Mach number is 1 (static T with Cm^2 = gam R T)
-    cm_hi = math.sqrt(max(2 * cp * (T0 - Cu ** 2 / (2 * cp)), 1.0))
-    cm_star = brentq(lambda c: c ** 2 - gam * R_GAS * (T0 - (c ** 2 + Cu ** 2) / (2 * cp)), 0.0, cm_hi)
+    cm_hi = math.sqrt(max(2 * cp * (T0 - Cu**2 / (2 * cp)), 1.0))
+    cm_star = brentq(lambda c: c**2 - gam * R_GAS * (T0 - (c**2 + Cu**2) / (2 * cp)), 0.0, cm_hi)
     if flux(cm_star)[0] < 0.0:
         return None
     Cm = brentq(lambda c: flux(c)[0], 1e-9, cm_star, xtol=1e-13, rtol=1e-14)
@@ -149,7 +185,7 @@ def _choke_loss(flow_ratio, V):
     with ``A*/A_th`` = mass flow / critical mass flow of the throat (so the loss starts at 91 % of the
     throat's critical flow and reaches 0.525 V**2/2 at choke)."""
     X = 11.0 - 10.0 / flow_ratio
-    return 0.5 * V ** 2 * (0.05 * X + X ** 7) if X > 0.0 else 0.0
+    return 0.5 * V**2 * (0.05 * X + X**7) if X > 0.0 else 0.0
 
 
 def _critical_flow(A, T0, P0, gam):
@@ -165,8 +201,8 @@ class CentrifugalStage:
         self.c = c
         k = gam / (gam - 1)
         Z, b2b = c["Z"], c["beta2b"]
-        self.sigma = 1.0 - math.sqrt(math.cos(b2b)) / Z ** 0.7          # Wiesner
-        lam = self.sigma - c["phi2"] * math.tan(b2b)                       # Cu2/U2
+        self.sigma = 1.0 - math.sqrt(math.cos(b2b)) / Z**0.7  # Wiesner
+        lam = self.sigma - c["phi2"] * math.tan(b2b)  # Cu2/U2
         # tip speed: iterate the efficiency the loss model gives at its own design point
         eff = eff_guess
         for _ in range(60):
@@ -186,30 +222,32 @@ class CentrifugalStage:
         gam, cp = AIR
         c = self.c
         # inducer: tip relative Mach M1rel_tip at design with the given hub/tip and r1t/r2
-        self.r2 = 0.1   # m, arbitrary (the map is non-dimensional); speeds scale the rpm
+        self.r2 = 0.1  # m, arbitrary (the map is non-dimensional); speeds scale the rpm
         self.omega = self.U2 / self.r2
         self.r1t = c["r1t_r2"] * self.r2
         self.r1h = c["hub_tip"] * self.r1t
-        self.A1 = math.pi * (self.r1t ** 2 - self.r1h ** 2)
+        self.A1 = math.pi * (self.r1t**2 - self.r1h**2)
+
         # area scaling: make the design mass flow pass at the geometry; scale the whole stage size
         # (r2 free) so that the inducer tip relative Mach is M1rel_tip
         def tip_mach(scale):
-            A1 = self.A1 * scale ** 2
+            A1 = self.A1 * scale**2
             st = _static_from_flux(m, A1, T01, P01, gam, cp)
             if st is None:
                 return 10.0
             Cx, T, p, rho = st
             U1t = self.U2 * c["r1t_r2"]
-            return math.sqrt(Cx ** 2 + U1t ** 2) / math.sqrt(gam * R_GAS * T) - c["M1rel_tip"]
+            return math.sqrt(Cx**2 + U1t**2) / math.sqrt(gam * R_GAS * T) - c["M1rel_tip"]
+
         s = brentq(tip_mach, 0.05, 50.0)
         self.r2 *= s
         self.r1t *= s
         self.r1h *= s
-        self.A1 *= s ** 2
+        self.A1 *= s**2
         self.omega = self.U2 / self.r2
-        self.r1rms = math.sqrt(0.5 * (self.r1t ** 2 + self.r1h ** 2))
+        self.r1rms = math.sqrt(0.5 * (self.r1t**2 + self.r1h**2))
         Cx, T1, p1, rho1 = _static_from_flux(m, self.A1, T01, P01, gam, cp)
-        self.beta1_opt = math.atan(self.omega * self.r1rms / Cx)        # zero incidence at design
+        self.beta1_opt = math.atan(self.omega * self.r1rms / Cx)  # zero incidence at design
         self.A_th_ind = None
         self.b2 = None
         self.A_th_diff = None
@@ -234,13 +272,18 @@ class CentrifugalStage:
         beta1 = math.atan(U1r / Cx)
         dh_inc = 0.5 * (W1r * math.sin(beta1 - self.beta1_opt)) ** 2
         # inducer throat choke (relative total state at rms)
-        T0r = T1 + W1r ** 2 / (2 * cp)
+        T0r = T1 + W1r**2 / (2 * cp)
         P0r = p1 * (T0r / T1) ** k
         if size:
             # throat area: throat Mach M_throat_ind at design (relative frame, isentropic)
             Mt = c["M_throat_ind"]
-            self.A_th_ind = m / (P0r / math.sqrt(R_GAS * T0r) * math.sqrt(gam) * Mt
-                                 * (1 + (gam - 1) / 2 * Mt ** 2) ** (-(gam + 1) / (2 * (gam - 1))))
+            self.A_th_ind = m / (
+                P0r
+                / math.sqrt(R_GAS * T0r)
+                * math.sqrt(gam)
+                * Mt
+                * (1 + (gam - 1) / 2 * Mt**2) ** (-(gam + 1) / (2 * (gam - 1)))
+            )
         m_ci = _critical_flow(self.A_th_ind, T0r, P0r, gam)
         if m > m_ci:
             return None
@@ -255,20 +298,25 @@ class CentrifugalStage:
             dh_eu = U2 * Cu2
             W2 = math.hypot(Cm2, U2 - Cu2)
             C2 = math.hypot(Cm2, Cu2)
-            Df = (1 - W2 / W1t + 0.75 * (dh_eu / U2 ** 2)
-                  / ((W1t / W2) * ((c["Z"] / math.pi) * (1 - self.r1t / self.r2) + 2 * self.r1t / self.r2)))
-            dh_bl = 0.05 * Df ** 2 * U2 ** 2
+            Df = (
+                1
+                - W2 / W1t
+                + 0.75
+                * (dh_eu / U2**2)
+                / ((W1t / W2) * ((c["Z"] / math.pi) * (1 - self.r1t / self.r2) + 2 * self.r1t / self.r2))
+            )
+            dh_bl = 0.05 * Df**2 * U2**2
             Wbar = (Cx + C2 + W1t + 2 * W1h + 3 * W2) / 8
-            dh_sf = 2 * c["Cf"] * c["L_Dh"] * Wbar ** 2
+            dh_sf = 2 * c["Cf"] * c["L_Dh"] * Wbar**2
             alpha2 = math.atan(Cu2 / Cm2)
-            dh_rc = 8e-5 * math.sinh(3.5 * alpha2 ** 3) * Df ** 2 * U2 ** 2
+            dh_rc = 8e-5 * math.sinh(3.5 * alpha2**3) * Df**2 * U2**2
             T02 = None
             # disk friction uses the mean density (rho1 + rho2)/2
             Re = U2 * self.r2 * rho2 / c["mu"]
-            dh_df = 0.0622 / Re ** 0.2 * 0.5 * (rho1 + rho2) * self.r2 ** 2 * U2 ** 3 / (4 * m)
+            dh_df = 0.0622 / Re**0.2 * 0.5 * (rho1 + rho2) * self.r2**2 * U2**3 / (4 * m)
             dh_par = dh_rc + dh_df
             T02 = T01 + (dh_eu + dh_par) / cp
-            T2 = T02 - C2 ** 2 / (2 * cp)
+            T2 = T02 - C2**2 / (2 * cp)
             # impeller-exit total pressure: isentropic work less the internal losses
             P02 = P01 * (1 + (dh_eu - dh_inc - dh_bl - dh_sf - dh_ch) / (cp * T01)) ** k
             p2 = P02 * (T2 / T02) ** k
@@ -282,11 +330,16 @@ class CentrifugalStage:
             self.b2 = m / (rho2 * Cm2 * 2 * math.pi * self.r2)
             self.alpha2_opt = alpha2
             Mt = c["M_throat_diff"]
-            self.A_th_diff = m / (P02 / math.sqrt(R_GAS * T02) * math.sqrt(gam) * Mt
-                                  * (1 + (gam - 1) / 2 * Mt ** 2) ** (-(gam + 1) / (2 * (gam - 1))))
+            self.A_th_diff = m / (
+                P02
+                / math.sqrt(R_GAS * T02)
+                * math.sqrt(gam)
+                * Mt
+                * (1 + (gam - 1) / 2 * Mt**2) ** (-(gam + 1) / (2 * (gam - 1)))
+            )
         # vaned diffuser: incidence (absolute frame), friction, throat choking
         dh_dinc = 0.5 * (C2 * math.sin(alpha2 - self.alpha2_opt)) ** 2
-        dh_diff = c["k_diff"] * 0.5 * C2 ** 2
+        dh_diff = c["k_diff"] * 0.5 * C2**2
         m_cd = _critical_flow(self.A_th_diff, T02, P02 * (1 - dh_dinc / (cp * T02)) ** k, gam)
         if m > m_cd:
             return None
@@ -297,8 +350,18 @@ class CentrifugalStage:
         P0d = P02 * (1 - dh_d / (cp * T02)) ** k
         PR = P0d / P01
         eff = (PR ** (1 / k) - 1) * cp * T01 / (dh_eu + dh_par)
-        return dict(PR=PR, T0=T02, P0=P0d, eff=eff, dh_euler=dh_eu, dh_par=dh_par, C2=C2,
-                    alpha2=alpha2, Df=Df, incidence=beta1 - self.beta1_opt)
+        return dict(
+            PR=PR,
+            T0=T02,
+            P0=P0d,
+            eff=eff,
+            dh_euler=dh_eu,
+            dh_par=dh_par,
+            C2=C2,
+            alpha2=alpha2,
+            Df=Df,
+            incidence=beta1 - self.beta1_opt,
+        )
 
 
 class Compressor:
@@ -362,16 +425,18 @@ def compressor_map():
         else:
             # refine the peak (golden section on PR)
             from scipy.optimize import minimize_scalar
+
             lo_, hi_ = ms[max(i - 1, 0)], ms[min(i + 1, len(ms) - 1)]
-            m_s = minimize_scalar(lambda x, N=N: -comp.run(x, N)["PR"], bounds=(lo_, hi_), method="bounded",
-                                  options=dict(xatol=1e-12)).x
+            m_s = minimize_scalar(
+                lambda x, N=N: -comp.run(x, N)["PR"], bounds=(lo_, hi_), method="bounded", options=dict(xatol=1e-12)
+            ).x
         lines[N] = (m_s, m_c)
     # R-lines by arc length along each speed line (normalised flow m/m_choke and pressure rise
     # (PR-1)/(PR_surge-1)), so the steep choke end of a line gets its share of R-lines
     arcs = {}
     for N, (m_s, m_c) in lines.items():
         u = np.linspace(0.0, 1.0, 1201)
-        ms = m_s + (m_c - m_s) * (1.0 - (1.0 - u) ** 3)          # clustered towards choke
+        ms = m_s + (m_c - m_s) * (1.0 - (1.0 - u) ** 3)  # clustered towards choke
         ms[-1] = m_c * (1 - 1e-9)
         pr = np.array([comp.run(x, N)["PR"] for x in ms])
         x, y = ms / m_c, (pr - 1.0) / (pr[0] - 1.0)
@@ -384,12 +449,12 @@ def compressor_map():
     Wc, PRt, EFF = (np.zeros((len(SPEEDS_C), len(RLINES))) for _ in range(3))
     a_ = (2 * tau - 1) / (1 - tau)
     t = (RLINES - 1.0) / 2.0
-    f = (1 + a_) * t / (1 + a_ * t)              # arc fraction of each R-line: 0, tau at R = 2, 1
+    f = (1 + a_) * t / (1 + a_ * t)  # arc fraction of each R-line: 0, tau at R = 2, 1
     for a, N in enumerate(SPEEDS_C):
         ms, sf = arcs[N]
         for b, x in enumerate(np.interp(f, sf, ms)):
             if N == 1.0 and RLINES[b] == 2.0:
-                x = m_d                           # the design point exactly
+                x = m_d  # the design point exactly
             r = comp.run(x, N)
             Wc[a, b], PRt[a, b], EFF[a, b] = x, r["PR"], r["eff"]
     return comp, tau, dict(WcMap=Wc, PRmap=PRt, effMap=EFF), notes
@@ -420,9 +485,9 @@ class AxialTurbine:
         d = self.d
         n, psi, phi = d["stages"], d["psi"], d["phi"]
         U = self.U
-        a1 = math.atan(psi / phi)               # stator exit (from axial, + in rotation)
-        b1 = math.atan((psi - 1) / phi)         # rotor inlet relative
-        b2 = -math.atan(1 / phi)                # rotor exit relative
+        a1 = math.atan(psi / phi)  # stator exit (from axial, + in rotation)
+        b1 = math.atan((psi - 1) / phi)  # rotor inlet relative
+        b2 = -math.atan(1 / phi)  # rotor exit relative
         # rows: (kind, inlet blade angle, exit blade angle)
         self.rows = []
         for _ in range(n):
@@ -440,9 +505,9 @@ class AxialTurbine:
         U = self.U * N if kind == "R" else 0.0
         # inlet in the row frame
         Vu = Cu_in - U
-        T_in = T0in - (Cx_in ** 2 + Cu_in ** 2) / (2 * cp)
+        T_in = T0in - (Cx_in**2 + Cu_in**2) / (2 * cp)
         p_in = P0in * (T_in / T0in) ** k
-        T0f = T_in + (Cx_in ** 2 + Vu ** 2) / (2 * cp)
+        T0f = T_in + (Cx_in**2 + Vu**2) / (2 * cp)
         P0f = p_in * (T0f / T_in) ** k
         inc = math.atan2(Vu, Cx_in) - ain
         dh_inc = 0.5 * (math.hypot(Cx_in, Vu) * math.sin(inc)) ** 2
@@ -458,7 +523,7 @@ class AxialTurbine:
         rho = p_exit / (R_GAS * T)
         Ve = math.sqrt(max(2 * cp * T0f * (1 - xe) / (1 + z), 0.0))
         Te = T0f * (z + xe) / (1 + z)
-        Ge = P0f * xe ** k / (R_GAS * Te) * Ve                     # flux (critical when x < x*)
+        Ge = P0f * xe**k / (R_GAS * Te) * Ve  # flux (critical when x < x*)
         if size:
             self.areas[j] = m / (Ge * math.cos(aex))
         A = self.areas[j]
@@ -468,7 +533,7 @@ class AxialTurbine:
         ang = math.copysign(math.acos(cosa), aex) if x < x_star else aex
         Vx, Vu2 = V * math.cos(ang), V * math.sin(ang)
         Cu2 = Vu2 + U
-        T0out = T + (Vx ** 2 + Cu2 ** 2) / (2 * cp)
+        T0out = T + (Vx**2 + Cu2**2) / (2 * cp)
         P0out = p_exit * (T0out / T) ** k
         return res, dict(T0=T0out, P0=P0out, Cu=Cu2, Cx=Vx)
 
@@ -481,16 +546,16 @@ class AxialTurbine:
         for j, (kind, _ain, aex) in enumerate(self.rows):
             U = self.U if kind == "R" else 0.0
             Vu = Cu - U
-            T_in = T0 - (Cx ** 2 + Cu ** 2) / (2 * cp)
-            T0f = T_in + (Cx ** 2 + Vu ** 2) / (2 * cp)
+            T_in = T0 - (Cx**2 + Cu**2) / (2 * cp)
+            T0f = T_in + (Cx**2 + Vu**2) / (2 * cp)
             V = self.Cx_des / math.cos(aex)
-            T = T0f - V ** 2 / (2 * cp)
+            T = T0f - V**2 / (2 * cp)
             z = self.zeta[j]
             # T = T0f (z + x)/(1 + z)  ->  x
             x = T / T0f * (1 + z) - z
             p_in = P0 * (T_in / T0) ** k
             P0f = p_in * (T0f / T_in) ** k
-            p = P0f * x ** k
+            p = P0f * x**k
             if x <= _crit_x(z, k):
                 raise RuntimeError(f"{d['what']}: row {j} supersonic at design; lower psi or phi")
             _, s = self._row(j, 1.0, T0, P0, Cu, Cx, p, 1.0, size=True)
@@ -544,21 +609,21 @@ class AxialTurbine:
         """Unknowns (log m, log pressure drops) of the design point."""
         d = self.d
         cp, k = self.cp, self.k
-        st_T = d["T0"] - self.Cx_des ** 2 / (2 * cp)
+        st_T = d["T0"] - self.Cx_des**2 / (2 * cp)
         st_p = d["P0"] * (st_T / d["T0"]) ** k
         self._rho_in_des = st_p / (R_GAS * st_T)
         T0, P0, Cu, Cx = d["T0"], d["P0"], 0.0, self.Cx_des
         ps = []
         for j, (kind, _ain, aex) in enumerate(self.rows):
             U = self.U if kind == "R" else 0.0
-            T_in = T0 - (Cx ** 2 + Cu ** 2) / (2 * cp)
-            T0f = T_in + (Cx ** 2 + (Cu - U) ** 2) / (2 * cp)
+            T_in = T0 - (Cx**2 + Cu**2) / (2 * cp)
+            T0f = T_in + (Cx**2 + (Cu - U) ** 2) / (2 * cp)
             V = self.Cx_des / math.cos(aex)
-            T = T0f - V ** 2 / (2 * cp)
+            T = T0f - V**2 / (2 * cp)
             z = self.zeta[j]
             x = T / T0f * (1 + z) - z
             P0f = P0 * (T_in / T0) ** k * (T0f / T_in) ** k
-            p = P0f * x ** k
+            p = P0f * x**k
             ps.append(p)
             _, s = self._row(j, 1.0, T0, P0, Cu, Cx, p, 1.0)
             T0, P0, Cu, Cx = s["T0"], s["P0"], s["Cu"], s["Cx"]
@@ -623,8 +688,15 @@ def turbine_map(d):
 # ---------------------------------------------------------------------------------------------
 def _table(name, args, grids, values):
     from quadrotor_eap.npss_map import MapTable
-    return MapTable(name=f"TB_{name}", args=args, output=name, grids=tuple(np.asarray(g, float) for g in grids),
-                    values=np.asarray(values, float), signature=args)
+
+    return MapTable(
+        name=f"TB_{name}",
+        args=args,
+        output=name,
+        grids=tuple(np.asarray(g, float) for g in grids),
+        values=np.asarray(values, float),
+        signature=args,
+    )
 
 
 def _r(a, digits=9):
@@ -634,6 +706,7 @@ def _r(a, digits=9):
 def build_maps():
     """{file name: (NpssMap, header)} of all engine maps."""
     from quadrotor_eap.npss_map import NpssMap
+
     out = {}
     comp, tau, tabs, notes = compressor_map()
     d = comp.design
@@ -671,8 +744,7 @@ def build_maps():
             f"{spec['stages']} stages, mean blade speed {t.U:.0f} m/s. WpMap = W sqrt(Tt_in)/Pt_in, kg/s K^0.5/kPa.",
             f"Sources: {CITE}.",
         ]
-        m = NpssMap(kind="TurbineMap", name="S_map",
-                    scalars=dict(NpMapDes=1.0, PRmapDes=float(f"{t.design_PR:.6g}")))
+        m = NpssMap(kind="TurbineMap", name="S_map", scalars=dict(NpMapDes=1.0, PRmapDes=float(f"{t.design_PR:.6g}")))
         for n in ("WpMap", "effMap"):
             m.tables[f"TB_{n}"] = _table(n, ("NpMap", "PRmap"), (SPEEDS_T, PRs), _r(tabs[n]))
         out[fname] = (m, "\n".join(hdr))
@@ -681,6 +753,7 @@ def build_maps():
 
 def main(out_dir: Path | str = HERE) -> list[Path]:
     from quadrotor_eap.npss_map import format_map
+
     paths = []
     for fname, (m, hdr) in build_maps().items():
         p = Path(out_dir) / fname

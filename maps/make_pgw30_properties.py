@@ -20,6 +20,7 @@ the second difference of every column is continuous there). Values past 212 degF
 extrapolation: use with care above ~250 degF (at 1 atm PGW30 boils near 216 degF; the loop is
 pressurized).
 """
+
 from __future__ import annotations
 
 from pathlib import Path
@@ -36,10 +37,10 @@ KG_PER_LBM = 0.45359237
 M_PER_FT = 0.3048
 K_PER_R = 5.0 / 9.0
 CONV = {
-    "cp": 1.0 / (J_PER_BTU / KG_PER_LBM / K_PER_R),          # J/(kg K) -> Btu/(lbm R)
-    "rho": 1.0 / (KG_PER_LBM / M_PER_FT ** 3),                # kg/m^3 -> lbm/ft^3
-    "mu": 1.0 / (KG_PER_LBM / M_PER_FT),                      # Pa s -> lbm/(ft s)
-    "k": 1.0 / (J_PER_BTU / M_PER_FT / K_PER_R),              # W/(m K) -> Btu/(s ft R)
+    "cp": 1.0 / (J_PER_BTU / KG_PER_LBM / K_PER_R),  # J/(kg K) -> Btu/(lbm R)
+    "rho": 1.0 / (KG_PER_LBM / M_PER_FT**3),  # kg/m^3 -> lbm/ft^3
+    "mu": 1.0 / (KG_PER_LBM / M_PER_FT),  # Pa s -> lbm/(ft s)
+    "k": 1.0 / (J_PER_BTU / M_PER_FT / K_PER_R),  # W/(m K) -> Btu/(s ft R)
 }
 KEYS = {"cp": "C", "rho": "D", "mu": "V", "k": "L"}
 LOG = {"cp": False, "rho": False, "mu": True, "k": False}
@@ -89,8 +90,8 @@ def main(out: Path | str = OUT) -> Path:
     i_seam = int(np.searchsorted(T_F, 212.0))
     for name, v in cols.items():
         d3 = np.abs(np.diff(v, 3))
-        inner = d3[2:i_seam - 4]
-        seam = d3[i_seam - 3:i_seam + 1]
+        inner = d3[2 : i_seam - 4]
+        seam = d3[i_seam - 3 : i_seam + 1]
         assert np.max(seam) <= 1.5 * np.max(inner) + 1e-12 * np.max(np.abs(v)), (name, seam, inner.max())
 
     tf_freeze = t_lo / K_PER_R - 459.67

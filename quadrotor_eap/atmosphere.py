@@ -8,6 +8,7 @@ A hot or cold day (ISA + dT) shifts the temperature at every altitude by dT whil
 stays the standard pressure at that geopotential altitude (the usual "ISA + dT" convention of
 performance codes such as NPSS and NDARC); density follows from the ideal gas law.
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -39,7 +40,7 @@ def isa(alt_ft, delta_isa_R=0.0):
     h = np.asarray(alt_ft) * FT
     theta = 1.0 - LAPSE_K_PER_M * h / T0_K
     T_K = T0_K * theta + np.asarray(delta_isa_R) * K_PER_R
-    P_pa = P0_PA * theta ** EXPONENT
+    P_pa = P0_PA * theta**EXPONENT
     rho = P_pa / (R_AIR * T_K)
     a = np.sqrt(GAMMA * R_AIR * T_K)
     return T_K / K_PER_R, P_pa / PA_PER_PSI, rho / KGM3_PER_SLUGFT3, a / FT
@@ -90,11 +91,11 @@ class Atmosphere(om.ExplicitComponent):
             if np.any(bad):
                 raise om.AnalysisError(
                     f"{self.pathname or 'Atmosphere'}: altitude {alt[bad][0]:g} ft outside the "
-                    f"troposphere model range [{ALT_MIN_FT:g}, {ALT_MAX_FT:.0f}] ft")
+                    f"troposphere model range [{ALT_MIN_FT:g}, {ALT_MAX_FT:.0f}] ft"
+                )
             T_K = T0_K * (1.0 - LAPSE_K_PER_M * alt * FT / T0_K) + inputs["delta_isa"] * K_PER_R
             if np.any(T_K <= 0.0):
-                raise om.AnalysisError(f"{self.pathname or 'Atmosphere'}: delta_isa gives a "
-                                       f"non-positive temperature")
+                raise om.AnalysisError(f"{self.pathname or 'Atmosphere'}: delta_isa gives a non-positive temperature")
         T, P, rho, a = isa(alt, inputs["delta_isa"])
         outputs["T"] = T
         outputs["P"] = P
@@ -107,7 +108,7 @@ class Atmosphere(om.ExplicitComponent):
         h = alt * FT
         theta = 1.0 - LAPSE_K_PER_M * h / T0_K
         T_K = T0_K * theta + dT * K_PER_R
-        P_pa = P0_PA * theta ** EXPONENT
+        P_pa = P0_PA * theta**EXPONENT
         dtheta_dalt = -LAPSE_K_PER_M * FT / T0_K
         dTK_dalt = T0_K * dtheta_dalt
         dTK_ddT = K_PER_R
@@ -116,8 +117,8 @@ class Atmosphere(om.ExplicitComponent):
         J["T", "delta_isa"] = 1.0
         J["P", "alt"] = dP_dalt / PA_PER_PSI
         # rho = P / (R T)
-        drho_dalt = (dP_dalt / (R_AIR * T_K) - P_pa / (R_AIR * T_K ** 2) * dTK_dalt)
-        drho_ddT = -P_pa / (R_AIR * T_K ** 2) * dTK_ddT
+        drho_dalt = dP_dalt / (R_AIR * T_K) - P_pa / (R_AIR * T_K**2) * dTK_dalt
+        drho_ddT = -P_pa / (R_AIR * T_K**2) * dTK_ddT
         J["rho", "alt"] = drho_dalt / KGM3_PER_SLUGFT3
         J["rho", "delta_isa"] = drho_ddT / KGM3_PER_SLUGFT3
         # a = sqrt(gamma R T)

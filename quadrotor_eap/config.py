@@ -17,6 +17,7 @@ metadata; ``Config.units(path)`` returns them. Override from Python with ``cfg.r
 
 Unknown keys, incompatible units and impossible values raise :class:`ConfigError` naming the key.
 """
+
 from __future__ import annotations
 
 import dataclasses
@@ -44,22 +45,27 @@ class ConfigError(ValueError):
 _KINDS = ("positive", "nonnegative", "efficiency", "fraction", "real")
 
 
-def q(default: float, units: str | None, doc: str, kind: str = "positive", lo: float | None = None,
-      hi: float | None = None, source: str = "") -> Any:
+def q(
+    default: float,
+    units: str | None,
+    doc: str,
+    kind: str = "positive",
+    lo: float | None = None,
+    hi: float | None = None,
+    source: str = "",
+) -> Any:
     """A physical quantity field: ``default`` in ``units``, validated by ``kind`` and bounds
     (``lo``/``hi`` inclusive, in the field's units). ``source`` cites where the number comes from."""
     if kind not in _KINDS:
         raise ValueError(f"unknown kind {kind!r}")
     if units is not None and not valid_units(units):
         raise ValueError(f"invalid units {units!r}")
-    return field(default=float(default), metadata=dict(units=units, doc=doc, kind=kind, lo=lo, hi=hi,
-                                                       source=source))
+    return field(default=float(default), metadata=dict(units=units, doc=doc, kind=kind, lo=lo, hi=hi, source=source))
 
 
 def choice(default: str, choices: tuple[str, ...], doc: str, source: str = "") -> Any:
     """A string field restricted to ``choices``."""
-    return field(default=default, metadata=dict(units=None, doc=doc, kind="choice", choices=choices,
-                                                source=source))
+    return field(default=default, metadata=dict(units=None, doc=doc, kind="choice", choices=choices, source=source))
 
 
 def flag(default: bool, doc: str, source: str = "") -> Any:
@@ -81,6 +87,7 @@ NOTES = "MODEL_NOTES.md"
 class MissionConfig:
     """Mission profile (paper Table 1, MODEL_NOTES.md section 2). Segments 1-9 form one flight; the
     vehicle flies ``n_flights`` identical flights, then holds the reserve (segment 10)."""
+
     taxi_time: float = q(15.0, "s", "segments 1 and 9: taxi time (each)", source=T1)
     takeoff_time: float = q(30.0, "s", "segment 2: hover climb 6,000 -> 6,050 ft at 100 ft/min", source=T1)
     hover_time_departure: float = q(10.0, "s", "segment 3: hover at 6,050 ft before the climb", source=T1)
@@ -89,44 +96,77 @@ class MissionConfig:
     landing_time: float = q(30.0, "s", "segment 8: hover descent 6,050 -> 6,000 ft at -100 ft/min", source=T1)
     reserve_time: float = q(1200.0, "s", "segment 10: reserve at cruise power", source=T1)
     n_flights: float = q(2.0, None, "identical flights before the reserve", source="paper Sec. III")
-    taxi_power_fraction: float = q(0.10, None, "taxi power as a fraction of hover power",
-                                   kind="fraction", source=T1 + " (10%)")
+    taxi_power_fraction: float = q(
+        0.10, None, "taxi power as a fraction of hover power", kind="fraction", source=T1 + " (10%)"
+    )
     ground_altitude: float = q(6000.0, "ft", "ground (taxi) altitude, MSL ISA", kind="nonnegative", source=T1)
     climb_start_altitude: float = q(6050.0, "ft", "start of the climb (segment 4)", kind="nonnegative", source=T1)
     cruise_altitude: float = q(10000.0, "ft", "top of climb and cruise altitude", kind="nonnegative", source=T1)
     climb_rate: float = q(900.0, "ft/min", "rate of climb in segment 4", source=T1)
-    headwind: float = q(10.0, "kn", "headwind on climb and cruise (ground speed = airspeed - headwind)",
-                        kind="nonnegative", source="paper Sec. III, " + NOTES)
-    delta_isa: float = q(27.0, "degR", "mission points fly at ISA + this (temperature difference)",
-                         kind="real", lo=-90.0, hi=90.0, source=NOTES + " sec. 3")
-    ndarc_flight_distance: float = q(37.5, "nmi", "NDARC design flight distance (reference only)",
-                                     source="paper Sec. III")
-    hover_altitude: float = q(6025.0, "ft", "altitude of the hover mission node (segments 2, 3, 6, 7, 8 fly "
-                              "6,000-6,050 ft; one node at their mean)", kind="nonnegative",
-                              source=T1 + "; node choice: assumption")
+    headwind: float = q(
+        10.0,
+        "kn",
+        "headwind on climb and cruise (ground speed = airspeed - headwind)",
+        kind="nonnegative",
+        source="paper Sec. III, " + NOTES,
+    )
+    delta_isa: float = q(
+        27.0,
+        "degR",
+        "mission points fly at ISA + this (temperature difference)",
+        kind="real",
+        lo=-90.0,
+        hi=90.0,
+        source=NOTES + " sec. 3",
+    )
+    ndarc_flight_distance: float = q(
+        37.5, "nmi", "NDARC design flight distance (reference only)", source="paper Sec. III"
+    )
+    hover_altitude: float = q(
+        6025.0,
+        "ft",
+        "altitude of the hover mission node (segments 2, 3, 6, 7, 8 fly 6,000-6,050 ft; one node at their mean)",
+        kind="nonnegative",
+        source=T1 + "; node choice: assumption",
+    )
     optimizer_battery_mass_smoothing: float = q(
-        2.0, "kg", "width d of the storage's smooth max between the energy- and power-limited battery mass "
+        2.0,
+        "kg",
+        "width d of the storage's smooth max between the energy- and power-limited battery mass "
         "in the architecture optimizer (the model's own default is 1e-6 kg); mass error <= d/2 at the kink",
         source="assumption: numerical smoothing so SLSQP sees a C1 objective where a peaker's battery is "
-        "both power- and energy-limited (issue 17)")
-    battery_usable_fraction: float = q(1.0, None, "fraction of the battery capacity that may be drawn "
-                                       "(capacity = energy drawn / this)", kind="efficiency",
-                                       source="assumption: the paper states no usable window; 1.0 is "
-                                       "the convention of the MODEL_NOTES sec. 2 range arithmetic")
+        "both power- and energy-limited (issue 17)",
+    )
+    battery_usable_fraction: float = q(
+        1.0,
+        None,
+        "fraction of the battery capacity that may be drawn (capacity = energy drawn / this)",
+        kind="efficiency",
+        source="assumption: the paper states no usable window; 1.0 is "
+        "the convention of the MODEL_NOTES sec. 2 range arithmetic",
+    )
     backup_reserve_basis: str = choice(
-        "rated-power", ("rated-power", "cruise-power"),
+        "rated-power",
+        ("rated-power", "cruise-power"),
         "energy a backup system stores for the reserve: 'rated-power' = the reserve time at the backup "
         "system's rated power, the battery able to deliver it (a full backup); 'cruise-power' = what the "
-        "reserve flown at cruise power draws", source="paper Table 5 and Sec. IV.B ('enough power to run "
-        "the motors for 20 minutes, which leads to a C-rate of 3'); " + NOTES + " sec. 6")
-    battery_efficiency_in_energy: bool = flag(True, "count the battery efficiency as an energy loss "
-                                              "(energy drawn = terminal energy / efficiency); false: "
-                                              "heat load only", source=NOTES + " sec. 2 (convention)")
+        "reserve flown at cruise power draws",
+        source="paper Table 5 and Sec. IV.B ('enough power to run "
+        "the motors for 20 minutes, which leads to a C-rate of 3'); " + NOTES + " sec. 6",
+    )
+    battery_efficiency_in_energy: bool = flag(
+        True,
+        "count the battery efficiency as an energy loss "
+        "(energy drawn = terminal energy / efficiency); false: "
+        "heat load only",
+        source=NOTES + " sec. 2 (convention)",
+    )
 
 
 @dataclass(frozen=True)
 class PowerConfig:
     """Power demands and speeds of the main mission point types (paper Tables 2 and 3)."""
+
     hover_power: float = q(432.0, "hp", "total shaft power demand in hover", source=T2)
     climb_power: float = q(607.0, "hp", "total shaft power demand in climb (design power)", source=T2)
     cruise_power: float = q(325.4, "hp", "total shaft power demand in cruise", source=T2)
@@ -135,40 +175,54 @@ class PowerConfig:
     cruise_speed: float = q(92.2, "kn", "cruise (best range) airspeed", source=T2)
     hover_thrust: float = q(1462.0, "lbf", "hover thrust (per rotor)", source=T3)
     climb_thrust: float = q(1564.0, "lbf", "climb thrust (per rotor)", source=T3)
-    power_scale: float = q(1.0, None, "multiplies every power demand (sensitivity study: 0.9-1.1)",
-                           lo=0.1, hi=3.0, source="paper Table 5")
-    n_rotors: float = q(4.0, None, "rotors (each with a motor, a driver and a motor cooling loop)",
-                        source="paper Sec. III")
-    cruise_thrust: float = q(1462.0, "lbf", "cruise thrust (per rotor) for the rotor calibration; not in "
-                             "Table 3: taken equal to the hover thrust (level flight, thrust ~ weight)",
-                             source="assumption")
+    power_scale: float = q(
+        1.0, None, "multiplies every power demand (sensitivity study: 0.9-1.1)", lo=0.1, hi=3.0, source="paper Table 5"
+    )
+    n_rotors: float = q(
+        4.0, None, "rotors (each with a motor, a driver and a motor cooling loop)", source="paper Sec. III"
+    )
+    cruise_thrust: float = q(
+        1462.0,
+        "lbf",
+        "cruise thrust (per rotor) for the rotor calibration; not in "
+        "Table 3: taken equal to the hover thrust (level flight, thrust ~ weight)",
+        source="assumption",
+    )
 
 
 @dataclass(frozen=True)
 class DesignConfig:
     """Design (sizing) conditions (paper Sec. III, MODEL_NOTES.md section 3)."""
+
     altitude: float = q(10000.0, "ft", "design point: top of climb", kind="nonnegative", source="paper Sec. III")
     speed: float = q(111.4, "kn", "design point airspeed (climb speed)", source=T2)
-    powertrain_delta_isa: float = q(27.0, "degR", "powertrain sizing day: ISA + this", kind="real",
-                                    lo=-90.0, hi=90.0, source="paper Sec. III")
-    tms_delta_isa: float = q(49.0, "degR", "TMS sizing day: ISA + this", kind="real", lo=-90.0, hi=90.0,
-                             source="paper Sec. III")
+    powertrain_delta_isa: float = q(
+        27.0, "degR", "powertrain sizing day: ISA + this", kind="real", lo=-90.0, hi=90.0, source="paper Sec. III"
+    )
+    tms_delta_isa: float = q(
+        49.0, "degR", "TMS sizing day: ISA + this", kind="real", lo=-90.0, hi=90.0, source="paper Sec. III"
+    )
 
 
 @dataclass(frozen=True)
 class ElectricalConfig:
     """Electrical power system (paper Table 3). Loss heat of each element goes to its cooling loop."""
+
     bus_voltage: float = q(1000.0, "V", "battery / DC bus voltage", source=T3)
-    battery_efficiency: float = q(0.944, None, "battery efficiency at the design discharge", kind="efficiency",
-                                  source=T3)
-    battery_specific_energy: float = q(400.0, "W*h/kg", "battery pack specific energy", lo=50.0, hi=2000.0,
-                                       source=T3)
-    battery_specific_power: float = q(2.0, "kW/kg", "battery pack specific power (power-limited mass); "
-                                      "not in the paper: a stated assumption", lo=0.05, hi=50.0,
-                                      source="assumption")
+    battery_efficiency: float = q(
+        0.944, None, "battery efficiency at the design discharge", kind="efficiency", source=T3
+    )
+    battery_specific_energy: float = q(400.0, "W*h/kg", "battery pack specific energy", lo=50.0, hi=2000.0, source=T3)
+    battery_specific_power: float = q(
+        2.0,
+        "kW/kg",
+        "battery pack specific power (power-limited mass); not in the paper: a stated assumption",
+        lo=0.05,
+        hi=50.0,
+        source="assumption",
+    )
     motor_specific_power: float = q(13.0, "kW/kg", "electric machine specific power", source=T3)
-    motor_efficiency: float = q(0.96, None, "electric machine efficiency at its rating", kind="efficiency",
-                                source=T3)
+    motor_efficiency: float = q(0.96, None, "electric machine efficiency at its rating", kind="efficiency", source=T3)
     driver_specific_power: float = q(9.0, "kW/kg", "power electronics (motor driver) specific power", source=T3)
     driver_efficiency: float = q(0.95, None, "motor driver efficiency at its rating", kind="efficiency", source=T3)
     breaker_specific_power: float = q(250.0, "kW/kg", "breaker specific power", source=T3)
@@ -176,44 +230,80 @@ class ElectricalConfig:
     cable_length: float = q(5.0, "m", "cable length per rotor pylon", source=T3)
     # --- loss / sizing models of the electrical elements (issue 4); not in the paper unless cited ---
     motor_fixed_loss_fraction: float = q(
-        0.0, None, "share of the motor's rated loss that is independent of load (iron, windage, bearing: "
+        0.0,
+        None,
+        "share of the motor's rated loss that is independent of load (iron, windage, bearing: "
         "the rotors turn at constant speed); the rest is copper loss ~ torque^2 ~ power^2",
-        kind="fraction", source="default 0 = constant Table 3 efficiency, as the paper's NPSS library "
-        "assumes; a physical PM machine has 0.2-0.4 (then idle motors on the shaft draw battery power)")
+        kind="fraction",
+        source="default 0 = constant Table 3 efficiency, as the paper's NPSS library "
+        "assumes; a physical PM machine has 0.2-0.4 (then idle motors on the shaft draw battery power)",
+    )
     motor_linear_loss_fraction: float = q(
-        1.0, None, "share of the motor's rated loss proportional to load (none for a machine at constant "
-        "speed)", kind="fraction", source="default 1 = constant Table 3 efficiency (paper); physical: 0")
+        1.0,
+        None,
+        "share of the motor's rated loss proportional to load (none for a machine at constant speed)",
+        kind="fraction",
+        source="default 1 = constant Table 3 efficiency (paper); physical: 0",
+    )
     driver_fixed_loss_fraction: float = q(
-        0.0, None, "share of the driver's rated loss independent of load (gate drives, control, auxiliaries)",
-        kind="fraction", source="default 0 = constant Table 3 efficiency (paper); physical: ~0.05")
+        0.0,
+        None,
+        "share of the driver's rated loss independent of load (gate drives, control, auxiliaries)",
+        kind="fraction",
+        source="default 0 = constant Table 3 efficiency (paper); physical: ~0.05",
+    )
     driver_linear_loss_fraction: float = q(
-        1.0, None, "share of the driver's rated loss proportional to load current (switching loss and the "
+        1.0,
+        None,
+        "share of the driver's rated loss proportional to load current (switching loss and the "
         "device threshold-voltage conduction loss); the rest ~ current^2 (on-resistance)",
-        kind="fraction", source="default 1 = constant Table 3 efficiency (paper); physical IGBT/SiC: ~0.6")
+        kind="fraction",
+        source="default 1 = constant Table 3 efficiency (paper); physical IGBT/SiC: ~0.6",
+    )
     cable_resistivity: float = q(
-        1.995e-8, "ohm*m", "cable conductor resistivity at its operating temperature (copper at 60 degC: "
-        "1.7241e-8 at 20 degC * (1 + 0.00393*40))", source="IEC 60028 annealed copper; 60 degC: assumption")
+        1.995e-8,
+        "ohm*m",
+        "cable conductor resistivity at its operating temperature (copper at 60 degC: "
+        "1.7241e-8 at 20 degC * (1 + 0.00393*40))",
+        source="IEC 60028 annealed copper; 60 degC: assumption",
+    )
     cable_density: float = q(8890.0, "kg/m**3", "cable conductor density (copper)", source="IEC 60028")
     cable_current_density: float = q(
-        4.0, "A/mm**2", "conductor current density at the design (rated) current: sets the conductor area",
-        source="assumption: bundled aerospace copper wire ampacity (AS50881-style derating), 3-6 A/mm^2")
+        4.0,
+        "A/mm**2",
+        "conductor current density at the design (rated) current: sets the conductor area",
+        source="assumption: bundled aerospace copper wire ampacity (AS50881-style derating), 3-6 A/mm^2",
+    )
     cable_insulation_factor: float = q(
-        1.4, None, "cable mass / bare conductor mass (insulation, shield, jacket for 1 kV DC)", lo=1.0,
-        source="assumption: typical 1 kV aerospace cable")
-    cable_conductors: float = q(2.0, None, "conductors per DC cable run (go and return)", lo=1.0,
-                                source="assumption: two-wire DC feeder")
+        1.4,
+        None,
+        "cable mass / bare conductor mass (insulation, shield, jacket for 1 kV DC)",
+        lo=1.0,
+        source="assumption: typical 1 kV aerospace cable",
+    )
+    cable_conductors: float = q(
+        2.0, None, "conductors per DC cable run (go and return)", lo=1.0, source="assumption: two-wire DC feeder"
+    )
     battery_mass_smoothing: float = q(
-        0.1, "kg", "width of the smooth max between energy- and power-limited battery mass (mass error "
-        "<= half of it where one limit dominates, exact at zero)", source="assumption: numerical smoothing")
+        0.1,
+        "kg",
+        "width of the smooth max between energy- and power-limited battery mass (mass error "
+        "<= half of it where one limit dominates, exact at zero)",
+        source="assumption: numerical smoothing",
+    )
     rating_floor: float = q(
-        1.0e-6, "kW", "regularization of per-unit load ratios P*Pr/(Pr^2+floor^2): makes a zero rating "
+        1.0e-6,
+        "kW",
+        "regularization of per-unit load ratios P*Pr/(Pr^2+floor^2): makes a zero rating "
         "(h = 0) give zero loads and a regular Jacobian; relative error (floor/Pr)^2",
-        source="assumption: numerical regularization")
+        source="assumption: numerical regularization",
+    )
 
 
 @dataclass(frozen=True)
 class LimitsConfig:
     """Temperature limits on the coolant leaving each load (paper Table 4)."""
+
     motor: float = q(300.0, "degF", "electric motor", kind="real", source=T4)
     driver: float = q(140.0, "degF", "electric motor driver", kind="real", source=T4)
     battery_continuous: float = q(113.0, "degF", "battery, maximum continuous power", kind="real", source=T4)
@@ -224,285 +314,587 @@ class LimitsConfig:
 @dataclass(frozen=True)
 class TMSConfig:
     """Thermal management system (paper Sec. II and III.B; MODEL_NOTES.md sections 1 and 3)."""
-    hx_map: str = field(default="hx_air_pgw30.map", metadata=dict(
-        units=None, kind="str", doc="heat-exchanger map file (in maps/ or a path)", source="paper appendix"))
-    exhaust_delta_t: float = q(30.0, "degR", "design exhaust air temperature above ambient",
-                               source="paper Sec. III.B")
-    battery_design_limit: str = choice("short_term", ("short_term", "continuous"),
-                                       "battery limit used to size the battery loop at top of climb",
-                                       source=NOTES + " sec. 3")
-    hx_map_method: str = choice("slinear", ("slinear", "akima", "lagrange2", "lagrange3", "cubic"),
-                                "interpolation of the HX surface maps (NPSS tables interpolate linearly); "
-                                "outside the table every method extrapolates (with a warning)",
-                                source="NPSS default linear tables")
+
+    hx_map: str = field(
+        default="hx_air_pgw30.map",
+        metadata=dict(
+            units=None, kind="str", doc="heat-exchanger map file (in maps/ or a path)", source="paper appendix"
+        ),
+    )
+    exhaust_delta_t: float = q(30.0, "degR", "design exhaust air temperature above ambient", source="paper Sec. III.B")
+    battery_design_limit: str = choice(
+        "short_term",
+        ("short_term", "continuous"),
+        "battery limit used to size the battery loop at top of climb",
+        source=NOTES + " sec. 3",
+    )
+    hx_map_method: str = choice(
+        "slinear",
+        ("slinear", "akima", "lagrange2", "lagrange3", "cubic"),
+        "interpolation of the HX surface maps (NPSS tables interpolate linearly); "
+        "outside the table every method extrapolates (with a warning)",
+        source="NPSS default linear tables",
+    )
     motor_loop_pump_inlet_temperature: float = q(
-        105.0, "degF", "design pump-inlet coolant temperature of a motor + driver loop (design variable)",
-        kind="real", source=NOTES + " sec. 3 extra DOF; assumption: minimum-weight motor loop at the TMS "
+        105.0,
+        "degF",
+        "design pump-inlet coolant temperature of a motor + driver loop (design variable)",
+        kind="real",
+        source=NOTES + " sec. 3 extra DOF; assumption: minimum-weight motor loop at the TMS "
         "design point (7.2 lbm at 607 hp; 7.5 at 95 degF, 7.4 at 115 degF): the HX grows as T nears the "
-        "75 degF air inlet, the pump as T nears the 140 degF driver limit")
+        "75 degF air inlet, the pump as T nears the 140 degF driver limit",
+    )
     battery_loop_pump_inlet_temperature: float = q(
-        105.0, "degF", "design pump-inlet coolant temperature of the battery loop (design variable)",
-        kind="real", source=NOTES + " sec. 3 extra DOF; assumption: minimum-weight battery loop (21.8 lbm "
-        "at 27.9 kW; 23.5 at 95 degF, 23.1 at 115 degF)")
-    coolant_loop_pressure: float = q(30.0, "psi", "coolant pressure at the pump inlet (reservoir)",
-                                     source="assumption: pressurized reservoir, keeps the loop above "
-                                     "ambient; only sets the pressure level, no property depends on it")
-    pump_efficiency: float = q(1.0, None, "coolant pump efficiency (divides Eq. 1 power)",
-                               kind="efficiency", source="paper Eq. 1 (ideal pump, no efficiency)")
-    load_effectiveness: float = q(0.9, None, "cold-plate effectiveness of each coolant load (Eq. 5)",
-                                  kind="efficiency", source="assumption: paper gives none; only sets the "
-                                  "load surface temperature, not the sizing (limits apply to the coolant)")
-    load_pressure_drop: float = q(2.0, "psi", "coolant pressure drop across each load (Eq. 6)",
-                                  kind="nonnegative", source="assumption: cold plate comparable to the map's "
-                                  "design HX coolant dP (2.12 psi)")
-    coolant_duct_pressure_drop: float = q(1.0, "psi", "coolant piping pressure drop per loop",
-                                          kind="nonnegative", source="assumption: paper Sec. II 'duct "
-                                          "elements with assumed pressure drops' (value not given)")
-    air_duct_pressure_drop: float = q(0.005, "psi", "air ducting pressure drop per loop (inlet to nozzle)",
-                                      kind="nonnegative", source="assumption: ~2.5% of the design-point "
-                                      "dynamic pressure (0.2 psi at 111 kt, 10,000 ft)")
-    inlet_ram_recovery: float = q(0.9, None, "fraction of the free-stream dynamic pressure the air inlet "
-                                  "recovers: Pt = Ps + eta*(Pt0 - Ps)", kind="fraction",
-                                  source="assumption: subsonic scoop inlet (no loss at hover)")
-    fan_pressure_ratio: float = q(1.02, None, "puller fan total-pressure ratio when on", lo=1.0, hi=1.5,
-                                  source="assumption: of the order of the design ram pressure so that the "
-                                  "hover air flow is close to the design flow (paper Fig. 9)")
-    fan_efficiency: float = q(0.7, None, "puller fan isentropic efficiency (incl. motor)", kind="efficiency",
-                              source="assumption: small electric fan")
-    fan_specific_weight: float = q(0.0, "s", "puller fan weight per unit design air flow, lbm/(lbm/s)",
-                                   kind="nonnegative", source="assumption: the paper's NPSS compressor "
-                                   "element carries no weight (so 0 reproduces its scope)")
-    nozzle_discharge_coefficient: float = q(0.98, None, "exhaust nozzle discharge coefficient",
-                                            kind="efficiency", source="assumption: convergent nozzle")
-    coolant_inventory_time: float = q(0.0, "s", "coolant + piping mass per unit design coolant flow, "
-                                      "lbm/(lbm/s)", kind="nonnegative",
-                                      source="assumption: the paper's TMS weight counts HX and pump weight "
-                                      "models only (0 reproduces its scope)")
-    air_ducting_specific_weight: float = q(0.0, "s", "air ducting weight per unit design air flow, "
-                                           "lbm/(lbm/s)", kind="nonnegative",
-                                           source="assumption: no duct weight model in the paper")
+        105.0,
+        "degF",
+        "design pump-inlet coolant temperature of the battery loop (design variable)",
+        kind="real",
+        source=NOTES + " sec. 3 extra DOF; assumption: minimum-weight battery loop (21.8 lbm "
+        "at 27.9 kW; 23.5 at 95 degF, 23.1 at 115 degF)",
+    )
+    coolant_loop_pressure: float = q(
+        30.0,
+        "psi",
+        "coolant pressure at the pump inlet (reservoir)",
+        source="assumption: pressurized reservoir, keeps the loop above "
+        "ambient; only sets the pressure level, no property depends on it",
+    )
+    pump_efficiency: float = q(
+        1.0,
+        None,
+        "coolant pump efficiency (divides Eq. 1 power)",
+        kind="efficiency",
+        source="paper Eq. 1 (ideal pump, no efficiency)",
+    )
+    load_effectiveness: float = q(
+        0.9,
+        None,
+        "cold-plate effectiveness of each coolant load (Eq. 5)",
+        kind="efficiency",
+        source="assumption: paper gives none; only sets the "
+        "load surface temperature, not the sizing (limits apply to the coolant)",
+    )
+    load_pressure_drop: float = q(
+        2.0,
+        "psi",
+        "coolant pressure drop across each load (Eq. 6)",
+        kind="nonnegative",
+        source="assumption: cold plate comparable to the map's design HX coolant dP (2.12 psi)",
+    )
+    coolant_duct_pressure_drop: float = q(
+        1.0,
+        "psi",
+        "coolant piping pressure drop per loop",
+        kind="nonnegative",
+        source="assumption: paper Sec. II 'duct elements with assumed pressure drops' (value not given)",
+    )
+    air_duct_pressure_drop: float = q(
+        0.005,
+        "psi",
+        "air ducting pressure drop per loop (inlet to nozzle)",
+        kind="nonnegative",
+        source="assumption: ~2.5% of the design-point dynamic pressure (0.2 psi at 111 kt, 10,000 ft)",
+    )
+    inlet_ram_recovery: float = q(
+        0.9,
+        None,
+        "fraction of the free-stream dynamic pressure the air inlet recovers: Pt = Ps + eta*(Pt0 - Ps)",
+        kind="fraction",
+        source="assumption: subsonic scoop inlet (no loss at hover)",
+    )
+    fan_pressure_ratio: float = q(
+        1.02,
+        None,
+        "puller fan total-pressure ratio when on",
+        lo=1.0,
+        hi=1.5,
+        source="assumption: of the order of the design ram pressure so that the "
+        "hover air flow is close to the design flow (paper Fig. 9)",
+    )
+    fan_efficiency: float = q(
+        0.7,
+        None,
+        "puller fan isentropic efficiency (incl. motor)",
+        kind="efficiency",
+        source="assumption: small electric fan",
+    )
+    fan_specific_weight: float = q(
+        0.0,
+        "s",
+        "puller fan weight per unit design air flow, lbm/(lbm/s)",
+        kind="nonnegative",
+        source="assumption: the paper's NPSS compressor element carries no weight (so 0 reproduces its scope)",
+    )
+    nozzle_discharge_coefficient: float = q(
+        0.98, None, "exhaust nozzle discharge coefficient", kind="efficiency", source="assumption: convergent nozzle"
+    )
+    coolant_inventory_time: float = q(
+        0.0,
+        "s",
+        "coolant + piping mass per unit design coolant flow, lbm/(lbm/s)",
+        kind="nonnegative",
+        source="assumption: the paper's TMS weight counts HX and pump weight models only (0 reproduces its scope)",
+    )
+    air_ducting_specific_weight: float = q(
+        0.0,
+        "s",
+        "air ducting weight per unit design air flow, lbm/(lbm/s)",
+        kind="nonnegative",
+        source="assumption: no duct weight model in the paper",
+    )
     # ---- full TMS costs (issue 17; MODEL_NOTES sec. 6): used when cost_accounting = "full" ----------
-    cost_accounting: str = choice("paper", ("paper", "full"),
-                                  "TMS costs the vehicle counts: 'paper' = HX cores + pumps and their power "
-                                  "(the paper's scope, every paper comparison); 'full' adds puller-fan mass, "
-                                  "inlet/air-duct mass, coolant inventory, the cooling air's momentum drag as "
-                                  "rotor shaft power, and runs pumps/fans only where the loop carries load",
-                                  source=NOTES + " sec. 6 (the TMS is not free); issue 17")
-    fan_specific_power: float = q(3.0, "kW/kg", "puller fan + its motor and controller: rated shaft power per "
-                                  "unit mass (fan mass = design-point fan power / this)",
-                                  source="assumption: electric ducted-fan units of 1-10 kW are 3-5 kW/kg for "
-                                  "fan + motor (manufacturer data), the lower end to cover controller and mount")
-    air_duct_wall_areal_density: float = q(0.5, "lbm/ft**2", "inlet + air-duct wall mass per unit wetted area",
-                                           source="first principles: 1.5 mm CFRP skin (1,600 kg/m**3) = "
-                                           "2.4 kg/m**2 = 0.49 lbm/ft**2, stiffeners neglected")
-    air_duct_length_ratio: float = q(4.0, None, "air path length / duct diameter (inlet, diffuser, HX "
-                                     "plenum, fan, nozzle); geometric similarity makes the duct mass "
-                                     "proportional to its cross-section",
-                                     source="assumption: short submerged inlet + diffuser ~2 D, plenum + "
-                                     "fan + nozzle ~2 D")
-    air_duct_velocity: float = q(100.0, "ft/s", "air velocity in the duct at the TMS design point (sets "
-                                 "the duct cross-section from the design air flow)",
-                                 source="assumption: inlet velocity ratio ~0.5 of the 188 ft/s design "
-                                 "flight speed (Seddon & Goldsmith, Intake Aerodynamics, ch. 1)")
-    hx_coolant_volume_fraction: float = q(0.15, None, "coolant-filled fraction of the HX core volume",
-                                          kind="fraction", source="assumption: plate-fin liquid/air HX, "
-                                          "liquid passages 10-20 % of the core (Kays & London, Compact Heat "
-                                          "Exchangers, surface data)")
-    coolant_line_length: float = q(15.0, "ft", "coolant line length per loop (supply + return)",
-                                   source="assumption: loads to HX ~7 ft each way on a 6-passenger "
-                                   "quadrotor (motor nacelle / battery bay to the HX inlet)")
-    coolant_line_velocity: float = q(6.0, "ft/s", "coolant velocity in the lines (sets the line bore from "
-                                     "the design coolant flow)", source="first principles: liquid-line "
-                                     "design velocity 1-3 m/s (erosion / pressure-drop practice)")
-    idle_load_threshold: float = q(1.0, "hp", "electrical shaft load below which a loop's pumps and fans "
-                                   "are off (smooth indicator L / sqrt(L**2 + d**2) on the load, full "
-                                   "accounting only)", source="assumption: regularisation, << the 43 hp "
-                                   "taxi load")
+    cost_accounting: str = choice(
+        "paper",
+        ("paper", "full"),
+        "TMS costs the vehicle counts: 'paper' = HX cores + pumps and their power "
+        "(the paper's scope, every paper comparison); 'full' adds puller-fan mass, "
+        "inlet/air-duct mass, coolant inventory, the cooling air's momentum drag as "
+        "rotor shaft power, and runs pumps/fans only where the loop carries load",
+        source=NOTES + " sec. 6 (the TMS is not free); issue 17",
+    )
+    fan_specific_power: float = q(
+        3.0,
+        "kW/kg",
+        "puller fan + its motor and controller: rated shaft power per "
+        "unit mass (fan mass = design-point fan power / this)",
+        source="assumption: electric ducted-fan units of 1-10 kW are 3-5 kW/kg for "
+        "fan + motor (manufacturer data), the lower end to cover controller and mount",
+    )
+    air_duct_wall_areal_density: float = q(
+        0.5,
+        "lbm/ft**2",
+        "inlet + air-duct wall mass per unit wetted area",
+        source="first principles: 1.5 mm CFRP skin (1,600 kg/m**3) = "
+        "2.4 kg/m**2 = 0.49 lbm/ft**2, stiffeners neglected",
+    )
+    air_duct_length_ratio: float = q(
+        4.0,
+        None,
+        "air path length / duct diameter (inlet, diffuser, HX "
+        "plenum, fan, nozzle); geometric similarity makes the duct mass "
+        "proportional to its cross-section",
+        source="assumption: short submerged inlet + diffuser ~2 D, plenum + fan + nozzle ~2 D",
+    )
+    air_duct_velocity: float = q(
+        100.0,
+        "ft/s",
+        "air velocity in the duct at the TMS design point (sets the duct cross-section from the design air flow)",
+        source="assumption: inlet velocity ratio ~0.5 of the 188 ft/s design "
+        "flight speed (Seddon & Goldsmith, Intake Aerodynamics, ch. 1)",
+    )
+    hx_coolant_volume_fraction: float = q(
+        0.15,
+        None,
+        "coolant-filled fraction of the HX core volume",
+        kind="fraction",
+        source="assumption: plate-fin liquid/air HX, "
+        "liquid passages 10-20 % of the core (Kays & London, Compact Heat "
+        "Exchangers, surface data)",
+    )
+    coolant_line_length: float = q(
+        15.0,
+        "ft",
+        "coolant line length per loop (supply + return)",
+        source="assumption: loads to HX ~7 ft each way on a 6-passenger "
+        "quadrotor (motor nacelle / battery bay to the HX inlet)",
+    )
+    coolant_line_velocity: float = q(
+        6.0,
+        "ft/s",
+        "coolant velocity in the lines (sets the line bore from the design coolant flow)",
+        source="first principles: liquid-line design velocity 1-3 m/s (erosion / pressure-drop practice)",
+    )
+    idle_load_threshold: float = q(
+        1.0,
+        "hp",
+        "electrical shaft load below which a loop's pumps and fans "
+        "are off (smooth indicator L / sqrt(L**2 + d**2) on the load, full "
+        "accounting only)",
+        source="assumption: regularisation, << the 43 hp taxi load",
+    )
 
 
 @dataclass(frozen=True)
 class EngineConfig:
     """Turboshaft engine (paper Sec. III.A)."""
-    pressure_ratio: float = q(8.5, None, "compressor pressure ratio (two centrifugal stages: maps/compressor_cc2.map)",
-                              lo=1.0001, hi=50.0,
-                              source="paper Sec. III.A")
+
+    pressure_ratio: float = q(
+        8.5,
+        None,
+        "compressor pressure ratio (two centrifugal stages: maps/compressor_cc2.map)",
+        lo=1.0001,
+        hi=50.0,
+        source="paper Sec. III.A",
+    )
     t4_design: float = q(2200.0, "degR", "design turbine inlet temperature", source="paper Sec. III.A")
-    t4_max: float = q(2200.0, "degR", "largest turbine inlet temperature allowed off design (engine.sizing_margin "
-                      "= t4_max - T4)", source="assumption: the engine is sized at its T4 rating, so = t4_design")
-    ram_recovery: float = q(0.99, None, "inlet total-pressure recovery", kind="efficiency",
-                            source="assumption: subsonic pitot inlet, 0.98-0.995 typical (Walsh & Fletcher ch. 5)")
-    compressor_efficiency: float = q(0.78, None, "compressor isentropic efficiency at the size-effect reference "
-                                     "corrected flow (= the design value when size_effects is off)",
-                                     kind="efficiency", source="calibrated (with turbine_efficiency, the size effect and "
-                                     "the exhaust pressure ratio) to the paper's design PSFC 0.62 at 607 hp, 0.65 at "
-                                     "325 hp (MODEL_NOTES sec. 6); textbook 0.76-0.82 for PR 8.5 centrifugal")
-    turbine_efficiency: float = q(0.85, None, "turbine isentropic efficiency at the size-effect reference "
-                                  "corrected flow (= the design value when size_effects is off)",
-                                  kind="efficiency", source="assumption: uncooled ('minimal cooling flow', "
-                                  "paper Sec. III.A) small turbine, 0.84-0.90")
-    combustor_efficiency: float = q(0.99, None, "combustion efficiency", kind="efficiency",
-                                    source="assumption: Walsh & Fletcher ch. 5, > 0.99 at high power")
-    combustor_pressure_loss: float = q(0.04, None, "combustor total-pressure loss dP/P", kind="fraction", hi=0.5,
-                                       source="assumption: Walsh & Fletcher ch. 5, 3-5 %")
-    fuel_lhv: float = q(18400.0, "Btu/lbm", "Jet-A lower heating value (at 518.67 degR, the gas-property "
-                        "reference)", source="ASTM D1655 minimum net heat of combustion 42.8 MJ/kg")
-    mechanical_efficiency: float = q(0.98, None, "spool mechanical efficiency (bearings, accessories, oil); "
-                                     "the loss is the engine heat_loss", kind="efficiency",
-                                     source="assumption: 0.98-0.99 typical")
-    exhaust_pressure_ratio: float = q(1.04, None, "design-point turbine exit total pressure / ambient (exhaust "
-                                      "duct loss and exit dynamic head); sizes the exhaust throat, off design the "
-                                      "ratio follows the flow (FlowMatch)", lo=1.0001, hi=1.8,
-                                      source="assumption: turboshaft exhaust, 1.02-1.06")
-    size_effects: bool = flag(True, "component efficiencies fall with corrected flow (SizeEffect); false = "
-                              "fixed efficiencies", source="paper Sec. IV.B (PSFC rises as the engine shrinks)")
-    size_effect_exponent: float = q(0.125, None, "exponent on corrected flow in (1-eta)/(1-eta_ref) = "
-                                    "(Wc_ref/Wc)**x", kind="nonnegative", hi=1.0,
-                                    source="Moody (1926) scale formula, exponent 1/4 on diameter, D ~ sqrt(Wc)")
-    size_effect_reference_flow: float = q(10.0, "lbm/s", "corrected flow at which the reference efficiencies "
-                                          "hold", source="assumption: ~1000 shp class turboshaft")
-    size_effect_flow_floor: float = q(0.3, "lbm/s", "smooth floor on corrected flow in the size correlation "
-                                      "(keeps h = 1 regular)", source="assumption: regularisation; with the "
-                                      "map-based part power (issue 16) a zero-size engine at the former 0.1 lbm/s "
-                                      "cannot run its own cycle at min_load on an ISA-40 day (turbine work < "
-                                      "compressor work), at 0.3 it can (as free_turbine_flow_floor); h = 0.9 "
-                                      "design PSFC 0.845 -> 0.841")
-    corrected_flow_T_std: float = q(518.67, "degR", "standard-day temperature of corrected flow",
-                                    source="ISA sea level")
+    t4_max: float = q(
+        2200.0,
+        "degR",
+        "largest turbine inlet temperature allowed off design (engine.sizing_margin = t4_max - T4)",
+        source="assumption: the engine is sized at its T4 rating, so = t4_design",
+    )
+    ram_recovery: float = q(
+        0.99,
+        None,
+        "inlet total-pressure recovery",
+        kind="efficiency",
+        source="assumption: subsonic pitot inlet, 0.98-0.995 typical (Walsh & Fletcher ch. 5)",
+    )
+    compressor_efficiency: float = q(
+        0.78,
+        None,
+        "compressor isentropic efficiency at the size-effect reference "
+        "corrected flow (= the design value when size_effects is off)",
+        kind="efficiency",
+        source="calibrated (with turbine_efficiency, the size effect and "
+        "the exhaust pressure ratio) to the paper's design PSFC 0.62 at 607 hp, 0.65 at "
+        "325 hp (MODEL_NOTES sec. 6); textbook 0.76-0.82 for PR 8.5 centrifugal",
+    )
+    turbine_efficiency: float = q(
+        0.85,
+        None,
+        "turbine isentropic efficiency at the size-effect reference "
+        "corrected flow (= the design value when size_effects is off)",
+        kind="efficiency",
+        source="assumption: uncooled ('minimal cooling flow', paper Sec. III.A) small turbine, 0.84-0.90",
+    )
+    combustor_efficiency: float = q(
+        0.99,
+        None,
+        "combustion efficiency",
+        kind="efficiency",
+        source="assumption: Walsh & Fletcher ch. 5, > 0.99 at high power",
+    )
+    combustor_pressure_loss: float = q(
+        0.04,
+        None,
+        "combustor total-pressure loss dP/P",
+        kind="fraction",
+        hi=0.5,
+        source="assumption: Walsh & Fletcher ch. 5, 3-5 %",
+    )
+    fuel_lhv: float = q(
+        18400.0,
+        "Btu/lbm",
+        "Jet-A lower heating value (at 518.67 degR, the gas-property reference)",
+        source="ASTM D1655 minimum net heat of combustion 42.8 MJ/kg",
+    )
+    mechanical_efficiency: float = q(
+        0.98,
+        None,
+        "spool mechanical efficiency (bearings, accessories, oil); the loss is the engine heat_loss",
+        kind="efficiency",
+        source="assumption: 0.98-0.99 typical",
+    )
+    exhaust_pressure_ratio: float = q(
+        1.04,
+        None,
+        "design-point turbine exit total pressure / ambient (exhaust "
+        "duct loss and exit dynamic head); sizes the exhaust throat, off design the "
+        "ratio follows the flow (FlowMatch)",
+        lo=1.0001,
+        hi=1.8,
+        source="assumption: turboshaft exhaust, 1.02-1.06",
+    )
+    size_effects: bool = flag(
+        True,
+        "component efficiencies fall with corrected flow (SizeEffect); false = fixed efficiencies",
+        source="paper Sec. IV.B (PSFC rises as the engine shrinks)",
+    )
+    size_effect_exponent: float = q(
+        0.125,
+        None,
+        "exponent on corrected flow in (1-eta)/(1-eta_ref) = (Wc_ref/Wc)**x",
+        kind="nonnegative",
+        hi=1.0,
+        source="Moody (1926) scale formula, exponent 1/4 on diameter, D ~ sqrt(Wc)",
+    )
+    size_effect_reference_flow: float = q(
+        10.0,
+        "lbm/s",
+        "corrected flow at which the reference efficiencies hold",
+        source="assumption: ~1000 shp class turboshaft",
+    )
+    size_effect_flow_floor: float = q(
+        0.3,
+        "lbm/s",
+        "smooth floor on corrected flow in the size correlation (keeps h = 1 regular)",
+        source="assumption: regularisation; with the "
+        "map-based part power (issue 16) a zero-size engine at the former 0.1 lbm/s "
+        "cannot run its own cycle at min_load on an ISA-40 day (turbine work < "
+        "compressor work), at 0.3 it can (as free_turbine_flow_floor); h = 0.9 "
+        "design PSFC 0.845 -> 0.841",
+    )
+    corrected_flow_T_std: float = q(
+        518.67, "degR", "standard-day temperature of corrected flow", source="ISA sea level"
+    )
     corrected_flow_P_std: float = q(14.696, "psi", "standard-day pressure of corrected flow", source="ISA sea level")
-    architecture: str = choice("single-spool", ("single-spool", "free-turbine"),
-                               "engine architecture: single spool at constant speed (the paper's engine), or a "
-                               "free-power-turbine turboshaft (gas-generator spool speed free, power turbine at "
-                               "constant output speed), same design point",
-                               source="paper Sec. III.A (single spool); free turbine: issue 16, what most "
-                               "turboshafts of this class are (Saravanamuttoo et al., Gas Turbine Theory)")
-    free_turbine_efficiency: float = q(0.8327, None, "free-turbine engine: isentropic efficiency of each of its two "
-                                       "turbines at the size-effect reference flow (replaces turbine_efficiency)",
-                                       kind="efficiency", source="calibrated: the free-turbine design PSFC at 607 hp "
-                                       "equals the single spool's (0.615), so the architectures differ only off "
-                                       "design; with turbine_efficiency (0.85) it is 0.586 (reheat of the split "
-                                       "expansion)")
-    free_turbine_flow_floor: float = q(0.3, "lbm/s", "free-turbine engine: smooth floor on corrected flow in the "
-                                       "size correlation (replaces size_effect_flow_floor)",
-                                       source="assumption: regularisation; a zero-size free-turbine engine at "
-                                       "the 0.1 lbm/s floor cannot drive its own compressor (no cycle), at 0.3 "
-                                       "it can; changes the efficiencies of a 60 hp engine by < 0.2 points")
-    compressor_map: str = choice("compressor_cc2.map", ("compressor_cc2.map",),
-                                 "compressor performance map (NPSS syntax, maps/), scaled NPSS-style at the "
-                                 "design point (design at the map's NcMapDes, RlineMapDes)",
-                                 source="generated by maps/make_engine_maps.py: two centrifugal stages (PR 8.5), "
-                                 "mean-line loss model (Wiesner 1967 slip; Galvas, NASA TN D-7487, 1973 incidence, "
-                                 "blade loading, skin friction; Daily & Nece disk friction, Oh et al. 1997 "
-                                 "recirculation; Aungier 2000 choking loss); surge = peak PR of each speed line")
-    turbine_map: str = choice("turbine_ax3.map", ("turbine_ax3.map", "turbine_gg2.map", "turbine_pt2.map"),
-                              "single-spool turbine map (NPSS syntax, maps/), scaled at the design point",
-                              source="generated by maps/make_engine_maps.py: three axial repeating stages, "
-                              "design PR 7.8; Soderberg loss (Dixon & Hall 2014, ch. 4), NASA incidence rule "
-                              "(Wasserbauer & Glassman, NASA TN D-8063, 1975), row choking")
-    gg_turbine_map: str = choice("turbine_gg2.map", ("turbine_gg2.map", "turbine_ax3.map", "turbine_pt2.map"),
-                                 "free-turbine engine: gas-generator turbine map (NPSS syntax, maps/)",
-                                 source="generated by maps/make_engine_maps.py: two axial stages, design PR 3.0, "
-                                 "same loss model as turbine_map")
-    power_turbine_map: str = choice("turbine_pt2.map", ("turbine_pt2.map", "turbine_ax3.map", "turbine_gg2.map"),
-                                    "free-turbine engine: power-turbine map (NPSS syntax, maps/)",
-                                    source="generated by maps/make_engine_maps.py: two axial stages, design PR "
-                                    "2.6, same loss model as turbine_map")
-    min_load: float = q(0.05, None, "smallest power fraction the off-design cycle is matched at; below it the "
-                        "engine is represented at this load with flows scaled by demand (0 demand = engine off)",
-                        kind="efficiency", hi=0.3, source="assumption: no idle model in the paper; keeps zero "
-                        "demand regular (engine-backup nodes)")
-    power_floor: float = q(1e-6, "hp", "regularisation of the off-design load fraction (LoadMatch)",
-                           source="assumption: keeps a zero-size engine regular; error < 1e-8 above 100 hp")
-    weight_per_airflow: float = q(60.0, "lbm*s/lbm", "engine mass per unit design air flow (linear)",
-                                  source="paper Sec. IV.B (linear, ~350 lbm all-engine); coefficient "
-                                  "calibrated to that 350 lbm")
+    architecture: str = choice(
+        "single-spool",
+        ("single-spool", "free-turbine"),
+        "engine architecture: single spool at constant speed (the paper's engine), or a "
+        "free-power-turbine turboshaft (gas-generator spool speed free, power turbine at "
+        "constant output speed), same design point",
+        source="paper Sec. III.A (single spool); free turbine: issue 16, what most "
+        "turboshafts of this class are (Saravanamuttoo et al., Gas Turbine Theory)",
+    )
+    free_turbine_efficiency: float = q(
+        0.8327,
+        None,
+        "free-turbine engine: isentropic efficiency of each of its two "
+        "turbines at the size-effect reference flow (replaces turbine_efficiency)",
+        kind="efficiency",
+        source="calibrated: the free-turbine design PSFC at 607 hp "
+        "equals the single spool's (0.615), so the architectures differ only off "
+        "design; with turbine_efficiency (0.85) it is 0.586 (reheat of the split "
+        "expansion)",
+    )
+    free_turbine_flow_floor: float = q(
+        0.3,
+        "lbm/s",
+        "free-turbine engine: smooth floor on corrected flow in the size correlation (replaces size_effect_flow_floor)",
+        source="assumption: regularisation; a zero-size free-turbine engine at "
+        "the 0.1 lbm/s floor cannot drive its own compressor (no cycle), at 0.3 "
+        "it can; changes the efficiencies of a 60 hp engine by < 0.2 points",
+    )
+    compressor_map: str = choice(
+        "compressor_cc2.map",
+        ("compressor_cc2.map",),
+        "compressor performance map (NPSS syntax, maps/), scaled NPSS-style at the "
+        "design point (design at the map's NcMapDes, RlineMapDes)",
+        source="generated by maps/make_engine_maps.py: two centrifugal stages (PR 8.5), "
+        "mean-line loss model (Wiesner 1967 slip; Galvas, NASA TN D-7487, 1973 incidence, "
+        "blade loading, skin friction; Daily & Nece disk friction, Oh et al. 1997 "
+        "recirculation; Aungier 2000 choking loss); surge = peak PR of each speed line",
+    )
+    turbine_map: str = choice(
+        "turbine_ax3.map",
+        ("turbine_ax3.map", "turbine_gg2.map", "turbine_pt2.map"),
+        "single-spool turbine map (NPSS syntax, maps/), scaled at the design point",
+        source="generated by maps/make_engine_maps.py: three axial repeating stages, "
+        "design PR 7.8; Soderberg loss (Dixon & Hall 2014, ch. 4), NASA incidence rule "
+        "(Wasserbauer & Glassman, NASA TN D-8063, 1975), row choking",
+    )
+    gg_turbine_map: str = choice(
+        "turbine_gg2.map",
+        ("turbine_gg2.map", "turbine_ax3.map", "turbine_pt2.map"),
+        "free-turbine engine: gas-generator turbine map (NPSS syntax, maps/)",
+        source="generated by maps/make_engine_maps.py: two axial stages, design PR 3.0, same loss model as turbine_map",
+    )
+    power_turbine_map: str = choice(
+        "turbine_pt2.map",
+        ("turbine_pt2.map", "turbine_ax3.map", "turbine_gg2.map"),
+        "free-turbine engine: power-turbine map (NPSS syntax, maps/)",
+        source="generated by maps/make_engine_maps.py: two axial stages, design PR 2.6, same loss model as turbine_map",
+    )
+    min_load: float = q(
+        0.05,
+        None,
+        "smallest power fraction the off-design cycle is matched at; below it the "
+        "engine is represented at this load with flows scaled by demand (0 demand = engine off)",
+        kind="efficiency",
+        hi=0.3,
+        source="assumption: no idle model in the paper; keeps zero demand regular (engine-backup nodes)",
+    )
+    power_floor: float = q(
+        1e-6,
+        "hp",
+        "regularisation of the off-design load fraction (LoadMatch)",
+        source="assumption: keeps a zero-size engine regular; error < 1e-8 above 100 hp",
+    )
+    weight_per_airflow: float = q(
+        60.0,
+        "lbm*s/lbm",
+        "engine mass per unit design air flow (linear)",
+        source="paper Sec. IV.B (linear, ~350 lbm all-engine); coefficient calibrated to that 350 lbm",
+    )
 
 
 @dataclass(frozen=True)
 class DrivetrainConfig:
     """Drive shaft, gearboxes and the fixed powertrain weight."""
-    fixed_powertrain_weight: float = q(2524.0, "lbm", "gearboxes + electrical + TMS + engine + fuel + battery",
-                                       source="paper Sec. IV.B")
-    rotor_speed: float = q(400.0, "rpm", "rotor (rotor-gearbox output) speed",
-                           source="assumption: ~550 ft/s tip speed at the 13.1 ft rotor radius")
-    drive_shaft_speed: float = q(6000.0, "rpm", "high-speed drive shaft speed (engine- and motor-gearbox "
-                                 "output, rotor-gearbox input)", source="assumption: paper Sec. IV.B says engine "
-                                 "and motor to drive-shaft speeds are similar; ~6000 rpm turboshaft output")
-    gearbox_weight_exponent: float = q(0.8, None, "gearbox mass ~ (output torque)**x",
-                                       source="AFDD/RTL drive-system weight trend, torque**0.8 (as in NDARC, "
-                                       "paper ref. [13])")
-    gearbox_weight_coefficient: float = q(125.07, "lbm", "gearbox mass = coefficient * (P/N in hp/rpm)**exponent, "
-                                          "per gearbox", source="calibrated: paper Sec. IV.B ~250 lbm of "
-                                          "gearboxes for the 607 hp baseline (engine + 4 rotor gearboxes)")
-    gearbox_weight_floor: float = q(1e-4, "hp/rpm", "smooth floor of the torque term (keeps zero-size "
-                                    "gearboxes regular; subtracted so zero torque weighs zero)",
-                                    source="assumption: regularisation")
-    engine_gearbox_efficiency: float = q(0.985, None, "engine-to-drive-shaft gearbox", kind="efficiency",
-                                         source="assumption: one or two spur/helical meshes, ~0.99 per mesh")
-    motor_gearbox_efficiency: float = q(0.985, None, "motor-to-drive-shaft gearbox (each)", kind="efficiency",
-                                        source="assumption: as the engine gearbox (similar speeds, paper Sec. IV.B)")
-    rotor_gearbox_efficiency: float = q(0.98, None, "drive-shaft-to-rotor gearbox (each)", kind="efficiency",
-                                        source="assumption: bevel + planetary reduction, 0.97-0.99")
+
+    fixed_powertrain_weight: float = q(
+        2524.0, "lbm", "gearboxes + electrical + TMS + engine + fuel + battery", source="paper Sec. IV.B"
+    )
+    rotor_speed: float = q(
+        400.0,
+        "rpm",
+        "rotor (rotor-gearbox output) speed",
+        source="assumption: ~550 ft/s tip speed at the 13.1 ft rotor radius",
+    )
+    drive_shaft_speed: float = q(
+        6000.0,
+        "rpm",
+        "high-speed drive shaft speed (engine- and motor-gearbox output, rotor-gearbox input)",
+        source="assumption: paper Sec. IV.B says engine "
+        "and motor to drive-shaft speeds are similar; ~6000 rpm turboshaft output",
+    )
+    gearbox_weight_exponent: float = q(
+        0.8,
+        None,
+        "gearbox mass ~ (output torque)**x",
+        source="AFDD/RTL drive-system weight trend, torque**0.8 (as in NDARC, paper ref. [13])",
+    )
+    gearbox_weight_coefficient: float = q(
+        125.07,
+        "lbm",
+        "gearbox mass = coefficient * (P/N in hp/rpm)**exponent, per gearbox",
+        source="calibrated: paper Sec. IV.B ~250 lbm of gearboxes for the 607 hp baseline (engine + 4 rotor gearboxes)",
+    )
+    gearbox_weight_floor: float = q(
+        1e-4,
+        "hp/rpm",
+        "smooth floor of the torque term (keeps zero-size gearboxes regular; subtracted so zero torque weighs zero)",
+        source="assumption: regularisation",
+    )
+    engine_gearbox_efficiency: float = q(
+        0.985,
+        None,
+        "engine-to-drive-shaft gearbox",
+        kind="efficiency",
+        source="assumption: one or two spur/helical meshes, ~0.99 per mesh",
+    )
+    motor_gearbox_efficiency: float = q(
+        0.985,
+        None,
+        "motor-to-drive-shaft gearbox (each)",
+        kind="efficiency",
+        source="assumption: as the engine gearbox (similar speeds, paper Sec. IV.B)",
+    )
+    rotor_gearbox_efficiency: float = q(
+        0.98,
+        None,
+        "drive-shaft-to-rotor gearbox (each)",
+        kind="efficiency",
+        source="assumption: bevel + planetary reduction, 0.97-0.99",
+    )
 
 
 @dataclass(frozen=True)
 class RotorConfig:
     """Rotor (momentum theory with an efficiency factor calibrated to the NDARC powers)."""
-    radius: float = q(13.1, "ft", "rotor radius (disk loading ~2.9 lbf/ft^2 at the 1564 lbf design thrust)",
-                      source="assumption: NASA six-passenger quadrotor, Silva et al. 2018 / Johnson et al. "
-                      "2018 (value recalled, not verified in the stored pages)")
+
+    radius: float = q(
+        13.1,
+        "ft",
+        "rotor radius (disk loading ~2.9 lbf/ft^2 at the 1564 lbf design thrust)",
+        source="assumption: NASA six-passenger quadrotor, Silva et al. 2018 / Johnson et al. "
+        "2018 (value recalled, not verified in the stored pages)",
+    )
 
 
 @dataclass(frozen=True)
 class ThermalMassConfig:
     """Dynamic thermal mission (issue 11): thermal masses for Eq. 8, time step, cold day, control."""
-    motor_specific_heat: float = q(0.12, "Btu/(lbm*degR)", "electric machine lumped specific heat (whole "
-                                   "motor mass, one node)", source="assumption: copper 0.092, electrical "
-                                   "steel 0.11, aluminium housing 0.215 Btu/(lbm*R) (Incropera Table A.1), "
-                                   "mass-weighted for an iron/copper-dominated machine")
-    driver_specific_heat: float = q(0.2, "Btu/(lbm*degR)", "motor driver (inverter) lumped specific heat "
-                                    "(whole driver mass, one node)", source="assumption: aluminium cold "
-                                    "plate/housing 0.215, copper bus bars 0.092, film capacitors ~0.3 Btu/(lbm*R)")
-    battery_specific_heat: float = q(0.23, "Btu/(lbm*degR)", "battery pack lumped specific heat (whole pack "
-                                     "mass from the energy storage)", source="assumption: Li-ion cells "
-                                     "0.9-1.0 J/(g*K) (0.21-0.24 Btu/(lbm*R)), typical published cell values")
-    hx_specific_heat: float = q(0.215, "Btu/(lbm*degR)", "heat-exchanger core specific heat (lumped with the "
-                                "coolant inventory)", source="assumption: aluminium core, Incropera Table A.1")
-    coolant_residence_time: float = q(20.0, "s", "coolant inventory per unit design coolant flow, "
-                                      "lbm/(lbm/s): inventory = this * W_coolant (well-mixed, at the pump inlet)",
-                                      source="assumption: the paper gives no loop volume; ~20 s loop transit "
-                                      "time (e.g. 3.6 lbm = 0.4 gal for the 0.18 lbm/s motor loop)")
-    time_step: float = q(10.0, "s", "largest backward-Euler step; every segment is split into equal steps "
-                         "no longer than this", source="assumption: step-refinement check (all-electric, hot "
-                         "day): 10 s -> 2.5 s moves the peak driver-exit temperature by 0.3 degF (first order)")
-    initial_temperature_offset: float = q(0.0, "degR", "initial temperature of every thermal mass above "
-                                          "the ground ambient (0: vehicle soaked at ambient)", kind="real",
-                                          source="assumption: cold start, soaked at the ground temperature")
-    cold_day_delta_isa: float = q(-40.0, "degR", "cold day: ISA + this (the same mission, hot-day TMS)",
-                                  kind="real", source="issue 11 (ISA-40 degF); paper Sec. IV asks for a "
-                                  "cold-day check")
-    coolant_min_temperature: float = q(8.98, "degF", "lowest allowed coolant temperature (PGW30 freezing "
-                                       "point)", kind="real", source="CoolProp INCOMP::MPG[0.3] lower "
-                                       "limit, maps/pgw30_properties.csv header")
-    driver_min_temperature: float = q(32.0, "degF", "lowest allowed coolant temperature leaving the motor "
-                                      "driver", kind="real", source="assumption: the paper gives none; kept "
-                                      "above freezing to avoid condensation/icing on the power electronics "
-                                      "(module datasheets allow -40 degF storage, so this is conservative)")
-    bypass_open_temperature: float = q(40.0, "degF", "thermostat: the coolant bypass opens (HX isolated) when "
-                                       "the pump-inlet coolant falls below this", kind="real",
-                                       source="assumption: on/off thermostat set point")
-    bypass_close_temperature: float = q(50.0, "degF", "thermostat: the bypass closes when the pump-inlet "
-                                        "coolant rises above this (hysteresis band)", kind="real",
-                                        source="assumption: 10 degF hysteresis")
+
+    motor_specific_heat: float = q(
+        0.12,
+        "Btu/(lbm*degR)",
+        "electric machine lumped specific heat (whole motor mass, one node)",
+        source="assumption: copper 0.092, electrical "
+        "steel 0.11, aluminium housing 0.215 Btu/(lbm*R) (Incropera Table A.1), "
+        "mass-weighted for an iron/copper-dominated machine",
+    )
+    driver_specific_heat: float = q(
+        0.2,
+        "Btu/(lbm*degR)",
+        "motor driver (inverter) lumped specific heat (whole driver mass, one node)",
+        source="assumption: aluminium cold "
+        "plate/housing 0.215, copper bus bars 0.092, film capacitors ~0.3 Btu/(lbm*R)",
+    )
+    battery_specific_heat: float = q(
+        0.23,
+        "Btu/(lbm*degR)",
+        "battery pack lumped specific heat (whole pack mass from the energy storage)",
+        source="assumption: Li-ion cells 0.9-1.0 J/(g*K) (0.21-0.24 Btu/(lbm*R)), typical published cell values",
+    )
+    hx_specific_heat: float = q(
+        0.215,
+        "Btu/(lbm*degR)",
+        "heat-exchanger core specific heat (lumped with the coolant inventory)",
+        source="assumption: aluminium core, Incropera Table A.1",
+    )
+    coolant_residence_time: float = q(
+        20.0,
+        "s",
+        "coolant inventory per unit design coolant flow, "
+        "lbm/(lbm/s): inventory = this * W_coolant (well-mixed, at the pump inlet)",
+        source="assumption: the paper gives no loop volume; ~20 s loop transit "
+        "time (e.g. 3.6 lbm = 0.4 gal for the 0.18 lbm/s motor loop)",
+    )
+    time_step: float = q(
+        10.0,
+        "s",
+        "largest backward-Euler step; every segment is split into equal steps no longer than this",
+        source="assumption: step-refinement check (all-electric, hot "
+        "day): 10 s -> 2.5 s moves the peak driver-exit temperature by 0.3 degF (first order)",
+    )
+    initial_temperature_offset: float = q(
+        0.0,
+        "degR",
+        "initial temperature of every thermal mass above the ground ambient (0: vehicle soaked at ambient)",
+        kind="real",
+        source="assumption: cold start, soaked at the ground temperature",
+    )
+    cold_day_delta_isa: float = q(
+        -40.0,
+        "degR",
+        "cold day: ISA + this (the same mission, hot-day TMS)",
+        kind="real",
+        source="issue 11 (ISA-40 degF); paper Sec. IV asks for a cold-day check",
+    )
+    coolant_min_temperature: float = q(
+        8.98,
+        "degF",
+        "lowest allowed coolant temperature (PGW30 freezing point)",
+        kind="real",
+        source="CoolProp INCOMP::MPG[0.3] lower limit, maps/pgw30_properties.csv header",
+    )
+    driver_min_temperature: float = q(
+        32.0,
+        "degF",
+        "lowest allowed coolant temperature leaving the motor driver",
+        kind="real",
+        source="assumption: the paper gives none; kept "
+        "above freezing to avoid condensation/icing on the power electronics "
+        "(module datasheets allow -40 degF storage, so this is conservative)",
+    )
+    bypass_open_temperature: float = q(
+        40.0,
+        "degF",
+        "thermostat: the coolant bypass opens (HX isolated) when the pump-inlet coolant falls below this",
+        kind="real",
+        source="assumption: on/off thermostat set point",
+    )
+    bypass_close_temperature: float = q(
+        50.0,
+        "degF",
+        "thermostat: the bypass closes when the pump-inlet coolant rises above this (hysteresis band)",
+        kind="real",
+        source="assumption: 10 degF hysteresis",
+    )
     # transient TMS sizing (issue 20, quadrotor_eap.app.optimization.transient)
-    battery_short_term_duration: float = q(10.0, "min", "longest time the battery may run above its "
-                                           "continuous limit (up to the short-term limit)", source="paper Table 4 "
-                                           "(short term: < 10 minutes)")
-    ks_rho: float = q(20.0, "1/degR", "KS aggregation of a temperature limit over the time steps: "
-                      "KS = max + ln(sum exp(rho (T - max)))/rho (conservative by at most ln(steps)/rho)",
-                      source="assumption: < 0.4 degR bias up to 1600 steps; the exact peaks are reported")
-    time_above_width: float = q(0.25, "degR", "smooth time above the continuous battery limit: each step counts "
-                                "dt / (1 + exp(-(T - limit + 3 w) / w)) (>= 0.95 dt at the limit)",
-                                source="assumption: smoothing width of the duration rule")
+    battery_short_term_duration: float = q(
+        10.0,
+        "min",
+        "longest time the battery may run above its continuous limit (up to the short-term limit)",
+        source="paper Table 4 (short term: < 10 minutes)",
+    )
+    ks_rho: float = q(
+        20.0,
+        "1/degR",
+        "KS aggregation of a temperature limit over the time steps: "
+        "KS = max + ln(sum exp(rho (T - max)))/rho (conservative by at most ln(steps)/rho)",
+        source="assumption: < 0.4 degR bias up to 1600 steps; the exact peaks are reported",
+    )
+    time_above_width: float = q(
+        0.25,
+        "degR",
+        "smooth time above the continuous battery limit: each step counts "
+        "dt / (1 + exp(-(T - limit + 3 w) / w)) (>= 0.95 dt at the limit)",
+        source="assumption: smoothing width of the duration rule",
+    )
 
 
 SECTIONS: dict[str, type] = {
@@ -539,8 +931,7 @@ def _check_value(path: str, f: dataclasses.Field, value: Any) -> Any:
     if isinstance(value, Mapping):
         extra = set(value) - {"value", "units"}
         if extra or "value" not in value:
-            raise ConfigError(f"{path}: a table value needs 'value' and optionally 'units' (got keys "
-                              f"{sorted(value)})")
+            raise ConfigError(f"{path}: a table value needs 'value' and optionally 'units' (got keys {sorted(value)})")
         given = value.get("units")
         value = value["value"]
         if given is not None:
@@ -594,6 +985,7 @@ def _build_section(name: str, cls: type, values: Mapping[str, Any], base: Any = 
 @dataclass(frozen=True)
 class Config:
     """All assumptions. ``Config()`` is the paper's baseline."""
+
     mission: MissionConfig = field(default_factory=MissionConfig)
     power: PowerConfig = field(default_factory=PowerConfig)
     design: DesignConfig = field(default_factory=DesignConfig)
@@ -669,8 +1061,13 @@ class Config:
             obj = getattr(self, sec)
             for f in fields(cls):
                 md = f.metadata
-                yield (f"{sec}.{f.name}", getattr(obj, f.name), md.get("units"), md.get("doc", ""),
-                       md.get("source", ""))
+                yield (
+                    f"{sec}.{f.name}",
+                    getattr(obj, f.name),
+                    md.get("units"),
+                    md.get("doc", ""),
+                    md.get("source", ""),
+                )
 
     def to_dict(self) -> dict[str, dict[str, Any]]:
         """Nested plain dict (values in each field's own units)."""

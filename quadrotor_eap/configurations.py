@@ -34,6 +34,7 @@ systems (Table 5: "a full ... backup power system"); the backup's energy store o
 Every fraction is a ratio of demands, and the power-sensitivity study scales every demand and the
 design power by the same ``power.power_scale``, so the fractions do not depend on it.
 """
+
 from __future__ import annotations
 
 import math
@@ -42,8 +43,16 @@ from dataclasses import dataclass
 from quadrotor_eap.config import Config
 from quadrotor_eap.mission.profile import NODE_NAMES, build_profile
 
-__all__ = ["Architecture", "hybrid", "peaker_electric", "peaker_engine", "backup_electric", "backup_engine",
-           "by_name", "NAMES"]
+__all__ = [
+    "Architecture",
+    "hybrid",
+    "peaker_electric",
+    "peaker_engine",
+    "backup_electric",
+    "backup_engine",
+    "by_name",
+    "NAMES",
+]
 
 NAMES = ("peaker-electric", "peaker-engine", "backup-electric", "backup-engine")
 
@@ -66,6 +75,7 @@ class Architecture:
                                             the chain's rated power and able to deliver it (electrical
                                             backup), else 0 (``BackupReserve``)
     """
+
     name: str
     description: str
     engine_sizing_fraction: float
@@ -76,16 +86,20 @@ class Architecture:
     battery_reserve_at_rated_power: float = 0.0
 
     def __post_init__(self):
-        for label, v in (("engine_sizing_fraction", self.engine_sizing_fraction),
-                         ("electrical_sizing_fraction", self.electrical_sizing_fraction),
-                         ("fuel_reserve_at_rated_power", self.fuel_reserve_at_rated_power),
-                         ("battery_reserve_at_rated_power", self.battery_reserve_at_rated_power)):
+        for label, v in (
+            ("engine_sizing_fraction", self.engine_sizing_fraction),
+            ("electrical_sizing_fraction", self.electrical_sizing_fraction),
+            ("fuel_reserve_at_rated_power", self.fuel_reserve_at_rated_power),
+            ("battery_reserve_at_rated_power", self.battery_reserve_at_rated_power),
+        ):
             if not 0.0 <= v <= 1.0:
                 raise ValueError(f"Architecture {self.name}: {label} must be in [0, 1], got {v:g}")
         names = tuple(n for n, _ in self.node_battery_share)
         if names != NODE_NAMES:
-            raise ValueError(f"Architecture {self.name}: node_battery_share must list the nodes "
-                             f"{', '.join(NODE_NAMES)} in order, got {', '.join(names)}")
+            raise ValueError(
+                f"Architecture {self.name}: node_battery_share must list the nodes "
+                f"{', '.join(NODE_NAMES)} in order, got {', '.join(names)}"
+            )
         for n, s in self.node_battery_share:
             if not 0.0 <= s <= 1.0:
                 raise ValueError(f"Architecture {self.name}: battery share at node {n!r} must be in [0, 1], got {s:g}")
@@ -116,10 +130,12 @@ class Architecture:
 
     def describe(self) -> str:
         """A readable multi-line summary."""
-        lines = [f"{self.name}: {self.description}",
-                 f"  engine sized for     {self.engine_sizing_fraction:6.3f} x design (climb) power",
-                 f"  electrical sized for {self.electrical_sizing_fraction:6.3f} x design (climb) power",
-                 "  battery share of shaft power: " + ", ".join(f"{n} {s:.3f}" for n, s in self.node_battery_share)]
+        lines = [
+            f"{self.name}: {self.description}",
+            f"  engine sized for     {self.engine_sizing_fraction:6.3f} x design (climb) power",
+            f"  electrical sized for {self.electrical_sizing_fraction:6.3f} x design (climb) power",
+            "  battery share of shaft power: " + ", ".join(f"{n} {s:.3f}" for n, s in self.node_battery_share),
+        ]
         return "\n".join(lines)
 
 
@@ -142,9 +158,12 @@ def hybrid(h: float, cfg: Config | None = None) -> Architecture:
     return Architecture(
         name=f"hybrid:{h:g}",
         description=f"hybridization {h:g} ({label}): the battery supplies {h:g} of the shaft power at every "
-                    "mission point (paper Table 5)",
-        engine_sizing_fraction=1.0 - h, electrical_sizing_fraction=h,
-        node_battery_share=tuple((n, h) for n in NODE_NAMES), hybridization=h)
+        "mission point (paper Table 5)",
+        engine_sizing_fraction=1.0 - h,
+        electrical_sizing_fraction=h,
+        node_battery_share=tuple((n, h) for n in NODE_NAMES),
+        hybridization=h,
+    )
 
 
 def peaker_electric(cfg: Config | None = None) -> Architecture:
@@ -155,10 +174,11 @@ def peaker_electric(cfg: Config | None = None) -> Architecture:
     return Architecture(
         name="peaker-electric",
         description="peaker electrical system: engine designed for cruise, electrical system provides power "
-                    "when a higher load is required",
+        "when a higher load is required",
         engine_sizing_fraction=pc / pd,
         electrical_sizing_fraction=max(share[n] * p[n] for n in NODE_NAMES) / pd,
-        node_battery_share=tuple((n, share[n]) for n in NODE_NAMES))
+        node_battery_share=tuple((n, share[n]) for n in NODE_NAMES),
+    )
 
 
 def peaker_engine(cfg: Config | None = None) -> Architecture:
@@ -169,10 +189,11 @@ def peaker_engine(cfg: Config | None = None) -> Architecture:
     return Architecture(
         name="peaker-engine",
         description="peaker engine system: electrical system designed for cruise, engine provides power when "
-                    "a higher load is required",
+        "a higher load is required",
         engine_sizing_fraction=max((1.0 - share[n]) * p[n] for n in NODE_NAMES) / pd,
         electrical_sizing_fraction=pc / pd,
-        node_battery_share=tuple((n, share[n]) for n in NODE_NAMES))
+        node_battery_share=tuple((n, share[n]) for n in NODE_NAMES),
+    )
 
 
 def _rated_reserve(cfg: Config | None) -> float:
@@ -187,9 +208,11 @@ def backup_electric(cfg: Config | None = None) -> Architecture:
         battery_reserve_at_rated_power=_rated_reserve(cfg),
         name="backup-electric",
         description="electrical backup: engine power system designed for the full mission without the reserve; "
-                    "a full electrical backup system with battery for the 20-minute reserve",
-        engine_sizing_fraction=1.0, electrical_sizing_fraction=1.0,
-        node_battery_share=tuple((n, 1.0 if n == "reserve" else 0.0) for n in NODE_NAMES))
+        "a full electrical backup system with battery for the 20-minute reserve",
+        engine_sizing_fraction=1.0,
+        electrical_sizing_fraction=1.0,
+        node_battery_share=tuple((n, 1.0 if n == "reserve" else 0.0) for n in NODE_NAMES),
+    )
 
 
 def backup_engine(cfg: Config | None = None) -> Architecture:
@@ -199,13 +222,19 @@ def backup_engine(cfg: Config | None = None) -> Architecture:
         fuel_reserve_at_rated_power=_rated_reserve(cfg),
         name="backup-engine",
         description="engine backup: electrical power system designed for the full mission without the reserve; "
-                    "a full engine backup system with fuel for the 20-minute reserve",
-        engine_sizing_fraction=1.0, electrical_sizing_fraction=1.0,
-        node_battery_share=tuple((n, 0.0 if n == "reserve" else 1.0) for n in NODE_NAMES))
+        "a full engine backup system with fuel for the 20-minute reserve",
+        engine_sizing_fraction=1.0,
+        electrical_sizing_fraction=1.0,
+        node_battery_share=tuple((n, 0.0 if n == "reserve" else 1.0) for n in NODE_NAMES),
+    )
 
 
-_FACTORIES = {"peaker-electric": peaker_electric, "peaker-engine": peaker_engine,
-              "backup-electric": backup_electric, "backup-engine": backup_engine}
+_FACTORIES = {
+    "peaker-electric": peaker_electric,
+    "peaker-engine": peaker_engine,
+    "backup-electric": backup_electric,
+    "backup-engine": backup_engine,
+}
 
 
 def by_name(name: str, cfg: Config | None = None) -> Architecture:
@@ -223,12 +252,15 @@ def by_name(name: str, cfg: Config | None = None) -> Architecture:
         return hybrid(1.0, cfg)
     for prefix in ("hybrid:", "h="):
         if key.startswith(prefix):
-            text = key[len(prefix):].strip()
+            text = key[len(prefix) :].strip()
             try:
                 h = float(text)
             except ValueError:
-                raise ValueError(f"configuration {name!r}: hybridization {text!r} is not a number "
-                                 "(expected a value in [0, 1])") from None
+                raise ValueError(
+                    f"configuration {name!r}: hybridization {text!r} is not a number (expected a value in [0, 1])"
+                ) from None
             return hybrid(h, cfg)
-    raise ValueError(f"unknown configuration {name!r}: expected one of {', '.join(NAMES)}, all-engine, "
-                     "all-electric, hybrid:H or h=H with the hybridization H in [0, 1]")
+    raise ValueError(
+        f"unknown configuration {name!r}: expected one of {', '.join(NAMES)}, all-engine, "
+        "all-electric, hybrid:H or h=H with the hybridization H in [0, 1]"
+    )

@@ -7,6 +7,7 @@ connected inside the group follow its own state, which the guess is about to set
 of the guess call they hold whatever the previous transfer left. Equality is up to round-off
 (``UNCHANGED_RTOL``): an upstream Newton that re-converges to the last bit of another iterate must
 not make a converged group throw its state away."""
+
 from __future__ import annotations
 
 import numpy as np
@@ -47,7 +48,7 @@ def _external_mask(system, inputs):
         m = np.concatenate(parts) if parts else np.zeros(0, dtype=bool)
         if m.size == inputs.asarray().size:
             lay = (m, np.array(starts, dtype=int))
-    except Exception:   # pragma: no cover - a layout we cannot read: compare every input
+    except Exception:  # pragma: no cover - a layout we cannot read: compare every input
         lay = (None, None)
     setattr(system, _MASK, lay)
     return lay
@@ -67,7 +68,7 @@ def inputs_unchanged(system, inputs, near: float | None = None) -> bool:
         cur = np.real(inputs.asarray())
         mask, starts = _external_mask(system, inputs)
         cur = np.array(cur[mask] if mask is not None else cur, dtype=float, copy=True)
-    else:   # a plain mapping (direct calls in tests)
+    else:  # a plain mapping (direct calls in tests)
         vals = [np.real(np.ravel(v)).astype(float) for v in inputs.values()]
         cur = np.concatenate(vals) if vals else np.zeros(0)
         starts = np.cumsum([0] + [v.size for v in vals[:-1]]).astype(int) if vals else np.zeros(0, dtype=int)

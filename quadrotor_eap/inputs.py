@@ -6,6 +6,7 @@ from that field (``kind``, ``lo``/``hi`` in its metadata), so ``battery_specific
 range in a TOML file and in ``run(inputs=...)``; the inputs that exist only on the model (the TMS
 accounting factors, the hybridization) have their bounds here.
 """
+
 from __future__ import annotations
 
 import math
@@ -16,13 +17,21 @@ import numpy as np
 
 from .config import SECTIONS, ConfigError
 
-__all__ = ["Bounds", "MODEL_INPUTS", "bounds", "check_input", "check_number", "POWER_SCALE_RANGE",
-           "HYBRIDIZATION_RANGE"]
+__all__ = [
+    "Bounds",
+    "MODEL_INPUTS",
+    "bounds",
+    "check_input",
+    "check_number",
+    "POWER_SCALE_RANGE",
+    "HYBRIDIZATION_RANGE",
+]
 
 
 @dataclass(frozen=True)
 class Bounds:
     """Inclusive range ``[lo, hi]`` of a value in ``units`` (``None``: unbounded on that side)."""
+
     lo: float | None
     hi: float | None
     units: str | None
@@ -39,8 +48,13 @@ class Bounds:
         return "finite"
 
 
-_KIND_BOUNDS = {"positive": (0.0, None), "nonnegative": (0.0, None), "efficiency": (0.0, 1.0),
-                "fraction": (0.0, 1.0), "real": (None, None)}
+_KIND_BOUNDS = {
+    "positive": (0.0, None),
+    "nonnegative": (0.0, None),
+    "efficiency": (0.0, 1.0),
+    "fraction": (0.0, 1.0),
+    "real": (None, None),
+}
 
 
 def _field_bounds(path: str) -> Bounds:
@@ -83,9 +97,12 @@ HYBRIDIZATION_RANGE = (0.0, 1.0)
 def check_number(name: str, value: Any) -> float:
     """A finite real number within the bounds of ``name`` (a one-line ConfigError otherwise)."""
     b = bounds(name)
-    if isinstance(value, bool) or not isinstance(value, (int, float, np.floating, np.integer)) \
-            or not math.isfinite(float(value)) \
-            or (b is not None and ((b.lo is not None and value < b.lo) or (b.hi is not None and value > b.hi))):
+    if (
+        isinstance(value, bool)
+        or not isinstance(value, (int, float, np.floating, np.integer))
+        or not math.isfinite(float(value))
+        or (b is not None and ((b.lo is not None and value < b.lo) or (b.hi is not None and value > b.hi)))
+    ):
         rng = b.text() if b is not None else "finite"
         raise ConfigError(f"{name}: must be a number {rng}, got {value!r}")
     return float(value)

@@ -9,6 +9,7 @@ optimizer's margin constraints (``quadrotor_eap.app.optimization``); the time-do
 (``quadrotor_eap.dynamic``) checks the same limits over time (:func:`limit_table`,
 ``SHORT_TERM_MINUTES``).
 """
+
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
@@ -17,17 +18,28 @@ import numpy as np
 
 from .config import Config
 
-__all__ = ["CONTINUOUS_NODES", "LOAD_EXITS", "MOTOR_LOOP", "battery_loop_limits", "SHORT_TERM_MINUTES", "continuous_flags", "exit_limits", "limit_table",
-           "violations"]
+__all__ = [
+    "CONTINUOUS_NODES",
+    "LOAD_EXITS",
+    "MOTOR_LOOP",
+    "battery_loop_limits",
+    "SHORT_TERM_MINUTES",
+    "continuous_flags",
+    "exit_limits",
+    "limit_table",
+    "violations",
+]
 
 #: nodes flown for longer than the 10-minute short-term battery rating (Table 4 footnote)
 CONTINUOUS_NODES = ("cruise", "reserve")
 
 #: (load, exit temperature in the TMS, LimitsConfig field of its limit; None: the battery's
 #: continuous / short-term pair by node)
-LOAD_EXITS = (("driver", "tms.motor_loop.T_driver_out", "driver"),
-              ("motor", "tms.motor_loop.T_motor_out", "motor"),
-              ("battery", "tms.battery_loop.T_battery_out", None))
+LOAD_EXITS = (
+    ("driver", "tms.motor_loop.T_driver_out", "driver"),
+    ("motor", "tms.motor_loop.T_motor_out", "motor"),
+    ("battery", "tms.battery_loop.T_battery_out", None),
+)
 
 #: the battery's short-term limit covers stretches shorter than this (Table 4 footnote), min
 SHORT_TERM_MINUTES = 10.0
@@ -60,8 +72,9 @@ def exit_limits(cfg: Config, node_names: Sequence[str]) -> dict[str, np.ndarray]
     out = {}
     for load, _var, fld in LOAD_EXITS:
         if fld is None:
-            out[load] = np.array([lim.battery_continuous if c else lim.battery_short_term
-                                  for c in continuous_flags(node_names)])
+            out[load] = np.array(
+                [lim.battery_continuous if c else lim.battery_short_term for c in continuous_flags(node_names)]
+            )
         else:
             out[load] = np.full(nn, float(getattr(lim, fld)))
     return out
@@ -79,8 +92,10 @@ def violations(exit_temperatures: Mapping[str, np.ndarray], cfg: Config, node_na
         for what, lm in ((load, own[load]), (f"{load} coolant", np.full(len(node_names), cfg.limits.coolant))):
             bad = T > lm + TOLERANCE_DEGF
             if np.any(bad):
-                out.append(f"{what} exit {np.max(T[bad]):.1f} degF > {np.max(lm[bad]):g} degF at "
-                           + ", ".join(n for n, b in zip(node_names, bad) if b))
+                out.append(
+                    f"{what} exit {np.max(T[bad]):.1f} degF > {np.max(lm[bad]):g} degF at "
+                    + ", ".join(n for n, b in zip(node_names, bad) if b)
+                )
     return out
 
 
@@ -89,6 +104,9 @@ def limit_table(cfg: Config) -> tuple[tuple[str, str, str, float], ...]:
     exits of the motor loop, the battery exit's continuous and short-term limits (the coolant limit
     applies to every exit besides)."""
     lim = cfg.limits
-    return (("driver", "motor", "driver", lim.driver), ("motor", "motor", "motor", lim.motor),
-            ("battery_continuous", "battery", "battery", lim.battery_continuous),
-            ("battery_short_term", "battery", "battery", lim.battery_short_term))
+    return (
+        ("driver", "motor", "driver", lim.driver),
+        ("motor", "motor", "motor", lim.motor),
+        ("battery_continuous", "battery", "battery", lim.battery_continuous),
+        ("battery_short_term", "battery", "battery", lim.battery_short_term),
+    )

@@ -26,6 +26,7 @@ rejected with a clear error, since the structured interpolators need a rectangul
 Every syntax error raises :class:`MapSyntaxError` (a ``ValueError``) with ``lineno`` and the message
 ``"file:line: what is wrong"``.
 """
+
 from __future__ import annotations
 
 import re
@@ -118,7 +119,7 @@ def _strip_comments(text: str, source: str) -> str:
         if c == '"':  # string literal: copy through
             j = text.find('"', i + 1)
             j = n - 1 if j < 0 else j
-            out.append(text[i:j + 1])
+            out.append(text[i : j + 1])
             line += text.count("\n", i, j + 1)
             i = j + 1
         elif text.startswith("//", i):
@@ -130,7 +131,7 @@ def _strip_comments(text: str, source: str) -> str:
             j = text.find("*/", i + 2)
             if j < 0:
                 raise MapSyntaxError(source, line, "unterminated /* comment")
-            seg = text[i:j + 2]
+            seg = text[i : j + 2]
             out.append(re.sub(r"[^\n]", " ", seg))
             line += seg.count("\n")
             i = j + 2
@@ -228,10 +229,12 @@ def _parse_list(tk: _Tokens, what: str) -> tuple[np.ndarray, int]:
         if tok == ",":
             tk.next()
             continue
-        if tok in ("{", "=", ";", "(", ")", "*") or (re.fullmatch(r"[A-Za-z_][A-Za-z0-9_.]*", tok)
-                                                      and tk.peek(1) == "="):
-            raise tk.error(f"unexpected {tok!r} inside the list of {what} opened on line {ln} "
-                           "(unbalanced braces: missing '}'?)")
+        if tok in ("{", "=", ";", "(", ")", "*") or (
+            re.fullmatch(r"[A-Za-z_][A-Za-z0-9_.]*", tok) and tk.peek(1) == "="
+        ):
+            raise tk.error(
+                f"unexpected {tok!r} inside the list of {what} opened on line {ln} (unbalanced braces: missing '}}'?)"
+            )
         vals.append(tk.number(f"a number in the list of {what}"))
     tk.skip(";")
     if not vals:
@@ -239,8 +242,9 @@ def _parse_list(tk: _Tokens, what: str) -> tuple[np.ndarray, int]:
     return np.array(vals, dtype=float), ln
 
 
-def _parse_block(tk: _Tokens, tname: str, signature: tuple[str, ...], args: list[str],
-                 level: int, prev_inner: dict) -> tuple[list[np.ndarray], np.ndarray, str]:
+def _parse_block(
+    tk: _Tokens, tname: str, signature: tuple[str, ...], args: list[str], level: int, prev_inner: dict
+) -> tuple[list[np.ndarray], np.ndarray, str]:
     """Parse the contents of one table block at nesting ``level`` up to (not including) its '}'.
 
     Returns (grids from this level inward, values array, output name)."""
@@ -250,8 +254,9 @@ def _parse_block(tk: _Tokens, tname: str, signature: tuple[str, ...], args: list
         # innermost: 'ARG = {list} | *'  then  'OUT = {list}'
         aname, aln = tk.ident(f"the argument name of table {tname}")
         if aname not in signature:
-            raise MapSyntaxError(tk.source, aln, f"unknown statement: {aname!r} is not an argument of "
-                                 f"table {tname}{signature}")
+            raise MapSyntaxError(
+                tk.source, aln, f"unknown statement: {aname!r} is not an argument of table {tname}{signature}"
+            )
         if aname in args[:level]:
             raise MapSyntaxError(tk.source, aln, f"argument {aname!r} of table {tname} used twice in nesting")
         _set_arg(tk, args, level, aname, aln, tname)
@@ -261,32 +266,45 @@ def _parse_block(tk: _Tokens, tname: str, signature: tuple[str, ...], args: list
             tk.next()
             tk.skip(";")
             if "grid" not in prev_inner:
-                raise MapSyntaxError(tk.source, sln, f"'{aname} = *' in the first block of table {tname}: "
-                                     "there is no previous grid to repeat")
+                raise MapSyntaxError(
+                    tk.source,
+                    sln,
+                    f"'{aname} = *' in the first block of table {tname}: there is no previous grid to repeat",
+                )
             grid = prev_inner["grid"]
         else:
             grid, gln = _parse_list(tk, f"{tname} argument {aname}")
             if "grid" in prev_inner:
                 old = prev_inner["grid"]
                 if old.shape != grid.shape or not np.array_equal(old, grid):
-                    raise MapSyntaxError(tk.source, gln, f"ragged grid: {aname} in this block of table {tname} "
-                                         f"differs from the previous block ({len(grid)} vs {len(old)} points); "
-                                         "only rectangular tables are supported")
+                    raise MapSyntaxError(
+                        tk.source,
+                        gln,
+                        f"ragged grid: {aname} in this block of table {tname} "
+                        f"differs from the previous block ({len(grid)} vs {len(old)} points); "
+                        "only rectangular tables are supported",
+                    )
             if np.any(np.diff(grid) <= 0):
                 raise MapSyntaxError(tk.source, gln, f"grid {aname} of table {tname} is not strictly increasing")
             prev_inner["grid"] = grid
         oname, oln = tk.ident(f"the output name of table {tname}")
         if oname in signature:
-            raise MapSyntaxError(tk.source, oln, f"unknown statement: {oname!r} repeated in table {tname}, "
-                                 "expected the output list")
+            raise MapSyntaxError(
+                tk.source, oln, f"unknown statement: {oname!r} repeated in table {tname}, expected the output list"
+            )
         tk.expect("=", f" after {oname}")
         vals, vln = _parse_list(tk, f"{tname} output {oname}")
         if len(vals) != len(grid):
-            raise MapSyntaxError(tk.source, vln, f"ragged grid: output {oname} of table {tname} has {len(vals)} "
-                                 f"values but grid {aname} has {len(grid)} points")
+            raise MapSyntaxError(
+                tk.source,
+                vln,
+                f"ragged grid: output {oname} of table {tname} has {len(vals)} "
+                f"values but grid {aname} has {len(grid)} points",
+            )
         if "output" in prev_inner and prev_inner["output"] != oname:
-            raise MapSyntaxError(tk.source, oln, f"output name {oname!r} differs from {prev_inner['output']!r} "
-                                 f"in table {tname}")
+            raise MapSyntaxError(
+                tk.source, oln, f"output name {oname!r} differs from {prev_inner['output']!r} in table {tname}"
+            )
         prev_inner["output"] = oname
         return [grid], vals, oname
 
@@ -298,8 +316,9 @@ def _parse_block(tk: _Tokens, tname: str, signature: tuple[str, ...], args: list
     while tk.peek() not in ("}", None):
         aname, aln = tk.ident(f"the argument name of table {tname}")
         if aname not in signature:
-            raise MapSyntaxError(tk.source, aln, f"unknown statement: {aname!r} is not an argument of "
-                                 f"table {tname}{signature}")
+            raise MapSyntaxError(
+                tk.source, aln, f"unknown statement: {aname!r} is not an argument of table {tname}{signature}"
+            )
         _set_arg(tk, args, level, aname, aln, tname)
         tk.expect("=", f" after {aname}")
         key = tk.number(f"a value of {aname}")
@@ -312,11 +331,18 @@ def _parse_block(tk: _Tokens, tname: str, signature: tuple[str, ...], args: list
         if sub_grids is not None:
             for a_old, a_new in zip(sub_grids, g):
                 if a_old.shape != a_new.shape or not np.array_equal(a_old, a_new):
-                    raise MapSyntaxError(tk.source, bln, f"ragged grid in block {aname} = {key:g} of table "
-                                         f"{tname}: inner grids differ from the previous block")
+                    raise MapSyntaxError(
+                        tk.source,
+                        bln,
+                        f"ragged grid in block {aname} = {key:g} of table "
+                        f"{tname}: inner grids differ from the previous block",
+                    )
         if keys and key <= keys[-1]:
-            raise MapSyntaxError(tk.source, aln, f"{aname} values of table {tname} are not strictly increasing "
-                                 f"({key:g} after {keys[-1]:g})")
+            raise MapSyntaxError(
+                tk.source,
+                aln,
+                f"{aname} values of table {tname} are not strictly increasing ({key:g} after {keys[-1]:g})",
+            )
         sub_grids = g
         keys.append(key)
         subs.append(v)
@@ -331,8 +357,9 @@ def _set_arg(tk, args, level, aname, aln, tname):
             raise MapSyntaxError(tk.source, aln, f"argument {aname!r} of table {tname} used at two nesting levels")
         args[level] = aname
     elif args[level] != aname:
-        raise MapSyntaxError(tk.source, aln, f"table {tname}: expected argument {args[level]!r} at this "
-                             f"nesting level, found {aname!r}")
+        raise MapSyntaxError(
+            tk.source, aln, f"table {tname}: expected argument {args[level]!r} at this nesting level, found {aname!r}"
+        )
 
 
 def _parse_table(tk: _Tokens) -> MapTable:
@@ -359,8 +386,14 @@ def _parse_table(tk: _Tokens) -> MapTable:
         raise tk.error(f"unbalanced braces: table {tname} opened on line {oln} is never closed", oln)
     tk.expect("}", f" to close table {tname} (opened on line {oln})")
     tk.skip(";")
-    return MapTable(name=tname, args=tuple(args), output=out, grids=tuple(grids),
-                    values=np.asarray(values, dtype=float), signature=signature)
+    return MapTable(
+        name=tname,
+        args=tuple(args),
+        output=out,
+        grids=tuple(grids),
+        values=np.asarray(values, dtype=float),
+        signature=signature,
+    )
 
 
 def parse_map(text: str, source: str = "<string>") -> NpssMap:
@@ -404,8 +437,11 @@ def parse_map(text: str, source: str = "<string>") -> NpssMap:
             tk.skip(";")
             m.scalars[word] = val
         else:
-            raise MapSyntaxError(source, wln, f"unknown statement starting with {word!r} "
-                                 "(expected 'NAME = value;' or 'Table NAME(real A, ...) {')")
+            raise MapSyntaxError(
+                source,
+                wln,
+                f"unknown statement starting with {word!r} (expected 'NAME = value;' or 'Table NAME(real A, ...) {{')",
+            )
     if tk.peek() is not None:
         raise tk.error(f"unexpected {tk.peek()!r} after the end of Subelement {name} (unbalanced braces?)")
     return m
@@ -437,10 +473,22 @@ def read_map(path_or_name) -> NpssMap:
 
 
 def _copy_map(m: NpssMap) -> NpssMap:
-    return NpssMap(kind=m.kind, name=m.name, scalars=dict(m.scalars),
-                   tables={k: MapTable(name=t.name, args=t.args, output=t.output,
-                                       grids=tuple(g.copy() for g in t.grids), values=t.values.copy(),
-                                       signature=t.signature) for k, t in m.tables.items()})
+    return NpssMap(
+        kind=m.kind,
+        name=m.name,
+        scalars=dict(m.scalars),
+        tables={
+            k: MapTable(
+                name=t.name,
+                args=t.args,
+                output=t.output,
+                grids=tuple(g.copy() for g in t.grids),
+                values=t.values.copy(),
+                signature=t.signature,
+            )
+            for k, t in m.tables.items()
+        },
+    )
 
 
 # ----------------------------------------------------------------------------------------------
@@ -453,7 +501,7 @@ def _fmt_list(a: np.ndarray, per_line: int = 10, indent: str = "") -> str:
     items = [_fmt(v) for v in np.asarray(a).ravel()]
     if len(items) <= per_line:
         return "{" + ", ".join(items) + "}"
-    lines = [", ".join(items[i:i + per_line]) for i in range(0, len(items), per_line)]
+    lines = [", ".join(items[i : i + per_line]) for i in range(0, len(items), per_line)]
     return "{" + (",\n" + indent + " ").join(lines) + "}"
 
 

@@ -38,6 +38,7 @@ electrical chain (``electrical``) and the cooling loops (``tms``) are solved at 
 ``electrical_actual``, ``tms_flow``/``*_pump`` and ``tms_counted``
 (:mod:`quadrotor_eap.electrical.size_scaling`).
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -98,8 +99,12 @@ class QuadrotorSystem(om.Group):
     def initialize(self):
         self.options.declare("config", default=None, types=(Config, type(None)))
         self.options.declare("profile", default=None, types=(MissionProfile, type(None)))
-        self.options.declare("storage_closure", default="equality", values=("equality", "inequality"),
-                             desc="EnergyStorageBalance closure (inequality: cruise time free, margin >= 0)")
+        self.options.declare(
+            "storage_closure",
+            default="equality",
+            values=("equality", "inequality"),
+            desc="EnergyStorageBalance closure (inequality: cruise time free, margin >= 0)",
+        )
 
     def setup(self):
         cfg = self.options["config"] or Config()
@@ -107,7 +112,8 @@ class QuadrotorSystem(om.Group):
         self.profile = prof
         nn = prof.num_nodes
         from .tms.full_accounting import is_full
-        full_costs = is_full(cfg)   # tms.cost_accounting = "full" (issue 17)
+
+        full_costs = is_full(cfg)  # tms.cost_accounting = "full" (issue 17)
 
         ivc = self.add_subsystem("inputs", om.IndepVarComp(), promotes=["*"])
         ivc.add_output("power_scale", cfg.value("power.power_scale"))
@@ -123,8 +129,11 @@ class QuadrotorSystem(om.Group):
         ivc.add_output("node_V", prof.node_array("airspeed_kn"), units="kn")
         ivc.add_output("fan_on", np.array([1.0 if n in FAN_ON_NODES else 0.0 for n in prof.node_names]))
         ivc.add_output("design_alt", np.full(2, cfg.value("design.altitude", "ft")), units="ft")
-        ivc.add_output("design_delta_isa", np.array([cfg.value("design.powertrain_delta_isa", "degR"),
-                                                     cfg.value("design.tms_delta_isa", "degR")]), units="degR")
+        ivc.add_output(
+            "design_delta_isa",
+            np.array([cfg.value("design.powertrain_delta_isa", "degR"), cfg.value("design.tms_delta_isa", "degR")]),
+            units="degR",
+        )
         ivc.add_output("design_V", cfg.value("design.speed", "kn"), units="kn")
         ivc.add_output("climb_time", prof.climb_time_s, units="s")
         ivc.add_output("climb_speed", cfg.value("power.climb_speed", "kn"), units="kn")
@@ -139,11 +148,12 @@ class QuadrotorSystem(om.Group):
         self.connect("node_demand.base_power", "split.base_power")
         self.connect("rotor.shaft_power", "design_power", src_indices=[1])
 
-        self.add_subsystem("design_power_split", DesignPower(),
-                           promotes_inputs=["design_power", "power_scale", "engine_sizing_fraction",
-                                            "electrical_sizing_fraction"],
-                           promotes_outputs=["engine_design_power", "electrical_design_power",
-                                             "rotor_design_power"])
+        self.add_subsystem(
+            "design_power_split",
+            DesignPower(),
+            promotes_inputs=["design_power", "power_scale", "engine_sizing_fraction", "electrical_sizing_fraction"],
+            promotes_outputs=["engine_design_power", "electrical_design_power", "rotor_design_power"],
+        )
         self.add_subsystem("atm_design", Atmosphere(num_nodes=2))
         self.connect("design_alt", "atm_design.alt")
         self.connect("design_delta_isa", "atm_design.delta_isa")
@@ -183,8 +193,9 @@ class QuadrotorSystem(om.Group):
         # the loops' own Newton solvers (reference size throughout) -------------------------------
         masses = ["drivetrain", "engine", "electrical"]
         thermal = self.add_subsystem("thermal", om.Group(), promotes=["*"])
-        thermal.add_subsystem("tms", TMS(num_nodes=nn, config=cfg),
-                              promotes_inputs=["T_pump_in_motor_design", "T_pump_in_battery_design"])
+        thermal.add_subsystem(
+            "tms", TMS(num_nodes=nn, config=cfg), promotes_inputs=["T_pump_in_motor_design", "T_pump_in_battery_design"]
+        )
         self.connect("atm_design.T", "tms.T_amb_design", src_indices=[1])
         self.connect("atm_design.P", "tms.P_amb_design", src_indices=[1])
         self.connect("design_V", "tms.V_design")
@@ -198,17 +209,18 @@ class QuadrotorSystem(om.Group):
         self.connect("fan_on", "tms.fan_on")
         loops = (("motor", float(cfg.value("power.n_rotors"))), ("battery", 1.0))
         # the pump weight is not homogeneous in size: evaluate it at the actual coolant flow
-        thermal.add_subsystem("tms_flow", ExtensiveScale(quantities=tuple((f"W_{lp}", "lbm/s", 1)
-                                                                        for lp, _ in loops)))
+        thermal.add_subsystem("tms_flow", ExtensiveScale(quantities=tuple((f"W_{lp}", "lbm/s", 1) for lp, _ in loops)))
         self.connect("electric_share.size_fraction", "tms_flow.size_fraction")
         for lp, _n in loops:
             thermal.connect(f"tms.{lp}_design.W_coolant", f"tms_flow.W_{lp}_ref")
             thermal.add_subsystem(f"{lp}_pump", CoolantPump(num_nodes=1))
             thermal.connect(f"tms_flow.W_{lp}", f"{lp}_pump.W")
             thermal.connect(f"tms.{lp}_design.coolant_props.rho", f"{lp}_pump.rho")
-        thermal.add_subsystem("tms_counted", TMSAccounting(num_nodes=nn, loops=loops),
-                              promotes_inputs=[("weight_factor", "tms_weight_factor"),
-                                               ("power_factor", "tms_power_factor")])
+        thermal.add_subsystem(
+            "tms_counted",
+            TMSAccounting(num_nodes=nn, loops=loops),
+            promotes_inputs=[("weight_factor", "tms_weight_factor"), ("power_factor", "tms_power_factor")],
+        )
         self.connect("electric_share.size_fraction", "tms_counted.size_fraction")
         for lp, _n in loops:
             thermal.connect(f"tms.{lp}_design.mass", f"tms_counted.{lp}_mass_ref")
@@ -228,8 +240,9 @@ class QuadrotorSystem(om.Group):
         else:
             self.connect("electrical.battery_terminal_power", "aux.chain_power")
         self.connect("electrical.battery_heat", "aux.battery_heat")
-        if full_costs:   # pumps and fans only where the loop carries load (full accounting)
+        if full_costs:  # pumps and fans only where the loop carries load (full accounting)
             from .tms.full_accounting import add_power_on_demand
+
             gate_in, gate_out = add_power_on_demand(thermal, cfg, nn)
             thermal.connect("tms_counted.power_counted_ref", gate_in)
             self.connect("electric_share.reference_load", "tms_on_demand.load")
@@ -237,15 +250,21 @@ class QuadrotorSystem(om.Group):
         else:
             thermal.connect("tms_counted.power_counted_ref", "aux.aux_power")
         thermal.connect("aux.battery_heat_total", "tms.battery_heat")
-        newton = thermal.nonlinear_solver = om.NewtonSolver(solve_subsystems=True, maxiter=20, atol=1e-10,
-                                                            rtol=1e-12, iprint=-1, err_on_non_converge=True)
+        newton = thermal.nonlinear_solver = om.NewtonSolver(
+            solve_subsystems=True, maxiter=20, atol=1e-10, rtol=1e-12, iprint=-1, err_on_non_converge=True
+        )
         newton.linesearch = om.BoundsEnforceLS()
         thermal.linear_solver = om.DirectSolver()
         ivc.add_output("battery_accounting_efficiency", 1.0)
         self.connect("battery_accounting_efficiency", "storage.battery_accounting_efficiency")
         # extensive electrical quantities at the actual size
-        q = (("mass", "lbm", 1), ("battery_terminal_power", "kW", nn), ("motor_heat", "kW", nn),
-             ("driver_heat", "kW", nn), ("heat_loss", "kW", nn))
+        q = (
+            ("mass", "lbm", 1),
+            ("battery_terminal_power", "kW", nn),
+            ("motor_heat", "kW", nn),
+            ("driver_heat", "kW", nn),
+            ("heat_loss", "kW", nn),
+        )
         self.add_subsystem("electrical_actual", ExtensiveScale(quantities=q))
         self.connect("electric_share.size_fraction", "electrical_actual.size_fraction")
         for name, _u, _n in q:
@@ -271,6 +290,7 @@ class QuadrotorSystem(om.Group):
         sources = {"fuel_flow": "engine.fuel_flow", "battery_power": "battery_actual.battery_power_total"}
         if full_costs:
             from .tms.full_accounting import add_full_tms_costs
+
             sources.update(add_full_tms_costs(self, cfg, prof, loops))
             masses.append("tms_full")
 
@@ -286,34 +306,40 @@ class QuadrotorSystem(om.Group):
         hw.add_equation("hardware_mass", [f"{m}_mass" for m in masses], units="lbm")
         self.add_subsystem("hardware", hw, promotes_outputs=["hardware_mass"])
         for m in masses:
-            src = {"engine": "engine_design.mass", "tms": "tms_counted.mass_counted",
-                   "electrical": "electrical_actual.mass", "tms_full": sources.get("mass")}.get(m, f"{m}.mass")
+            src = {
+                "engine": "engine_design.mass",
+                "tms": "tms_counted.mass_counted",
+                "electrical": "electrical_actual.mass",
+                "tms_full": sources.get("mass"),
+            }.get(m, f"{m}.mass")
             self.connect(src, f"hardware.{m}_mass")
 
         # ---- energy storage, C-rate, range ------------------------------------------------------
         storage = EnergyStorageBalance(config=cfg, profile=prof, closure=self.options["storage_closure"])
-        self.add_subsystem("storage", storage,
-                           promotes_inputs=["hardware_mass", "battery_specific_energy"])
+        self.add_subsystem("storage", storage, promotes_inputs=["hardware_mass", "battery_specific_energy"])
         self.connect(sources["fuel_flow"], "storage.fuel_flow")
         self.connect(sources["battery_power"], "storage.battery_power")
         self.connect("battery_actual.battery_peak_power", "storage.battery_peak_power")
-        ivc.add_output("battery_specific_power", cfg.value("electrical.battery_specific_power", "kW/kg"),
-                       units="kW/kg")
+        ivc.add_output("battery_specific_power", cfg.value("electrical.battery_specific_power", "kW/kg"), units="kW/kg")
         self.connect("battery_specific_power", "storage.battery_specific_power")
         self.add_subsystem("c_rate", CRate(num_nodes=nn))
         self.connect("battery_actual.battery_power_total", "c_rate.battery_power")
         self.connect("storage.battery_capacity", "c_rate.battery_capacity")
         self.connect("storage.battery_power_required", "c_rate.battery_power_required")
-        self.add_subsystem("range", Range(), promotes_inputs=["climb_time", "climb_speed", "cruise_speed",
-                                                              "headwind"])
+        self.add_subsystem("range", Range(), promotes_inputs=["climb_time", "climb_speed", "cruise_speed", "headwind"])
         self.connect("storage.cruise_time", "range.cruise_time")
 
-        self.set_input_defaults("battery_specific_energy", cfg.value("electrical.battery_specific_energy"),
-                                units=cfg.units("electrical.battery_specific_energy"))
-        self.set_input_defaults("T_pump_in_motor_design",
-                                cfg.value("tms.motor_loop_pump_inlet_temperature", "degR"), units="degR")
-        self.set_input_defaults("T_pump_in_battery_design",
-                                cfg.value("tms.battery_loop_pump_inlet_temperature", "degR"), units="degR")
+        self.set_input_defaults(
+            "battery_specific_energy",
+            cfg.value("electrical.battery_specific_energy"),
+            units=cfg.units("electrical.battery_specific_energy"),
+        )
+        self.set_input_defaults(
+            "T_pump_in_motor_design", cfg.value("tms.motor_loop_pump_inlet_temperature", "degR"), units="degR"
+        )
+        self.set_input_defaults(
+            "T_pump_in_battery_design", cfg.value("tms.battery_loop_pump_inlet_temperature", "degR"), units="degR"
+        )
 
 
 def set_architecture(prob: om.Problem, arch: Architecture, prefix: str = "") -> None:

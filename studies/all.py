@@ -1,7 +1,8 @@
 """Study `all`: the paper's studies (hybridization ... tms-effect), all figures, the comparison table.
 
-    python studies/all.py [DIR]          (same as: quadrotor-eap study all --out DIR; works under mpiexec)
+python studies/all.py [DIR]          (same as: quadrotor-eap study all --out DIR; works under mpiexec)
 """
+
 import sys
 
 from quadrotor_eap.app.studies import run_study

@@ -1,7 +1,8 @@
 """Study `backup`: electrical backup and engine backup.
 
-    python studies/backup.py [DIR]          (same as: quadrotor-eap study backup --out DIR; works under mpiexec)
+python studies/backup.py [DIR]          (same as: quadrotor-eap study backup --out DIR; works under mpiexec)
 """
+
 import sys
 
 from quadrotor_eap.app.studies import run_study

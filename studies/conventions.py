@@ -1,7 +1,8 @@
 """Study `conventions`: headline ranges under the paper's open conventions.
 
-    python studies/conventions.py [DIR]          (same as: quadrotor-eap study conventions --out DIR; works under mpiexec)
+python studies/conventions.py [DIR]          (same as: quadrotor-eap study conventions --out DIR; works under mpiexec)
 """
+
 import sys
 
 from quadrotor_eap.app.studies import run_study

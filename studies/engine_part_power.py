@@ -3,6 +3,7 @@ engines, the headline configurations with each architecture, and the cold-start 
 
     python studies/engine_part_power.py [DIR]     (same as: quadrotor-eap study engine-part-power --out DIR)
 """
+
 import sys
 
 from quadrotor_eap.app.studies import run_study

@@ -2,6 +2,7 @@
 
 Usage: python studies/hx_sizing.py [out_dir]   (default: hx_sizing_out/)
 """
+
 import sys
 
 from quadrotor_eap.app.hx_sizing import hx_sizing_study

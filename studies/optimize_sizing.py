@@ -5,6 +5,7 @@ Usage:  /work/venv/bin/python studies/optimize_sizing.py [--problem max-range|mi
 Writes ``optimize-<problem>.json`` and ``optimize-<problem>.png`` (convergence history) into DIR
 (default ``studies/out``) unless --json names the file (one problem only).
 """
+
 from __future__ import annotations
 
 import argparse

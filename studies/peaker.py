@@ -1,7 +1,8 @@
 """Study `peaker`: peaker electrical and peaker engine.
 
-    python studies/peaker.py [DIR]          (same as: quadrotor-eap study peaker --out DIR; works under mpiexec)
+python studies/peaker.py [DIR]          (same as: quadrotor-eap study peaker --out DIR; works under mpiexec)
 """
+
 import sys
 
 from quadrotor_eap.app.studies import run_study

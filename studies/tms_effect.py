@@ -1,7 +1,8 @@
 """Study `tms-effect`: all-electric range with the TMS, without its weight, without it.
 
-    python studies/tms_effect.py [DIR]          (same as: quadrotor-eap study tms-effect --out DIR; works under mpiexec)
+python studies/tms_effect.py [DIR]          (same as: quadrotor-eap study tms-effect --out DIR; works under mpiexec)
 """
+
 import sys
 
 from quadrotor_eap.app.studies import run_study

@@ -1,4 +1,5 @@
 """Shared test set-up: no OpenMDAO automatic reports, outputs kept in a temporary folder."""
+
 import os
 
 os.environ["OPENMDAO_REPORTS"] = "0"

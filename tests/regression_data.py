@@ -12,6 +12,7 @@ The frozen file changes only by running this script explicitly, and the change s
     python tests/regression_data.py --update      # rewrite tests/data/regression.json
     python tests/regression_data.py               # print what differs from the frozen file
 """
+
 from __future__ import annotations
 
 import argparse
@@ -24,13 +25,23 @@ DATA = Path(__file__).with_name("data") / "regression.json"
 
 #: configurations frozen with every output (names as ``quadrotor-eap design --config``)
 CONFIGURATIONS = tuple(f"h={0.1 * i:.1f}" for i in range(11)) + (
-    "peaker-electric", "peaker-engine", "backup-electric", "backup-engine")
+    "peaker-electric",
+    "peaker-engine",
+    "backup-electric",
+    "backup-engine",
+)
 POWER_SCALES = (0.9, 1.0, 1.1)
 #: scalar result fields that are not model outputs (timings, solver statistics)
 NOT_FROZEN = ("solve_time_s", "residual_norm", "newton_iterations", "attempts")
 #: the outputs frozen for every power-sensitivity design
-POWER_FIELDS = ("range_nmi", "weight_hardware_lbm", "weight_battery_lbm", "weight_fuel_lbm", "c_rate_max",
-                "psfc_design_lbm_per_hp_hr")
+POWER_FIELDS = (
+    "range_nmi",
+    "weight_hardware_lbm",
+    "weight_battery_lbm",
+    "weight_fuel_lbm",
+    "c_rate_max",
+    "psfc_design_lbm_per_hp_hr",
+)
 #: relative tolerance of the comparison; absolute floor for values that are zero
 RTOL, ATOL = 1e-6, 1e-9
 
@@ -51,6 +62,7 @@ def _design_record(r) -> dict:
 def collect() -> dict:
     """Headline outputs of every configuration and of the power-sensitivity grid (cold starts)."""
     from quadrotor_eap.model import QuadrotorModel
+
     m = QuadrotorModel()
     designs = {name: _design_record(m.run(name, cold=True)) for name in CONFIGURATIONS}
     power = {}
@@ -58,8 +70,12 @@ def collect() -> dict:
         for i in range(11):
             r = m.run(f"h={0.1 * i:.1f}", power_scale=s, cold=True)
             power[f"h={0.1 * i:.1f} x{s:g}"] = {k: _clean(getattr(r, k)) for k in POWER_FIELDS + ("status",)}
-    return {"about": "quadrotor-eap frozen outputs; regenerate with: python tests/regression_data.py --update",
-            "rtol": RTOL, "designs": designs, "power_sensitivity": power}
+    return {
+        "about": "quadrotor-eap frozen outputs; regenerate with: python tests/regression_data.py --update",
+        "rtol": RTOL,
+        "designs": designs,
+        "power_sensitivity": power,
+    }
 
 
 def differences(frozen, now, path="", rtol=RTOL, atol=ATOL) -> list[str]:
@@ -75,8 +91,7 @@ def differences(frozen, now, path="", rtol=RTOL, atol=ATOL) -> list[str]:
                 out += differences(frozen[k], now[k], p, rtol, atol)
         return out
     num = (int, float)
-    if isinstance(frozen, num) and isinstance(now, num) and not isinstance(frozen, bool) \
-            and not isinstance(now, bool):
+    if isinstance(frozen, num) and isinstance(now, num) and not isinstance(frozen, bool) and not isinstance(now, bool):
         if abs(now - frozen) > max(atol, rtol * abs(frozen)):
             rel = (now - frozen) / frozen if frozen else math.inf
             out.append(f"{path}: {frozen!r} -> {now!r} ({rel:+.3g} relative)")

@@ -1,13 +1,21 @@
 """Architecture optimization (issue 17): its components, the storage closure inequality, the problem
 set-up and the totals through the whole full-accounting model against complex step."""
+
 import numpy as np
 import openmdao.api as om
 import pytest
 from openmdao.utils.assert_utils import assert_check_partials
 
-from quadrotor_eap.app.optimization.architecture import (ARCH_VARS, ArchitectureModel, NodeShares, RatingMargins,
-                                                     SHARE_GROUPS, TemperatureCross, build_architecture_problem,
-                                                     set_architecture_design)
+from quadrotor_eap.app.optimization.architecture import (
+    ARCH_VARS,
+    SHARE_GROUPS,
+    ArchitectureModel,
+    NodeShares,
+    RatingMargins,
+    TemperatureCross,
+    build_architecture_problem,
+    set_architecture_design,
+)
 from quadrotor_eap.configurations import by_name
 from quadrotor_eap.mission.profile import NODE_NAMES
 
@@ -31,8 +39,13 @@ def test_node_shares_rating_margins_temperature_cross():
     p = _comp(NodeShares(node_names=NODE_NAMES, groups=SHARE_GROUPS), **vals)
     np.testing.assert_allclose(p.get_val("battery_share"), [0.1, 0.2, 0.3, 0.4, 0.5], rtol=1e-15)
     _cs(p)
-    p = _comp(RatingMargins(num_nodes=2), engine_power=[100.0, 300.0], electric_power=[50.0, 10.0],
-              engine_design_power=250.0, electrical_design_power=60.0)
+    p = _comp(
+        RatingMargins(num_nodes=2),
+        engine_power=[100.0, 300.0],
+        electric_power=[50.0, 10.0],
+        engine_design_power=250.0,
+        electrical_design_power=60.0,
+    )
     np.testing.assert_allclose(p.get_val("engine_margin"), [150.0, -50.0])
     np.testing.assert_allclose(p.get_val("electric_margin"), [10.0, 50.0])
     _cs(p)
@@ -68,9 +81,9 @@ def test_closure_inequality_matches_the_balance(models):
     iq.set_val("storage.cruise_time", t - 10.0, units="min")
     iq.run_model()
     m = iq.get_val("storage.closure_margin", "lbm")[0]
-    ff = eq.get_val("drag_charge.fuel_flow_total", "lbm/h")[3]          # cruise fuel flow, both flights
-    assert m == pytest.approx(2 * ff * 10.0 / 60.0, rel=1e-6)            # the peaker's cruise is engine-only
-    assert eq.get_val("range.range", "nmi")[0] > 280.0                     # full costs: ~296 nmi
+    ff = eq.get_val("drag_charge.fuel_flow_total", "lbm/h")[3]  # cruise fuel flow, both flights
+    assert m == pytest.approx(2 * ff * 10.0 / 60.0, rel=1e-6)  # the peaker's cruise is engine-only
+    assert eq.get_val("range.range", "nmi")[0] > 280.0  # full costs: ~296 nmi
 
 
 def test_problem_setup():
@@ -78,27 +91,46 @@ def test_problem_setup():
     dvs = p.model.get_design_vars()
     assert set(a[0] for a in ARCH_VARS) <= set(dvs) and "storage.cruise_time" in dvs
     cons = p.model.get_constraints()
-    for c in ("storage.closure_margin", "range.range", "engine.sizing_margin", "ratings.engine_margin",
-              "ratings.electric_margin", "cross_motor.cross", "margins.margin_battery"):
+    for c in (
+        "storage.closure_margin",
+        "range.range",
+        "engine.sizing_margin",
+        "ratings.engine_margin",
+        "ratings.electric_margin",
+        "cross_motor.cross",
+        "margins.margin_battery",
+    ):
         assert c in cons, c
     # mission.ndarc_flight_distance; the metadata holds the bound unscaled (OpenMDAO 3.45) or scaled by
     # the constraint's ref (3.37)
     meta = cons["range.range"]
     assert meta["lower"] in (pytest.approx(37.5), pytest.approx(37.5 / meta["ref"]))
-    p.run_model()                                # the start flies exactly the design range
+    p.run_model()  # the start flies exactly the design range
     assert p.get_val("range.range", "nmi")[0] == pytest.approx(37.5, rel=1e-10)
 
 
 def test_totals_complex_step_full_accounting():
     """Totals of the full-accounting architecture model agree with complex step through the whole model."""
     p = om.Problem(ArchitectureModel(closure="inequality"), reports=False)
-    wrt = ["engine_sizing_fraction", "electrical_sizing_fraction", "share_hover", "share_cruise",
-           "exhaust_delta_t_battery", "fan_pressure_ratio_motor", "storage.cruise_time"]
+    wrt = [
+        "engine_sizing_fraction",
+        "electrical_sizing_fraction",
+        "share_hover",
+        "share_cruise",
+        "exhaust_delta_t_battery",
+        "fan_pressure_ratio_motor",
+        "storage.cruise_time",
+    ]
     for d in wrt:
         p.model.add_design_var(d)
     p.model.add_objective("storage.fuel_mass")
-    for r in ("storage.closure_margin", "range.range", "tms_cost.total", "margins.margin_driver",
-              "engine.sizing_margin"):
+    for r in (
+        "storage.closure_margin",
+        "range.range",
+        "tms_cost.total",
+        "margins.margin_driver",
+        "engine.sizing_margin",
+    ):
         p.model.add_constraint(r, lower=0.0)
     p.setup(force_alloc_complex=True)
     p.set_val("storage.cruise_time", 30.0, units="min")
@@ -113,12 +145,13 @@ def test_totals_complex_step_full_accounting():
             continue
         n_nonzero += 1
         worst = max(worst, float(np.abs(J - Jcs).max()) / scale)
-    assert worst < 1e-10, worst          # measured 3.3e-12
+    assert worst < 1e-10, worst  # measured 3.3e-12
     assert n_nonzero >= 25
 
 
 def test_cli_optimize_problems():
     from quadrotor_eap.app.cli import build_parser
+
     for prob in ("max-range", "min-fuel", "front", "min-tms-weight"):
         a = build_parser().parse_args(["optimize", "--problem", prob])
         assert a.problem == prob and not a.legacy

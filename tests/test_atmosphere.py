@@ -1,4 +1,5 @@
 """ISA atmosphere against the ICAO 1993 / U.S. 1976 standard tables, and its partials."""
+
 import numpy as np
 import openmdao.api as om
 import pytest

@@ -1,6 +1,7 @@
 """Bad input wherever a user reaches the model (CLI flags, TOML files, Python API): a clear one-line
 error naming the offending input and what it accepts; exit code 2 on the command line; never a
 traceback, a NaN result or a silent default."""
+
 import numpy as np
 import pytest
 
@@ -16,27 +17,30 @@ def _cli(capsys, *argv):
 
 
 # ---- command line ---------------------------------------------------------------------------------
-@pytest.mark.parametrize("argv, words", [
-    (("design", "--hybridization", "1.5"), ("--hybridization", "[0, 1]", "1.5")),
-    (("design", "--hybridization", "-0.1"), ("--hybridization", "[0, 1]")),
-    (("design", "--hybridization", "abc"), ("--hybridization", "abc")),
-    (("design", "--hybridization", "nan"), ("--hybridization", "nan")),
-    (("design", "--power-scale", "9"), ("--power-scale", "[0.1, 3]", "9")),
-    (("design", "--power-scale", "0"), ("--power-scale", "[0.1, 3]")),
-    (("design", "--config", "turbo-electric"), ("turbo-electric", "peaker-electric", "[0, 1]")),
-    (("design", "--config", "h=2"), ("hybridization", "[0, 1]")),
-    (("design", "--hybridization", "0.5", "--config", "peaker-engine"), ("--hybridization", "--config")),
-    (("design", "--bogus-flag"), ("--bogus-flag",)),
-    (("study", "no-such-study"), ("no-such-study", "hybridization", "envelope")),
-    (("study",), ("NAME",)),
-    (("frobnicate",), ("frobnicate",)),
-    (("design", "--config-file", "does_not_exist.toml"), ("does_not_exist.toml", "not found")),
-])
+@pytest.mark.parametrize(
+    "argv, words",
+    [
+        (("design", "--hybridization", "1.5"), ("--hybridization", "[0, 1]", "1.5")),
+        (("design", "--hybridization", "-0.1"), ("--hybridization", "[0, 1]")),
+        (("design", "--hybridization", "abc"), ("--hybridization", "abc")),
+        (("design", "--hybridization", "nan"), ("--hybridization", "nan")),
+        (("design", "--power-scale", "9"), ("--power-scale", "[0.1, 3]", "9")),
+        (("design", "--power-scale", "0"), ("--power-scale", "[0.1, 3]")),
+        (("design", "--config", "turbo-electric"), ("turbo-electric", "peaker-electric", "[0, 1]")),
+        (("design", "--config", "h=2"), ("hybridization", "[0, 1]")),
+        (("design", "--hybridization", "0.5", "--config", "peaker-engine"), ("--hybridization", "--config")),
+        (("design", "--bogus-flag"), ("--bogus-flag",)),
+        (("study", "no-such-study"), ("no-such-study", "hybridization", "envelope")),
+        (("study",), ("NAME",)),
+        (("frobnicate",), ("frobnicate",)),
+        (("design", "--config-file", "does_not_exist.toml"), ("does_not_exist.toml", "not found")),
+    ],
+)
 def test_cli_bad_flags_exit_2_with_one_line(capsys, argv, words):
     code, err = _cli(capsys, *argv)
     assert code == 2
     lines = [ln for ln in err.splitlines() if ln.strip()]
-    assert len(lines) == 1, err            # one line, no usage block, no traceback
+    assert len(lines) == 1, err  # one line, no usage block, no traceback
     assert "error" in lines[0]
     for w in words:
         assert w in lines[0], (w, lines[0])
@@ -56,16 +60,21 @@ def test_cli_resume_into_another_sweeps_folder(tmp_path, capsys):
 
 
 # ---- TOML files -----------------------------------------------------------------------------------
-@pytest.mark.parametrize("text, words", [
-    ("[electrical]\nmotor_efficiency = 1.4\n", ("electrical.motor_efficiency", "(0, 1]")),
-    ("[electrical]\nbattery_specific_energy = -300\n", ("electrical.battery_specific_energy", "> 0")),
-    ("[electrical]\nbattery_specific_energy = \"lots\"\n", ("electrical.battery_specific_energy", "number")),
-    ("[electrical]\nbattery_specific_energy = {value = 400, units = \"kg\"}\n",
-     ("electrical.battery_specific_energy", "kg")),
-    ("[electrical]\nno_such_key = 1\n", ("electrical.no_such_key", "unknown key")),
-    ("[warp_drive]\nx = 1\n", ("warp_drive", "unknown section")),
-    ("[electrical\nmotor_efficiency = 0.9\n", ("not valid TOML",)),
-])
+@pytest.mark.parametrize(
+    "text, words",
+    [
+        ("[electrical]\nmotor_efficiency = 1.4\n", ("electrical.motor_efficiency", "(0, 1]")),
+        ("[electrical]\nbattery_specific_energy = -300\n", ("electrical.battery_specific_energy", "> 0")),
+        ('[electrical]\nbattery_specific_energy = "lots"\n', ("electrical.battery_specific_energy", "number")),
+        (
+            '[electrical]\nbattery_specific_energy = {value = 400, units = "kg"}\n',
+            ("electrical.battery_specific_energy", "kg"),
+        ),
+        ("[electrical]\nno_such_key = 1\n", ("electrical.no_such_key", "unknown key")),
+        ("[warp_drive]\nx = 1\n", ("warp_drive", "unknown section")),
+        ("[electrical\nmotor_efficiency = 0.9\n", ("not valid TOML",)),
+    ],
+)
 def test_toml_bad_values(tmp_path, capsys, text, words):
     f = tmp_path / "bad.toml"
     f.write_text(text)
@@ -86,20 +95,23 @@ def model():
     return QuadrotorModel()
 
 
-@pytest.mark.parametrize("kwargs, words", [
-    (dict(arch="warp"), ("warp", "peaker-electric")),
-    (dict(arch=1.7), ("hybridization", "[0, 1]")),
-    (dict(arch=None), ("configuration",)),
-    (dict(arch="h=0.5", power_scale=4.0), ("power_scale", "[0.1, 3]")),
-    (dict(arch="h=0.5", power_scale=float("nan")), ("power_scale",)),
-    (dict(arch="h=0.5", power_scale="big"), ("power_scale",)),
-    (dict(arch="h=0.5", inputs={"battery_specific_energy": -4.0}), ("battery_specific_energy", "[50, 2000]")),
-    (dict(arch="h=0.5", inputs={"node_delta_isa": 500.0}), ("node_delta_isa", "[-90, 90]")),
-    (dict(arch="h=0.5", inputs={"node_delta_isa": [1.0, 2.0]}), ("node_delta_isa", "5")),
-    (dict(arch="h=0.5", inputs={"battery_specific_energy": float("inf")}), ("battery_specific_energy", "finite")),
-    (dict(arch="h=0.5", inputs={"no_such_input": 1.0}), ("no_such_input", "unknown")),
-    (dict(arch="h=0.5", inputs=[("battery_specific_energy", 400.0)]), ("inputs", "dict")),
-])
+@pytest.mark.parametrize(
+    "kwargs, words",
+    [
+        (dict(arch="warp"), ("warp", "peaker-electric")),
+        (dict(arch=1.7), ("hybridization", "[0, 1]")),
+        (dict(arch=None), ("configuration",)),
+        (dict(arch="h=0.5", power_scale=4.0), ("power_scale", "[0.1, 3]")),
+        (dict(arch="h=0.5", power_scale=float("nan")), ("power_scale",)),
+        (dict(arch="h=0.5", power_scale="big"), ("power_scale",)),
+        (dict(arch="h=0.5", inputs={"battery_specific_energy": -4.0}), ("battery_specific_energy", "[50, 2000]")),
+        (dict(arch="h=0.5", inputs={"node_delta_isa": 500.0}), ("node_delta_isa", "[-90, 90]")),
+        (dict(arch="h=0.5", inputs={"node_delta_isa": [1.0, 2.0]}), ("node_delta_isa", "5")),
+        (dict(arch="h=0.5", inputs={"battery_specific_energy": float("inf")}), ("battery_specific_energy", "finite")),
+        (dict(arch="h=0.5", inputs={"no_such_input": 1.0}), ("no_such_input", "unknown")),
+        (dict(arch="h=0.5", inputs=[("battery_specific_energy", 400.0)]), ("inputs", "dict")),
+    ],
+)
 def test_api_bad_arguments(model, kwargs, words):
     with pytest.raises(ConfigError) as exc:
         model.run(**kwargs)
@@ -121,6 +133,7 @@ def test_api_config_override_out_of_range():
 
 def test_envelope_bad_size():
     from quadrotor_eap.app.envelope import envelope_cases
+
     with pytest.raises(ConfigError, match=r"n_lhs must be an integer >= 0"):
         envelope_cases(n_lhs=-3)
 
@@ -128,6 +141,7 @@ def test_envelope_bad_size():
 def test_sweep_case_input_out_of_range(tmp_path):
     from quadrotor_eap.app.studies import Case, sweep_designs
     from quadrotor_eap.configurations import hybrid
+
     bad = Case(hybrid(0.5), extra=(("battery_specific_energy", 5000.0),))
     with pytest.raises(ConfigError, match=r"battery_specific_energy .*\[50, 2000\] W\*h/kg"):
         sweep_designs([bad], tmp_path, "bad", progress=False)
@@ -140,14 +154,14 @@ def test_a_failed_solve_is_a_result_not_a_crash(model):
     assert not r.converged and r.status == "infeasible"
     assert "cruise time" in r.reason
     assert np.isnan(r.range_nmi) and np.isnan(r.weight_battery_lbm)
-    assert r.residual_norm < 1e-6            # the solve itself converged: the case is infeasible
+    assert r.residual_norm < 1e-6  # the solve itself converged: the case is infeasible
 
 
 # ---- every command: bad arguments and bad TOML, one line on stderr, exit 2 ------------------------
 BAD_TOML = {
     "nan": "[electrical]\nbattery_specific_energy = nan\n",
     "out-of-range": "[electrical]\nbattery_specific_energy = 5000\n",
-    "wrong-type": "[power]\npower_scale = \"big\"\n",
+    "wrong-type": '[power]\npower_scale = "big"\n',
     "unknown-key": "[engine]\nturbo_boost = 2\n",
     "engine-pressure-ratio-1": "[engine]\npressure_ratio = 1.0\n",
 }
@@ -169,20 +183,23 @@ def test_every_command_rejects_bad_toml_in_one_line(tmp_path, capsys, command, k
     assert key in lines[0], (key, lines[0])
 
 
-@pytest.mark.parametrize("argv, word", [
-    (("optimize", "--hybridization", "5"), "--hybridization"),
-    (("optimize", "--hybridization", "nan"), "--hybridization"),
-    (("optimize", "--problem", "min-cost"), "--problem"),
-    (("design", "--power-scale", "nan"), "--power-scale"),
-    (("design", "--power-scale", "inf"), "--power-scale"),
-    (("n2", "--bogus"), "--bogus"),
-    (("config", "--config-file"), "--config-file"),
-    (("report", "--out", "/no/such/folder"), "/no/such/folder"),
-    (("report", "--check"), "--check"),
-    (("study", "tms-points", "--resume"), "--resume"),
-    (("study", "hx-sizing", "--resume"), "--resume"),
-    (("study", "dynamic", "--resume"), "--resume"),
-])
+@pytest.mark.parametrize(
+    "argv, word",
+    [
+        (("optimize", "--hybridization", "5"), "--hybridization"),
+        (("optimize", "--hybridization", "nan"), "--hybridization"),
+        (("optimize", "--problem", "min-cost"), "--problem"),
+        (("design", "--power-scale", "nan"), "--power-scale"),
+        (("design", "--power-scale", "inf"), "--power-scale"),
+        (("n2", "--bogus"), "--bogus"),
+        (("config", "--config-file"), "--config-file"),
+        (("report", "--out", "/no/such/folder"), "/no/such/folder"),
+        (("report", "--check"), "--check"),
+        (("study", "tms-points", "--resume"), "--resume"),
+        (("study", "hx-sizing", "--resume"), "--resume"),
+        (("study", "dynamic", "--resume"), "--resume"),
+    ],
+)
 def test_every_command_rejects_bad_arguments_in_one_line(tmp_path, capsys, argv, word):
     if argv[0] == "report" and "--check" in argv:
         (tmp_path / "r").mkdir()
@@ -199,6 +216,7 @@ def test_every_command_rejects_bad_arguments_in_one_line(tmp_path, capsys, argv,
 def test_api_and_toml_share_the_bounds_of_an_input():
     """battery_specific_energy: the same range in a TOML override and in run(inputs=...)."""
     from quadrotor_eap.inputs import bounds
+
     b = bounds("battery_specific_energy")
     assert (b.lo, b.hi) == (50.0, 2000.0)
     with pytest.raises(ConfigError, match=r"\[50, 2000\]"):

@@ -1,11 +1,22 @@
 """The command line: design JSON keys, n2, config listing, hx-sizing study."""
+
 import json
 
 from quadrotor_eap.app.cli import main
 
-REQUIRED = ("range_nmi", "weight_gearbox_lbm", "weight_engine_lbm", "weight_electrical_lbm", "weight_tms_lbm",
-            "weight_battery_lbm", "weight_fuel_lbm", "weight_powertrain_lbm", "psfc_design_lbm_per_hp_hr",
-            "c_rate_max", "converged")
+REQUIRED = (
+    "range_nmi",
+    "weight_gearbox_lbm",
+    "weight_engine_lbm",
+    "weight_electrical_lbm",
+    "weight_tms_lbm",
+    "weight_battery_lbm",
+    "weight_fuel_lbm",
+    "weight_powertrain_lbm",
+    "psfc_design_lbm_per_hp_hr",
+    "c_rate_max",
+    "converged",
+)
 
 
 def test_design_writes_the_json_keys(tmp_path, capsys):
@@ -33,7 +44,7 @@ def test_config_file_override_reaches_the_model(tmp_path):
     main(["design", "--hybridization", "1", "--json", str(f0)])
     main(["design", "--hybridization", "1", "--config-file", str(toml), "--json", str(f1)])
     r0, r1 = json.loads(f0.read_text())["range_nmi"], json.loads(f1.read_text())["range_nmi"]
-    assert r1 > 1.2 * r0   # 25% more specific energy: a longer all-electric range
+    assert r1 > 1.2 * r0  # 25% more specific energy: a longer all-electric range
 
 
 def test_n2(tmp_path):
@@ -60,9 +71,14 @@ def test_thin_study_script_matches_the_cli(tmp_path):
     from pathlib import Path
 
     from quadrotor_eap.app.studies import read_csv
+
     root = Path(__file__).resolve().parents[1]
-    r = subprocess.run([sys.executable, str(root / "studies" / "backup.py"), str(tmp_path / "s")],
-                       capture_output=True, text=True, timeout=300)
+    r = subprocess.run(
+        [sys.executable, str(root / "studies" / "backup.py"), str(tmp_path / "s")],
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
     assert r.returncode == 0, r.stderr
     assert main(["study", "backup", "--out", str(tmp_path / "c"), "--quiet"]) == 0
     a, b = read_csv(tmp_path / "s" / "backup.csv"), read_csv(tmp_path / "c" / "backup.csv")

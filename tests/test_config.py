@@ -1,4 +1,5 @@
 """The configuration module: paper defaults, overrides, units and validation errors."""
+
 import math
 
 import pytest
@@ -24,9 +25,11 @@ def test_every_field_has_units_doc_and_source():
 
 def test_toml_override_with_and_without_units(tmp_path):
     f = tmp_path / "c.toml"
-    f.write_text('[electrical]\nbattery_specific_energy = 500\n'
-                 'motor_specific_power = {value = 5.0, units = "hp/lbm"}\n'
-                 '[tms]\nbattery_design_limit = "continuous"\n')
+    f.write_text(
+        "[electrical]\nbattery_specific_energy = 500\n"
+        'motor_specific_power = {value = 5.0, units = "hp/lbm"}\n'
+        '[tms]\nbattery_design_limit = "continuous"\n'
+    )
     c = load_config(f)
     assert c.electrical.battery_specific_energy == 500.0
     assert math.isclose(c.electrical.motor_specific_power, 5.0 / 0.6082772830897, rel_tol=1e-9)
@@ -35,20 +38,23 @@ def test_toml_override_with_and_without_units(tmp_path):
     assert Config().electrical.battery_specific_energy == 400.0
 
 
-@pytest.mark.parametrize("overrides, message", [
-    ({"electrical": {"motor_efficiency": 1.2}}, r"electrical.motor_efficiency: an efficiency must be in \(0, 1\]"),
-    ({"electrical": {"motor_efficiency": -0.1}}, r"electrical.motor_efficiency"),
-    ({"electrical": {"no_such_key": 1}}, r"electrical.no_such_key: unknown key"),
-    ({"nosection": {"a": 1}}, r"nosection: unknown section"),
-    ({"power": {"hover_power": -3.0}}, r"power.hover_power: must be > 0 hp"),
-    ({"power": {"hover_power": {"value": 3.0, "units": "m"}}}, r"not compatible with 'hp'"),
-    ({"power": {"hover_power": {"value": 3.0, "units": "furlongs"}}}, r"invalid units"),
-    ({"power": {"hover_power": "lots"}}, r"power.hover_power: expected a number"),
-    ({"power": {"hover_power": float("nan")}}, r"must be finite"),
-    ({"mission": {"taxi_power_fraction": 1.5}}, r"mission.taxi_power_fraction: must be in \[0, 1\]"),
-    ({"tms": {"battery_design_limit": "whenever"}}, r"tms.battery_design_limit: 'whenever' is not one of"),
-    ({"power": {"power_scale": 10.0}}, r"power.power_scale: must be <= 3"),
-])
+@pytest.mark.parametrize(
+    "overrides, message",
+    [
+        ({"electrical": {"motor_efficiency": 1.2}}, r"electrical.motor_efficiency: an efficiency must be in \(0, 1\]"),
+        ({"electrical": {"motor_efficiency": -0.1}}, r"electrical.motor_efficiency"),
+        ({"electrical": {"no_such_key": 1}}, r"electrical.no_such_key: unknown key"),
+        ({"nosection": {"a": 1}}, r"nosection: unknown section"),
+        ({"power": {"hover_power": -3.0}}, r"power.hover_power: must be > 0 hp"),
+        ({"power": {"hover_power": {"value": 3.0, "units": "m"}}}, r"not compatible with 'hp'"),
+        ({"power": {"hover_power": {"value": 3.0, "units": "furlongs"}}}, r"invalid units"),
+        ({"power": {"hover_power": "lots"}}, r"power.hover_power: expected a number"),
+        ({"power": {"hover_power": float("nan")}}, r"must be finite"),
+        ({"mission": {"taxi_power_fraction": 1.5}}, r"mission.taxi_power_fraction: must be in \[0, 1\]"),
+        ({"tms": {"battery_design_limit": "whenever"}}, r"tms.battery_design_limit: 'whenever' is not one of"),
+        ({"power": {"power_scale": 10.0}}, r"power.power_scale: must be <= 3"),
+    ],
+)
 def test_bad_values_name_the_key(overrides, message):
     with pytest.raises(ConfigError, match=message):
         Config().with_overrides(overrides)

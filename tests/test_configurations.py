@@ -1,4 +1,5 @@
 """Configurations of paper Table 5 (MODEL_NOTES sec. 4)."""
+
 import dataclasses
 
 import pytest
@@ -7,7 +8,7 @@ from quadrotor_eap import configurations as C
 from quadrotor_eap.config import Config
 from quadrotor_eap.mission import NODE_NAMES
 
-P = {"taxi": 43.2, "hover": 432.0, "climb": 607.0, "cruise": 325.4, "reserve": 325.4}   # Table 1/2, hp
+P = {"taxi": 43.2, "hover": 432.0, "climb": 607.0, "cruise": 325.4, "reserve": 325.4}  # Table 1/2, hp
 
 
 def test_hybrid_fractions():

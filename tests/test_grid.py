@@ -1,4 +1,5 @@
 """The grid study (a small version): cases, CSV, heat map; range rises with battery specific energy."""
+
 import pytest
 
 from quadrotor_eap.app.grid import grid_study
@@ -17,6 +18,7 @@ def test_small_grid(tmp_path):
 def test_grid_case_count():
     from quadrotor_eap.app.grid import grid_cases
     from quadrotor_eap.config import Config
+
     assert len(grid_cases(Config())) == 11 * 5 * 3 * 3
     with pytest.raises(ValueError):
         grid_cases(Config(), h=(1.5,))

@@ -1,5 +1,6 @@
 """Case-parallel sweeps under MPI: the CSV equals the serial one, a failing case on one rank neither
 hangs the run nor loses the other ranks' rows. Skipped when mpi4py or mpiexec is missing."""
+
 import csv
 import math
 import os
@@ -15,7 +16,7 @@ mpi4py = pytest.importorskip("mpi4py")
 MPIEXEC = shutil.which("mpiexec", path=os.path.dirname(sys.executable) + os.pathsep + os.environ.get("PATH", ""))
 pytestmark = pytest.mark.skipif(MPIEXEC is None, reason="mpiexec not found")
 
-TIMING = {"solve_time_s"}   # wall-clock columns differ between runs by nature
+TIMING = {"solve_time_s"}  # wall-clock columns differ between runs by nature
 
 
 def _rows(path):
@@ -59,8 +60,22 @@ def test_parallel_csv_equals_serial(tmp_path):
 
 
 def test_cli_study_under_mpiexec(tmp_path):
-    r = _run([MPIEXEC, "-n", "2", sys.executable, "-m", "quadrotor_eap", "study", "backup", "--out",
-              str(tmp_path / "b"), "--quiet"], tmp_path)
+    r = _run(
+        [
+            MPIEXEC,
+            "-n",
+            "2",
+            sys.executable,
+            "-m",
+            "quadrotor_eap",
+            "study",
+            "backup",
+            "--out",
+            str(tmp_path / "b"),
+            "--quiet",
+        ],
+        tmp_path,
+    )
     assert r.returncode == 0, r.stderr
     assert "on 2 MPI ranks" in r.stdout
     rows = _rows(tmp_path / "b" / "backup.csv")

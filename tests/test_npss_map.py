@@ -1,4 +1,5 @@
 """Tests of the NPSS map reader/writer (quadrotor_eap.npss_map) on the paper's appendix map."""
+
 from pathlib import Path
 
 import numpy as np
@@ -45,9 +46,9 @@ def test_appendix_values(hx):
     t1 = hx.tables["TB_AUqVol1"]
     np.testing.assert_array_equal(t1.grid("T"), [0.2, 0.4, 0.6, 0.8, 1.0, 1.2])
     assert t1.grid("W")[0] == 0.0103 and t1.grid("W")[-1] == 10.2513
-    assert t1.values[0, 0] == 0.252           # T = 0.2, first W
-    assert t1.values[-1, -1] == 280.591       # T = 1.2, last W
-    assert t1.values[4, 9] == 40.355          # T = 1.0, W = 1.0251 (design)
+    assert t1.values[0, 0] == 0.252  # T = 0.2, first W
+    assert t1.values[-1, -1] == 280.591  # T = 1.2, last W
+    assert t1.values[4, 9] == 40.355  # T = 1.0, W = 1.0251 (design)
     t2 = hx.tables["TB_AUqVol2"]
     assert t2.values[0, -1] == 9.842 and t2.values[-1, 0] == 0.236 and t2.values[4, 9] == 3.001
     # 'W = *' repeats the first block's grid
@@ -122,8 +123,19 @@ def _broken(old, new, count=1):
     return REF_TEXT.replace(old, new, count)
 
 
-@pytest.mark.parametrize("case", ["missing_brace", "bad_number", "star_first", "ragged", "unknown",
-                                  "extra_brace", "unclosed_list", "ragged_inner_grid"])
+@pytest.mark.parametrize(
+    "case",
+    [
+        "missing_brace",
+        "bad_number",
+        "star_first",
+        "ragged",
+        "unknown",
+        "extra_brace",
+        "unclosed_list",
+        "ragged_inner_grid",
+    ],
+)
 def test_broken_files(case, tmp_path):
     if case == "missing_brace":
         # drop the closing brace of the Subelement: reported at the line that opened it

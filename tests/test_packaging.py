@@ -1,4 +1,5 @@
 """Packaging: pyproject lists every sub-package, and the installed package finds maps/."""
+
 import tomllib
 from pathlib import Path
 
@@ -9,8 +10,10 @@ ROOT = Path(__file__).resolve().parents[1]
 
 def test_pyproject_lists_every_subpackage():
     listed = set(tomllib.loads((ROOT / "pyproject.toml").read_text())["tool"]["setuptools"]["packages"])
-    found = {"quadrotor_eap." + ".".join(p.parent.relative_to(ROOT / "quadrotor_eap").parts)
-             for p in (ROOT / "quadrotor_eap").rglob("__init__.py")}
+    found = {
+        "quadrotor_eap." + ".".join(p.parent.relative_to(ROOT / "quadrotor_eap").parts)
+        for p in (ROOT / "quadrotor_eap").rglob("__init__.py")
+    }
     found = {f.rstrip(".") for f in found} | {"quadrotor_eap", "quadrotor_eap.maps"}
     assert found <= listed, f"add to pyproject.toml packages: {sorted(found - listed)}"
 
@@ -25,6 +28,7 @@ def test_version_flag_and_license_match_the_project_metadata(capsys):
 
     from quadrotor_eap import __version__
     from quadrotor_eap.app.cli import main
+
     root = Path(__file__).resolve().parents[1]
     meta = tomllib.loads((root / "pyproject.toml").read_text())["project"]
     assert __version__ == meta["version"]
@@ -42,10 +46,13 @@ def test_importing_the_package_changes_nothing_in_the_process():
     line makes its own settings in main()."""
     import subprocess
     import sys
-    code = ("import os, importlib, pkgutil; before = dict(os.environ); import quadrotor_eap; "
-            "[importlib.import_module(m.name) for m in pkgutil.walk_packages(quadrotor_eap.__path__, 'quadrotor_eap.') "
-            "if not m.name.endswith('__main__')]; "
-            "print('same' if dict(os.environ) == before else 'changed')")
+
+    code = (
+        "import os, importlib, pkgutil; before = dict(os.environ); import quadrotor_eap; "
+        "[importlib.import_module(m.name) for m in pkgutil.walk_packages(quadrotor_eap.__path__, 'quadrotor_eap.') "
+        "if not m.name.endswith('__main__')]; "
+        "print('same' if dict(os.environ) == before else 'changed')"
+    )
     env = {k: v for k, v in __import__("os").environ.items() if k not in ("OPENMDAO_REPORTS", "MPLBACKEND")}
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env, timeout=120)
     assert out.returncode == 0, out.stderr
@@ -73,4 +80,4 @@ def test_progress_is_a_bar_on_a_terminal_and_one_line_per_case_otherwise():
     p = Progress("peaker", 2, stream=tty)
     p.update(0, True, "", 0)
     p.close()
-    assert "\r" in tty.getvalue() and "1/2" in tty.getvalue()       # tqdm's bar, redrawn in place
+    assert "\r" in tty.getvalue() and "1/2" in tty.getvalue()  # tqdm's bar, redrawn in place

@@ -13,6 +13,7 @@ takes the upper one (3 % apart); those pairs are asserted to equal the backward 
 finite difference respectively. The totals are unaffected: in the design loop T and T_des move
 together, so ``T_map`` stays on the breakpoint (``tests/test_totals.py``: complex step to 1e-13).
 """
+
 import numpy as np
 import openmdao.api as om
 import pytest
@@ -21,10 +22,12 @@ from openmdao.utils.assert_utils import assert_check_partials
 from quadrotor_eap.app.optimization import SizingModel
 
 #: (component, (of, wrt)) pairs on a map breakpoint at the design point (see the module docstring)
-KINKS = {("system.thermal.tms.motor_design.loop.hx.air_side", ("AUqV", "T")),
-         ("system.thermal.tms.battery_design.loop.hx.air_side", ("AUqV", "T")),
-         ("system.thermal.tms.motor_design.loop.hx.coolant_side", ("AUqV", "T")),
-         ("system.thermal.tms.battery_design.loop.hx.coolant_side", ("AUqV", "T"))}
+KINKS = {
+    ("system.thermal.tms.motor_design.loop.hx.air_side", ("AUqV", "T")),
+    ("system.thermal.tms.battery_design.loop.hx.air_side", ("AUqV", "T")),
+    ("system.thermal.tms.motor_design.loop.hx.coolant_side", ("AUqV", "T")),
+    ("system.thermal.tms.battery_design.loop.hx.coolant_side", ("AUqV", "T")),
+}
 
 
 @pytest.fixture(scope="module")
@@ -50,9 +53,12 @@ def test_every_component_partials_at_the_operating_point(solved):
     # complex step the upper one (forward difference); the two differ by more than 1 %
     for comp, (of, wrt) in KINKS:
         J, Jcs = kinked[(comp, (of, wrt))]["J_fwd"], kinked[(comp, (of, wrt))]["J_fd"]
-        fd = {form: solved.check_partials(includes=[comp], method="fd", form=form, step=1e-7, step_calc="rel",
-                                          compact_print=True, out_stream=None)[comp][(of, wrt)]["J_fd"]
-              for form in ("forward", "backward")}
+        fd = {
+            form: solved.check_partials(
+                includes=[comp], method="fd", form=form, step=1e-7, step_calc="rel", compact_print=True, out_stream=None
+            )[comp][(of, wrt)]["J_fd"]
+            for form in ("forward", "backward")
+        }
         assert np.allclose(J, fd["backward"], rtol=1e-5, atol=0.0), (comp, J, fd)
         assert np.allclose(Jcs, fd["forward"], rtol=1e-5, atol=0.0), (comp, Jcs, fd)
         assert np.all(np.abs(fd["forward"] - fd["backward"]) > 0.01 * np.abs(fd["backward"])), (comp, fd)

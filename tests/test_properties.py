@@ -1,4 +1,5 @@
 """Tests of the fluid properties: gas.py functions, AirProperties, coolant table and CoolantProperties."""
+
 import importlib.util
 import warnings
 
@@ -18,7 +19,7 @@ except ImportError:  # pragma: no cover
     CP = None
 needs_coolprop = pytest.mark.skipif(CP is None, reason="CoolProp not installed")
 
-BTU_LBM_R = 4186.8       # J/(kg K) per Btu/(lbm R)
+BTU_LBM_R = 4186.8  # J/(kg K) per Btu/(lbm R)
 T_GRID = np.array([400.0, 518.67, 900.0, 1500.0, 2400.0, 3500.0])
 FAR_GRID = np.array([0.0, 0.005, 0.01, 0.02, 0.03, 0.05])
 
@@ -33,8 +34,7 @@ def test_gas_derivatives_complex_step():
     np.testing.assert_allclose(gas.dcp_dT(T, far), _cs(gas.cp, T, far), rtol=1e-12, atol=1e-15)
     np.testing.assert_allclose(gas.dcp_dfar(T, far), _cs(lambda f, t: gas.cp(t, f), far, T), rtol=1e-12)
     np.testing.assert_allclose(gas.dh_dfar(T, far), _cs(lambda f, t: gas.h(t, f), far, T), rtol=1e-12, atol=1e-12)
-    np.testing.assert_allclose(gas.dphi_dfar(T, far), _cs(lambda f, t: gas.phi(t, f), far, T), rtol=1e-12,
-                               atol=1e-14)
+    np.testing.assert_allclose(gas.dphi_dfar(T, far), _cs(lambda f, t: gas.phi(t, f), far, T), rtol=1e-12, atol=1e-14)
     np.testing.assert_allclose(gas.dR_dfar(far), _cs(gas.R_gas, far), rtol=1e-12)
     np.testing.assert_allclose(gas.dgamma_dT(T, far), _cs(gas.gamma, T, far), rtol=1e-12)
     np.testing.assert_allclose(gas.dgamma_dfar(T, far), _cs(lambda f, t: gas.gamma(t, f), far, T), rtol=1e-12)
@@ -148,8 +148,12 @@ def _coolprop_pgw30(prop, T_degF):
 def test_coolant_against_coolprop():
     T_F = np.linspace(40.0, 211.9, 31)
     props = coolant_props(T_F + 459.67)
-    conv = {"C": ("cp", 1 / BTU_LBM_R), "D": ("rho", 1 / 16.01846337), "V": ("mu", 0.671968975),
-            "L": ("k", 1 / 6230.64)}
+    conv = {
+        "C": ("cp", 1 / BTU_LBM_R),
+        "D": ("rho", 1 / 16.01846337),
+        "V": ("mu", 0.671968975),
+        "L": ("k", 1 / 6230.64),
+    }
     for key, (name, c) in conv.items():
         np.testing.assert_allclose(props[name], _coolprop_pgw30(key, T_F) * c, rtol=5e-3, err_msg=name)
 
@@ -163,10 +167,12 @@ def test_coolant_smooth_across_212F():
         (v1, s1), (v2, s2) = lo[name], hi[name]
         assert v2[0] == pytest.approx(v1[0], rel=1e-5), name
         assert s2[0] == pytest.approx(s1[0], rel=1e-4), name
+
         # curvature: its change across the seam is no larger than across 1 degF inside the range
         def curv(Tc, name=name):
             s = tab.evaluate(np.array([Tc - 0.25, Tc + 0.25]))[name][1]
             return (s[1] - s[0]) / 0.5
+
         jump_seam = abs(curv(T0 + 0.5) - curv(T0 - 0.5))
         jump_inside = abs(curv(150.5 + 459.67) - curv(149.5 + 459.67))
         assert jump_seam <= 1.5 * jump_inside + 1e-6 * abs(curv(T0)), name
@@ -273,17 +279,18 @@ def test_coolant_enthalpy_is_the_integral_of_the_cp_interpolant():
     e = 1e-9
     for k in list(knots[1:-1:7]) + [knots[0], knots[-1]]:
         a, b = tab.enthalpy(np.array([k - e, k + e]))[:2]
-        assert a[1] - a[0] == pytest.approx(b[0] * 2 * e, rel=1e-3)   # no jump in h
-        assert b[1] == pytest.approx(b[0], rel=1e-9)                   # nor in cp
+        assert a[1] - a[0] == pytest.approx(b[0] * 2 * e, rel=1e-3)  # no jump in h
+        assert b[1] == pytest.approx(b[0], rel=1e-9)  # nor in cp
 
 
 def test_coolant_temperature_inverts_enthalpy():
     tab = load_table()
     from quadrotor_eap.properties import coolant_enthalpy, coolant_temperature
+
     T = np.array([400.0, 459.67, 512.3, 600.0, 671.67, 759.67, 820.0])
     h = coolant_enthalpy(T)
     np.testing.assert_allclose(coolant_temperature(h), T, rtol=0, atol=1e-11)
-    Tc, cpc = tab.temperature(h + 1e-30j)                      # complex step: dT/dh = 1/cp
+    Tc, cpc = tab.temperature(h + 1e-30j)  # complex step: dT/dh = 1/cp
     cp = tab.evaluate(T)["cp"][0]
     np.testing.assert_allclose(np.imag(Tc) / 1e-30, 1.0 / cp, rtol=1e-13)
     np.testing.assert_allclose(np.real(cpc), cp, rtol=1e-13)
@@ -300,10 +307,9 @@ def test_cp_held_constant_rise_differs_from_enthalpy_rise(T_in_degF, rise):
     tab = load_table()
     T0 = T_in_degF + 459.67
     h0, cp0, dcp0 = tab.enthalpy(T0)
-    q = tab.enthalpy(T0 + rise)[0] - h0                       # Btu/lbm that gives the true rise
+    q = tab.enthalpy(T0 + rise)[0] - h0  # Btu/lbm that gives the true rise
     rise_cp_held = q / cp0
     excess = rise_cp_held / rise - 1.0
-    assert 0.00036 < dcp0 / cp0 < 0.00041                      # the table's cp slope, 1/degR
+    assert 0.00036 < dcp0 / cp0 < 0.00041  # the table's cp slope, 1/degR
     assert excess == pytest.approx(0.5 * dcp0 / cp0 * rise, rel=3e-2)
-    assert {40.0: 0.0070 < excess < 0.0080, 62.0: 0.0110 < excess < 0.0125,
-            100.0: 0.0180 < excess < 0.0200}[rise]
+    assert {40.0: 0.0070 < excess < 0.0080, 62.0: 0.0110 < excess < 0.0125, 100.0: 0.0180 < excess < 0.0200}[rise]

@@ -5,10 +5,10 @@ A change of any default assumption by a fraction of a percent (the headwind 10 -
 fails here on its own. When a change of the numbers is intended, regenerate the file explicitly
 (``python tests/regression_data.py --update``) so the change shows in the diff.
 """
+
 import json
 
 import pytest
-
 from regression_data import DATA, collect, differences
 
 
@@ -20,8 +20,10 @@ def frozen_and_now():
 def test_every_frozen_output_is_reproduced(frozen_and_now):
     frozen, now = frozen_and_now
     diff = differences(frozen, now)
-    assert not diff, (f"{len(diff)} outputs differ from {DATA.name} (if intended: python "
-                      "tests/regression_data.py --update):\n" + "\n".join(diff[:40]))
+    assert not diff, (
+        f"{len(diff)} outputs differ from {DATA.name} (if intended: python "
+        "tests/regression_data.py --update):\n" + "\n".join(diff[:40])
+    )
 
 
 def test_the_frozen_file_covers_every_configuration(frozen_and_now):
@@ -39,6 +41,7 @@ def test_a_small_assumption_change_is_caught():
     moves the frozen ranges far beyond the tolerance."""
     from quadrotor_eap.config import Config
     from quadrotor_eap.model import QuadrotorModel
+
     frozen = json.loads(DATA.read_text())["designs"]
     r = QuadrotorModel(Config().with_overrides({"mission.headwind": 10.2})).run("h=0.5", cold=True)
     d = differences({"range_nmi": frozen["h=0.5"]["range_nmi"]}, {"range_nmi": r.range_nmi})

@@ -1,13 +1,17 @@
 """README generation: every generated block is rewritten from the outputs, `--check` fails on a stale
 one, and a README without a block the report knows (or with an unknown one) is an error."""
+
 import pytest
 
 from quadrotor_eap.app import report
 
 
 def _readme(tmp_path, names, body="old"):
-    text = "# title\n\nprose 1.23 stays\n\n" + "\n\n".join(
-        f"<!-- gen:{n} -->\n{body}\n<!-- /gen:{n} -->" for n in names) + "\n\ntail\n"
+    text = (
+        "# title\n\nprose 1.23 stays\n\n"
+        + "\n\n".join(f"<!-- gen:{n} -->\n{body}\n<!-- /gen:{n} -->" for n in names)
+        + "\n\ntail\n"
+    )
     p = tmp_path / "README.md"
     p.write_text(text)
     return p
@@ -23,11 +27,11 @@ def test_blocks_are_regenerated_and_checked(tmp_path, monkeypatch):
     assert "prose 1.23 stays" in text and text.endswith("tail\n")
     for n in report.BLOCKS:
         assert f"<!-- gen:{n} -->\ngenerated {n} 4.56\n<!-- /gen:{n} -->" in text
-    assert report.update_readme(p, tmp_path, check=True) == []          # up to date: passes
-    rendered["comparison"] = "generated comparison 4.57"                  # one number drifts
+    assert report.update_readme(p, tmp_path, check=True) == []  # up to date: passes
+    rendered["comparison"] = "generated comparison 4.57"  # one number drifts
     with pytest.raises(report.StaleReadme, match="comparison"):
         report.update_readme(p, tmp_path, check=True)
-    assert "4.57" not in p.read_text()                                    # --check writes nothing
+    assert "4.57" not in p.read_text()  # --check writes nothing
 
 
 def test_missing_or_unknown_blocks_are_errors(tmp_path):

@@ -1,6 +1,7 @@
 """Sweeps never lose finished work: `quadrotor-eap study` killed (SIGKILL) or interrupted (Ctrl-C,
 SIGINT) keeps every finished case on disk, and `--resume` runs only the missing ones; the final CSV
 equals an uninterrupted run's."""
+
 import csv
 import math
 import os
@@ -47,9 +48,14 @@ def _default_sigint():
 
 def _launch(out, *extra):
     env = dict(os.environ, OPENMDAO_REPORTS="0", PYTHONWARNINGS="ignore")
-    return subprocess.Popen([sys.executable, "-m", "quadrotor_eap", "study", STUDY, "--out", str(out), *extra],
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env,
-                            preexec_fn=_default_sigint)
+    return subprocess.Popen(
+        [sys.executable, "-m", "quadrotor_eap", "study", STUDY, "--out", str(out), *extra],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+        env=env,
+        preexec_fn=_default_sigint,
+    )
 
 
 def _interrupt_after(proc, out, n_rows, sig, timeout=120.0):
@@ -97,8 +103,9 @@ def _same_numbers(a, b, key):
 @pytest.fixture(scope="module")
 def reference(tmp_path_factory):
     from quadrotor_eap.app.studies import run_study
+
     out = tmp_path_factory.mktemp("reference")
-    run_study(STUDY, out, progress=False, plot=False)      # the CLI's computation, without figures
+    run_study(STUDY, out, progress=False, plot=False)  # the CLI's computation, without figures
     return out
 
 
@@ -116,7 +123,7 @@ def test_kill_then_ctrl_c_then_resume_equals_an_uninterrupted_run(tmp_path, refe
     second = _finished(out)
     assert len(second) > len(first)
     n_missing = N_CASES - len(second)
-    for lab, r in first.items():       # not redone: the same row, the first run's timing
+    for lab, r in first.items():  # not redone: the same row, the first run's timing
         assert second[lab] == r
     # 3. resumed to the end: only the missing cases run
     proc = _launch(out, "--resume")
@@ -126,9 +133,10 @@ def test_kill_then_ctrl_c_then_resume_equals_an_uninterrupted_run(tmp_path, refe
     done = [ln for ln in err.splitlines() if re.match(r"^\S+: case \d+ \(\d+/\d+, ", ln)]
     assert len(done) == n_missing, (n_missing, done)
     final = {r["label"]: r for r in _rows(out / f"{STUDY}.csv")}
-    for lab, r in second.items():       # finished work kept byte for byte (timings included); the
-        assert {k: v for k, v in final[lab].items() if k != "case"} == \
-            {k: v for k, v in r.items() if k != "case"}   # part files number cases per topology
+    for lab, r in second.items():  # finished work kept byte for byte (timings included); the
+        assert {k: v for k, v in final[lab].items() if k != "case"} == {
+            k: v for k, v in r.items() if k != "case"
+        }  # part files number cases per topology
     ref = _rows(reference / f"{STUDY}.csv")
     got = _rows(out / f"{STUDY}.csv")
     assert [r["case"] for r in got] == [r["case"] for r in ref]
@@ -160,15 +168,24 @@ def test_resume_drops_a_row_cut_short(tmp_path):
         p = om.Problem(reports=False)
         p.model.add_subsystem("c", om.ExecComp("y = 2 * x"), promotes=["*"])
         return p
+
     cases = [{"x": float(i)} for i in range(4)]
     labels = [{"label": f"x={i}"} for i in range(4)]
     path = tmp_path / "s.csv"
     run_sweep(prob(), cases[:2], labels[:2], [Column("y", "y")], path, progress=False)
     with path.open("a") as fh:
-        fh.write("2,True,,x=2,4.")          # the kill came mid-row
+        fh.write("2,True,,x=2,4.")  # the kill came mid-row
     seen = []
-    res = run_sweep(prob(), cases, labels, [Column("y", "y")], path, resume=True, progress=False,
-                    before_case=lambda p, i: seen.append(i))
+    res = run_sweep(
+        prob(),
+        cases,
+        labels,
+        [Column("y", "y")],
+        path,
+        resume=True,
+        progress=False,
+        before_case=lambda p, i: seen.append(i),
+    )
     assert seen == [2, 3]
     assert [r["y"] for r in res.rows] == pytest.approx([0.0, 2.0, 4.0, 6.0])
     assert np.allclose([float(r["y"]) for r in _rows(path)], [0, 2, 4, 6])

@@ -1,6 +1,7 @@
 """Robustness: warm starts between very different designs converge without the cold retry, a small
 envelope converges for every feasible case (each started cold), every result carries its flags,
 and the post-solve checks catch NaN and unconverged residuals."""
+
 import math
 
 import numpy as np
@@ -20,8 +21,21 @@ def model():
 #: h=0.5 -> h=1 (engine sized to zero: the off-design cycle jumps to load 1), h=1 -> h=0.2 (the
 #: electrical design point sees the h=1 demand against the h=0.2 rating before its first pass),
 #: peaker-electric -> h=0.9 (load falls at taxi: a part-load start below the solution)
-SEQUENCE = ("h=0.5", "h=1", "h=0.5", "h=1", "h=0.2", "peaker-engine", "h=1", "backup-engine",
-            "peaker-electric", "h=0.9", "backup-electric", "h=0.1", "all-electric")
+SEQUENCE = (
+    "h=0.5",
+    "h=1",
+    "h=0.5",
+    "h=1",
+    "h=0.2",
+    "peaker-engine",
+    "h=1",
+    "backup-engine",
+    "peaker-electric",
+    "h=0.9",
+    "backup-electric",
+    "h=0.1",
+    "all-electric",
+)
 
 
 def test_warm_starts_converge_without_the_cold_retry(model):
@@ -46,14 +60,19 @@ def test_result_flags_against_the_problem(model):
     p = model.problem()
     margin = p.get_val("engine.sizing_margin", units="degR")
     running = p.get_val("split.engine_power", units="hp") > 0.0
-    assert r.converged and r.residual_norm < 1e-10 and r.newton_iterations > 0   # README: envelope largest 1e-10
+    assert r.converged and r.residual_norm < 1e-10 and r.newton_iterations > 0  # README: envelope largest 1e-10
     assert r.engine_power_limited == bool(np.any(margin[running] < 0.0))
     assert r.engine_t4_margin_min_degR == pytest.approx(float(np.min(margin[running])))
     assert r.power_limited == (r.engine_power_limited or r.battery_power_limited)
     # Table 4 limits (degF) on the coolant leaving each load, and the coolant's own 223 degF
-    over = [np.any(p.get_val(v, units="degF") > lim) for v, lim in
-            (("tms.motor_loop.T_driver_out", 140.0), ("tms.motor_loop.T_motor_out", 300.0),
-             ("tms.battery_loop.T_battery_out", 140.0))]
+    over = [
+        np.any(p.get_val(v, units="degF") > lim)
+        for v, lim in (
+            ("tms.motor_loop.T_driver_out", 140.0),
+            ("tms.motor_loop.T_motor_out", 300.0),
+            ("tms.battery_loop.T_battery_out", 140.0),
+        )
+    ]
     assert r.temperature_limits_ok == (not any(over))
     assert r.status == ("infeasible" if (r.engine_power_limited or not r.temperature_limits_ok) else "converged")
     # a zero-size engine (h = 1) is represented at its design point with zero flow: never power-limited
@@ -69,14 +88,14 @@ def test_check_solution_catches_nan_and_residuals(model):
     ok, _ = check_solution(p)
     assert ok
     good = p.get_val("storage.cruise_time").copy()
-    p.set_val("storage.cruise_time", good * 1.01)           # an unconverged state
+    p.set_val("storage.cruise_time", good * 1.01)  # an unconverged state
     ok, why = check_solution(p)
     assert not ok and "residual norm" in why
     p.set_val("storage.cruise_time", np.nan)
     ok, why = check_solution(p)
     assert not ok and "non-finite" in why and "cruise_time" in why
     p.set_val("storage.cruise_time", good)
-    model.run("h=0.5", cold=True)                            # leave a clean state
+    model.run("h=0.5", cold=True)  # leave a clean state
 
 
 def test_small_envelope_every_feasible_case_converges(tmp_path):
@@ -85,22 +104,31 @@ def test_small_envelope_every_feasible_case_converges(tmp_path):
     assert sm["n_cases"] == len(rows) == 20
     assert sm["n_failed"] == 0, sm["not_converged_or_infeasible"]
     assert sm["feasible_converged_fraction"] == 1.0
-    assert 0 < sm["median_newton_iterations"] <= 50          # measured 44 (README: median 45 over 144 cases)
-    for col in ("converged", "status", "reason", "temperature_limits_ok", "power_limited", "residual_norm",
-                "newton_iterations", "case_node_delta_isa", "case_battery_specific_energy"):
+    assert 0 < sm["median_newton_iterations"] <= 50  # measured 44 (README: median 45 over 144 cases)
+    for col in (
+        "converged",
+        "status",
+        "reason",
+        "temperature_limits_ok",
+        "power_limited",
+        "residual_norm",
+        "newton_iterations",
+        "case_node_delta_isa",
+        "case_battery_specific_energy",
+    ):
         assert col in rows[0], col
     for r in rows:
         reason = "" if isinstance(r["reason"], float) else r["reason"]
         # README: "every case converges numerically (0 solver failures, largest residual norm 1e-10)",
         # the physically infeasible ones included (measured here: largest 5.9e-11)
-        assert r["residual_norm"] < 2e-10, (r["label"], r["residual_norm"])   # measured 1.04e-10
+        assert r["residual_norm"] < 2e-10, (r["label"], r["residual_norm"])  # measured 1.04e-10
         if r["status"] == "converged":
             assert r["converged"] and not reason
             assert r["temperature_limits_ok"] == "True" and r["power_limited"] in ("True", "False")
-        else:                        # never silently accepted: a status and a reason
+        else:  # never silently accepted: a status and a reason
             assert r["status"] == "infeasible" and reason
             assert reason_class(r["status"], reason).startswith("infeasible: ")
-            if r["converged"]:       # a converged infeasible case: a limit it exceeds
+            if r["converged"]:  # a converged infeasible case: a limit it exceeds
                 assert r["temperature_limits_ok"] == "False" or r["engine_power_limited"] == "True"
     # the h = 1, ISA-40, x1.3, 250 Wh/kg corner has no energy left for a cruise
     corner = [r for r in rows if r["label"] == "h=1 x1.3 ISA-40 250Wh/kg"][0]

@@ -1,5 +1,6 @@
 """Speed-ups that must not change results: the map cache, the unchanged-inputs test of the computed
 guesses, and a re-solve of an unchanged design that costs no Newton iteration."""
+
 import numpy as np
 import pytest
 
@@ -16,6 +17,7 @@ def test_read_map_parses_once_and_returns_independent_copies(monkeypatch):
     def counting(text, source="<string>"):
         calls.append(source)
         return orig(text, source)
+
     monkeypatch.setattr(npss_map, "parse_map", counting)
     npss_map._MAP_CACHE.clear()
     a = read_map("hx_air_pgw30.map")
@@ -23,7 +25,7 @@ def test_read_map_parses_once_and_returns_independent_copies(monkeypatch):
     assert len(calls) == 1
     t = next(iter(a.tables))
     np.testing.assert_array_equal(a.tables[t].values, b.tables[t].values)
-    a.tables[t].values[...] = -1.0          # a caller editing its copy edits its own
+    a.tables[t].values[...] = -1.0  # a caller editing its copy edits its own
     a.scalars["VolDes"] = 0.0
     c = read_map("hx_air_pgw30.map")
     assert c.scalars["VolDes"] == 0.64684
@@ -36,7 +38,7 @@ def test_read_map_parses_a_changed_file_again(tmp_path):
     write_map(m, path)
     assert read_map(path).scalars["VolDes"] == 0.64684
     m.scalars["VolDes"] = 0.5
-    m.scalars["Extra"] = 1.25                # a different size: a new cache key even in the same tick
+    m.scalars["Extra"] = 1.25  # a different size: a new cache key even in the same tick
     write_map(m, path)
     again = read_map(path)
     assert again.scalars["VolDes"] == 0.5 and again.scalars["Extra"] == 1.25
@@ -49,12 +51,12 @@ class _Sys:
 def test_inputs_unchanged_up_to_round_off_only():
     s = _Sys()
     x = {"a": np.array([1.0, 2.0, 0.0]), "b": np.array([300.0])}
-    assert not inputs_unchanged(s, x)                           # first call: nothing recorded
+    assert not inputs_unchanged(s, x)  # first call: nothing recorded
     assert inputs_unchanged(s, {"a": x["a"] * (1 + 0.1 * UNCHANGED_RTOL), "b": x["b"]})
     assert not inputs_unchanged(s, {"a": x["a"] * (1 + 1e-9), "b": x["b"]})
-    assert not inputs_unchanged(s, {"a": np.array([1.0, 2.0, 1e-300]), "b": x["b"]})   # 0 stays exact
+    assert not inputs_unchanged(s, {"a": np.array([1.0, 2.0, 1e-300]), "b": x["b"]})  # 0 stays exact
     assert not inputs_unchanged(s, {"a": np.array([1.0, np.nan, 1e-300]), "b": x["b"]})
-    assert not inputs_unchanged(s, {"a": np.array([1.0, np.nan, 1e-300]), "b": x["b"]})   # NaN never equal
+    assert not inputs_unchanged(s, {"a": np.array([1.0, np.nan, 1e-300]), "b": x["b"]})  # NaN never equal
 
 
 @pytest.fixture(scope="module")
@@ -88,6 +90,7 @@ def test_sweeps_with_one_config_reuse_one_problem_and_give_a_fresh_problems_numb
     from quadrotor_eap.app.studies import Case, SweepSession, sweep_designs
     from quadrotor_eap.config import Config
     from quadrotor_eap.configurations import by_name, hybrid
+
     cfg = Config()
     session = SweepSession()
     sweep_designs([Case(hybrid(0.3, cfg))], tmp_path / "a", "a", cfg, progress=False, record=False, session=session)
@@ -96,8 +99,15 @@ def test_sweeps_with_one_config_reuse_one_problem_and_give_a_fresh_problems_numb
     reused = sweep_designs(cases, tmp_path / "b", "b", cfg, progress=False, record=False, session=session)
     assert session.runner is first
     fresh_cfg = Config()
-    fresh = sweep_designs([Case(by_name("all-electric", fresh_cfg)), Case(hybrid(0.3, fresh_cfg), power_scale=1.05)],
-                          tmp_path / "c", "c", fresh_cfg, progress=False, record=False, session=session)
+    fresh = sweep_designs(
+        [Case(by_name("all-electric", fresh_cfg)), Case(hybrid(0.3, fresh_cfg), power_scale=1.05)],
+        tmp_path / "c",
+        "c",
+        fresh_cfg,
+        progress=False,
+        record=False,
+        session=session,
+    )
     assert session.runner is not first
     for r, f in zip(reused, fresh):
         assert r["converged"] and f["converged"]
@@ -110,10 +120,18 @@ def test_a_sweep_with_other_inputs_gets_its_own_problem(tmp_path):
     from quadrotor_eap.app.studies import Case, SweepSession, sweep_designs
     from quadrotor_eap.config import Config
     from quadrotor_eap.configurations import hybrid
+
     cfg = Config()
     session = SweepSession()
     sweep_designs([Case(hybrid(0.5, cfg))], tmp_path / "a", "a", cfg, progress=False, record=False, session=session)
     first = session.runner
-    rows = sweep_designs([Case(hybrid(0.5, cfg), extra=(("battery_specific_energy", 450.0),))],
-                         tmp_path / "b", "b", cfg, progress=False, record=False, session=session)
+    rows = sweep_designs(
+        [Case(hybrid(0.5, cfg), extra=(("battery_specific_energy", 450.0),))],
+        tmp_path / "b",
+        "b",
+        cfg,
+        progress=False,
+        record=False,
+        session=session,
+    )
     assert session.runner is not first and rows[0]["converged"]

@@ -1,5 +1,6 @@
 """Studies: regression of the headline numbers against the paper (stated tolerances), failed cases
 recorded as failed without disturbing the others, CSV/figure/comparison outputs."""
+
 import math
 
 import pytest
@@ -32,41 +33,122 @@ REGRESSION = [
     ("range_all_electric", "hybridization", dict(case_hybridization=1.0), "range_nmi", 0.10, ""),
     ("range_peaker_engine", "peaker", dict(configuration="peaker-engine"), "range_nmi", 0.10, ""),
     ("range_backup_engine", "backup", dict(configuration="backup-engine"), "range_nmi", 0.10, ""),
-    ("range_peaker_electric", "peaker", dict(configuration="peaker-electric"), "range_nmi", 0.15,
-     "power-sized battery at our assumed 2 kW/kg (the paper's C = 3.4 implies 1.36 kW/kg: ~277 nmi)"),
-    ("range_backup_electric", "backup", dict(configuration="backup-electric"), "range_nmi", 0.15,
-     "full backup: our backup hardware is ~100 lbm lighter than the paper's 1020 lbm (with theirs ~76 nmi)"),
-    ("psfc_all_engine", "hybridization", dict(case_hybridization=0.0), "psfc_design_lbm_per_hp_hr", 0.05,
-     "circular: the engine constants are calibrated to it"),
-    ("psfc_peaker", "peaker", dict(configuration="peaker-electric"), "psfc_design_lbm_per_hp_hr", 0.05,
-     "circular: the engine constants are calibrated to it"),
-    ("psfc_peaker", "peaker", dict(configuration="peaker-engine"), "psfc_design_lbm_per_hp_hr", 0.05,
-     "circular: the engine constants are calibrated to it"),
-    ("c_rate_backup_electric", "backup", dict(configuration="backup-electric"), "c_rate_max", 0.05,
-     "20 minutes at the chain's rated power is C = 3 by definition (less the flights' pump/fan draw)"),
+    (
+        "range_peaker_electric",
+        "peaker",
+        dict(configuration="peaker-electric"),
+        "range_nmi",
+        0.15,
+        "power-sized battery at our assumed 2 kW/kg (the paper's C = 3.4 implies 1.36 kW/kg: ~277 nmi)",
+    ),
+    (
+        "range_backup_electric",
+        "backup",
+        dict(configuration="backup-electric"),
+        "range_nmi",
+        0.15,
+        "full backup: our backup hardware is ~100 lbm lighter than the paper's 1020 lbm (with theirs ~76 nmi)",
+    ),
+    (
+        "psfc_all_engine",
+        "hybridization",
+        dict(case_hybridization=0.0),
+        "psfc_design_lbm_per_hp_hr",
+        0.05,
+        "circular: the engine constants are calibrated to it",
+    ),
+    (
+        "psfc_peaker",
+        "peaker",
+        dict(configuration="peaker-electric"),
+        "psfc_design_lbm_per_hp_hr",
+        0.05,
+        "circular: the engine constants are calibrated to it",
+    ),
+    (
+        "psfc_peaker",
+        "peaker",
+        dict(configuration="peaker-engine"),
+        "psfc_design_lbm_per_hp_hr",
+        0.05,
+        "circular: the engine constants are calibrated to it",
+    ),
+    (
+        "c_rate_backup_electric",
+        "backup",
+        dict(configuration="backup-electric"),
+        "c_rate_max",
+        0.05,
+        "20 minutes at the chain's rated power is C = 3 by definition (less the flights' pump/fan draw)",
+    ),
     ("c_rate_backup_engine", "backup", dict(configuration="backup-engine"), "c_rate_max", 0.05, ""),
-    ("c_rate_all_electric", "hybridization", dict(case_hybridization=1.0), "c_rate_max", 0.20,
-     "one C-rate definition (full capacity) for every configuration; 80 % usable would give ~1.85"),
-    ("c_rate_peaker_engine", "peaker", dict(configuration="peaker-engine"), "c_rate_max", 0.15,
-     "same definition as all-electric"),
-    ("c_rate_peaker_electric", "peaker", dict(configuration="peaker-electric"), "c_rate_max", 0.50,
-     "power-limited battery at our assumed 2 kW/kg: C = 5/h (see the assumption table)"),
-    ("weight_gearbox", "hybridization", dict(case_hybridization=0.0), "weight_gearbox_lbm", 0.01,
-     "circular: the gearbox weight coefficient is calibrated to it"),
-    ("weight_engine_all_engine", "hybridization", dict(case_hybridization=0.0), "weight_engine_lbm", 0.01,
-     "circular: the engine weight per air flow is calibrated to it"),
-    ("weight_electrical_all_electric", "hybridization", dict(case_hybridization=1.0), "weight_electrical_lbm", 0.20,
-     "lighter cables at our assumed 4 A/mm^2"),
+    (
+        "c_rate_all_electric",
+        "hybridization",
+        dict(case_hybridization=1.0),
+        "c_rate_max",
+        0.20,
+        "one C-rate definition (full capacity) for every configuration; 80 % usable would give ~1.85",
+    ),
+    (
+        "c_rate_peaker_engine",
+        "peaker",
+        dict(configuration="peaker-engine"),
+        "c_rate_max",
+        0.15,
+        "same definition as all-electric",
+    ),
+    (
+        "c_rate_peaker_electric",
+        "peaker",
+        dict(configuration="peaker-electric"),
+        "c_rate_max",
+        0.50,
+        "power-limited battery at our assumed 2 kW/kg: C = 5/h (see the assumption table)",
+    ),
+    (
+        "weight_gearbox",
+        "hybridization",
+        dict(case_hybridization=0.0),
+        "weight_gearbox_lbm",
+        0.01,
+        "circular: the gearbox weight coefficient is calibrated to it",
+    ),
+    (
+        "weight_engine_all_engine",
+        "hybridization",
+        dict(case_hybridization=0.0),
+        "weight_engine_lbm",
+        0.01,
+        "circular: the engine weight per air flow is calibrated to it",
+    ),
+    (
+        "weight_electrical_all_electric",
+        "hybridization",
+        dict(case_hybridization=1.0),
+        "weight_electrical_lbm",
+        0.20,
+        "lighter cables at our assumed 4 A/mm^2",
+    ),
     ("weight_tms_all_electric", "hybridization", dict(case_hybridization=1.0), "weight_tms_lbm", 0.10, ""),
-    ("weight_backup_full", "backup", dict(configuration="backup-electric"), "weight_hardware_lbm", 0.15,
-     "lighter electrical system (cables)"),
+    (
+        "weight_backup_full",
+        "backup",
+        dict(configuration="backup-electric"),
+        "weight_hardware_lbm",
+        0.15,
+        "lighter electrical system (cables)",
+    ),
     ("range_all_electric_no_tms_weight", "tms-effect", dict(label="TMS weight neglected"), "range_nmi", 0.10, ""),
     ("range_all_electric_no_tms", "tms-effect", dict(label="TMS neglected"), "range_nmi", 0.10, ""),
 ]
 
 
-@pytest.mark.parametrize("key, study, sel, col, tol, why", REGRESSION,
-                         ids=[f"{r[0]}-{r[3]}{'-circular' if r[5].startswith('circular') else ''}" for r in REGRESSION])
+@pytest.mark.parametrize(
+    "key, study, sel, col, tol, why",
+    REGRESSION,
+    ids=[f"{r[0]}-{r[3]}{'-circular' if r[5].startswith('circular') else ''}" for r in REGRESSION],
+)
 def test_regression_against_the_paper(study_dir, key, study, sel, col, tol, why):
     rows = read_csv(study_dir / f"{study}.csv")
     r = _row(rows, **sel)
@@ -81,8 +163,9 @@ def test_psfc_above_0p8_for_small_engines(study_dir):
 
 def test_tms_effect_ordering(study_dir):
     rows = read_csv(study_dir / "tms-effect.csv")
-    full, no_w, none = (_row(rows, label=n)["range_nmi"] for n in
-                        ("TMS as modelled", "TMS weight neglected", "TMS neglected"))
+    full, no_w, none = (
+        _row(rows, label=n)["range_nmi"] for n in ("TMS as modelled", "TMS weight neglected", "TMS neglected")
+    )
     assert full < no_w < none
 
 
@@ -91,7 +174,7 @@ def test_tms_points_cruise_coolant(study_dir):
     T_abs = PAPER["tms_cruise_coolant_temperature"].value + 459.67
     assert abs(r["T_pump_in_degF"] + 459.67 - T_abs) / T_abs < 0.02
     d = _row(read_csv(study_dir / "tms-points.csv"), point="design")
-    assert d["T_driver_out_degF"] == pytest.approx(140.0, abs=1e-6)   # the binding design limit
+    assert d["T_driver_out_degF"] == pytest.approx(140.0, abs=1e-6)  # the binding design limit
 
 
 def test_figures_exist(study_dir):

@@ -1,4 +1,5 @@
 """SweepDriver: failed cases are recorded as failed (CSV and SQLite), others unaffected; resume."""
+
 import csv
 
 import numpy as np
@@ -38,8 +39,15 @@ def _nan_check(prob):
 
 def test_failed_case_is_recorded_as_failed(tmp_path):
     xs = [4.0, -1.0, 9.0]
-    res = run_sweep(_problem(), [{"x": x} for x in xs], [{"label": f"x={x}"} for x in xs],
-                    [Column("y", "y")], tmp_path / "s.csv", tmp_path / "s.db", progress=False)
+    res = run_sweep(
+        _problem(),
+        [{"x": x} for x in xs],
+        [{"label": f"x={x}"} for x in xs],
+        [Column("y", "y")],
+        tmp_path / "s.csv",
+        tmp_path / "s.db",
+        progress=False,
+    )
     assert res.n_failed == 1
     rows = list(csv.DictReader((tmp_path / "s.csv").open()))
     assert [r["converged"] for r in rows] == ["True", "False", "True"]
@@ -54,8 +62,16 @@ def test_failed_case_is_recorded_as_failed(tmp_path):
 def test_post_solve_check_marks_failure(tmp_path):
     def check(prob):
         return (prob.get_val("y")[0] < 2.5, "y above 2.5")
-    res = run_sweep(_problem(), [{"x": 4.0}, {"x": 9.0}], [{}, {}], [Column("y", "y")],
-                    tmp_path / "c.csv", check=check, progress=False)
+
+    res = run_sweep(
+        _problem(),
+        [{"x": 4.0}, {"x": 9.0}],
+        [{}, {}],
+        [Column("y", "y")],
+        tmp_path / "c.csv",
+        check=check,
+        progress=False,
+    )
     assert [r["converged"] for r in res.rows] == [True, False]
     assert res.rows[1]["reason"] == "y above 2.5"
 
@@ -65,8 +81,16 @@ def test_resume_runs_only_missing_cases(tmp_path):
     labels = [{} for _ in cases]
     run_sweep(_problem(), cases[:2], labels[:2], [Column("y", "y")], tmp_path / "r.csv", progress=False)
     seen = []
-    res = run_sweep(_problem(), cases, labels, [Column("y", "y")], tmp_path / "r.csv", resume=True,
-                    before_case=lambda prob, i: seen.append(i), progress=False)
+    res = run_sweep(
+        _problem(),
+        cases,
+        labels,
+        [Column("y", "y")],
+        tmp_path / "r.csv",
+        resume=True,
+        before_case=lambda prob, i: seen.append(i),
+        progress=False,
+    )
     assert seen == [2, 3]
     assert [r["y"] for r in res.rows] == pytest.approx([1.0, 2.0, 3.0, 4.0])
     rows = list(csv.DictReader((tmp_path / "r.csv").open()))
@@ -92,13 +116,21 @@ def test_upstream_doedriver_records_a_failed_case_as_successful(tmp_path, capsys
     records a case whose solve raised AnalysisError as successful, with the previous case's outputs.
     When this test fails, upstream records failures truthfully and the override may go (see also
     the next test)."""
-    cases = _upstream_cases(lambda: om.DOEDriver(om.ListGenerator([[("x", 4.0)], [("x", -1.0)], [("x", 9.0)]])),
-                            tmp_path, "doe")
-    assert [bool(c.success) for c in cases] == [True, True, True]           # the failed case says success
+    cases = _upstream_cases(
+        lambda: om.DOEDriver(om.ListGenerator([[("x", 4.0)], [("x", -1.0)], [("x", 9.0)]])), tmp_path, "doe"
+    )
+    assert [bool(c.success) for c in cases] == [True, True, True]  # the failed case says success
     assert float(cases[1].get_val("y")[0]) == pytest.approx(2.0, abs=1e-12)  # case 0's outputs
     # SweepDriver on the same cases: the failure is recorded as one, with a one-line reason
-    res = run_sweep(_problem(), [{"x": 4.0}, {"x": -1.0}, {"x": 9.0}], [{}, {}, {}], [Column("y", "y")],
-                    tmp_path / "s.csv", case_file=tmp_path / "s.db", progress=False)
+    res = run_sweep(
+        _problem(),
+        [{"x": 4.0}, {"x": -1.0}, {"x": 9.0}],
+        [{}, {}, {}],
+        [Column("y", "y")],
+        tmp_path / "s.csv",
+        case_file=tmp_path / "s.db",
+        progress=False,
+    )
     got = read_cases(res.case_file)
     assert [c["success"] for c in got] == [True, False, True]
     assert "x = -1 < 0" in got[1]["msg"] and "\n" not in got[1]["msg"]
@@ -109,8 +141,9 @@ def test_upstream_analysisdriver_flags_failures_but_keeps_stale_outputs(tmp_path
     truthfully (3.37 and 3.45), but its message is a whole traceback and the case holds the previous
     case's outputs, and it has no post-solve check (a NaN or a residual above tolerance counts as
     success) and no cold retry of a failed case."""
-    cases = _upstream_cases(lambda: om.AnalysisDriver(samples=[{"x": {"val": v}} for v in (4.0, -1.0, 9.0)]),
-                            tmp_path, "ad")
+    cases = _upstream_cases(
+        lambda: om.AnalysisDriver(samples=[{"x": {"val": v}} for v in (4.0, -1.0, 9.0)]), tmp_path, "ad"
+    )
     assert [bool(c.success) for c in cases] == [True, False, True]
     assert "Traceback" in cases[1].msg and cases[1].msg.count("\n") > 3
-    assert float(cases[1].get_val("y")[0]) == pytest.approx(2.0, abs=1e-12)   # stale: case 0's y
+    assert float(cases[1].get_val("y")[0]) == pytest.approx(2.0, abs=1e-12)  # stale: case 0's y

@@ -1,5 +1,6 @@
 """The integrated multipoint system: every configuration converges cold, energy accounting closes,
 the paper's headline ranges are reproduced within the stated tolerances."""
+
 import numpy as np
 import pytest
 
@@ -8,8 +9,15 @@ from quadrotor_eap.configurations import by_name
 from quadrotor_eap.mission.profile import build_profile
 from quadrotor_eap.model import QuadrotorModel
 
-CONFIGS = ["all-engine", "all-electric", "h=0.5", "peaker-electric", "peaker-engine", "backup-electric",
-           "backup-engine"]
+CONFIGS = [
+    "all-engine",
+    "all-electric",
+    "h=0.5",
+    "peaker-electric",
+    "peaker-engine",
+    "backup-electric",
+    "backup-engine",
+]
 
 
 @pytest.fixture(scope="module")
@@ -104,6 +112,7 @@ def test_reference_size_scaling_equals_an_actual_size_electrical_system(model):
     import openmdao.api as om
 
     from quadrotor_eap.electrical.system import ElectricalSystem
+
     r = model.run("h=0.3")
     sysp = model.problem()
     nn = len(r.nodes)
@@ -115,8 +124,9 @@ def test_reference_size_scaling_equals_an_actual_size_electrical_system(model):
     p.run_model()
     size = sysp.get_val("electric_share.size_fraction")[0]
     for q in ("battery_chem_power", "battery_heat", "motor_heat", "driver_heat"):
-        assert p.get_val(q, units="kW") == pytest.approx(size * sysp.get_val(f"electrical.{q}", units="kW"),
-                                                         rel=1e-12, abs=1e-12), q
+        assert p.get_val(q, units="kW") == pytest.approx(
+            size * sysp.get_val(f"electrical.{q}", units="kW"), rel=1e-12, abs=1e-12
+        ), q
     assert p.get_val("mass", units="lbm")[0] == pytest.approx(r.weight_electrical_lbm, rel=1e-12)
 
 
@@ -151,6 +161,7 @@ def test_all_electric_weights_term_by_term(results, model):
     hardware = gearboxes + electrical + TMS (+ engine, none here). The values themselves are frozen in
     tests/test_regression.py."""
     from quadrotor_eap.npss_map import read_map
+
     r = results["all-electric"]
     assert r.converged
     model.run("all-electric")
@@ -163,5 +174,6 @@ def test_all_electric_weights_term_by_term(results, model):
     assert hx_m == pytest.approx(p.get_val("tms.motor_design.hx.mass", units="lbm")[0], rel=1e-12)
     pump_m, pump_b = r.tms["motor_loop_pump_mass_lbm"], r.tms["battery_loop_pump_mass_lbm"]
     assert r.weight_tms_lbm == pytest.approx(4 * (hx_m + pump_m) + hx_b + pump_b, rel=1e-12)
-    assert r.weight_hardware_lbm == pytest.approx(r.weight_gearbox_lbm + r.weight_electrical_lbm + r.weight_tms_lbm,
-                                                  rel=1e-12)
+    assert r.weight_hardware_lbm == pytest.approx(
+        r.weight_gearbox_lbm + r.weight_electrical_lbm + r.weight_tms_lbm, rel=1e-12
+    )

@@ -20,6 +20,7 @@ At h = 1 the engine has zero size and range(h) is not differentiable there (the 
 effects make the one-sided derivative differ from the analytic one); h = 1 is checked w.r.t. every
 other variable, h itself at 0.05, 0.5 and 0.95.
 """
+
 import numpy as np
 import openmdao.api as om
 import pytest
@@ -27,14 +28,22 @@ from openmdao.utils.assert_utils import assert_check_totals
 
 from quadrotor_eap.app.optimization import MARGINS, SizingModel
 
-DVS = ["h", "power_scale", "exhaust_delta_t_motor", "exhaust_delta_t_battery", "fan_pressure_ratio_motor",
-       "fan_pressure_ratio_battery", "T_pump_in_motor_design", "T_pump_in_battery_design",
-       "battery_specific_energy"]
+DVS = [
+    "h",
+    "power_scale",
+    "exhaust_delta_t_motor",
+    "exhaust_delta_t_battery",
+    "fan_pressure_ratio_motor",
+    "fan_pressure_ratio_battery",
+    "T_pump_in_motor_design",
+    "T_pump_in_battery_design",
+    "battery_specific_energy",
+]
 RESPONSES = ["range.range", "hardware_mass", "tms_counted.mass", "tms_cost.total"] + [f"margins.{m}" for m in MARGINS]
-RTOL = 1e-6         # README: "checked against central differences to < 1e-6"
-ZERO = 1e-4          # below this |J_fd| a pair is compared in absolute terms (complex step checks it tightly)
-FD_NOISE = 2e-5      # central-FD noise through the converged sub-solvers (measured up to 1.02e-5 on a
-                     # physical zero, since warm sub-solves keep their state)
+RTOL = 1e-6  # README: "checked against central differences to < 1e-6"
+ZERO = 1e-4  # below this |J_fd| a pair is compared in absolute terms (complex step checks it tightly)
+FD_NOISE = 2e-5  # central-FD noise through the converged sub-solvers (measured up to 1.02e-5 on a
+# physical zero, since warm sub-solves keep their state)
 
 
 def _problem(h, with_h=True):
@@ -56,7 +65,7 @@ def check(p):
     for key, d in data.items():
         J, Jfd = d["J_fwd"], d["J_fd"]
         scale = float(np.abs(Jfd).max())
-        if scale < ZERO:   # a tiny coupling or a physical zero: compared in absolute terms (FD noise)
+        if scale < ZERO:  # a tiny coupling or a physical zero: compared in absolute terms (FD noise)
             assert np.abs(J - Jfd).max() < FD_NOISE, f"{key}: analytic {J} vs FD {Jfd}"
             worst[key] = 0.0
             continue
@@ -75,16 +84,16 @@ def check(p):
 #: range/motor exhaust rise -6.9e-4 to -3.0e-3 nmi/degR; range/motor pump inlet 6.0e-4 to 1.2e-3
 #: nmi/degR; TMS mass/pump inlet -0.0056 to -0.034 (motor), -0.0093 to -0.037 (battery) lbm/degR)
 FLOORS = {
-    ("range.range", "h"): 10.0,                                          # nmi per unit h
-    ("range.range", "battery_specific_energy"): 0.05,                    # nmi / (W*h/kg)
-    ("tms_counted.mass", "exhaust_delta_t_motor"): 5e-3,                 # lbm / degR
-    ("tms_counted.mass", "T_pump_in_motor_design"): 2e-3,                # lbm / degR
-    ("tms_counted.mass", "T_pump_in_battery_design"): 5e-3,              # lbm / degR
-    ("margins.margin_driver", "fan_pressure_ratio_motor"): 100.0,        # degR per unit PR
-    ("margins.margin_battery", "T_pump_in_battery_design"): 1e-2,        # degR / degR
-    ("range.range", "fan_pressure_ratio_motor"): 0.5,                    # nmi per unit PR
-    ("range.range", "exhaust_delta_t_motor"): 3e-4,                      # nmi / degR
-    ("range.range", "T_pump_in_motor_design"): 3e-4,                     # nmi / degR
+    ("range.range", "h"): 10.0,  # nmi per unit h
+    ("range.range", "battery_specific_energy"): 0.05,  # nmi / (W*h/kg)
+    ("tms_counted.mass", "exhaust_delta_t_motor"): 5e-3,  # lbm / degR
+    ("tms_counted.mass", "T_pump_in_motor_design"): 2e-3,  # lbm / degR
+    ("tms_counted.mass", "T_pump_in_battery_design"): 5e-3,  # lbm / degR
+    ("margins.margin_driver", "fan_pressure_ratio_motor"): 100.0,  # degR per unit PR
+    ("margins.margin_battery", "T_pump_in_battery_design"): 1e-2,  # degR / degR
+    ("range.range", "fan_pressure_ratio_motor"): 0.5,  # nmi per unit PR
+    ("range.range", "exhaust_delta_t_motor"): 3e-4,  # nmi / degR
+    ("range.range", "T_pump_in_motor_design"): 3e-4,  # nmi / degR
 }
 
 
@@ -110,15 +119,21 @@ def test_totals_all_electric_h1():
     worst, data = check(p)
     assert max(worst.values()) < RTOL
     assert p.get_val("engine_design_power")[0] == pytest.approx(0.0, abs=1e-12)
-    for key, floor in FLOORS.items():      # not vacuous at h = 1 either (h itself is not a variable)
+    for key, floor in FLOORS.items():  # not vacuous at h = 1 either (h itself is not a variable)
         if key[1] != "h":
             assert np.abs(data[key]["J_fwd"]).max() > floor and np.abs(data[key]["J_fd"]).max() > floor, key
 
 
 def test_totals_complex_step():
     """The whole model is complex-step safe: totals agree with complex step to ~1e-13."""
-    dvs = ["h", "power_scale", "exhaust_delta_t_motor", "fan_pressure_ratio_motor", "T_pump_in_battery_design",
-           "battery_specific_energy"]
+    dvs = [
+        "h",
+        "power_scale",
+        "exhaust_delta_t_motor",
+        "fan_pressure_ratio_motor",
+        "T_pump_in_battery_design",
+        "battery_specific_energy",
+    ]
     p = om.Problem(SizingModel(h=0.5), reports=False)
     for d in dvs:
         p.model.add_design_var(d)
@@ -131,8 +146,8 @@ def test_totals_complex_step():
     for key, d in data.items():
         J, Jcs = d["J_fwd"], d["J_fd"]
         scale = float(np.abs(Jcs).max())
-        if scale < 1e-9:       # a physical zero (margins do not depend on h: the TMS is linear in the load)
-            assert np.abs(J).max() < 1e-12, key                    # measured <= 2e-13
+        if scale < 1e-9:  # a physical zero (margins do not depend on h: the TMS is linear in the load)
+            assert np.abs(J).max() < 1e-12, key  # measured <= 2e-13
         else:
             err = float(np.abs(J - Jcs).max()) / scale
             # measured <= 3.9e-14 before the enthalpy balance; 2.1e-11 since (the inner T(h) Newton)

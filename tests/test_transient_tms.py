@@ -1,15 +1,24 @@
 """Transient TMS sizing (issue 20): its components (cs-checked partials), the model reproducing the
 steady TMS at the paper's rules, and the totals through the whole time history against complex step."""
+
 import numpy as np
 import openmdao.api as om
 import pytest
 from openmdao.utils.assert_utils import assert_check_partials
 
 from quadrotor_eap.app.optimization.architecture import full_config
+from quadrotor_eap.app.optimization.transient import (
+    KS_KEYS,
+    TRANSIENT_VARS,
+    DesignHeatScale,
+    ResidenceMass,
+    SmoothTimeAbove,
+    TMSBatteryPower,
+    TransientData,
+    build_transient_problem,
+    evaluate,
+)
 from quadrotor_eap.model import QuadrotorModel
-from quadrotor_eap.app.optimization.transient import (KS_KEYS, TRANSIENT_VARS, DesignHeatScale, ResidenceMass,
-                                         SmoothTimeAbove, TMSBatteryPower, TransientData,
-                                         build_transient_problem, evaluate)
 
 
 def _comp(comp, **vals):
@@ -41,8 +50,13 @@ def test_components_values_and_partials():
     assert p.get_val("time")[0] == pytest.approx(expect, rel=1e-9)
     assert 19.5 < p.get_val("time")[0] < 19.53
     _cs(p)
-    p = _comp(TMSBatteryPower(num_nodes=2, loops=(("motor", 4.0), ("battery", 1.0))), motor_power=[1.0, 2.0],
-              battery_power=[0.5, 0.5], drag_power=[0.0, 10.0], battery_share=[1.0, 0.5])
+    p = _comp(
+        TMSBatteryPower(num_nodes=2, loops=(("motor", 4.0), ("battery", 1.0))),
+        motor_power=[1.0, 2.0],
+        battery_power=[0.5, 0.5],
+        drag_power=[0.0, 10.0],
+        battery_share=[1.0, 0.5],
+    )
     np.testing.assert_allclose(p.get_val("power"), [4.5, 8.5 + 5.0 * 0.745699872], rtol=1e-12)
     _cs(p)
     p = _comp(om.KSComp(width=3, upper=10.0, rho=4.0, units="degR"), g=np.array([[8.0, 9.5, 9.0]]))
@@ -93,8 +107,8 @@ def test_totals_against_complex_step(ae_data):
 def test_sized_design_flies_the_same_in_the_dynamic_mission(ae_data):
     """The transient problem's loops, handed to DynamicMission as a SizedDesign, give the same time
     history (the problem wires the sizing exactly as the dynamic mission does)."""
-    from quadrotor_eap.dynamic.mission import DynamicMission
     from quadrotor_eap.app.optimization.transient import design_config, transient_sized_design
+    from quadrotor_eap.dynamic.mission import DynamicMission
 
     cfg, data = ae_data
     p = build_transient_problem(data, cfg, time_step=30.0)
@@ -103,8 +117,7 @@ def test_sized_design_flies_the_same_in_the_dynamic_mission(ae_data):
     p.set_val("exhaust_delta_t_motor", 35.0, units="degR")
     p.run_model()
     r = evaluate(p, cfg)
-    res = DynamicMission(transient_sized_design(p), design_config(p, cfg), 49.0,
-                         history=p._qe_history).run()
+    res = DynamicMission(transient_sized_design(p), design_config(p, cfg), 49.0, history=p._qe_history).run()
     for key in ("driver", "motor", "battery_continuous"):
         assert res.limits[key]["peak_degF"] == pytest.approx(r["limits"][key]["peak_degF"], abs=1e-6)
         assert res.limits[key]["time_s"] == pytest.approx(r["limits"][key]["time_beyond_s"], abs=1e-9)

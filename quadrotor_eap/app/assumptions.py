@@ -13,6 +13,7 @@ Three tables, each a CSV in the output folder (``quadrotor-eap study assumptions
   range.
 * ``assumption-fuel-lhv.csv``: the fuel heating value +-2 %: PSFC and the all-engine range.
 """
+
 from __future__ import annotations
 
 import csv
@@ -23,14 +24,21 @@ from ..config import Config
 from .paper import PAPER
 from .runner import QuadrotorModel
 
-__all__ = ["BATTERY_SPECIFIC_POWERS", "ENGINE_CALIBRATION", "ENGINE_TEXTBOOK", "paper_implied_specific_power",
-           "assumptions_study"]
+__all__ = [
+    "BATTERY_SPECIFIC_POWERS",
+    "ENGINE_CALIBRATION",
+    "ENGINE_TEXTBOOK",
+    "paper_implied_specific_power",
+    "assumptions_study",
+]
 
 #: battery specific powers of the sweep, kW/kg (the default 2.0 among them)
 BATTERY_SPECIFIC_POWERS = (1.0, 1.25, 1.5, 1.75, 2.0, 2.5, 3.0)
 
-_PSFC = (f"design PSFC {PAPER['psfc_all_engine'].value:g} at 607 hp and {PAPER['psfc_peaker'].value:g} at 325 hp "
-         "(paper Sec. IV.B)")
+_PSFC = (
+    f"design PSFC {PAPER['psfc_all_engine'].value:g} at 607 hp and {PAPER['psfc_peaker'].value:g} at 325 hp "
+    "(paper Sec. IV.B)"
+)
 #: the engine's calibration: config key -> target it serves (README "Calibrated constants")
 ENGINE_CALIBRATION = {
     "engine.compressor_efficiency": _PSFC,
@@ -41,13 +49,16 @@ ENGINE_CALIBRATION = {
     "engine.fuel_lhv": _PSFC + "; PSFC ~ 1 / LHV",
     # issue 16: the free-turbine engine (engine.architecture = "free-turbine") only
     "engine.free_turbine_efficiency": "free-turbine engine only: its design PSFC at 607 hp equal to the single "
-                                      "spool's, " + _PSFC,
+    "spool's, " + _PSFC,
 }
 
 #: textbook values (uncalibrated): (label, config overrides, where the value comes from)
 ENGINE_TEXTBOOK = (
-    ("compressor efficiency 0.80", {"engine.compressor_efficiency": 0.80},
-     "single-stage radial compressor, mid-range of 0.76-0.82"),
+    (
+        "compressor efficiency 0.80",
+        {"engine.compressor_efficiency": 0.80},
+        "single-stage radial compressor, mid-range of 0.76-0.82",
+    ),
     ("turbine efficiency 0.88", {"engine.turbine_efficiency": 0.88}, "small uncooled turbine, 0.84-0.90"),
     ("no size effects", {"engine.size_effects": False}, "fixed component efficiencies"),
     ("exhaust pressure ratio 1.02", {"engine.exhaust_pressure_ratio": 1.02}, "low end of 1.02-1.06"),
@@ -74,8 +85,14 @@ def _write(rows: list[dict], path: Path) -> None:
 
 def _design(m: QuadrotorModel, name: str) -> dict:
     r = m.run(name, cold=True)
-    return {"range_nmi": r.range_nmi, "psfc": r.psfc_design_lbm_per_hp_hr, "c_rate": r.c_rate_max,
-            "battery_lbm": r.weight_battery_lbm, "status": r.status, "reason": r.reason}
+    return {
+        "range_nmi": r.range_nmi,
+        "psfc": r.psfc_design_lbm_per_hp_hr,
+        "c_rate": r.c_rate_max,
+        "battery_lbm": r.weight_battery_lbm,
+        "status": r.status,
+        "reason": r.reason,
+    }
 
 
 def assumptions_study(out_dir: str | Path, cfg: Config | None = None, progress: bool = True) -> dict:
@@ -91,25 +108,44 @@ def assumptions_study(out_dir: str | Path, cfg: Config | None = None, progress: 
     sp_star = paper_implied_specific_power(base)
     battery = []
     for sp in sorted(set(BATTERY_SPECIFIC_POWERS) | {round(sp_star, 6)}):
-        d = _design(QuadrotorModel(base.with_overrides({"electrical.battery_specific_power": sp})),
-                    "peaker-electric")
-        battery.append({"battery_specific_power_kW_kg": sp, "paper_implied": abs(sp - sp_star) < 1e-9,
-                        "default": abs(sp - base.electrical.battery_specific_power) < 1e-12,
-                        "range_peaker_electric_nmi": d["range_nmi"], "c_rate_peaker_electric": d["c_rate"],
-                        "battery_lbm": d["battery_lbm"], "status": d["status"], "reason": d["reason"]})
+        d = _design(QuadrotorModel(base.with_overrides({"electrical.battery_specific_power": sp})), "peaker-electric")
+        battery.append(
+            {
+                "battery_specific_power_kW_kg": sp,
+                "paper_implied": abs(sp - sp_star) < 1e-9,
+                "default": abs(sp - base.electrical.battery_specific_power) < 1e-12,
+                "range_peaker_electric_nmi": d["range_nmi"],
+                "c_rate_peaker_electric": d["c_rate"],
+                "battery_lbm": d["battery_lbm"],
+                "status": d["status"],
+                "reason": d["reason"],
+            }
+        )
         say(f"battery {sp:.3g} kW/kg: peaker-electric {d['range_nmi']:.1f} nmi, C {d['c_rate']:.2f}/h")
     _write(battery, out / "assumption-battery-power.csv")
 
     variants = [("calibrated (default)", {}, "")] + list(ENGINE_TEXTBOOK)
-    variants.append(("all textbook values together",
-                     {k: v for _, o, _ in ENGINE_TEXTBOOK for k, v in o.items()}, "the rows above at once"))
+    variants.append(
+        (
+            "all textbook values together",
+            {k: v for _, o, _ in ENGINE_TEXTBOOK for k, v in o.items()},
+            "the rows above at once",
+        )
+    )
     engine = []
     for label, over, src in variants:
         m = QuadrotorModel(base.with_overrides(over) if over else base)
         ae, pe = _design(m, "all-engine"), _design(m, "peaker-electric")
-        engine.append({"variant": label, "source": src, "psfc_all_engine": ae["psfc"],
-                       "psfc_peaker_electric": pe["psfc"], "range_all_engine_nmi": ae["range_nmi"],
-                       "range_peaker_electric_nmi": pe["range_nmi"]})
+        engine.append(
+            {
+                "variant": label,
+                "source": src,
+                "psfc_all_engine": ae["psfc"],
+                "psfc_peaker_electric": pe["psfc"],
+                "range_all_engine_nmi": ae["range_nmi"],
+                "range_peaker_electric_nmi": pe["range_nmi"],
+            }
+        )
         say(f"engine {label}: PSFC {ae['psfc']:.3f} / {pe['psfc']:.3f}")
     _write(engine, out / "assumption-engine.csv")
 
@@ -119,8 +155,14 @@ def assumptions_study(out_dir: str | Path, cfg: Config | None = None, progress: 
         v = lhv0 * (1.0 + step)
         m = QuadrotorModel(base.with_overrides({"engine.fuel_lhv": v}))
         ae = _design(m, "all-engine")
-        lhv.append({"fuel_lhv_btu_lbm": v, "change": step, "psfc_all_engine": ae["psfc"],
-                    "range_all_engine_nmi": ae["range_nmi"]})
+        lhv.append(
+            {
+                "fuel_lhv_btu_lbm": v,
+                "change": step,
+                "psfc_all_engine": ae["psfc"],
+                "range_all_engine_nmi": ae["range_nmi"],
+            }
+        )
         say(f"LHV {v:.0f} Btu/lbm: PSFC {ae['psfc']:.3f}, all-engine {ae['range_nmi']:.1f} nmi")
     _write(lhv, out / "assumption-fuel-lhv.csv")
     return {"battery": battery, "engine": engine, "lhv": lhv}

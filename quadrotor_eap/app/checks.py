@@ -1,6 +1,7 @@
 """The checks of a solved design: a sound solution (finite, residuals below tolerance, a feasible
 cruise), the Table 4 temperature limits (``quadrotor_eap.limits``), the engine and battery power
 limits, and the feasibility classification of a case ("converged", "infeasible", "failed")."""
+
 from __future__ import annotations
 
 import weakref
@@ -13,9 +14,19 @@ import openmdao.api as om
 from .. import limits
 from ..config import Config
 
-__all__ = ["SolutionCheck", "check_solution", "solution_check", "solution_flags", "classify",
-           "temperature_violations", "temperature_limits_ok", "output_names", "INFEASIBLE_MARKERS",
-           "RESIDUAL_RTOL", "BATTERY_POWER_RTOL"]
+__all__ = [
+    "SolutionCheck",
+    "check_solution",
+    "solution_check",
+    "solution_flags",
+    "classify",
+    "temperature_violations",
+    "temperature_limits_ok",
+    "output_names",
+    "INFEASIBLE_MARKERS",
+    "RESIDUAL_RTOL",
+    "BATTERY_POWER_RTOL",
+]
 
 _OUTPUT_NAMES: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
 
@@ -34,6 +45,7 @@ def output_names(p: om.Problem) -> set[str]:
 class SolutionCheck:
     """Outcome of :func:`solution_check`: ``ok``, the ``reason`` when not, the residual 2-norm (NaN
     when it could not be computed)."""
+
     ok: bool
     reason: str
     residual_norm: float
@@ -53,13 +65,18 @@ def solution_check(p: om.Problem) -> SolutionCheck:
     norm = float(np.linalg.norm(res))
     scale = max(1.0, float(np.linalg.norm(outs)))
     if norm > RESIDUAL_RTOL * scale:
-        worst = max(p.model.list_outputs(residuals=True, out_stream=None),
-                    key=lambda kv: float(np.linalg.norm(kv[1]["resids"])))
+        worst = max(
+            p.model.list_outputs(residuals=True, out_stream=None), key=lambda kv: float(np.linalg.norm(kv[1]["resids"]))
+        )
         return SolutionCheck(False, f"residual norm {norm:.3g} above tolerance (worst: {worst[0]})", norm)
     t = float(p.get_val("storage.cruise_time")[0])
     if t < 0.0:
-        return SolutionCheck(False, "infeasible: the hardware leaves too little energy storage for the fixed "
-                             f"segments (cruise time {t / 60:.2f} min < 0)", norm)
+        return SolutionCheck(
+            False,
+            "infeasible: the hardware leaves too little energy storage for the fixed "
+            f"segments (cruise time {t / 60:.2f} min < 0)",
+            norm,
+        )
     return SolutionCheck(True, "", norm)
 
 
@@ -76,8 +93,14 @@ BATTERY_POWER_RTOL = 1e-3
 RESIDUAL_RTOL = 1e-6
 
 #: phrases of a failure reason that mean "physically infeasible", not "the solver failed"
-INFEASIBLE_MARKERS = ("infeasible", "voltage collapse", "temperature limit", "effectiveness",
-                      "exhaust target", "must be > 0 for a sized loop")
+INFEASIBLE_MARKERS = (
+    "infeasible",
+    "voltage collapse",
+    "temperature limit",
+    "effectiveness",
+    "exhaust target",
+    "must be > 0 for a sized loop",
+)
 
 
 def classify(ok: bool, reason: str, flags: dict[str, Any]) -> tuple[str, str]:
@@ -89,13 +112,16 @@ def classify(ok: bool, reason: str, flags: dict[str, Any]) -> tuple[str, str]:
     if not flags.get("temperature_limits_ok", True):
         why.append("temperature limits exceeded: " + flags.get("temperature_violations", ""))
     if not flags.get("battery_power_ok", True):
-        why.append(f"battery power-limited: it must deliver {flags['battery_power_required_kw']:.1f} kW, "
-                   f"its mass at the assumed specific power delivers {flags['battery_power_capability_kw']:.1f} kW")
+        why.append(
+            f"battery power-limited: it must deliver {flags['battery_power_required_kw']:.1f} kW, "
+            f"its mass at the assumed specific power delivers {flags['battery_power_capability_kw']:.1f} kW"
+        )
     if flags.get("engine_power_limited", False):
-        why.append(f"engine power-limited (T4 margin {flags['engine_t4_margin_min_degR']:.1f} degR < 0 at "
-                   f"{flags.get('engine_power_limited_nodes', '')})")
+        why.append(
+            f"engine power-limited (T4 margin {flags['engine_t4_margin_min_degR']:.1f} degR < 0 at "
+            f"{flags.get('engine_power_limited_nodes', '')})"
+        )
     return ("infeasible" if why else "converged"), "; ".join(why)
-
 
 
 def solution_flags(p: om.Problem, cfg: Config) -> dict[str, Any]:
@@ -103,13 +129,13 @@ def solution_flags(p: om.Problem, cfg: Config) -> dict[str, Any]:
     outs = output_names(p)
     names = p.model.profile.node_names
     viol = temperature_violations(p, cfg)
-    f: dict[str, Any] = {"temperature_limits_ok": not viol,
-                         "temperature_violations": "; ".join(viol)}
+    f: dict[str, Any] = {"temperature_limits_ok": not viol, "temperature_violations": "; ".join(viol)}
     # engine: T4 above T4_max at a node where a real engine delivers power (a zero-size engine is
     # represented at its design point with zero flow: no limit applies)
     margin = np.atleast_1d(p.get_val("engine.sizing_margin", units="degR"))
-    running = (np.atleast_1d(p.get_val("split.engine_power", units="hp")) > 0.0) & \
-        (float(p.get_val("engine_design_power", units="hp")[0]) > 0.0)
+    running = (np.atleast_1d(p.get_val("split.engine_power", units="hp")) > 0.0) & (
+        float(p.get_val("engine_design_power", units="hp")[0]) > 0.0
+    )
     f["engine_t4_margin_min_degR"] = float(np.min(margin[running])) if np.any(running) else float("nan")
     limited = running & (margin < 0.0)
     f["engine_power_limited"] = bool(np.any(limited))
@@ -133,7 +159,6 @@ def solution_flags(p: om.Problem, cfg: Config) -> dict[str, Any]:
     return f
 
 
-
 def temperature_violations(p: om.Problem, cfg: Config) -> list[str]:
     """Every load-exit coolant temperature of the solved ``p`` above its Table 4 limit
     (:func:`quadrotor_eap.limits.violations`); empty = met. A design without an electrical system has
@@ -141,8 +166,7 @@ def temperature_violations(p: om.Problem, cfg: Config) -> list[str]:
     outs = output_names(p)
     if "electric_share.size_fraction" in outs and float(p.get_val("electric_share.size_fraction")[0]) <= 0.0:
         return []
-    temps = {load: np.atleast_1d(p.get_val(var, units="degF")) for load, var, _f in limits.LOAD_EXITS
-             if var in outs}
+    temps = {load: np.atleast_1d(p.get_val(var, units="degF")) for load, var, _f in limits.LOAD_EXITS if var in outs}
     return limits.violations(temps, cfg, p.model.profile.node_names)
 
 

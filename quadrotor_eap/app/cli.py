@@ -9,6 +9,7 @@ optimize SLSQP sizing of the hybrid system and its TMS with exact gradients
 n2       write the N2 diagram of the integrated model (HTML)
 config   print every assumption (value, units, source), after optional TOML overrides
 """
+
 from __future__ import annotations
 
 import argparse
@@ -41,6 +42,7 @@ def _arch_arg(args) -> str:
 
 def _cmd_design(args) -> int:
     from .runner import QuadrotorModel
+
     cfg = load_config(args.config_file)
     res = QuadrotorModel(cfg).run(_arch_arg(args), power_scale=args.power_scale)
     print(res.summary())
@@ -52,22 +54,27 @@ def _cmd_design(args) -> int:
 
 def _cmd_optimize(args) -> int:
     from .optimization.problems import run_optimization
+
     cfg = load_config(args.config_file)
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     if args.legacy and args.problem not in ("max-range", "min-tms-weight"):
         raise ConfigError(f"optimize --legacy: --problem must be max-range or min-tms-weight, not {args.problem}")
     if not args.legacy and args.hybridization is not None:
-        raise ConfigError("optimize: --hybridization applies to the --legacy problems only (the architecture "
-                          "problems move the sizing fractions and battery shares themselves)")
-    if args.problem == "transient-tms":   # issue 20: the TMS sized against the dynamic mission
+        raise ConfigError(
+            "optimize: --hybridization applies to the --legacy problems only (the architecture "
+            "problems move the sizing fractions and battery shares themselves)"
+        )
+    if args.problem == "transient-tms":  # issue 20: the TMS sized against the dynamic mission
         from .optimization.transient import run_transient
+
         res = run_transient(cfg=cfg, json_path=args.json, out_dir=out, verbose=True)
         if args.json:
             print(f"wrote {args.json}")
         return 0 if res.get("success") else 1
-    if not args.legacy:   # issue 17: the continuous architecture space with the full TMS costs
+    if not args.legacy:  # issue 17: the continuous architecture space with the full TMS costs
         from .optimization.architecture import run_architecture
+
         res = run_architecture(args.problem, cfg=cfg, json_path=args.json, out_dir=out)
         if args.json:
             print(f"wrote {args.json}")
@@ -82,6 +89,7 @@ def _cmd_n2(args) -> int:
     import openmdao.api as om
 
     from .runner import QuadrotorModel
+
     cfg = load_config(args.config_file)
     m = QuadrotorModel(cfg)
     p = m.problem()
@@ -92,20 +100,25 @@ def _cmd_n2(args) -> int:
 
 def _cmd_study(args) -> int:
     from .studies import run_study
+
     cfg = load_config(args.config_file)
     out = Path(args.out)
     t0 = time.perf_counter()
     run_study(args.name, out, cfg=cfg, progress=not args.quiet, resume=args.resume)
     from .parallel import is_root, rank_size
+
     if is_root():
         n = rank_size()[1]
-        print(f"study {args.name}: results in {out}/ ({time.perf_counter() - t0:.1f} s"
-              f"{f' on {n} MPI ranks' if n > 1 else ''})")
+        print(
+            f"study {args.name}: results in {out}/ ({time.perf_counter() - t0:.1f} s"
+            f"{f' on {n} MPI ranks' if n > 1 else ''})"
+        )
     return 0
 
 
 def _cmd_report(args) -> int:
     from .report import StaleReadme, update_readme, write_comparison
+
     if not Path(args.out).is_dir():
         raise ConfigError(f"report: no output folder {args.out!r} (run `quadrotor-eap study readme --out {args.out}`)")
     if args.check and not args.readme:
@@ -136,6 +149,7 @@ class _Parser(argparse.ArgumentParser):
 
 def _number(lo: float | None = None, hi: float | None = None, what: str = "a number"):
     """argparse type: a finite float, optionally in [lo, hi] (the message names the range)."""
+
     def conv(text: str) -> float:
         try:
             v = float(text)
@@ -145,6 +159,7 @@ def _number(lo: float | None = None, hi: float | None = None, what: str = "a num
             rng = f" in [{lo:g}, {hi:g}]" if lo is not None and hi is not None else ""
             raise argparse.ArgumentTypeError(f"expected {what}{rng}, got {text!r}")
         return v
+
     conv.__name__ = what
     return conv
 
@@ -152,32 +167,55 @@ def _number(lo: float | None = None, hi: float | None = None, what: str = "a num
 def build_parser() -> argparse.ArgumentParser:
     from .. import __version__
     from ..inputs import HYBRIDIZATION_RANGE, POWER_SCALE_RANGE
+
     p = _Parser(prog="quadrotor-eap", description=__doc__.split("\n\n")[0])
     p.add_argument("--version", action="version", version=f"quadrotor-eap {__version__}")
     sub = p.add_subparsers(dest="command", required=True, parser_class=_Parser)
 
     d = sub.add_parser("design", help="size and fly one configuration")
-    d.add_argument("--hybridization", type=_number(*HYBRIDIZATION_RANGE, "a hybridization"), metavar="H",
-                   help="battery share of the power, 0 (all engine) to 1 (all electric); default 1")
-    d.add_argument("--config", metavar="NAME",
-                   help="peaker-electric, peaker-engine, backup-electric, backup-engine (or all-engine, "
-                        "all-electric, h=H)")
-    d.add_argument("--power-scale", type=_number(POWER_SCALE_RANGE[0], POWER_SCALE_RANGE[1], "a power scale"),
-                   default=None, metavar="S",
-                   help=f"multiplies every power demand ({POWER_SCALE_RANGE[0]:g} to {POWER_SCALE_RANGE[1]:g})")
+    d.add_argument(
+        "--hybridization",
+        type=_number(*HYBRIDIZATION_RANGE, "a hybridization"),
+        metavar="H",
+        help="battery share of the power, 0 (all engine) to 1 (all electric); default 1",
+    )
+    d.add_argument(
+        "--config",
+        metavar="NAME",
+        help="peaker-electric, peaker-engine, backup-electric, backup-engine (or all-engine, all-electric, h=H)",
+    )
+    d.add_argument(
+        "--power-scale",
+        type=_number(POWER_SCALE_RANGE[0], POWER_SCALE_RANGE[1], "a power scale"),
+        default=None,
+        metavar="S",
+        help=f"multiplies every power demand ({POWER_SCALE_RANGE[0]:g} to {POWER_SCALE_RANGE[1]:g})",
+    )
     d.add_argument("--config-file", metavar="FILE.toml", help="TOML overrides of the assumptions")
     d.add_argument("--json", metavar="FILE", help="write the result as JSON")
     d.set_defaults(func=_cmd_design)
 
-    o = sub.add_parser("optimize", help="SLSQP over the architecture space with exact gradients and the full "
-                       "TMS costs (max-range, min-fuel, front, min-tms-weight), or the TMS sized against the dynamic mission "
-                       "(transient-tms)")
-    o.add_argument("--problem", choices=("max-range", "min-fuel", "front", "min-tms-weight", "transient-tms"),
-                   default="max-range")
-    o.add_argument("--legacy", action="store_true", help="the h-only problems (max-range, min-tms-weight) with "
-                   "the paper's TMS accounting")
-    o.add_argument("--hybridization", type=_number(*HYBRIDIZATION_RANGE, "a hybridization"), default=None, metavar="H",
-                   help="start h (max-range, default 0.5) or the fixed h (min-tms-weight, default 1)")
+    o = sub.add_parser(
+        "optimize",
+        help="SLSQP over the architecture space with exact gradients and the full "
+        "TMS costs (max-range, min-fuel, front, min-tms-weight), or the TMS sized against the dynamic mission "
+        "(transient-tms)",
+    )
+    o.add_argument(
+        "--problem", choices=("max-range", "min-fuel", "front", "min-tms-weight", "transient-tms"), default="max-range"
+    )
+    o.add_argument(
+        "--legacy",
+        action="store_true",
+        help="the h-only problems (max-range, min-tms-weight) with the paper's TMS accounting",
+    )
+    o.add_argument(
+        "--hybridization",
+        type=_number(*HYBRIDIZATION_RANGE, "a hybridization"),
+        default=None,
+        metavar="H",
+        help="start h (max-range, default 0.5) or the fixed h (min-tms-weight, default 1)",
+    )
     o.add_argument("--json", metavar="FILE", help="write the result as JSON")
     o.add_argument("--out", default="optimize_out", metavar="DIR", help="folder of the convergence plot")
     o.add_argument("--config-file", metavar="FILE.toml", help="TOML overrides of the assumptions")
@@ -193,9 +231,13 @@ def build_parser() -> argparse.ArgumentParser:
     c.set_defaults(func=_cmd_config)
 
     from .studies import STUDIES
-    s = sub.add_parser("study", help="run a study (CSV, SQLite case file, figures)",
-                       description="\n".join(f"{k:<18} {v[1]}" for k, v in STUDIES.items()),
-                       formatter_class=argparse.RawDescriptionHelpFormatter)
+
+    s = sub.add_parser(
+        "study",
+        help="run a study (CSV, SQLite case file, figures)",
+        description="\n".join(f"{k:<18} {v[1]}" for k, v in STUDIES.items()),
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
     s.add_argument("name", choices=list(STUDIES), metavar="NAME", help=", ".join(STUDIES))
     s.add_argument("--out", default="study_out", metavar="DIR", help="output folder (default: study_out)")
     s.add_argument("--config-file", metavar="FILE.toml", help="TOML overrides of the assumptions")
@@ -222,21 +264,24 @@ def main(argv: list[str] | None = None) -> int:
     os.environ.setdefault("OPENMDAO_REPORTS", "0")
     try:
         args = build_parser().parse_args(argv)
-    except SystemExit as exc:          # argparse: bad flag (2) or --help (0)
+    except SystemExit as exc:  # argparse: bad flag (2) or --help (0)
         return int(exc.code or 0) if not isinstance(exc.code, str) else 2
     try:
         return args.func(args)
     except (ConfigError, FileNotFoundError) as exc:
         print(f"quadrotor-eap: error: {exc}", file=sys.stderr)
         return 2
-    except OSError as exc:             # e.g. --out names a file, a folder without write permission
+    except OSError as exc:  # e.g. --out names a file, a folder without write permission
         name = f" {exc.filename}" if getattr(exc, "filename", None) else ""
         print(f"quadrotor-eap: error:{name}: {exc.strerror or exc}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
         where = f" in {args.out}" if getattr(args, "command", "") == "study" else ""
-        print(f"\nquadrotor-eap: interrupted; every finished case is kept{where} "
-              "(rerun with --resume to run only the missing ones)", file=sys.stderr)
+        print(
+            f"\nquadrotor-eap: interrupted; every finished case is kept{where} "
+            "(rerun with --resume to run only the missing ones)",
+            file=sys.stderr,
+        )
         return 130
 
 

@@ -7,6 +7,7 @@ battery window, whether the TMS pumps/fans are counted, and what a backup system
 reserve (20 minutes at its rated power, the default and the paper's full backup, or what the reserve
 flown at cruise power draws).
 """
+
 from __future__ import annotations
 
 import csv
@@ -23,11 +24,19 @@ VARIANTS = (
     ("no headwind", {"mission.headwind": 0.0}, 1.0, 1.0),
     ("battery loss only a heat load", {"mission.battery_efficiency_in_energy": False}, 1.0, 1.0),
     ("80 % usable battery window", {"mission.battery_usable_fraction": 0.8}, 1.0, 1.0),
-    ("no headwind and battery loss only a heat load",
-     {"mission.headwind": 0.0, "mission.battery_efficiency_in_energy": False}, 1.0, 1.0),
+    (
+        "no headwind and battery loss only a heat load",
+        {"mission.headwind": 0.0, "mission.battery_efficiency_in_energy": False},
+        1.0,
+        1.0,
+    ),
     ("TMS pumps and fans not drawn from the battery", {}, 1.0, 0.0),
-    ("backup store = the reserve at cruise power (not a full backup)",
-     {"mission.backup_reserve_basis": "cruise-power"}, 1.0, 1.0),
+    (
+        "backup store = the reserve at cruise power (not a full backup)",
+        {"mission.backup_reserve_basis": "cruise-power"},
+        1.0,
+        1.0,
+    ),
 )
 
 #: configurations whose range each convention reports

@@ -9,6 +9,7 @@ Every sweep builds **one Problem** (every configuration is data written into its
 all-engine case included: the electrical chain and its cooling loops are solved at the reference size
 and scaled to zero, ``quadrotor_eap.electrical.size_scaling``).
 """
+
 from __future__ import annotations
 
 import csv
@@ -33,9 +34,16 @@ from .sweep import Column, SweepDriver, run_sweep, write_rows_atomic
 
 __all__ = ["Case", "sweep_designs", "SweepSession", "read_csv", "write_csv", "CASE_INPUTS", "RESULT_COLUMNS"]
 
-CASE_INPUTS = ("engine_sizing_fraction", "electrical_sizing_fraction", "battery_share",
-               "fuel_reserve_at_rated_power", "battery_reserve_at_rated_power", "power_scale",
-               "tms_weight_factor", "tms_power_factor")
+CASE_INPUTS = (
+    "engine_sizing_fraction",
+    "electrical_sizing_fraction",
+    "battery_share",
+    "fuel_reserve_at_rated_power",
+    "battery_reserve_at_rated_power",
+    "power_scale",
+    "tms_weight_factor",
+    "tms_power_factor",
+)
 #: CSV columns read from each converged case (the design JSON keys)
 RESULT_COLUMNS = tuple(k for k in RESULT_KEYS if k not in ("converged", "reason"))
 #: the paper's hybridization grid h = 0, 0.1, ..., 1 and power scales of the power-sensitivity study
@@ -43,44 +51,57 @@ HYBRIDIZATION_GRID = tuple(round(0.1 * i, 10) for i in range(11))
 POWER_SCALES = (0.9, 1.0, 1.1)
 
 
-
 @dataclass(frozen=True)
 class Case:
     """One design of a sweep: a configuration, a power scale and extra labelled inputs."""
+
     arch: Architecture
     power_scale: float = 1.0
     tms_weight_factor: float = 1.0
     tms_power_factor: float = 1.0
     label: str = ""
-    extra: tuple = ()          # ((promoted input, value), ...) set on top of the configuration
-
+    extra: tuple = ()  # ((promoted input, value), ...) set on top of the configuration
 
     def inputs(self) -> dict[str, Any]:
-        d = {"engine_sizing_fraction": self.arch.engine_sizing_fraction,
-             "electrical_sizing_fraction": self.arch.electrical_sizing_fraction,
-             "battery_share": np.asarray(self.arch.battery_shares(), dtype=float),
-             "fuel_reserve_at_rated_power": self.arch.fuel_reserve_at_rated_power,
-             "battery_reserve_at_rated_power": self.arch.battery_reserve_at_rated_power,
-             "power_scale": float(self.power_scale)}
+        d = {
+            "engine_sizing_fraction": self.arch.engine_sizing_fraction,
+            "electrical_sizing_fraction": self.arch.electrical_sizing_fraction,
+            "battery_share": np.asarray(self.arch.battery_shares(), dtype=float),
+            "fuel_reserve_at_rated_power": self.arch.fuel_reserve_at_rated_power,
+            "battery_reserve_at_rated_power": self.arch.battery_reserve_at_rated_power,
+            "power_scale": float(self.power_scale),
+        }
         d["tms_weight_factor"] = float(self.tms_weight_factor)
         d["tms_power_factor"] = float(self.tms_power_factor)
         d.update(dict(self.extra))
         return d
 
     def labels(self) -> dict[str, Any]:
-        lab = {"label": self.label or self.arch.name, "configuration": self.arch.name,
-               "case_hybridization": "" if self.arch.hybridization is None else self.arch.hybridization,
-               "case_power_scale": self.power_scale, "case_tms_weight_factor": self.tms_weight_factor,
-               "case_tms_power_factor": self.tms_power_factor}
-        for k, v in self.extra:      # extra inputs: the value (the first entry of a uniform array)
+        lab = {
+            "label": self.label or self.arch.name,
+            "configuration": self.arch.name,
+            "case_hybridization": "" if self.arch.hybridization is None else self.arch.hybridization,
+            "case_power_scale": self.power_scale,
+            "case_tms_weight_factor": self.tms_weight_factor,
+            "case_tms_power_factor": self.tms_power_factor,
+        }
+        for k, v in self.extra:  # extra inputs: the value (the first entry of a uniform array)
             a = np.atleast_1d(np.asarray(v, dtype=float))
             lab[f"case_{k}"] = float(a[0]) if np.all(a == a[0]) else " ".join(repr(float(x)) for x in a)
         return lab
 
 
-def sweep_designs(cases: list[Case], out_dir: str | Path, name: str, cfg: Config | None = None,
-                  progress: bool = True, resume: bool = False, cold: bool = True,
-                  record: bool = True, session: SweepSession | None = None) -> list[dict[str, Any]] | None:
+def sweep_designs(
+    cases: list[Case],
+    out_dir: str | Path,
+    name: str,
+    cfg: Config | None = None,
+    progress: bool = True,
+    resume: bool = False,
+    cold: bool = True,
+    record: bool = True,
+    session: SweepSession | None = None,
+) -> list[dict[str, Any]] | None:
     """Run ``cases`` on one reused Problem and write ``DIR/NAME.csv``; returns the rows in case order.
 
     The rows go to ``DIR/NAME.part.csv`` as they finish (flushed per case), so
@@ -101,7 +122,7 @@ def sweep_designs(cases: list[Case], out_dir: str | Path, name: str, cfg: Config
     final = out / f"{name}.csv"
     if resume and final.is_file():
         rows = _complete_rows(final, cases)
-        if rows is not None:       # a finished sweep of these cases: nothing to do
+        if rows is not None:  # a finished sweep of these cases: nothing to do
             _tidy(out, name)
             if progress:
                 sys.stderr.write(f"{name}: all {len(rows)} cases already in {final}; nothing to run\n")
@@ -110,8 +131,7 @@ def sweep_designs(cases: list[Case], out_dir: str | Path, name: str, cfg: Config
         if not isinstance(c, Case):
             raise ConfigError(f"{name}: cases must be studies.Case objects, got {type(c).__name__}")
         check_input("power_scale", c.power_scale)
-        for k, v in (("tms_weight_factor", c.tms_weight_factor), ("tms_power_factor", c.tms_power_factor),
-                     *c.extra):
+        for k, v in (("tms_weight_factor", c.tms_weight_factor), ("tms_power_factor", c.tms_power_factor), *c.extra):
             check_input(k, v)
     rank, size = parallel.rank_size()
     mine = set(parallel.my_cases(len(cases)))
@@ -121,25 +141,28 @@ def sweep_designs(cases: list[Case], out_dir: str | Path, name: str, cfg: Config
     t_start = time.perf_counter()
     try:
         if idx:
-            _run_cases(idx, cases, rows, cfg, out, name, tag, rank, size, progress, resume, cold, record,
-                       session)
-    except Exception as exc:   # never leave the other ranks waiting in the gather
+            _run_cases(idx, cases, rows, cfg, out, name, tag, rank, size, progress, resume, cold, record, session)
+    except Exception as exc:  # never leave the other ranks waiting in the gather
         if size == 1:
             raise
         sys.stderr.write(f"{name}: rank {rank} stopped: {type(exc).__name__}: {exc}\n")
     gathered, missing = parallel.gather_rows(rows, len(cases))
-    if gathered is None:       # not rank 0
+    if gathered is None:  # not rank 0
         return None
     if missing:
-        raise RuntimeError(f"{name}: cases {missing} produced no row (a rank stopped; see its message); the "
-                           f"finished cases are in {out}/{name}*.part.csv, rerun with --resume")
+        raise RuntimeError(
+            f"{name}: cases {missing} produced no row (a rank stopped; see its message); the "
+            f"finished cases are in {out}/{name}*.part.csv, rerun with --resume"
+        )
     ordered = gathered
     write_csv(ordered, final)
-    _tidy(out, name)           # every case is in NAME.csv: the part files go
+    _tidy(out, name)  # every case is in NAME.csv: the part files go
     if progress:
         nf = sum(1 for r in ordered if not _truthy(r["converged"]))
-        sys.stderr.write(f"{name}: {len(ordered)} cases in {time.perf_counter() - t_start:.1f} s, {nf} failed"
-                         f"{f' on {size} ranks' if size > 1 else ''} -> {out / (name + '.csv')}\n")
+        sys.stderr.write(
+            f"{name}: {len(ordered)} cases in {time.perf_counter() - t_start:.1f} s, {nf} failed"
+            f"{f' on {size} ranks' if size > 1 else ''} -> {out / (name + '.csv')}\n"
+        )
     return ordered
 
 
@@ -151,7 +174,7 @@ def _run_cases(idx, cases, rows, cfg, out, name, tag, rank, size, progress, resu
     if runner is None:
         comm = parallel.self_comm() if size > 1 else None
         prob = om.Problem(QuadrotorSystem(config=cfg), comm=comm, reports=False)
-        prob.driver = SweepDriver(prob)      # in place at the setup (its MPI communicator)
+        prob.driver = SweepDriver(prob)  # in place at the setup (its MPI communicator)
         for n in sorted(names):
             prob.model.add_design_var(n)
         prob.setup()
@@ -173,17 +196,27 @@ def _run_cases(idx, cases, rows, cfg, out, name, tag, rank, size, progress, resu
         if cold:
             runner.reset()
 
-    runner.reset()                          # a reused Problem: start from its default state
+    runner.reset()  # a reused Problem: start from its default state
     show = progress and rank == 0
     if show:
         sys.stderr.write(f"{name}{tag}: {len(sub)} cases{f' (rank 0 of {size})' if size > 1 else ''}\n")
-    res = run_sweep(prob, [c.inputs() for c in sub], [c.labels() for c in sub],
-                    [Column(k, k) for k in RESULT_COLUMNS], out / f"{name}{tag}.part.csv",
-                    case_file=out / f"{name}{tag}.db" if record else None, check=runner.check,
-                    before_case=before, progress=show, resume=resume, row_fn=row_fn,
-                    reset=None if cold else (lambda p: runner.reset()),   # a cold case is not retried from the same start
-                    record_includes=["range.range", "hardware_mass", "storage.*", "c_rate.c_rate_max"],
-                    set_up=True, name=f"{name}{tag}")
+    res = run_sweep(
+        prob,
+        [c.inputs() for c in sub],
+        [c.labels() for c in sub],
+        [Column(k, k) for k in RESULT_COLUMNS],
+        out / f"{name}{tag}.part.csv",
+        case_file=out / f"{name}{tag}.db" if record else None,
+        check=runner.check,
+        before_case=before,
+        progress=show,
+        resume=resume,
+        row_fn=row_fn,
+        reset=None if cold else (lambda p: runner.reset()),  # a cold case is not retried from the same start
+        record_includes=["range.range", "hardware_mass", "storage.*", "c_rate.c_rate_max"],
+        set_up=True,
+        name=f"{name}{tag}",
+    )
     for k, row in zip(idx, res.rows):
         row = dict(row)
         row["case"] = k

@@ -1,5 +1,6 @@
 """Dynamic thermal mission study (issue 11): hot day and cold day, with and without an on/off
 coolant bypass, for the sized designs; CSV time histories, a summary and temperature plots."""
+
 from __future__ import annotations
 
 import csv
@@ -22,28 +23,43 @@ def _slug(name: str) -> str:
 def _summary_rows(res, case):
     rows = []
     for key, v in res.limits.items():
-        rows.append({"configuration": res.configuration, "day": res.day, "case": case, "check": key,
-                     "limit_degF": v["limit_degF"],
-                     "extreme_degF": v.get("peak_degF", v.get("min_degF")),
-                     "kind": "max" if "peak_degF" in v else "min",
-                     "peak_component_degF": v.get("peak_component_degF", float("nan")),
-                     "time_beyond_s": v["time_s"], "longest_beyond_s": v["longest_s"],
-                     "last_beyond_s": v["last_beyond_s"], "ok": v["ok"]})
+        rows.append(
+            {
+                "configuration": res.configuration,
+                "day": res.day,
+                "case": case,
+                "check": key,
+                "limit_degF": v["limit_degF"],
+                "extreme_degF": v.get("peak_degF", v.get("min_degF")),
+                "kind": "max" if "peak_degF" in v else "min",
+                "peak_component_degF": v.get("peak_component_degF", float("nan")),
+                "time_beyond_s": v["time_s"],
+                "longest_beyond_s": v["longest_s"],
+                "last_beyond_s": v["last_beyond_s"],
+                "ok": v["ok"],
+            }
+        )
     return rows
 
 
 def _plot(path, title, runs, cfg):
     import matplotlib
+
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     lim = cfg.limits
     tm = cfg.thermal_mass
-    panels = [("motor loop: driver exit", "motor_coolant_driver_out_degF", [lim.driver, tm.driver_min_temperature]),
-              ("motor loop: motor exit", "motor_coolant_motor_out_degF", [lim.motor, lim.coolant]),
-              ("battery loop: battery exit", "battery_coolant_battery_out_degF",
-               [lim.battery_continuous, lim.battery_short_term]),
-              ("coolant at the pump inlet (both loops)", None, [tm.coolant_min_temperature, lim.coolant])]
+    panels = [
+        ("motor loop: driver exit", "motor_coolant_driver_out_degF", [lim.driver, tm.driver_min_temperature]),
+        ("motor loop: motor exit", "motor_coolant_motor_out_degF", [lim.motor, lim.coolant]),
+        (
+            "battery loop: battery exit",
+            "battery_coolant_battery_out_degF",
+            [lim.battery_continuous, lim.battery_short_term],
+        ),
+        ("coolant at the pump inlet (both loops)", None, [tm.coolant_min_temperature, lim.coolant]),
+    ]
     fig, axes = plt.subplots(2, 2, figsize=(13, 8), sharex=True)
     styles = {"hot": "-", "cold": "--", "cold + bypass": ":"}
     for ax, (ttl, col, limits) in zip(axes.ravel(), panels):
@@ -57,11 +73,13 @@ def _plot(path, title, runs, cfg):
                         ax.plot(t, res.series[key], ls, color=c, label=f"{loop} loop, {label}")
             elif col in res.series:
                 ax.plot(t, res.series[col], ls, color="C0", label=f"coolant, {label}")
-                comp = {"motor_coolant_driver_out_degF": "motor_driver_component_degF",
-                        "motor_coolant_motor_out_degF": "motor_motor_component_degF",
-                        "battery_coolant_battery_out_degF": "battery_battery_component_degF"}[col]
+                comp = {
+                    "motor_coolant_driver_out_degF": "motor_driver_component_degF",
+                    "motor_coolant_motor_out_degF": "motor_motor_component_degF",
+                    "battery_coolant_battery_out_degF": "battery_battery_component_degF",
+                }[col]
                 ax.plot(t, res.series[comp], ls, color="C3", lw=0.8, label=f"component (Eq. 8), {label}")
-            if "bypass" not in label:          # same ambient as the plain cold day
+            if "bypass" not in label:  # same ambient as the plain cold day
                 ax.plot(t, res.series["T_amb_degF"], ls, color="0.6", lw=0.8, label=f"ambient, {label}")
         for L in limits:
             ax.axhline(L, color="k", lw=1.0, alpha=0.6)
@@ -79,8 +97,9 @@ def _plot(path, title, runs, cfg):
     plt.close(fig)
 
 
-def dynamic_study(out_dir, cfg: Config | None = None, configurations=("all-electric", "h=0.5"),
-                  thermostat: bool = True) -> dict:
+def dynamic_study(
+    out_dir, cfg: Config | None = None, configurations=("all-electric", "h=0.5"), thermostat: bool = True
+) -> dict:
     """For each configuration: size the steady design, fly the dynamic mission on the hot day
     (``mission.delta_isa``) and on the cold day (``thermal_mass.cold_day_delta_isa``) with the
     hot-day TMS, and (``thermostat``) on the cold day with an on/off coolant bypass. Writes
@@ -92,7 +111,10 @@ def dynamic_study(out_dir, cfg: Config | None = None, configurations=("all-elect
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     model = QuadrotorModel(cfg)
-    days = (("hot", cfg.value("mission.delta_isa", "degR")), ("cold", cfg.value("thermal_mass.cold_day_delta_isa", "degR")))
+    days = (
+        ("hot", cfg.value("mission.delta_isa", "degR")),
+        ("cold", cfg.value("thermal_mass.cold_day_delta_isa", "degR")),
+    )
     summary = {"configurations": {}, "paths": [], "rows": []}
     for name in configurations:
         design = SizedDesign.from_model(model, name)
@@ -112,13 +134,23 @@ def dynamic_study(out_dir, cfg: Config | None = None, configurations=("all-elect
                 p.write_text(res.csv_text())
                 summary["paths"].append(str(p))
                 summary["rows"] += _summary_rows(res, case)
-                info["cases"][case] = {"limits": res.limits, "energy": res.energy, "thermostat": extra,
-                                       "min_air_flow_lbm_s": {lp: float(np.min(res.series[f"{lp}_air_flow_lbm_s"]))
-                                                              for lp in design.loops},
-                                       "warnings": sorted({str(w.message)[:160] for w in caught})[:5]}
+                info["cases"][case] = {
+                    "limits": res.limits,
+                    "energy": res.energy,
+                    "thermostat": extra,
+                    "min_air_flow_lbm_s": {
+                        lp: float(np.min(res.series[f"{lp}_air_flow_lbm_s"])) for lp in design.loops
+                    },
+                    "warnings": sorted({str(w.message)[:160] for w in caught})[:5],
+                }
         png = out / f"dynamic-{_slug(name)}.png"
-        _plot(png, f"{design.configuration}: dynamic thermal mission (hot ISA{days[0][1]:+g}, cold "
-                   f"ISA{days[1][1]:+g} degF; TMS sized hot)", runs, cfg)
+        _plot(
+            png,
+            f"{design.configuration}: dynamic thermal mission (hot ISA{days[0][1]:+g}, cold "
+            f"ISA{days[1][1]:+g} degF; TMS sized hot)",
+            runs,
+            cfg,
+        )
         summary["paths"].append(str(png))
         summary["configurations"][name] = info
     with open(out / "dynamic-summary.csv", "w", newline="") as f:

@@ -4,6 +4,7 @@ Every function takes the data it plots (rows from a study CSV, or a map) and an 
 returns the path of the PNG. Axes carry units; the paper's values are overlaid where its text gives
 them (``quadrotor_eap.paper``).
 """
+
 from __future__ import annotations
 
 from pathlib import Path
@@ -23,8 +24,10 @@ def plot_hx_maps(out_dir: str | Path, map_name: str = "hx_air_pgw30.map") -> Pat
     """Paper Fig. 15: contours of both AUqVol surface maps as read from the NPSS map file."""
     m = read_map(map_name)
     fig, axes = plt.subplots(1, 2, figsize=(11, 4.2), constrained_layout=True)
-    for ax, key, label in ((axes[0], "TB_AUqVol1", "AUqVol1 (coolant, PGW30)"),
-                           (axes[1], "TB_AUqVol2", "AUqVol2 (air)")):
+    for ax, key, label in (
+        (axes[0], "TB_AUqVol1", "AUqVol1 (coolant, PGW30)"),
+        (axes[1], "TB_AUqVol2", "AUqVol2 (air)"),
+    ):
         t = m.tables[key]
         gT, gW = t.grid("T"), t.grid("W")
         vals = t.values if t.args == ("T", "W") else t.values.T
@@ -51,12 +54,14 @@ def plot_hx_maps(out_dir: str | Path, map_name: str = "hx_air_pgw30.map") -> Pat
 # ---------------------------------------------------------------------------------------------------
 def _rows(out_dir, name):
     from .designs import read_csv
+
     p = Path(out_dir) / f"{name}.csv"
     return read_csv(p) if p.is_file() else []
 
 
 def _paper(key):
     from .paper import PAPER
+
     return PAPER[key].value
 
 
@@ -78,9 +83,14 @@ def _config_rows(out_dir):
     return rows
 
 
-PAPER_CONFIG_KEYS = {"h=0": "all_engine", "h=1": "all_electric", "peaker\nelectric": "peaker_electric",
-                     "peaker\nengine": "peaker_engine", "backup\nelectric": "backup_electric",
-                     "backup\nengine": "backup_engine"}
+PAPER_CONFIG_KEYS = {
+    "h=0": "all_engine",
+    "h=1": "all_electric",
+    "peaker\nelectric": "peaker_electric",
+    "peaker\nengine": "peaker_engine",
+    "backup\nelectric": "backup_electric",
+    "backup\nengine": "backup_engine",
+}
 
 
 def plot_fig9(out_dir):
@@ -97,12 +107,21 @@ def plot_fig9(out_dir):
     a1.set_ylabel("mass flow per motor loop (lbm/s)")
     a1.set_title("flows (puller fan on at design and hover)")
     a1.legend()
-    for col, lab, m in (("T_pump_in_degF", "coolant, pump inlet", "o"), ("T_driver_out_degF", "driver exit", "s"),
-                        ("T_motor_out_degF", "motor exit", "^"), ("T_air_out_degF", "air exhaust", "v")):
+    for col, lab, m in (
+        ("T_pump_in_degF", "coolant, pump inlet", "o"),
+        ("T_driver_out_degF", "driver exit", "s"),
+        ("T_motor_out_degF", "motor exit", "^"),
+        ("T_air_out_degF", "air exhaust", "v"),
+    ):
         a2.plot(x, [r[col] for r in rows], marker=m, label=lab)
     a2.axhline(140.0, color="r", ls="--", lw=0.8, label="driver limit 140 degF")
-    a2.plot([pts.index("cruise")], [_paper("tms_cruise_coolant_temperature")], "k*", ms=12,
-            label="paper: cruise coolant ~85 degF")
+    a2.plot(
+        [pts.index("cruise")],
+        [_paper("tms_cruise_coolant_temperature")],
+        "k*",
+        ms=12,
+        label="paper: cruise coolant ~85 degF",
+    )
     a2.set_xticks(x, pts)
     a2.set_ylabel("temperature (degF)")
     a2.set_title("temperatures")
@@ -117,8 +136,12 @@ def plot_fig10(out_dir):
     if not rows:
         return None
     labels = [lab for lab, _ in rows]
-    parts = (("weight_gearbox_lbm", "gearboxes"), ("weight_engine_lbm", "engine"),
-             ("weight_electrical_lbm", "electrical"), ("weight_tms_lbm", "TMS"))
+    parts = (
+        ("weight_gearbox_lbm", "gearboxes"),
+        ("weight_engine_lbm", "engine"),
+        ("weight_electrical_lbm", "electrical"),
+        ("weight_tms_lbm", "TMS"),
+    )
     fig, ax = plt.subplots(figsize=(12, 4.8), constrained_layout=True)
     bottom = np.zeros(len(rows))
     x = np.arange(len(rows))
@@ -127,12 +150,23 @@ def plot_fig10(out_dir):
         ax.bar(x, v, 0.7, bottom=bottom, label=lab)
         bottom += v
     ax.axhline(_paper("weight_gearbox"), color="C0", ls=":", lw=1, label="paper: gearboxes ~250")
-    ax.plot([0], [_paper("weight_gearbox") + _paper("weight_engine_all_engine")], "k_", ms=30, mew=2,
-            label="paper: all-engine gearbox + engine ~600")
+    ax.plot(
+        [0],
+        [_paper("weight_gearbox") + _paper("weight_engine_all_engine")],
+        "k_",
+        ms=30,
+        mew=2,
+        label="paper: all-engine gearbox + engine ~600",
+    )
     i1 = labels.index("h=1") if "h=1" in labels else None
     if i1 is not None:
-        ax.plot([i1], [_paper("weight_gearbox") + _paper("weight_electrical_all_electric")
-                       + _paper("weight_tms_all_electric")], "k_", ms=30, mew=2)
+        ax.plot(
+            [i1],
+            [_paper("weight_gearbox") + _paper("weight_electrical_all_electric") + _paper("weight_tms_all_electric")],
+            "k_",
+            ms=30,
+            mew=2,
+        )
     ib = [i for i, lab in enumerate(labels) if lab.startswith("backup")]
     if ib:
         ax.plot(ib, [_paper("weight_backup_full")] * len(ib), "rx", ms=10, label="paper: full backup 1020")
@@ -156,6 +190,7 @@ def _bar_with_paper(out_dir, key, paper_prefix, ylabel, title, fname, log=False)
     for i, lab in enumerate(labels):
         k = PAPER_CONFIG_KEYS.get(lab)
         from .paper import PAPER
+
         if k and f"{paper_prefix}_{k}" in PAPER:
             px.append(i)
             py.append(PAPER[f"{paper_prefix}_{k}"].value)
@@ -179,6 +214,7 @@ def plot_fig11(out_dir):
     fig, (a1, a2) = plt.subplots(2, 1, figsize=(12, 7), sharex=True, constrained_layout=True)
     a1.bar(x, [r["range_nmi"] for _, r in rows], 0.6, label="this model")
     from .paper import PAPER
+
     px = [i for i, lab in enumerate(labels) if PAPER_CONFIG_KEYS.get(lab)]
     a1.plot(px, [PAPER[f"range_{PAPER_CONFIG_KEYS[labels[i]]}"].value for i in px], "r*", ms=13, label="paper")
     a1.set_yscale("log")
@@ -201,9 +237,14 @@ def plot_fig12(out_dir):
     rows = _config_rows(out_dir)
     if not rows:
         return None
-    res = _bar_with_paper(out_dir, "c_rate_max", "c_rate", "maximum discharge C-rate (1/h)",
-                          "Battery C-rate: largest chemical discharge power / full capacity (paper Fig. 12)",
-                          "fig12_c_rate.png")
+    res = _bar_with_paper(
+        out_dir,
+        "c_rate_max",
+        "c_rate",
+        "maximum discharge C-rate (1/h)",
+        "Battery C-rate: largest chemical discharge power / full capacity (paper Fig. 12)",
+        "fig12_c_rate.png",
+    )
     return res[0] if res else None
 
 
@@ -222,19 +263,41 @@ def plot_fig13_14(out_dir):
         return None
     paths = []
     for fig_no, key, ylabel, paper_keys, log in (
-            (13, "weight_hardware_lbm", "weight without battery or fuel (lbm)",
-             {0.9: ("weight_all_engine_power_0p9", "weight_all_electric_power_0p9"),
-              1.1: ("weight_all_engine_power_1p1", "weight_all_electric_power_1p1")}, False),
-            (14, "range_nmi", "range, one flight (nmi)",
-             {0.9: ("range_all_engine_power_0p9", "range_all_electric_power_0p9"),
-              1.1: ("range_all_engine_power_1p1", "range_all_electric_power_1p1")}, True)):
+        (
+            13,
+            "weight_hardware_lbm",
+            "weight without battery or fuel (lbm)",
+            {
+                0.9: ("weight_all_engine_power_0p9", "weight_all_electric_power_0p9"),
+                1.1: ("weight_all_engine_power_1p1", "weight_all_electric_power_1p1"),
+            },
+            False,
+        ),
+        (
+            14,
+            "range_nmi",
+            "range, one flight (nmi)",
+            {
+                0.9: ("range_all_engine_power_0p9", "range_all_electric_power_0p9"),
+                1.1: ("range_all_engine_power_1p1", "range_all_electric_power_1p1"),
+            },
+            True,
+        ),
+    ):
         fig, ax = plt.subplots(figsize=(8, 5), constrained_layout=True)
         for i, (s, rows) in enumerate(sorted(by.items())):
             h = [r["case_hybridization"] for r in rows]
             ax.plot(h, [r[key] for r in rows], "o-", color=f"C{i}", label=f"power x {s:g}")
             if s in paper_keys:
-                ax.plot([0.0, 1.0], [_paper(k) for k in paper_keys[s]], "*", color=f"C{i}", ms=14,
-                        mec="k", label=f"paper, x {s:g}")
+                ax.plot(
+                    [0.0, 1.0],
+                    [_paper(k) for k in paper_keys[s]],
+                    "*",
+                    color=f"C{i}",
+                    ms=14,
+                    mec="k",
+                    label=f"paper, x {s:g}",
+                )
         if log:
             ax.set_yscale("log")
         ax.set_xlabel("hybridization h (battery share of the power, -)")
@@ -262,8 +325,15 @@ def plot_assumption_battery_power(out_dir):
     for r in rows:
         for flag, mk, lab in (("default", "s", "our default"), ("paper_implied", "D", "implied by the paper's C-rate")):
             if str(r[flag]) == "True":
-                ax.plot(r["battery_specific_power_kW_kg"], r["range_peaker_electric_nmi"], mk, ms=10, mfc="none",
-                        color="k", label=lab)
+                ax.plot(
+                    r["battery_specific_power_kW_kg"],
+                    r["range_peaker_electric_nmi"],
+                    mk,
+                    ms=10,
+                    mfc="none",
+                    color="k",
+                    label=lab,
+                )
     ax.set_xlabel("battery specific power (kW/kg)")
     ax.set_ylabel("range (nmi)")
     ax2 = ax.twinx()
@@ -295,7 +365,6 @@ def plot_for_study(name, out_dir):
 
 def plot_all(out_dir):
     """Every figure whose data is in ``out_dir``."""
-    out = [plot_fig9(out_dir), plot_fig10(out_dir), plot_fig11(out_dir), plot_fig12(out_dir),
-           plot_hx_maps(out_dir)]
+    out = [plot_fig9(out_dir), plot_fig10(out_dir), plot_fig11(out_dir), plot_fig12(out_dir), plot_hx_maps(out_dir)]
     out += plot_fig13_14(out_dir) or []
     return [p for p in out if p is not None]

@@ -8,6 +8,7 @@ and the TMS stay sized on the paper's design days (TOC ISA+27 / ISA+49 degF), so
 of range per (ISA offset, specific energy) panel, infeasible designs (a temperature limit exceeded,
 engine power-limited, ...) marked with a cross.
 """
+
 from __future__ import annotations
 
 from pathlib import Path
@@ -28,6 +29,7 @@ E_SPEC = (300.0, 400.0, 500.0)
 def grid_cases(cfg: Config, h=H, scales=SCALES, isa=ISA, especs=E_SPEC):
     from ..mission.profile import build_profile
     from .designs import Case
+
     nn = build_profile(cfg).num_nodes
     cases = []
     for dt in isa:
@@ -35,17 +37,19 @@ def grid_cases(cfg: Config, h=H, scales=SCALES, isa=ISA, especs=E_SPEC):
             for s in scales:
                 for hh in h:
                     extra = (("node_delta_isa", np.full(nn, dt)), ("battery_specific_energy", e))
-                    cases.append(Case(hybrid(hh, cfg), power_scale=s, extra=extra,
-                                      label=f"h={hh:g} x{s:g} ISA{dt:+g} e={e:g}"))
+                    cases.append(
+                        Case(hybrid(hh, cfg), power_scale=s, extra=extra, label=f"h={hh:g} x{s:g} ISA{dt:+g} e={e:g}")
+                    )
     return cases
 
 
 def grid_study(out_dir, cfg: Config | None = None, progress: bool = True, resume: bool = False, **kw):
     from .designs import sweep_designs
+
     cfg = cfg or Config()
     cases = grid_cases(cfg, **kw)
     rows = sweep_designs(cases, out_dir, "grid", cfg, progress, resume)
-    if rows is not None:   # rank 0 (or serial)
+    if rows is not None:  # rank 0 (or serial)
         for r, c in zip(rows, cases):
             ex = dict(c.extra)
             r["case_delta_isa_degF"] = float(ex["node_delta_isa"][0])
@@ -65,8 +69,9 @@ def plot_grid(rows, out_dir) -> Path:
     es = sorted({r["case_battery_specific_energy"] for r in rows})
     hs = sorted({r["case_hybridization"] for r in rows})
     ss = sorted({r["case_power_scale"] for r in rows})
-    fig, axes = plt.subplots(len(isa), len(es), figsize=(4.2 * len(es), 3.3 * len(isa)), squeeze=False,
-                             constrained_layout=True)
+    fig, axes = plt.subplots(
+        len(isa), len(es), figsize=(4.2 * len(es), 3.3 * len(isa)), squeeze=False, constrained_layout=True
+    )
     vals = [r["range_nmi"] for r in rows if np.isfinite(r["range_nmi"])]
     norm = LogNorm(vmin=max(min(vals), 1.0), vmax=max(vals)) if vals else None
     im = None
@@ -78,9 +83,13 @@ def plot_grid(rows, out_dir) -> Path:
                     Z[ss.index(r["case_power_scale"]), hs.index(r["case_hybridization"])] = r["range_nmi"]
             ax = axes[i][j]
             im = ax.pcolormesh(hs, ss, Z, norm=norm, cmap="viridis", shading="nearest")
-            bad = [(r["case_hybridization"], r["case_power_scale"]) for r in rows
-                   if r["case_delta_isa_degF"] == dt and r["case_battery_specific_energy"] == e
-                   and r.get("status", "converged") != "converged"]
+            bad = [
+                (r["case_hybridization"], r["case_power_scale"])
+                for r in rows
+                if r["case_delta_isa_degF"] == dt
+                and r["case_battery_specific_energy"] == e
+                and r.get("status", "converged") != "converged"
+            ]
             if bad:
                 ax.plot(*zip(*bad), "wx", ms=5, mew=1.0, label="infeasible (flagged)")
                 if i == 0 and j == 0:

@@ -6,6 +6,7 @@ and the deviation of AU/V from the map's design AU/V. With the map method the de
 the map's design values, so AU and weight are exactly linear in volume and the AUqV deviation is
 round-off (the paper's blue line, < 0.05 %).
 """
+
 from __future__ import annotations
 
 import csv
@@ -25,7 +26,7 @@ __all__ = ["hx_sizing_study"]
 def _r2(x, y):
     c = np.polyfit(x, y, 1)
     res = y - np.polyval(c, x)
-    return 1.0 - np.sum(res ** 2) / np.sum((y - y.mean()) ** 2)
+    return 1.0 - np.sum(res**2) / np.sum((y - y.mean()) ** 2)
 
 
 def hx_sizing_study(out_dir, cfg: Config | None = None, heats_hp=None) -> dict:
@@ -60,15 +61,22 @@ def hx_sizing_study(out_dir, cfg: Config | None = None, heats_hp=None) -> dict:
         Q = float(prob.get_val("Q_hx", units="hp")[0])
         rows.append((q, Q, V, AU, Wt, AU / V / auqv_ref - 1.0))
     a = np.array(rows)
-    res = dict(Q_hp=a[:, 0], Q_rejected_hp=a[:, 1], volume_ft3=a[:, 2], AU_Btu_per_s_R=a[:, 3],
-               weight_lbm=a[:, 4], AUqV_deviation=a[:, 5])
+    res = dict(
+        Q_hp=a[:, 0],
+        Q_rejected_hp=a[:, 1],
+        volume_ft3=a[:, 2],
+        AU_Btu_per_s_R=a[:, 3],
+        weight_lbm=a[:, 4],
+        AUqV_deviation=a[:, 5],
+    )
     res["r2_AU"] = _r2(res["volume_ft3"], res["AU_Btu_per_s_R"])
     res["r2_weight"] = _r2(res["volume_ft3"], res["weight_lbm"])
     csv_path, png_path = out / "hx-sizing.csv", out / "hx-sizing.png"
     with open(csv_path, "w", newline="") as f:
         w = csv.writer(f)
-        w.writerow(["load_heat_hp", "Q_rejected_hp", "volume_ft3", "AU_Btu_per_s_R", "weight_lbm",
-                    "AUqV_deviation_percent"])
+        w.writerow(
+            ["load_heat_hp", "Q_rejected_hp", "volume_ft3", "AU_Btu_per_s_R", "weight_lbm", "AUqV_deviation_percent"]
+        )
         for r in rows:
             w.writerow([f"{r[0]:.6g}", f"{r[1]:.8g}", f"{r[2]:.8g}", f"{r[3]:.8g}", f"{r[4]:.8g}", f"{100 * r[5]:.3e}"])
     fig, ax = plt.subplots(2, 2, figsize=(10, 7))

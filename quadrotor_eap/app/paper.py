@@ -3,6 +3,7 @@ comparison table and the figure overlays. Checks, never inputs: no model compone
 
 Each entry: ``key -> PaperValue(value, units, where, note)``; ``where`` cites the sentence.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -16,7 +17,7 @@ class PaperValue:
     units: str
     where: str
     note: str = ""
-    kind: str = "approx"   # "approx" (~), "exact" (stated), "bound" (> value)
+    kind: str = "approx"  # "approx" (~), "exact" (stated), "bound" (> value)
 
 
 PAPER: dict[str, PaperValue] = {
@@ -34,13 +35,11 @@ PAPER: dict[str, PaperValue] = {
     "weight_engine_all_engine": PaperValue(350.0, "lbm", "Sec. IV.B, Fig. 10", "roughly 350 lbm"),
     "weight_electrical_all_electric": PaperValue(265.0, "lbm", "Sec. IV.B, Fig. 10"),
     "weight_tms_all_electric": PaperValue(55.0, "lbm", "Sec. IV.B, Fig. 10"),
-    "weight_backup_full": PaperValue(1020.0, "lbm", "Sec. IV.B, Fig. 10",
-                                     "backup system without fuel/battery"),
+    "weight_backup_full": PaperValue(1020.0, "lbm", "Sec. IV.B, Fig. 10", "backup system without fuel/battery"),
     # engine PSFC at the design point (Sec. IV.B, Fig. 11)
     "psfc_all_engine": PaperValue(0.62, "lbm/h/hp", "Sec. IV.B, Fig. 11"),
     "psfc_peaker": PaperValue(0.65, "lbm/h/hp", "Sec. IV.B, Fig. 11", "both peaker designs"),
-    "psfc_h_above_0p9": PaperValue(0.8, "lbm/h/hp", "Sec. IV.B", "greater than 0.8 for h > 0.9",
-                                   kind="bound"),
+    "psfc_h_above_0p9": PaperValue(0.8, "lbm/h/hp", "Sec. IV.B", "greater than 0.8 for h > 0.9", kind="bound"),
     # battery C-rate (Sec. IV.B, Fig. 12)
     "c_rate_peaker_electric": PaperValue(3.4, "1/h", "Sec. IV.B, Fig. 12"),
     "c_rate_backup_electric": PaperValue(3.0, "1/h", "Sec. IV.B, Fig. 12"),
@@ -57,11 +56,11 @@ PAPER: dict[str, PaperValue] = {
     "weight_all_engine_power_1p1": PaperValue(675.0, "lbm", "Sec. IV.B, Fig. 13", "without battery/fuel"),
     "weight_all_engine_power_0p9": PaperValue(590.0, "lbm", "Sec. IV.B, Fig. 13", "without battery/fuel"),
     "weight_max_power_1p1": PaperValue(790.0, "lbm", "Sec. IV.B, Fig. 13", "maximum over h at +10% power"),
-    "weight_min_power_0p9": PaperValue(680.0, "lbm", "Sec. IV.B, Fig. 13",
-                                       "'lowest' at -10% power as the paper words it"),
+    "weight_min_power_0p9": PaperValue(
+        680.0, "lbm", "Sec. IV.B, Fig. 13", "'lowest' at -10% power as the paper words it"
+    ),
     # TMS (Sec. IV.A, Fig. 9)
-    "tms_cruise_coolant_temperature": PaperValue(85.0, "degF", "Sec. IV.A, Fig. 9",
-                                                 "all-electric motor loop, cruise"),
+    "tms_cruise_coolant_temperature": PaperValue(85.0, "degF", "Sec. IV.A, Fig. 9", "all-electric motor loop, cruise"),
 }
 
 RANGES = {k: v for k, v in PAPER.items() if k.startswith("range_")}

@@ -13,6 +13,7 @@ outright is reported by rank 0 (its cases are missing from the gathered rows and
 mpi4py comes from the optional extra ``mpi`` (``pip install -e '.[mpi]'``: mpi4py + the MPICH wheels
 from PyPI). Without it, or under a single process, everything runs serially.
 """
+
 from __future__ import annotations
 
 import os

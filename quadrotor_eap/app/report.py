@@ -10,6 +10,7 @@ stale. ``comparison.md`` (the paper comparison table) is written by ``study all`
 Nothing here holds a result: the wording is written here, every number in it is read from the
 outputs (or from the configuration and the paper's values in :mod:`quadrotor_eap.paper`).
 """
+
 from __future__ import annotations
 
 import json
@@ -25,27 +26,42 @@ from ..config import Config
 from .designs import read_csv
 from .paper import PAPER
 
-__all__ = ["comparison_rows", "write_comparison", "update_readme", "render_blocks", "write_designs",
-           "BLOCKS", "StaleReadme", "DETAIL_CONFIGURATIONS"]
+__all__ = [
+    "comparison_rows",
+    "write_comparison",
+    "update_readme",
+    "render_blocks",
+    "write_designs",
+    "BLOCKS",
+    "StaleReadme",
+    "DETAIL_CONFIGURATIONS",
+]
 
 #: designs whose full results (nodes, TMS, breakdowns) go to ``designs.json``: (key, configuration,
 #: config overrides)
 DETAIL_CONFIGURATIONS = (
-    ("all-engine", "all-engine", {}), ("all-electric", "all-electric", {}), ("h=0.5", "h=0.5", {}),
-    ("peaker-electric", "peaker-electric", {}), ("peaker-engine", "peaker-engine", {}),
-    ("backup-electric", "backup-electric", {}), ("backup-engine", "backup-engine", {}),
+    ("all-engine", "all-engine", {}),
+    ("all-electric", "all-electric", {}),
+    ("h=0.5", "h=0.5", {}),
+    ("peaker-electric", "peaker-electric", {}),
+    ("peaker-engine", "peaker-engine", {}),
+    ("backup-electric", "backup-electric", {}),
+    ("backup-engine", "backup-engine", {}),
     ("backup-electric cruise-power", "backup-electric", {"mission.backup_reserve_basis": "cruise-power"}),
     ("backup-engine cruise-power", "backup-engine", {"mission.backup_reserve_basis": "cruise-power"}),
 )
 
 #: extra outputs of ``designs.json``: (key, variable, units)
 DETAIL_VARS = (
-    ("motor_mass_lbm", "electrical.motor_mass", "lbm"), ("driver_mass_lbm", "electrical.driver_mass", "lbm"),
-    ("cable_mass_lbm", "electrical.cable_mass", "lbm"), ("breaker_mass_lbm", "electrical.breaker_mass", "lbm"),
+    ("motor_mass_lbm", "electrical.motor_mass", "lbm"),
+    ("driver_mass_lbm", "electrical.driver_mass", "lbm"),
+    ("cable_mass_lbm", "electrical.cable_mass", "lbm"),
+    ("breaker_mass_lbm", "electrical.breaker_mass", "lbm"),
     ("cable_conductor_area_mm2", "electrical.cable_conductor_area", "mm**2"),
     ("motor_loop_hx_mass_lbm", "tms.motor_design.hx.mass", "lbm"),
     ("battery_loop_hx_mass_lbm", "tms.battery_design.hx.mass", "lbm"),
-    ("rotor_efficiency_hover", "rotor.efficiency", None), ("rotor_efficiency_climb", "rotor.efficiency", None),
+    ("rotor_efficiency_hover", "rotor.efficiency", None),
+    ("rotor_efficiency_climb", "rotor.efficiency", None),
     ("rotor_efficiency_cruise", "rotor.efficiency", None),
 )
 
@@ -86,8 +102,7 @@ class Outputs:
 
 def _find(rows, **kw):
     for r in rows:
-        if all((abs(r.get(k, math.nan) - v) < 1e-9) if isinstance(v, float) else r.get(k) == v
-               for k, v in kw.items()):
+        if all((abs(r.get(k, math.nan) - v) < 1e-9) if isinstance(v, float) else r.get(k) == v for k, v in kw.items()):
             return r
     return None
 
@@ -117,6 +132,7 @@ def write_designs(out_dir: str | Path, cfg: Config | None = None) -> Path:
     """Solve the :data:`DETAIL_CONFIGURATIONS` (cold) and write their results plus the breakdowns
     of :data:`DETAIL_VARS` to ``designs.json``."""
     from .runner import QuadrotorModel
+
     base = cfg or Config()
     models: dict[str, QuadrotorModel] = {}
     out = {}
@@ -131,8 +147,9 @@ def write_designs(out_dir: str | Path, cfg: Config | None = None) -> Path:
         det = {}
         for k, var, u in DETAIL_VARS:
             v = np.atleast_1d(p.get_val(var, units=u))
-            det[k] = float(v[("hover", "climb", "cruise").index(k.rsplit("_", 1)[1])] if k.startswith("rotor_")
-                           else v[0])
+            det[k] = float(
+                v[("hover", "climb", "cruise").index(k.rsplit("_", 1)[1])] if k.startswith("rotor_") else v[0]
+            )
         d["detail"] = det
         out[key] = d
     path = Path(out_dir) / "designs.json"
@@ -155,40 +172,53 @@ CAUSES: dict[str, Callable[[Outputs, dict], str]] = {
         f"{_g(_implied_sp())} kW/kg the paper's C = {_g(PAPER['c_rate_peaker_electric'].value)} implies, "
         f"{_f(_sp_row(o)['range_peaker_electric_nmi'], 0)} nmi; and its cruise-sized engine runs at full power "
         f"(PSFC {_g(_node(o, 'peaker-electric', 'cruise', 'psfc'))}) where the all-engine design runs at part power "
-        f"({_g(_node(o, 'all-engine', 'cruise', 'psfc'))})"),
+        f"({_g(_node(o, 'all-engine', 'cruise', 'psfc'))})"
+    ),
     "range_backup_electric": lambda o, ours: (
         f"our backup hardware is {_f(PAPER['weight_backup_full'].value - ours['weight_backup_full'], 0)} lbm lighter; "
         f"with the paper's {_g(PAPER['weight_backup_full'].value)} lbm it would fly "
-        f"{_f(_range_at_paper_hardware(o, 'backup-electric'), 0)} nmi"),
+        f"{_f(_range_at_paper_hardware(o, 'backup-electric'), 0)} nmi"
+    ),
     "weight_backup_full": lambda o, ours: (
         f"our electrical system is {_f(ours.get('weight_electrical_all_electric', math.nan), 0)} lbm (paper "
-        f"{_g(PAPER['weight_electrical_all_electric'].value)}); see the electrical weight below"),
+        f"{_g(PAPER['weight_electrical_all_electric'].value)}); see the electrical weight below"
+    ),
     "c_rate_peaker_electric": lambda o, ours: (
         f"power-sized pack: C = specific power / specific energy = {_g(Config().electrical.battery_specific_power)} "
-        f"kW/kg / {_g(Config().electrical.battery_specific_energy / 1000)} kWh/kg (our assumption)"),
+        f"kW/kg / {_g(Config().electrical.battery_specific_energy / 1000)} kWh/kg (our assumption)"
+    ),
     "c_rate_all_electric": lambda o, ours: (
         f"one definition for all (largest chemical power / full capacity); per an 80 % usable capacity it "
-        f"would be {_g(ours['c_rate_all_electric'] / 0.8)}"),
+        f"would be {_g(ours['c_rate_all_electric'] / 0.8)}"
+    ),
     "c_rate_peaker_engine": lambda o, ours: (
-        f"same definition; per an 80 % usable capacity it would be {_g(ours['c_rate_peaker_engine'] / 0.8)}"),
+        f"same definition; per an 80 % usable capacity it would be {_g(ours['c_rate_peaker_engine'] / 0.8)}"
+    ),
     "weight_electrical_all_electric": lambda o, ours: (
         f"cables {_f(o.design('all-electric')['detail']['cable_mass_lbm'], 0)} lbm at our assumed "
-        f"{_g(Config().electrical.cable_current_density)} A/mm^2; term by term below"),
+        f"{_g(Config().electrical.cable_current_density)} A/mm^2; term by term below"
+    ),
     "range_all_electric_power_1p1": lambda o, ours: "range scales about as 1 / power plus the hardware-weight change",
     "range_all_electric_power_0p9": lambda o, ours: "range scales about as 1 / power plus the hardware-weight change",
     "weight_all_electric_power_1p1": lambda o, ours: (
         "ours scale with power; the paper's Fig. 13 values are offset from its own Fig. 10 weights (nominal "
-        f"all-electric {_g(_hardware_paper_all_electric())} lbm)"),
+        f"all-electric {_g(_hardware_paper_all_electric())} lbm)"
+    ),
     "weight_all_electric_power_0p9": lambda o, ours: (
         f"the paper's -10 % value ({_g(PAPER['weight_all_electric_power_0p9'].value)}) exceeds its nominal "
-        f"all-electric hardware ({_g(_hardware_paper_all_electric())})"),
+        f"all-electric hardware ({_g(_hardware_paper_all_electric())})"
+    ),
     "weight_all_engine_power_0p9": lambda o, ours: (
         f"the paper's -10 % value ({_g(PAPER['weight_all_engine_power_0p9'].value)}) is close to its nominal"
-        " all-engine hardware"),
-    "weight_max_power_1p1": lambda o, ours: "the paper's maximum implies a hump at intermediate h; ours are near-linear in h",
+        " all-engine hardware"
+    ),
+    "weight_max_power_1p1": lambda o, ours: (
+        "the paper's maximum implies a hump at intermediate h; ours are near-linear in h"
+    ),
     "weight_min_power_0p9": lambda o, ours: "as above, at -10 % power",
     "tms_cruise_coolant_temperature": lambda o, ours: (
-        "the cruise coolant follows the design pump-inlet temperature, an input the paper does not state"),
+        "the cruise coolant follows the design pump-inlet temperature, an input the paper does not state"
+    ),
 }
 
 
@@ -203,6 +233,7 @@ CALIBRATION_TARGETS = {
 
 def _implied_sp() -> float:
     from .assumptions import paper_implied_specific_power
+
     return paper_implied_specific_power()
 
 
@@ -262,23 +293,35 @@ def _ours(o: Outputs) -> tuple[dict[str, float], dict[str, str]]:
     put("psfc_all_engine", h0, "psfc_design_lbm_per_hp_hr")
     pe, pg = _find(pk, configuration="peaker-electric"), _find(pk, configuration="peaker-engine")
     put("psfc_peaker", pe, "psfc_design_lbm_per_hp_hr")
-    if pe is not None and pg is not None:      # both peaker designs: the difference is the larger one's
+    if pe is not None and pg is not None:  # both peaker designs: the difference is the larger one's
         a, b = pe["psfc_design_lbm_per_hp_hr"], pg["psfc_design_lbm_per_hp_hr"]
         ours["psfc_peaker"] = a if abs(a - 0.65) >= abs(b - 0.65) else b
         text["psfc_peaker"] = f"{_g(a)} / {_g(b)}"
-    hi = [r for r in hyb if isinstance(r.get("case_hybridization"), float) and r["case_hybridization"] > 0.9 - 1e-9
-          and r["case_hybridization"] < 1.0 and r.get("converged")]
-    if hi:     # the bound holds for every design with h above 0.9 that has an engine: the smallest
+    hi = [
+        r
+        for r in hyb
+        if isinstance(r.get("case_hybridization"), float)
+        and r["case_hybridization"] > 0.9 - 1e-9
+        and r["case_hybridization"] < 1.0
+        and r.get("converged")
+    ]
+    if hi:  # the bound holds for every design with h above 0.9 that has an engine: the smallest
         ours["psfc_h_above_0p9"] = min(r["psfc_design_lbm_per_hp_hr"] for r in hi)
     put("range_all_electric_no_tms_weight", _find(te, label="TMS weight neglected"), "range_nmi")
     put("range_all_electric_no_tms", _find(te, label="TMS neglected"), "range_nmi")
     for s, tag in ((1.1, "1p1"), (0.9, "0p9")):
         put(f"range_all_electric_power_{tag}", _find(ps, case_hybridization=1.0, case_power_scale=s), "range_nmi")
         put(f"range_all_engine_power_{tag}", _find(ps, case_hybridization=0.0, case_power_scale=s), "range_nmi")
-        put(f"weight_all_electric_power_{tag}", _find(ps, case_hybridization=1.0, case_power_scale=s),
-            "weight_hardware_lbm")
-        put(f"weight_all_engine_power_{tag}", _find(ps, case_hybridization=0.0, case_power_scale=s),
-            "weight_hardware_lbm")
+        put(
+            f"weight_all_electric_power_{tag}",
+            _find(ps, case_hybridization=1.0, case_power_scale=s),
+            "weight_hardware_lbm",
+        )
+        put(
+            f"weight_all_engine_power_{tag}",
+            _find(ps, case_hybridization=0.0, case_power_scale=s),
+            "weight_hardware_lbm",
+        )
     for s, key in ((1.1, "weight_max_power_1p1"), (0.9, "weight_min_power_0p9")):
         vals = [r["weight_hardware_lbm"] for r in ps if abs(r["case_power_scale"] - s) < 1e-9 and r["converged"]]
         if vals:
@@ -300,7 +343,7 @@ def comparison_rows(out_dir: str | Path) -> list[dict]:
             rel = math.nan
             diff = "meets" if (math.isfinite(v) and v > pv.value) else "misses"
         elif pv.units == "degF":
-            rel = (v - pv.value) / (pv.value + 459.67)   # relative to the absolute temperature
+            rel = (v - pv.value) / (pv.value + 459.67)  # relative to the absolute temperature
             diff = f"{100 * rel:+.1f}%"
         else:
             rel = (v - pv.value) / pv.value
@@ -310,24 +353,41 @@ def comparison_rows(out_dir: str | Path) -> list[dict]:
             fn = CAUSES.get(key)
             try:
                 cause = fn(o, ours) if fn else "(no cause recorded: see README)"
-            except KeyError as exc:     # an output the cause needs is missing: say which
+            except KeyError as exc:  # an output the cause needs is missing: say which
                 cause = f"(explanation needs {exc})"
-        table.append(dict(key=key, where=pv.where, note=pv.note, paper=pv.value, ours=v, units=pv.units,
-                          diff=diff, rel=rel, cause=cause, kind=pv.kind, text=text.get(key)))
+        table.append(
+            dict(
+                key=key,
+                where=pv.where,
+                note=pv.note,
+                paper=pv.value,
+                ours=v,
+                units=pv.units,
+                diff=diff,
+                rel=rel,
+                cause=cause,
+                kind=pv.kind,
+                text=text.get(key),
+            )
+        )
     return table
 
 
 def _md_comparison(table) -> str:
-    lines = ["| quantity | paper | ours | units | difference | cause of a difference > 5 %, or calibration target |",
-             "| --- | ---: | ---: | --- | ---: | --- |"]
+    lines = [
+        "| quantity | paper | ours | units | difference | cause of a difference > 5 %, or calibration target |",
+        "| --- | ---: | ---: | --- | ---: | --- |",
+    ]
     for t in table:
         name = t["key"].replace("_", " ")
         if t["note"]:
             name += f" ({t['note']})"
         paper = ("> " if t["kind"] == "bound" else "") + f"{t['paper']:g}"
         ours = t["text"] or (f"{t['ours']:.3g}" if math.isfinite(t["ours"]) else "n/a")
-        lines.append(f"| {name} | {paper} | {ours} | {t['units']} | {t['diff'] if math.isfinite(t['ours']) else ''}"
-                     f" | {t['cause']} |")
+        lines.append(
+            f"| {name} | {paper} | {ours} | {t['units']} | {t['diff'] if math.isfinite(t['ours']) else ''}"
+            f" | {t['cause']} |"
+        )
     return "\n".join(lines)
 
 
@@ -348,19 +408,29 @@ def block_comparison(o: Outputs) -> str:
 def block_backups(o: Outputs) -> str:
     cfg = Config()
     t_res = cfg.value("mission.reserve_time", "min")
-    lines = ["| configuration | quantity | paper | ours: full backup (default) | ours: reserve at cruise power |",
-             "| --- | --- | ---: | ---: | ---: |"]
+    lines = [
+        "| configuration | quantity | paper | ours: full backup (default) | ours: reserve at cruise power |",
+        "| --- | --- | ---: | ---: | ---: |",
+    ]
     for name, label in (("backup-electric", "electrical backup"), ("backup-engine", "engine backup")):
         d, c = o.design(name), o.design(f"{name} cruise-power")
         key = name.replace("-", "_")
-        lines.append(f"| {label} | range (nmi) | {_g(PAPER['range_' + key].value)} | {_f(d['range_nmi'])} | "
-                     f"{_f(c['range_nmi'])} |")
-        lines.append(f"| {label} | C-rate (1/h) | {_g(PAPER['c_rate_' + key].value)} | {_f(d['c_rate_max'], 2)} | "
-                     f"{_f(c['c_rate_max'], 2)} |")
-        lines.append(f"| {label} | hardware without fuel/battery (lbm) | {_g(PAPER['weight_backup_full'].value)} | "
-                     f"{_f(d['weight_hardware_lbm'], 0)} | {_f(c['weight_hardware_lbm'], 0)} |")
-        lines.append(f"| {label} | battery / fuel (lbm) | | {_f(d['weight_battery_lbm'], 0)} / "
-                     f"{_f(d['weight_fuel_lbm'], 0)} | {_f(c['weight_battery_lbm'], 0)} / {_f(c['weight_fuel_lbm'], 0)} |")
+        lines.append(
+            f"| {label} | range (nmi) | {_g(PAPER['range_' + key].value)} | {_f(d['range_nmi'])} | "
+            f"{_f(c['range_nmi'])} |"
+        )
+        lines.append(
+            f"| {label} | C-rate (1/h) | {_g(PAPER['c_rate_' + key].value)} | {_f(d['c_rate_max'], 2)} | "
+            f"{_f(c['c_rate_max'], 2)} |"
+        )
+        lines.append(
+            f"| {label} | hardware without fuel/battery (lbm) | {_g(PAPER['weight_backup_full'].value)} | "
+            f"{_f(d['weight_hardware_lbm'], 0)} | {_f(c['weight_hardware_lbm'], 0)} |"
+        )
+        lines.append(
+            f"| {label} | battery / fuel (lbm) | | {_f(d['weight_battery_lbm'], 0)} / "
+            f"{_f(d['weight_fuel_lbm'], 0)} | {_f(c['weight_battery_lbm'], 0)} / {_f(c['weight_fuel_lbm'], 0)} |"
+        )
         lines.append(f"| {label} | reserve store | | {_reserve_text(d, name)} | {_reserve_text(c, name)} |")
     be, bg = o.design("backup-electric"), o.design("backup-engine")
     r_paper_e = _range_at_paper_hardware(o, "backup-electric")
@@ -383,8 +453,8 @@ def block_backups(o: Outputs) -> str:
         f"paper's hardware weight the ranges would be {_f(r_paper_e)} nmi (paper "
         f"{_g(PAPER['range_backup_electric'].value)}) and {_f(r_paper_g)} nmi (paper "
         f"{_g(PAPER['range_backup_engine'].value)}): the paper's numbers lie between ours at our hardware weight and "
-        f"ours at theirs. The reading \"the reserve at cruise power\" (a backup that could not take over in climb) "
-        f"gives the last column; it is the named convention `mission.backup_reserve_basis = \"cruise-power\"`.",
+        f'ours at theirs. The reading "the reserve at cruise power" (a backup that could not take over in climb) '
+        f'gives the last column; it is the named convention `mission.backup_reserve_basis = "cruise-power"`.',
     ]
     return "\n".join(lines)
 
@@ -415,7 +485,8 @@ def block_differences(o: Outputs) -> str:
         f"battery; the battery's own loss is counted as energy (internal-resistance model, {_g(cfg.electrical.battery_efficiency)}"
         f" at the design discharge). The TMS pumps and fans cost "
         f"{_f(no_tms_power['range_all_electric_nmi'] - base['range_all_electric_nmi'], 2) if no_tms_power and base else 'n/a'}"
-        f" nmi. The conventions table below shows how the paper's open conventions move it.")
+        f" nmi. The conventions table below shows how the paper's open conventions move it."
+    )
     L.append(
         f"- **Peaker electrical ({_f(pe['range_nmi'], 0)} vs {_g(PAPER['range_peaker_electric'].value)} nmi).** "
         f"Its battery ({_f(pe['weight_battery_lbm'], 0)} lbm) is sized by power, at our assumed {_g(sp_def)} kW/kg "
@@ -426,7 +497,8 @@ def block_differences(o: Outputs) -> str:
         f"{_f(100 * _node(o, 'all-engine', 'cruise', 'engine_power_hp') / ag['engine_design_power_hp'], 0)} % power with PSFC "
         f"{_g(_node(o, 'all-engine', 'cruise', 'psfc'))} (design {_g(ag['psfc_design_lbm_per_hp_hr'])}), while the "
         f"cruise-sized peaker engine runs near its rating there (PSFC {_g(_node(o, 'peaker-electric', 'cruise', 'psfc'))}); "
-        f"how much of that penalty is physics is the engine part-power question.")
+        f"how much of that penalty is physics is the engine part-power question."
+    )
     L.append(
         f"- **C-rates.** One definition for every configuration: the largest power the pack must deliver (every "
         f"node's chemical power; a backup battery, its chain's rated power) over its full capacity. All-electric "
@@ -436,14 +508,16 @@ def block_differences(o: Outputs) -> str:
         f"{_f(ours['c_rate_peaker_engine'] / 0.8, 2)}; the backups ({_f(ours['c_rate_backup_electric'], 2)} vs "
         f"{_g(PAPER['c_rate_backup_electric'].value)}, {_f(ours['c_rate_backup_engine'], 2)} vs "
         f"{_g(PAPER['c_rate_backup_engine'].value)}) fit the full capacity. As MODEL_NOTES noted, the paper's "
-        f"C-rates do not all follow one convention.")
+        f"C-rates do not all follow one convention."
+    )
     L.append(
         f"- **Electrical weight ({_f(ae['weight_electrical_lbm'], 0)} vs {_g(PAPER['weight_electrical_all_electric'].value)}"
         f" lbm)**, term by term: motors {_f(det['motor_mass_lbm'])}, drivers {_f(det['driver_mass_lbm'])}, cables "
         f"{_f(det['cable_mass_lbm'])} ({_g(cfg.power.n_rotors)} x {_g(cfg.electrical.cable_length)} m, "
         f"{_g(cfg.electrical.cable_conductors)} conductors of {_f(det['cable_conductor_area_mm2'], 1)} mm^2 copper at "
         f"{_g(cfg.electrical.cable_current_density)} A/mm^2, x{_g(cfg.electrical.cable_insulation_factor)} "
-        f"insulation), breakers {_f(det['breaker_mass_lbm'])} lbm. The cable current density is our assumption.")
+        f"insulation), breakers {_f(det['breaker_mass_lbm'])} lbm. The cable current density is our assumption."
+    )
     tms = ae["tms"]
     n_r = cfg.power.n_rotors
     L.append(
@@ -455,7 +529,8 @@ def block_differences(o: Outputs) -> str:
         f"{_f(det['battery_loop_hx_mass_lbm'] + tms['battery_loop_pump_mass_lbm'], 1)} lbm: HX cores "
         f"(`sWeight * V`) and pumps (Eqs. 2-3), the items the paper's weight models count. Fans, coolant and air "
         f"ducting are modelled but weigh 0 by default (`tms.fan_specific_weight`, `tms.coolant_inventory_time`, "
-        f"`tms.air_ducting_specific_weight`).")
+        f"`tms.air_ducting_specific_weight`)."
+    )
     if tp:
         L.append(
             f"- **Fig. 9 air flows.** The paper's air flow is lowest at the design point and hover (fan on) and "
@@ -464,7 +539,8 @@ def block_differences(o: Outputs) -> str:
             f"({_f(tp['climb']['air_flow_lbm_s'], 2)} vs {_f(tp['design']['air_flow_lbm_s'], 2)} lbm/s per motor loop), "
             f"and cruise less still ({_f(tp['cruise']['air_flow_lbm_s'], 2)}). The paper may have sized the TMS at "
             f"static conditions. Temperatures follow the paper: the cruise coolant is "
-            f"{_f(tp['cruise']['T_pump_in_degF'], 1)} degF (paper ~{_g(PAPER['tms_cruise_coolant_temperature'].value)}).")
+            f"{_f(tp['cruise']['T_pump_in_degF'], 1)} degF (paper ~{_g(PAPER['tms_cruise_coolant_temperature'].value)})."
+        )
     ps = o.rows("power-sensitivity")
     if ps:
         w = {s: _find(ps, case_hybridization=1.0, case_power_scale=s)["weight_hardware_lbm"] for s in (0.9, 1.0, 1.1)}
@@ -472,13 +548,18 @@ def block_differences(o: Outputs) -> str:
             f"- **Power-sensitivity weights.** Ours scale with power (all-electric hardware {_f(w[0.9], 0)} / "
             f"{_f(w[1.0], 0)} / {_f(w[1.1], 0)} lbm at 0.9 / 1.0 / 1.1). The paper's values do not follow from its own "
             f"Fig. 10: its -10 % all-electric weight ({_g(PAPER['weight_all_electric_power_0p9'].value)} lbm) is above "
-            f"its nominal all-electric hardware ({_g(hw_paper)} lbm).")
-    flagged = [(k, o.design(k)) for k in ("peaker-electric", "peaker-engine", "backup-electric", "backup-engine",
-                                          "all-engine", "all-electric")]
+            f"its nominal all-electric hardware ({_g(hw_paper)} lbm)."
+        )
+    flagged = [
+        (k, o.design(k))
+        for k in ("peaker-electric", "peaker-engine", "backup-electric", "backup-engine", "all-engine", "all-electric")
+    ]
     flagged = [(k, d) for k, d in flagged if d["status"] != "converged"]
     if flagged:
-        L.append("- **Paper configurations our checks flag infeasible** (their numbers are still reported, with "
-                 "`status = infeasible` and every violated limit):")
+        L.append(
+            "- **Paper configurations our checks flag infeasible** (their numbers are still reported, with "
+            "`status = infeasible` and every violated limit):"
+        )
         for k, d in flagged:
             L.append(f"  - {k}: {d['reason']}.")
         L.append("  The paper checked TMS temperatures for the all-electric design only.")
@@ -487,50 +568,65 @@ def block_differences(o: Outputs) -> str:
 
 def block_calibration(o: Outputs) -> str:
     from .assumptions import ENGINE_CALIBRATION
+
     cfg = Config()
     det = o.design("all-electric")["detail"]
     ag = o.design("all-engine")
     pe = o.design("peaker-electric")
     eng = o.rows("assumption-engine")
-    lines = ["| constant | value | target | ours at the target | source |", "| --- | --- | --- | --- | --- |",
-             f"| rotor efficiency factors (hover, climb, cruise) | {det['rotor_efficiency_hover']:.3f}, "
-             f"{det['rotor_efficiency_climb']:.3f}, {det['rotor_efficiency_cruise']:.3f} | Table 2 powers "
-             f"({_g(cfg.power.hover_power)}, {_g(cfg.power.climb_power)}, {_g(cfg.power.cruise_power)} hp) at the Table 3 "
-             f"thrusts | met by construction (a `BalanceComp` in `RotorCalibration`; circular) | the paper's one "
-             f"calibration (\"tuned to meet thrust and power levels\" of NDARC); one factor per point type |",
-             f"| `drivetrain.gearbox_weight_coefficient` | {cfg.drivetrain.gearbox_weight_coefficient:g} lbm | "
-             f"{_g(PAPER['weight_gearbox'].value)} lbm of gearboxes at 607 hp (all-engine) | "
-             f"{_f(ag['weight_gearbox_lbm'], 1)} lbm (circular) | paper Sec. IV.B \"around 250 lbm\" (input-like) |",
-             f"| `engine.weight_per_airflow` | {cfg.engine.weight_per_airflow:g} lbm per lbm/s | "
-             f"{_g(PAPER['weight_engine_all_engine'].value)} lbm, all-engine | {_f(ag['weight_engine_lbm'], 1)} lbm "
-             f"(circular) | paper Sec. IV.B \"roughly 350 lbm\" (input-like) |"]
+    lines = [
+        "| constant | value | target | ours at the target | source |",
+        "| --- | --- | --- | --- | --- |",
+        f"| rotor efficiency factors (hover, climb, cruise) | {det['rotor_efficiency_hover']:.3f}, "
+        f"{det['rotor_efficiency_climb']:.3f}, {det['rotor_efficiency_cruise']:.3f} | Table 2 powers "
+        f"({_g(cfg.power.hover_power)}, {_g(cfg.power.climb_power)}, {_g(cfg.power.cruise_power)} hp) at the Table 3 "
+        f"thrusts | met by construction (a `BalanceComp` in `RotorCalibration`; circular) | the paper's one "
+        f'calibration ("tuned to meet thrust and power levels" of NDARC); one factor per point type |',
+        f"| `drivetrain.gearbox_weight_coefficient` | {cfg.drivetrain.gearbox_weight_coefficient:g} lbm | "
+        f"{_g(PAPER['weight_gearbox'].value)} lbm of gearboxes at 607 hp (all-engine) | "
+        f'{_f(ag["weight_gearbox_lbm"], 1)} lbm (circular) | paper Sec. IV.B "around 250 lbm" (input-like) |',
+        f"| `engine.weight_per_airflow` | {cfg.engine.weight_per_airflow:g} lbm per lbm/s | "
+        f"{_g(PAPER['weight_engine_all_engine'].value)} lbm, all-engine | {_f(ag['weight_engine_lbm'], 1)} lbm "
+        f'(circular) | paper Sec. IV.B "roughly 350 lbm" (input-like) |',
+    ]
     for key, target in ENGINE_CALIBRATION.items():
         sec, name = key.split(".")
         val = getattr(getattr(cfg, sec), name)
         u = cfg.units(key)
-        lines.append(f"| `{key}` | {val:g}{' ' + u if u else ''} | {target} | PSFC {_g(ag['psfc_design_lbm_per_hp_hr'])} "
-                     f"/ {_g(pe['psfc_design_lbm_per_hp_hr'])} (paper {_g(PAPER['psfc_all_engine'].value)} / "
-                     f"{_g(PAPER['psfc_peaker'].value)}) | chosen within its stated range so the design PSFC lands on "
-                     f"the paper's two figures |")
+        lines.append(
+            f"| `{key}` | {val:g}{' ' + u if u else ''} | {target} | PSFC {_g(ag['psfc_design_lbm_per_hp_hr'])} "
+            f"/ {_g(pe['psfc_design_lbm_per_hp_hr'])} (paper {_g(PAPER['psfc_all_engine'].value)} / "
+            f"{_g(PAPER['psfc_peaker'].value)}) | chosen within its stated range so the design PSFC lands on "
+            f"the paper's two figures |"
+        )
     lines.append("")
-    lines.append("What the engine gives with textbook (uncalibrated) values instead, one at a time and together "
-                 "(`quadrotor-eap study assumptions`):")
+    lines.append(
+        "What the engine gives with textbook (uncalibrated) values instead, one at a time and together "
+        "(`quadrotor-eap study assumptions`):"
+    )
     lines.append("")
-    lines.append("| variant | PSFC at 607 hp | PSFC at 325 hp (peaker electric) | all-engine range (nmi) | value from |")
+    lines.append(
+        "| variant | PSFC at 607 hp | PSFC at 325 hp (peaker electric) | all-engine range (nmi) | value from |"
+    )
     lines.append("| --- | ---: | ---: | ---: | --- |")
     for r in eng:
-        lines.append(f"| {r['variant']} | {_g(r['psfc_all_engine'])} | {_g(r['psfc_peaker_electric'])} | "
-                     f"{_f(r['range_all_engine_nmi'])} | {r['source'] if isinstance(r['source'], str) else ''} |")
+        lines.append(
+            f"| {r['variant']} | {_g(r['psfc_all_engine'])} | {_g(r['psfc_peaker_electric'])} | "
+            f"{_f(r['range_all_engine_nmi'])} | {r['source'] if isinstance(r['source'], str) else ''} |"
+        )
     return "\n".join(lines)
 
 
 def block_leverage(o: Outputs) -> str:
     cfg = Config()
-    lines = [f"Battery specific power (not in the paper; default {_g(cfg.electrical.battery_specific_power)} kW/kg) "
-             f"sets the mass of a power-sized pack, the peaker electrical one "
-             f"(`assumption-battery-power.csv`):", "",
-             "| battery specific power (kW/kg) | peaker-electric range (nmi) | C-rate (1/h) | battery (lbm) | note |",
-             "| ---: | ---: | ---: | ---: | --- |"]
+    lines = [
+        f"Battery specific power (not in the paper; default {_g(cfg.electrical.battery_specific_power)} kW/kg) "
+        f"sets the mass of a power-sized pack, the peaker electrical one "
+        f"(`assumption-battery-power.csv`):",
+        "",
+        "| battery specific power (kW/kg) | peaker-electric range (nmi) | C-rate (1/h) | battery (lbm) | note |",
+        "| ---: | ---: | ---: | ---: | --- |",
+    ]
     for r in o.rows("assumption-battery-power"):
         note = []
         if str(r["default"]) == "True":
@@ -539,30 +635,46 @@ def block_leverage(o: Outputs) -> str:
             note.append(f"implied by the paper's C = {_g(PAPER['c_rate_peaker_electric'].value)}/h")
         if r["status"] != "converged":
             note.append(r["status"])
-        lines.append(f"| {_g(r['battery_specific_power_kW_kg'])} | {_f(r['range_peaker_electric_nmi'])} | "
-                     f"{_f(r['c_rate_peaker_electric'], 2)} | {_f(r['battery_lbm'], 0)} | {', '.join(note)} |")
+        lines.append(
+            f"| {_g(r['battery_specific_power_kW_kg'])} | {_f(r['range_peaker_electric_nmi'])} | "
+            f"{_f(r['c_rate_peaker_electric'], 2)} | {_f(r['battery_lbm'], 0)} | {', '.join(note)} |"
+        )
     lhv = o.rows("assumption-fuel-lhv")
     if lhv:
-        lines += ["", "Fuel heating value (`engine.fuel_lhv`, ASTM D1655 minimum; `assumption-fuel-lhv.csv`):", "",
-                  "| LHV (Btu/lbm) | change | all-engine PSFC | all-engine range (nmi) |", "| ---: | ---: | ---: | ---: |"]
+        lines += [
+            "",
+            "Fuel heating value (`engine.fuel_lhv`, ASTM D1655 minimum; `assumption-fuel-lhv.csv`):",
+            "",
+            "| LHV (Btu/lbm) | change | all-engine PSFC | all-engine range (nmi) |",
+            "| ---: | ---: | ---: | ---: |",
+        ]
         for r in lhv:
-            lines.append(f"| {r['fuel_lhv_btu_lbm']:,.0f} | {100 * r['change']:+.0f} % | {_g(r['psfc_all_engine'])} | "
-                         f"{_f(r['range_all_engine_nmi'])} |")
+            lines.append(
+                f"| {r['fuel_lhv_btu_lbm']:,.0f} | {100 * r['change']:+.0f} % | {_g(r['psfc_all_engine'])} | "
+                f"{_f(r['range_all_engine_nmi'])} |"
+            )
     return "\n".join(lines)
 
 
 def block_conventions(o: Outputs) -> str:
     rows = o.rows("conventions")
-    lines = ["| convention | all-engine (nmi) | all-electric (nmi) | electrical backup (nmi) | engine backup (nmi) |",
-             "| --- | ---: | ---: | ---: | ---: |"]
+    lines = [
+        "| convention | all-engine (nmi) | all-electric (nmi) | electrical backup (nmi) | engine backup (nmi) |",
+        "| --- | ---: | ---: | ---: | ---: |",
+    ]
     for r in rows:
-        lines.append(f"| {r['convention']} | {_f(r['range_all_engine_nmi'])} | {_f(r['range_all_electric_nmi'], 2)} | "
-                     f"{_f(r.get('range_backup_electric_nmi', math.nan))} | {_f(r.get('range_backup_engine_nmi', math.nan), 2)} |")
+        lines.append(
+            f"| {r['convention']} | {_f(r['range_all_engine_nmi'])} | {_f(r['range_all_electric_nmi'], 2)} | "
+            f"{_f(r.get('range_backup_electric_nmi', math.nan))} | {_f(r.get('range_backup_engine_nmi', math.nan), 2)} |"
+        )
     nd = next((r for r in rows if r["convention"] == "no headwind and battery loss only a heat load"), None)
     if nd is not None:
-        lines += ["", f"Without the headwind and with the battery loss only a heat load the all-electric range is "
-                      f"{_f(nd['range_all_electric_nmi'], 2)} nmi, next to NDARC's "
-                      f"{_g(Config().mission.ndarc_flight_distance)} nmi design range."]
+        lines += [
+            "",
+            f"Without the headwind and with the battery loss only a heat load the all-electric range is "
+            f"{_f(nd['range_all_electric_nmi'], 2)} nmi, next to NDARC's "
+            f"{_g(Config().mission.ndarc_flight_distance)} nmi design range.",
+        ]
     return "\n".join(lines)
 
 
@@ -570,23 +682,28 @@ def block_dynamic(o: Outputs) -> str:
     rows = o.rows("dynamic-summary")
     cfg = Config()
     lim = cfg.limits
-    lines = [f"| case | driver exit peak (limit {_g(lim.driver)} degF) | motor exit peak ({_g(lim.motor)}) | "
-             f"battery exit peak ({_g(lim.battery_continuous)} / {_g(lim.battery_short_term)}) | time beyond a limit |",
-             "| --- | ---: | ---: | ---: | --- |"]
+    lines = [
+        f"| case | driver exit peak (limit {_g(lim.driver)} degF) | motor exit peak ({_g(lim.motor)}) | "
+        f"battery exit peak ({_g(lim.battery_continuous)} / {_g(lim.battery_short_term)}) | time beyond a limit |",
+        "| --- | ---: | ---: | ---: | --- |",
+    ]
     groups: dict[tuple, dict] = {}
     for r in rows:
         groups.setdefault((r["configuration"], r["day"]), {})[r["check"]] = r
     names = {"hybrid:1": "all-electric", "hybrid:0.5": "h = 0.5"}
-    labels = {"driver_min": f"driver below {_g(cfg.thermal_mass.driver_min_temperature)} degF",
-              "battery_coolant_min": f"battery coolant below its {_g(cfg.thermal_mass.coolant_min_temperature)} degF "
-                                     "freezing point",
-              "motor_coolant_min": "motor coolant below its freezing point"}
+    labels = {
+        "driver_min": f"driver below {_g(cfg.thermal_mass.driver_min_temperature)} degF",
+        "battery_coolant_min": f"battery coolant below its {_g(cfg.thermal_mass.coolant_min_temperature)} degF "
+        "freezing point",
+        "motor_coolant_min": "motor coolant below its freezing point",
+    }
     for (conf, day), ch in groups.items():
-        beyond = [f"{labels.get(k, k)} for {r['time_beyond_s']:.0f} s" for k, r in ch.items()
-                  if str(r["ok"]) != "True"]
-        lines.append(f"| {day}, {names.get(conf, conf)} | {_f(ch['driver']['extreme_degF'])} | "
-                     f"{_f(ch['motor']['extreme_degF'])} | {_f(ch['battery_short_term']['extreme_degF'])} | "
-                     f"{'; '.join(beyond) if beyond else 'none'} |")
+        beyond = [f"{labels.get(k, k)} for {r['time_beyond_s']:.0f} s" for k, r in ch.items() if str(r["ok"]) != "True"]
+        lines.append(
+            f"| {day}, {names.get(conf, conf)} | {_f(ch['driver']['extreme_degF'])} | "
+            f"{_f(ch['motor']['extreme_degF'])} | {_f(ch['battery_short_term']['extreme_degF'])} | "
+            f"{'; '.join(beyond) if beyond else 'none'} |"
+        )
     return "\n".join(lines)
 
 
@@ -595,12 +712,14 @@ def block_envelope(o: Outputs) -> str:
     if s is None:
         raise KeyError("envelope-summary.json: run `quadrotor-eap study envelope`")
     cls = "; ".join(f"{n} {k}" for k, n in sorted(s["classes"].items(), key=lambda kv: -kv[1]))
-    return (f"`quadrotor-eap study envelope`: {s['n_cases']} cold-started designs over h 0-1, power scale 0.7-1.3, "
-            f"mission-day ISA -40 to +60 degF and 250-600 Wh/kg: {s['n_failed']} solver failures, "
-            f"{s['n_feasible_converged']} of {s['n_feasible_converged']} feasible designs converged "
-            f"({100 * s['feasible_converged_fraction']:.0f} %), {s['n_infeasible']} physically infeasible and flagged "
-            f"with their reason, median {s['median_newton_iterations']:.0f} Newton iterations per case summed over "
-            f"all groups. Outcomes: {cls}.")
+    return (
+        f"`quadrotor-eap study envelope`: {s['n_cases']} cold-started designs over h 0-1, power scale 0.7-1.3, "
+        f"mission-day ISA -40 to +60 degF and 250-600 Wh/kg: {s['n_failed']} solver failures, "
+        f"{s['n_feasible_converged']} of {s['n_feasible_converged']} feasible designs converged "
+        f"({100 * s['feasible_converged_fraction']:.0f} %), {s['n_infeasible']} physically infeasible and flagged "
+        f"with their reason, median {s['median_newton_iterations']:.0f} Newton iterations per case summed over "
+        f"all groups. Outcomes: {cls}."
+    )
 
 
 def _constraint_label(c: dict) -> str:
@@ -610,9 +729,14 @@ def _constraint_label(c: dict) -> str:
 def block_optimization(o: Outputs) -> str:
     """The architecture problems (issue 17) from ``architecture-<problem>.json`` of ``study readme``."""
     out = []
-    for prob, what in (("max-range", "range at the fixed 2524 lbm powertrain weight"),
-                       ("min-fuel", "fuel for the design mission (two 37.5 nmi flights into the headwind + the "
-                                    "reserve), the range held, the storage closure an inequality")):
+    for prob, what in (
+        ("max-range", "range at the fixed 2524 lbm powertrain weight"),
+        (
+            "min-fuel",
+            "fuel for the design mission (two 37.5 nmi flights into the headwind + the "
+            "reserve), the range held, the storage closure an inequality",
+        ),
+    ):
         d = o.json(f"architecture-{prob}")
         if d is None:
             raise KeyError(f"architecture-{prob}.json: run `quadrotor-eap study readme`")
@@ -621,13 +745,18 @@ def block_optimization(o: Outputs) -> str:
         shares = ", ".join(f"{k[6:]} {_g(v, 3)}" for k, v in x.items() if k.startswith("share_"))
         dyn = d.get("dynamic_check", {})
         lim = dyn.get("limits", {})
-        peaks = "; ".join(f"{k.replace('_', ' ')} {_g(v['peak_degF'], 3)} degF (limit {_g(v['limit_degF'], 3)})"
-                          for k, v in lim.items() if k in ("battery_continuous", "driver", "motor"))
+        peaks = "; ".join(
+            f"{k.replace('_', ' ')} {_g(v['peak_degF'], 3)} degF (limit {_g(v['limit_degF'], 3)})"
+            for k, v in lim.items()
+            if k in ("battery_continuous", "driver", "motor")
+        )
         extra = ""
         if prob == "min-fuel":
-            extra = (f" All-engine burns {_g(c['all_engine_fuel_lbm'], 4)} lbm: the optimum saves "
-                     f"{_g(c['fuel_saved_vs_all_engine_lbm'], 4)} lbm "
-                     f"({_g(100 * c['fuel_saved_vs_all_engine_fraction'], 3)} %).")
+            extra = (
+                f" All-engine burns {_g(c['all_engine_fuel_lbm'], 4)} lbm: the optimum saves "
+                f"{_g(c['fuel_saved_vs_all_engine_lbm'], 4)} lbm "
+                f"({_g(100 * c['fuel_saved_vs_all_engine_fraction'], 3)} %)."
+            )
         out.append(
             f"- **{prob}**: {what}. {b['objective']['name']} {_g(b['objective']['optimum'], 5)} {c['units']} "
             f"({'converged' if b['success'] else 'NOT converged'}, {b['iterations']} SLSQP iterations from "
@@ -637,7 +766,8 @@ def block_optimization(o: Outputs) -> str:
             f"{_g(x['electrical_sizing_fraction'], 3)} of the design power; battery share {shares}. Active: "
             f"{', '.join(_constraint_label(a) for a in b['active_constraints']) or 'none'}. Dynamic thermal "
             f"mission (hot day): {'every limit met' if dyn.get('all_ok') else dyn.get('skipped', 'a LIMIT EXCEEDED')}"
-            f"{' (' + peaks + ')' if peaks else ''}.")
+            f"{' (' + peaks + ')' if peaks else ''}."
+        )
     d = o.json("architecture-min-tms-weight")
     if d is None:
         raise KeyError("architecture-min-tms-weight.json: run `quadrotor-eap study readme`")
@@ -648,9 +778,12 @@ def block_optimization(o: Outputs) -> str:
         f"- **min-tms-weight** (all-electric, full TMS cost = HX + pumps + fans + ducts + coolant + the battery "
         f"mass of the TMS's energy and its cooling drag): {_g(d['rule']['tms_weight_cost_lbm'], 4)} lbm with "
         f"the paper's rules -> {_g(b['objective']['optimum'], 4)} lbm ({'converged' if b['success'] else 'NOT converged'}). "
-        f"Interior: " + ", ".join(f"{k} = {_g(x[k], 4)} (d cost/dx {_g(mc[k]['tms_cost.total'], 2)} "
-                                   f"{mc[k]['units']})" for k in interior)
-        + f". Active: {', '.join(_constraint_label(a) for a in b['active_constraints']) or 'none'}.")
+        f"Interior: "
+        + ", ".join(
+            f"{k} = {_g(x[k], 4)} (d cost/dx {_g(mc[k]['tms_cost.total'], 2)} {mc[k]['units']})" for k in interior
+        )
+        + f". Active: {', '.join(_constraint_label(a) for a in b['active_constraints']) or 'none'}."
+    )
     return "\n".join(out)
 
 
@@ -658,9 +791,11 @@ def block_optimization(o: Outputs) -> str:
 GUESSES = {
     "EngineDesign": "fuel-air ratio from the burner energy balance; air flow from the last specific power",
     "EngineOffDesign": "design pressure ratio and temperature-corrected fuel-air ratio, approached from the "
-                       "high-power side",
-    "ElectricalPerformance": "closed-form circuit root", "ElectricalSizing": "closed-form circuit root",
-    "CoolingLoopDesign": "explicit effectiveness-NTU sizing", "CoolingLoopOffDesign": "nozzle flow and the design AU",
+    "high-power side",
+    "ElectricalPerformance": "closed-form circuit root",
+    "ElectricalSizing": "closed-form circuit root",
+    "CoolingLoopDesign": "explicit effectiveness-NTU sizing",
+    "CoolingLoopOffDesign": "nozzle flow and the design AU",
     "EnergyStorageBalance": "the energy-limited linear root",
     "RotorCalibration": "ideal / target power (the exact root)",
 }
@@ -671,6 +806,7 @@ def block_solvers(o: Outputs) -> str:
     import openmdao.api as om
 
     from .runner import QuadrotorModel
+
     p = QuadrotorModel().problem()
     seen: dict[str, tuple] = {}
     for sys_ in p.model.system_iter(include_self=True, recurse=True, typ=om.Group):
@@ -678,13 +814,20 @@ def block_solvers(o: Outputs) -> str:
         if not isinstance(nl, om.NewtonSolver):
             continue
         ls = nl.linesearch
-        row = (nl.options["maxiter"], nl.options["atol"], nl.options["rtol"],
-               type(ls).__name__ if ls is not None else "none", type(sys_.linear_solver).__name__)
+        row = (
+            nl.options["maxiter"],
+            nl.options["atol"],
+            nl.options["rtol"],
+            type(ls).__name__ if ls is not None else "none",
+            type(sys_.linear_solver).__name__,
+        )
         name = type(sys_).__name__ if type(sys_) is not om.Group else f"`{sys_.pathname}` (coupled thermal)"
         seen.setdefault(name, row + (0,))
         seen[name] = seen[name][:-1] + (seen[name][-1] + 1,)
-    lines = ["| group | instances | Newton maxiter | atol / rtol | line search | linear solver | initial guess |",
-             "| --- | ---: | ---: | --- | --- | --- | --- |"]
+    lines = [
+        "| group | instances | Newton maxiter | atol / rtol | line search | linear solver | initial guess |",
+        "| --- | ---: | ---: | --- | --- | --- | --- |",
+    ]
     for name, (mi, at, rt, ls, lin, n) in seen.items():
         lines.append(f"| {name} | {n} | {mi} | {at:g} / {rt:g} | {ls} | {lin} | {GUESSES.get(name, '')} |")
     return "\n".join(lines)
@@ -702,20 +845,42 @@ def block_engine(o: Outputs) -> str:
     lines = []
     cs = o.json("engine-cruise-summary")
     if cs is not None:
-        lines += ["| engine | design PSFC (lbm/h/hp) | PSFC at cruise / design | exhaust pressure ratio at cruise | "
-                  "T4 at cruise (degR) |", "| --- | ---: | ---: | ---: | ---: |"]
-        lines += [f"| {a} | {_g(v['psfc_design'], 4)} | {_g(v['psfc_ratio_cruise_54'], 4)} | "
-                  f"{_g(v['exhaust_pressure_ratio_54'], 5)} | {_g(v['T4_54'], 4)} |" for a, v in cs.items()]
+        lines += [
+            "| engine | design PSFC (lbm/h/hp) | PSFC at cruise / design | exhaust pressure ratio at cruise | "
+            "T4 at cruise (degR) |",
+            "| --- | ---: | ---: | ---: | ---: |",
+        ]
+        lines += [
+            f"| {a} | {_g(v['psfc_design'], 4)} | {_g(v['psfc_ratio_cruise_54'], 4)} | "
+            f"{_g(v['exhaust_pressure_ratio_54'], 5)} | {_g(v['T4_54'], 4)} |"
+            for a, v in cs.items()
+        ]
         frac = next(iter(cs.values()))["power_fraction"]
-        lines += ["", f"(cruise: the all-engine cruise point, {_g(100 * frac, 3)} % of the design power at 10,000 ft; "
-                  "design exhaust pressure ratio 1.04)", ""]
-    lines += ["| configuration | " + " | ".join(f"range {a}, nmi" for a in archs) + " | "
-             + " | ".join(f"design PSFC {a}" for a in archs) + " |",
-             "| --- |" + " ---: |" * (2 * len(archs))]
+        lines += [
+            "",
+            f"(cruise: the all-engine cruise point, {_g(100 * frac, 3)} % of the design power at 10,000 ft; "
+            "design exhaust pressure ratio 1.04)",
+            "",
+        ]
+    lines += [
+        "| configuration | "
+        + " | ".join(f"range {a}, nmi" for a in archs)
+        + " | "
+        + " | ".join(f"design PSFC {a}" for a in archs)
+        + " |",
+        "| --- |" + " ---: |" * (2 * len(archs)),
+    ]
     for c in confs:
         rr = [by.get((c, a), {}) for a in archs]
-        rng = [(_g(float(r["range_nmi"])) + ("" if r.get("status", "") in ("converged", "") else
-                                              f" ({r['status']}: {r.get('reason', '')})")) if r else "" for r in rr]
+        rng = [
+            (
+                _g(float(r["range_nmi"]))
+                + ("" if r.get("status", "") in ("converged", "") else f" ({r['status']}: {r.get('reason', '')})")
+            )
+            if r
+            else ""
+            for r in rr
+        ]
         psfc = [_g(float(r["psfc_design"])) if r else "" for r in rr]
         lines.append(f"| {c} | " + " | ".join(rng) + " | " + " | ".join(psfc) + " |")
     return "\n".join(lines)
@@ -723,10 +888,17 @@ def block_engine(o: Outputs) -> str:
 
 #: README blocks: name -> renderer(Outputs) -> markdown
 BLOCKS: dict[str, Callable[[Outputs], str]] = {
-    "comparison": block_comparison, "backups": block_backups, "differences": block_differences,
-    "calibration": block_calibration, "leverage": block_leverage, "conventions": block_conventions,
-    "dynamic": block_dynamic, "envelope": block_envelope, "optimization": block_optimization,
-    "solvers": block_solvers, "engine": block_engine,
+    "comparison": block_comparison,
+    "backups": block_backups,
+    "differences": block_differences,
+    "calibration": block_calibration,
+    "leverage": block_leverage,
+    "conventions": block_conventions,
+    "dynamic": block_dynamic,
+    "envelope": block_envelope,
+    "optimization": block_optimization,
+    "solvers": block_solvers,
+    "engine": block_engine,
 }
 
 
@@ -750,8 +922,10 @@ def update_readme(readme: str | Path, out_dir: str | Path, check: bool = False) 
     unknown = sorted(set(found) - set(BLOCKS))
     missing = sorted(set(BLOCKS) - set(found))
     if unknown or missing:
-        raise ValueError(f"{readme}: generated blocks unknown {unknown or 'none'}, missing {missing or 'none'} "
-                         f"(markers <!-- gen:NAME --> ... <!-- /gen:NAME -->)")
+        raise ValueError(
+            f"{readme}: generated blocks unknown {unknown or 'none'}, missing {missing or 'none'} "
+            f"(markers <!-- gen:NAME --> ... <!-- /gen:NAME -->)"
+        )
     rendered = render_blocks(out_dir, found)
     changed = []
 
@@ -765,8 +939,10 @@ def update_readme(readme: str | Path, out_dir: str | Path, check: bool = False) 
     new_text = _BLOCK_RE.sub(sub, text)
     if check:
         if changed:
-            raise StaleReadme(f"{readme}: generated blocks out of date: {', '.join(changed)} (regenerate with "
-                              f"`quadrotor-eap report --out {out_dir} --readme {readme}`)")
+            raise StaleReadme(
+                f"{readme}: generated blocks out of date: {', '.join(changed)} (regenerate with "
+                f"`quadrotor-eap report --out {out_dir} --readme {readme}`)"
+            )
         return changed
     if changed:
         readme.write_text(new_text)

@@ -1,4 +1,5 @@
 """The result record of one design and its output formats (JSON, a flat CSV row, a text summary)."""
+
 from __future__ import annotations
 
 import dataclasses
@@ -16,6 +17,7 @@ __all__ = ["DesignResult", "RESULT_KEYS", "jsonable"]
 @dataclass
 class DesignResult:
     """One converged (or failed) design. Weights in lbm, range in nmi, PSFC in lbm/(hp*h)."""
+
     configuration: str
     hybridization: float | None
     power_scale: float
@@ -43,20 +45,20 @@ class DesignResult:
     #: no cruise left, a temperature limit exceeded, the engine power-limited, voltage collapse, an
     #: unsizable cooling loop) or "failed" (the solver did not converge; the reason says where)
     status: str = "failed"
-    power_limited: bool = False            # engine_power_limited or battery_power_limited
-    engine_power_limited: bool = False     # a running engine needs T4 > T4_max (sizing_margin < 0)
-    battery_power_limited: bool = False    # the battery mass is set by its peak power, not its energy
+    power_limited: bool = False  # engine_power_limited or battery_power_limited
+    engine_power_limited: bool = False  # a running engine needs T4 > T4_max (sizing_margin < 0)
+    battery_power_limited: bool = False  # the battery mass is set by its peak power, not its energy
     #: the pack can deliver the largest power asked of it (every node; a backup: its chain's rating)
     battery_power_ok: bool = True
-    battery_power_required_kw: float = float("nan")    # largest power the pack must deliver
+    battery_power_required_kw: float = float("nan")  # largest power the pack must deliver
     battery_power_capability_kw: float = float("nan")  # battery mass * specific power
     engine_design_fuel_flow_lbm_h: float = float("nan")  # fuel flow at the engine's rating (design point)
-    reserve_fuel_lbm: float = float("nan")             # fuel carried for the reserve
-    reserve_battery_energy_kwh: float = float("nan")   # battery energy carried for the reserve
-    engine_t4_margin_min_degR: float = float("nan")   # smallest T4_max - T4 over the nodes it runs
-    residual_norm: float = float("nan")    # 2-norm of all residuals after the solve
-    newton_iterations: int = 0             # Newton iterations of every group's solver, this case
-    attempts: int = 1                      # 2 when a failed warm start was retried cold
+    reserve_fuel_lbm: float = float("nan")  # fuel carried for the reserve
+    reserve_battery_energy_kwh: float = float("nan")  # battery energy carried for the reserve
+    engine_t4_margin_min_degR: float = float("nan")  # smallest T4_max - T4 over the nodes it runs
+    residual_norm: float = float("nan")  # 2-norm of all residuals after the solve
+    newton_iterations: int = 0  # Newton iterations of every group's solver, this case
+    attempts: int = 1  # 2 when a failed warm start was retried cold
     nodes: dict[str, dict[str, float]] = field(default_factory=dict)
     tms: dict[str, float] = field(default_factory=dict)
 
@@ -74,19 +76,21 @@ class DesignResult:
         return {k: v for k, v in self.to_dict().items() if not isinstance(v, dict)}
 
     def summary(self) -> str:
-        L = [f"configuration {self.configuration}  (power scale {self.power_scale:g})  "
-             f"{'converged' if self.converged else 'NOT CONVERGED: ' + self.reason}",
-             f"  range (one flight)          {self.range_nmi:9.2f} nmi   cruise time {self.cruise_time_min:.1f} min",
-             f"  design PSFC                 {self.psfc_design_lbm_per_hp_hr:9.3f} lbm/(hp*h)",
-             f"  battery C-rate (max)        {self.c_rate_max:9.2f} 1/h   capacity {self.battery_capacity_kwh:.1f} kWh",
-             "  weights (lbm)",
-             f"    gearboxes                 {self.weight_gearbox_lbm:9.1f}",
-             f"    engine                    {self.weight_engine_lbm:9.1f}",
-             f"    electrical (no battery)   {self.weight_electrical_lbm:9.1f}",
-             f"    TMS                       {self.weight_tms_lbm:9.1f}",
-             f"    fuel                      {self.weight_fuel_lbm:9.1f}",
-             f"    battery                   {self.weight_battery_lbm:9.1f}",
-             f"    powertrain total          {self.weight_powertrain_lbm:9.1f}"]
+        L = [
+            f"configuration {self.configuration}  (power scale {self.power_scale:g})  "
+            f"{'converged' if self.converged else 'NOT CONVERGED: ' + self.reason}",
+            f"  range (one flight)          {self.range_nmi:9.2f} nmi   cruise time {self.cruise_time_min:.1f} min",
+            f"  design PSFC                 {self.psfc_design_lbm_per_hp_hr:9.3f} lbm/(hp*h)",
+            f"  battery C-rate (max)        {self.c_rate_max:9.2f} 1/h   capacity {self.battery_capacity_kwh:.1f} kWh",
+            "  weights (lbm)",
+            f"    gearboxes                 {self.weight_gearbox_lbm:9.1f}",
+            f"    engine                    {self.weight_engine_lbm:9.1f}",
+            f"    electrical (no battery)   {self.weight_electrical_lbm:9.1f}",
+            f"    TMS                       {self.weight_tms_lbm:9.1f}",
+            f"    fuel                      {self.weight_fuel_lbm:9.1f}",
+            f"    battery                   {self.weight_battery_lbm:9.1f}",
+            f"    powertrain total          {self.weight_powertrain_lbm:9.1f}",
+        ]
         if self.tms:
             L.append("  TMS")
             for k, v in self.tms.items():
@@ -96,17 +100,20 @@ class DesignResult:
             L.append("  mission nodes    " + "".join(f"{n:>10s}" for n in self.nodes))
             for k in keys:
                 L.append(f"    {k:<22s}" + "".join(f"{self.nodes[n][k]:10.2f}" for n in self.nodes))
-        L.append(f"  temperature limits {'met' if self.temperature_limits_ok else 'EXCEEDED'}; "
-                 f"engine {'POWER-LIMITED' if self.engine_power_limited else 'within T4_max'}; battery "
-                 f"{'power' if self.battery_power_limited else 'energy'}-sized")
-        L.append(f"  status {self.status}{': ' + self.reason if self.reason and self.converged else ''}; "
-                 f"residual norm {self.residual_norm:.2g}; {self.newton_iterations} Newton iterations; "
-                 f"solve {self.solve_time_s:.2f} s")
+        L.append(
+            f"  temperature limits {'met' if self.temperature_limits_ok else 'EXCEEDED'}; "
+            f"engine {'POWER-LIMITED' if self.engine_power_limited else 'within T4_max'}; battery "
+            f"{'power' if self.battery_power_limited else 'energy'}-sized"
+        )
+        L.append(
+            f"  status {self.status}{': ' + self.reason if self.reason and self.converged else ''}; "
+            f"residual norm {self.residual_norm:.2g}; {self.newton_iterations} Newton iterations; "
+            f"solve {self.solve_time_s:.2f} s"
+        )
         return "\n".join(L)
 
 
 RESULT_KEYS = tuple(f.name for f in dataclasses.fields(DesignResult) if f.name not in ("nodes", "tms"))
-
 
 
 def jsonable(x):
@@ -122,5 +129,3 @@ def jsonable(x):
     if isinstance(x, np.bool_):
         return bool(x)
     return x
-
-

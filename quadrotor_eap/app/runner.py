@@ -11,6 +11,7 @@ A :class:`QuadrotorModel` keeps one set-up :class:`openmdao.api.Problem` and reu
 configuration and power scale: a configuration is data written into the inputs (the all-engine case
 too: the electrical chain and its loops are solved at the reference size and scaled to zero).
 """
+
 from __future__ import annotations
 
 import dataclasses
@@ -29,8 +30,16 @@ from ..system import QuadrotorSystem, set_architecture
 from .checks import classify, output_names, solution_check, solution_flags
 from .result import DesignResult
 
-__all__ = ["QuadrotorModel", "DesignRunner", "NewtonCounter", "resolve_architecture", "TMS_NODE_VARS",
-           "TMS_DESIGN_VARS", "SOLVE_ERRORS", "brief"]
+__all__ = [
+    "QuadrotorModel",
+    "DesignRunner",
+    "NewtonCounter",
+    "resolve_architecture",
+    "TMS_NODE_VARS",
+    "TMS_DESIGN_VARS",
+    "SOLVE_ERRORS",
+    "brief",
+]
 
 #: exceptions of a failed solve: a case that raises one is a failed case with its reason, never a
 #: crash of a sweep (a singular Jacobian is a RuntimeError, a property out of range a ValueError)
@@ -49,7 +58,6 @@ def resolve_architecture(arch: Architecture | str | float, cfg: Config | None = 
         except ValueError as exc:
             raise ConfigError(f"configuration: {exc}") from None
     raise ConfigError(f"configuration: expected a name, a hybridization or an Architecture, got {arch!r}")
-
 
 
 # (label, variable, units, extensive) read at every node when the TMS exists; the loops are solved at
@@ -95,8 +103,13 @@ class NewtonCounter(CaseRecorder):
         for sys_ in p.model.system_iter(include_self=True, recurse=True):
             s = sys_.nonlinear_solver
             if isinstance(s, om.NewtonSolver):
-                for opt in ("record_abs_error", "record_rel_error", "record_inputs", "record_outputs",
-                            "record_solver_residuals"):
+                for opt in (
+                    "record_abs_error",
+                    "record_rel_error",
+                    "record_inputs",
+                    "record_outputs",
+                    "record_solver_residuals",
+                ):
                     s.recording_options[opt] = False
                 try:
                     s.add_recorder(c)
@@ -186,7 +199,7 @@ class DesignRunner:
 
     def solve(self) -> tuple[bool, str]:
         """``run_model`` and :meth:`check`; a failed solve gives ``(False, its one-line reason)``."""
-        self.residual_norm = float("nan")   # never the previous solve's
+        self.residual_norm = float("nan")  # never the previous solve's
         try:
             self.problem.run_model()
             return self.check()
@@ -198,44 +211,56 @@ class DesignRunner:
         p = self.problem
         g = _getter(p)
         size = float(g("electric_share.size_fraction")[0])
-        has_tms = "tms.mass" in output_names(p) and size > 0.0   # no electrical system, no cooling loops
+        has_tms = "tms.mass" in output_names(p) and size > 0.0  # no electrical system, no cooling loops
         nodes = {}
         names = p.model.profile.node_names
-        per_node = [("demand_hp", "split.demand", "hp"), ("engine_power_hp", "split.engine_power", "hp"),
-                    ("electric_power_hp", "split.electric_power", "hp"),
-                    ("fuel_flow_lbm_h", "engine.fuel_flow", "lbm/h"), ("psfc", "engine.psfc", "lbm/h/hp"),
-                    ("battery_power_kW", "battery_actual.battery_power_total", "kW"),
-                    ("c_rate_1_h", "c_rate.c_rate", "1/h"),
-                    ("driver_heat_kW", "electrical_actual.driver_heat", "kW"),
-                    ("motor_heat_kW", "electrical_actual.motor_heat", "kW"),
-                    ("battery_heat_kW", "battery_actual.battery_heat_total", "kW")]
+        per_node = [
+            ("demand_hp", "split.demand", "hp"),
+            ("engine_power_hp", "split.engine_power", "hp"),
+            ("electric_power_hp", "split.electric_power", "hp"),
+            ("fuel_flow_lbm_h", "engine.fuel_flow", "lbm/h"),
+            ("psfc", "engine.psfc", "lbm/h/hp"),
+            ("battery_power_kW", "battery_actual.battery_power_total", "kW"),
+            ("c_rate_1_h", "c_rate.c_rate", "1/h"),
+            ("driver_heat_kW", "electrical_actual.driver_heat", "kW"),
+            ("motor_heat_kW", "electrical_actual.motor_heat", "kW"),
+            ("battery_heat_kW", "battery_actual.battery_heat_total", "kW"),
+        ]
         per_node = [(lab, var, u, False) for lab, var, u in per_node]
         if has_tms:
             per_node += list(TMS_NODE_VARS)
         outs = output_names(p)
         for i, n in enumerate(names):
-            nodes[n] = {lab: float(g(var, u)[i]) * (size if ext else 1.0)
-                        for lab, var, u, ext in per_node if var in outs}
+            nodes[n] = {
+                lab: float(g(var, u)[i]) * (size if ext else 1.0) for lab, var, u, ext in per_node if var in outs
+            }
         tms = {}
         if has_tms:
-            tms = {lab: float(g(var, u)[0]) * (size if ext else 1.0)
-                   for lab, var, u, ext in TMS_DESIGN_VARS if var in outs}
+            tms = {
+                lab: float(g(var, u)[0]) * (size if ext else 1.0) for lab, var, u, ext in TMS_DESIGN_VARS if var in outs
+            }
         flags = solution_flags(p, self.config) if ok else {}
         limits_ok = flags.get("temperature_limits_ok", False)
         fuel = float(g("storage.fuel_mass", "lbm")[0])
         batt = float(g("storage.battery_mass", "lbm")[0])
         hw = float(g("hardware_mass", "lbm")[0])
         res = DesignResult(
-            configuration=arch.name, hybridization=arch.hybridization, power_scale=scale,
-            converged=bool(ok), reason=reason,
+            configuration=arch.name,
+            hybridization=arch.hybridization,
+            power_scale=scale,
+            converged=bool(ok),
+            reason=reason,
             range_nmi=float(g("range.range", "nmi")[0]),
             weight_gearbox_lbm=float(g("drivetrain.mass", "lbm")[0]),
             weight_engine_lbm=float(g("engine_design.mass", "lbm")[0]),
             weight_electrical_lbm=float(g("electrical_actual.mass", "lbm")[0]),
             weight_tms_lbm=float(g("tms_counted.mass", "lbm")[0]) if has_tms else 0.0,
-            weight_battery_lbm=batt, weight_fuel_lbm=fuel, weight_powertrain_lbm=hw + fuel + batt,
+            weight_battery_lbm=batt,
+            weight_fuel_lbm=fuel,
+            weight_powertrain_lbm=hw + fuel + batt,
             weight_hardware_lbm=hw,
-            psfc_design_lbm_per_hp_hr=float(g("engine_design.psfc", "lbm/h/hp")[0]) if arch.has_engine
+            psfc_design_lbm_per_hp_hr=float(g("engine_design.psfc", "lbm/h/hp")[0])
+            if arch.has_engine
             else float("nan"),
             c_rate_max=float(g("c_rate.c_rate_max", "1/h")[0]),
             cruise_time_min=float(g("storage.cruise_time", "min")[0]),
@@ -243,27 +268,39 @@ class DesignRunner:
             engine_design_power_hp=float(g("engine_design_power", "hp")[0]),
             electrical_design_power_hp=float(g("electrical_design_power", "hp")[0]),
             tms_power_max_kw=float(np.max(g("tms_counted.power_draw", "kW"))) if has_tms else 0.0,
-            temperature_limits_ok=bool(limits_ok), solve_time_s=dt, nodes=nodes, tms=tms,
+            temperature_limits_ok=bool(limits_ok),
+            solve_time_s=dt,
+            nodes=nodes,
+            tms=tms,
             power_limited=bool(flags.get("power_limited", False)),
             engine_power_limited=bool(flags.get("engine_power_limited", False)),
             battery_power_limited=bool(flags.get("battery_power_limited", False)),
             battery_power_ok=bool(flags.get("battery_power_ok", True)),
             engine_design_fuel_flow_lbm_h=float(g("engine_design.fuel_flow", "lbm/h")[0]),
-            reserve_fuel_lbm=float(g("storage.fuel_stored", "lbm")[0]
-                                   - np.sum(g("storage.segment_fuel", "lbm")[~p.model.profile.reserve_mask])),
-            reserve_battery_energy_kwh=float(g("storage.battery_energy_stored", "kW*h")[0] - np.sum(
-                g("storage.segment_battery_energy", "kW*h")[~p.model.profile.reserve_mask])),
+            reserve_fuel_lbm=float(
+                g("storage.fuel_stored", "lbm")[0]
+                - np.sum(g("storage.segment_fuel", "lbm")[~p.model.profile.reserve_mask])
+            ),
+            reserve_battery_energy_kwh=float(
+                g("storage.battery_energy_stored", "kW*h")[0]
+                - np.sum(g("storage.segment_battery_energy", "kW*h")[~p.model.profile.reserve_mask])
+            ),
             battery_power_required_kw=float(flags.get("battery_power_required_kw", float("nan"))),
             battery_power_capability_kw=float(flags.get("battery_power_capability_kw", float("nan"))),
             engine_t4_margin_min_degR=float(flags.get("engine_t4_margin_min_degR", float("nan"))),
             residual_norm=float(self.residual_norm),
             newton_iterations=int(self.newton.count),
-            attempts=int(self.attempts))
+            attempts=int(self.attempts),
+        )
         res.status, res.reason = classify(ok, reason, flags)
         if not ok:  # never report a failed solve's numbers as results
             for f in dataclasses.fields(res):
-                if f.type == "float" and f.name not in ("power_scale", "hybridization", "solve_time_s",
-                                                        "residual_norm"):
+                if f.type == "float" and f.name not in (
+                    "power_scale",
+                    "hybridization",
+                    "solve_time_s",
+                    "residual_norm",
+                ):
                     setattr(res, f.name, float("nan"))
             res.nodes = {n: {k: float("nan") for k in v} for n, v in res.nodes.items()}
             res.tms = {k: float("nan") for k in res.tms}
@@ -280,8 +317,10 @@ class QuadrotorModel:
 
     def __init__(self, config: Config | None = None):
         if config is not None and not isinstance(config, Config):
-            raise ConfigError(f"QuadrotorModel: config must be a quadrotor_eap.config.Config (or None for the "
-                              f"paper baseline), got {type(config).__name__}")
+            raise ConfigError(
+                f"QuadrotorModel: config must be a quadrotor_eap.config.Config (or None for the "
+                f"paper baseline), got {type(config).__name__}"
+            )
         self.config = config if config is not None else Config()
         self._runner: DesignRunner | None = None
 
@@ -303,15 +342,23 @@ class QuadrotorModel:
         """Use ``runner`` (e.g. a sweep's, see ``studies``: a set-up Problem of
         ``QuadrotorSystem(config=self.config)``) instead of building a Problem; the next :meth:`run`
         starts from its default state (cold)."""
-        if not isinstance(runner, DesignRunner) or runner.config is not self.config \
-                or not isinstance(runner.problem.model, QuadrotorSystem):
+        if (
+            not isinstance(runner, DesignRunner)
+            or runner.config is not self.config
+            or not isinstance(runner.problem.model, QuadrotorSystem)
+        ):
             raise ConfigError("QuadrotorModel.adopt: needs a DesignRunner of QuadrotorSystem with this model's Config")
         runner.last_ok = False
         self._runner = runner
 
     # ---- running -----------------------------------------------------------------------------
-    def run(self, arch: Architecture | str | float = "all-electric", power_scale: float | None = None,
-            inputs: dict[str, Any] | None = None, cold: bool = False) -> DesignResult:
+    def run(
+        self,
+        arch: Architecture | str | float = "all-electric",
+        power_scale: float | None = None,
+        inputs: dict[str, Any] | None = None,
+        cold: bool = False,
+    ) -> DesignResult:
         """Solve one configuration; never raises for a failed solve (the result says why).
 
         ``cold`` starts from the default initial state instead of the last converged solution."""
@@ -349,6 +396,7 @@ class QuadrotorModel:
 def _getter(p: om.Problem):
     def g(name, units=None):
         return np.atleast_1d(p.get_val(name, units=units))
+
     return g
 
 
@@ -369,4 +417,3 @@ def _set_input(p: om.Problem, name: str, value: Any) -> None:
     if arr.size not in (1, cur.size):
         raise ConfigError(f"inputs: {name} takes one value or {cur.size} (shape {cur.shape}), got {arr.size}")
     p.set_val(name, value)
-

@@ -2,6 +2,7 @@
 runs one (``STUDIES`` lists them). The sweeps among them run through
 :func:`quadrotor_eap.app.designs.sweep_designs` (one reused Problem, CSV, SQLite case file).
 """
+
 from __future__ import annotations
 
 import sys
@@ -18,7 +19,6 @@ from .designs import HYBRIDIZATION_GRID, POWER_SCALES, Case, SweepSession, read_
 from .runner import QuadrotorModel
 
 __all__ = ["STUDIES", "RESUMABLE", "run_study", "sweep_designs", "Case", "SweepSession", "read_csv", "write_csv"]
-
 
 
 # ---------------------------------------------------------------------------------------------------
@@ -40,32 +40,40 @@ def study_backup(out, cfg, progress=True, resume=False, session=None):
 
 
 def study_power_sensitivity(out, cfg, progress=True, resume=False, session=None):
-    cases = [Case(hybrid(h, cfg), power_scale=s, label=f"h={h:g} x{s:g}")
-             for s in POWER_SCALES for h in HYBRIDIZATION_GRID]
+    cases = [
+        Case(hybrid(h, cfg), power_scale=s, label=f"h={h:g} x{s:g}") for s in POWER_SCALES for h in HYBRIDIZATION_GRID
+    ]
     return sweep_designs(cases, out, "power-sensitivity", cfg, progress, resume, session=session)
 
 
 def study_tms_effect(out, cfg, progress=True, resume=False, session=None):
     a = by_name("all-electric", cfg)
-    cases = [Case(a, label="TMS as modelled"),
-             Case(a, tms_weight_factor=0.0, label="TMS weight neglected"),
-             Case(a, tms_weight_factor=0.0, tms_power_factor=0.0, label="TMS neglected")]
+    cases = [
+        Case(a, label="TMS as modelled"),
+        Case(a, tms_weight_factor=0.0, label="TMS weight neglected"),
+        Case(a, tms_weight_factor=0.0, tms_power_factor=0.0, label="TMS neglected"),
+    ]
     return sweep_designs(cases, out, "tms-effect", cfg, progress, resume, session=session)
 
 
 #: Fig. 9 quantities of the all-electric motor loop: (column, variable, units)
-FIG9_VARS = (("coolant_flow_lbm_s", "W_coolant", "lbm/s"), ("air_flow_lbm_s", "W_air", "lbm/s"),
-             ("T_pump_in_degF", "T_pump_in", "degF"), ("T_driver_out_degF", "T_driver_out", "degF"),
-             ("T_motor_out_degF", "T_motor_out", "degF"), ("T_air_out_degF", "T_air_out", "degF"))
+FIG9_VARS = (
+    ("coolant_flow_lbm_s", "W_coolant", "lbm/s"),
+    ("air_flow_lbm_s", "W_air", "lbm/s"),
+    ("T_pump_in_degF", "T_pump_in", "degF"),
+    ("T_driver_out_degF", "T_driver_out", "degF"),
+    ("T_motor_out_degF", "T_motor_out", "degF"),
+    ("T_air_out_degF", "T_air_out", "degF"),
+)
 
 
 def study_tms_points(out, cfg, progress=True, resume=False, session=None):
     """Paper Fig. 9: the all-electric motor loop at the design point, hover, climb and cruise."""
-    if not parallel.is_root():   # one design: rank 0 alone
+    if not parallel.is_root():  # one design: rank 0 alone
         return None
     m = QuadrotorModel(cfg)
     if session is not None and session.runner is not None and session.config is cfg:
-        m.adopt(session.runner)            # the sweeps' set-up Problem (study all): no new setup
+        m.adopt(session.runner)  # the sweeps' set-up Problem (study all): no new setup
     r = m.run("all-electric")
     if not r.converged:
         raise ConfigError(f"tms-points: the all-electric design did not converge ({r.reason})")
@@ -74,7 +82,7 @@ def study_tms_points(out, cfg, progress=True, resume=False, session=None):
     rows = []
     row = {"point": "design", "converged": True}
     for col, var, u in FIG9_VARS:
-        name = "T_pump_in_motor_design" if var == "T_pump_in" else f"tms.motor_design.{var}"   # an input
+        name = "T_pump_in_motor_design" if var == "T_pump_in" else f"tms.motor_design.{var}"  # an input
         row[col] = float(np.atleast_1d(p.get_val(name, units=u))[0])
     rows.append(row)
     for node in ("hover", "climb", "cruise"):
@@ -93,6 +101,7 @@ def study_hx_sizing(out, cfg, progress=True, resume=False, session=None):
     if not parallel.is_root():
         return None
     from .hx_sizing import hx_sizing_study
+
     res = hx_sizing_study(out, cfg=cfg)
     return res
 
@@ -100,18 +109,21 @@ def study_hx_sizing(out, cfg, progress=True, resume=False, session=None):
 def study_envelope(out, cfg, progress=True, resume=False, session=None):
     """Robustness: hybridization x power scale x ISA offset x battery specific energy, each cold."""
     from .envelope import envelope_study
+
     return envelope_study(out, cfg, progress=progress, resume=resume)
 
 
 def study_grid(out, cfg, progress=True, resume=False, session=None):
     """495 designs: hybridization x power scale x mission-day ISA offset x battery specific energy."""
     from .grid import grid_study
+
     return grid_study(out, cfg, progress=progress, resume=resume)
 
 
 def study_dynamic(out, cfg, progress=True, resume=False, session=None):
     """Time-domain thermal mission (Eq. 8 thermal masses), hot and cold day, with a coolant bypass."""
     from .dynamic_study import dynamic_study
+
     if not parallel.is_root():
         return None
     return dynamic_study(out, cfg=cfg)
@@ -120,6 +132,7 @@ def study_dynamic(out, cfg, progress=True, resume=False, session=None):
 def study_conventions(out, cfg, progress=True, resume=False, session=None):
     """Headline ranges under the conventions the paper leaves open (headwind, battery loss, usable window)."""
     from .conventions import conventions_study
+
     if not parallel.is_root():
         return None
     return conventions_study(out, cfg, progress=progress)
@@ -128,6 +141,7 @@ def study_conventions(out, cfg, progress=True, resume=False, session=None):
 def study_assumptions(out, cfg, progress=True, resume=False, session=None):
     """Declared assumptions with their leverage: battery specific power, engine calibration, fuel LHV."""
     from .assumptions import assumptions_study
+
     if not parallel.is_root():
         return None
     return assumptions_study(out, cfg, progress=progress)
@@ -136,21 +150,23 @@ def study_assumptions(out, cfg, progress=True, resume=False, session=None):
 def study_engine_part_power(out, cfg, progress=True, resume=False, session=None):
     """Issue 16: engine part power from the component maps, both engine architectures."""
     from .engine_part_power import study_engine_part_power as run
+
     return run(out, cfg, progress=progress) if parallel.is_root() else None
 
 
 def study_all(out, cfg, progress=True, resume=False, session=None):
     from . import figures
+
     t0 = time.perf_counter()
     session = session if session is not None else SweepSession()
     res = {}
-    for name in ("hybridization", "peaker", "backup", "power-sensitivity", "tms-effect", "tms-points",
-                 "hx-sizing"):
+    for name in ("hybridization", "peaker", "backup", "power-sensitivity", "tms-effect", "tms-points", "hx-sizing"):
         res[name] = STUDIES[name][0](out, cfg, progress, resume, session=session)
     if not parallel.is_root():
         return None
     figures.plot_all(out)
     from .report import write_comparison
+
     write_comparison(out)
     if progress:
         sys.stderr.write(f"study all: {time.perf_counter() - t0:.1f} s\n")
@@ -161,6 +177,7 @@ def study_readme(out, cfg, progress=True, resume=False, session=None):
     """Every study the README reports on, then ``designs.json`` (see :mod:`quadrotor_eap.app.report`)."""
     from .optimization.architecture import STARTS, run_architecture
     from .report import write_comparison, write_designs
+
     t0 = time.perf_counter()
     session = session if session is not None else SweepSession()
     study_all(out, cfg, progress, resume, session=session)
@@ -170,14 +187,21 @@ def study_readme(out, cfg, progress=True, resume=False, session=None):
         run_study(name, out, cfg=cfg, progress=progress, resume=resume and name in RESUMABLE, session=session)
     if not parallel.is_root():
         return None
-    for prob in ("max-range", "min-fuel", "min-tms-weight"):   # one start each (the CLI runs four)
+    for prob in ("max-range", "min-fuel", "min-tms-weight"):  # one start each (the CLI runs four)
         if progress:
             sys.stderr.write(f"study readme: optimize {prob}\n")
-        run_architecture(prob, cfg=cfg, json_path=Path(out) / f"architecture-{prob}.json", out_dir=out,
-                         starts=STARTS[:1], verbose=False)
+        run_architecture(
+            prob,
+            cfg=cfg,
+            json_path=Path(out) / f"architecture-{prob}.json",
+            out_dir=out,
+            starts=STARTS[:1],
+            verbose=False,
+        )
     write_designs(out, cfg)
     write_comparison(out)
-    from .engine_part_power import write_architectures    # README block `engine` (issue 16)
+    from .engine_part_power import write_architectures  # README block `engine` (issue 16)
+
     write_architectures(out, cfg, progress)
     if progress:
         sys.stderr.write(f"study readme: {time.perf_counter() - t0:.1f} s\n")
@@ -188,46 +212,70 @@ STUDIES: dict[str, tuple[Callable, str]] = {
     "hybridization": (study_hybridization, "h = 0, 0.1, ..., 1 (Figs. 10-12)"),
     "peaker": (study_peaker, "peaker electrical and peaker engine"),
     "backup": (study_backup, "electrical backup and engine backup"),
-    "power-sensitivity": (study_power_sensitivity, "power scale 0.9, 1.0, 1.1 x the hybridization grid "
-                                                    "(Figs. 13-14)"),
+    "power-sensitivity": (study_power_sensitivity, "power scale 0.9, 1.0, 1.1 x the hybridization grid (Figs. 13-14)"),
     "tms-points": (study_tms_points, "all-electric motor loop at design, hover, climb, cruise (Fig. 9)"),
     "hx-sizing": (study_hx_sizing, "HX volume, AU, weight vs rejected heat 25-275 hp (Fig. 3)"),
     "tms-effect": (study_tms_effect, "all-electric range with the TMS, without its weight, without it"),
-    "envelope": (study_envelope, "robustness: h 0-1, power scale 0.7-1.3, ISA -40..+60 degF, battery "
-                                 "250-600 Wh/kg, 144 cold-started cases (convergence summary)"),
-    "grid": (study_grid, "495 designs: h x power scale (0.9-1.1) x mission ISA offset (0, 27, 49 degF) x "
-                         "battery 300-500 Wh/kg, heat map of range (made for mpiexec)"),
+    "envelope": (
+        study_envelope,
+        "robustness: h 0-1, power scale 0.7-1.3, ISA -40..+60 degF, battery "
+        "250-600 Wh/kg, 144 cold-started cases (convergence summary)",
+    ),
+    "grid": (
+        study_grid,
+        "495 designs: h x power scale (0.9-1.1) x mission ISA offset (0, 27, 49 degF) x "
+        "battery 300-500 Wh/kg, heat map of range (made for mpiexec)",
+    ),
     "dynamic": (study_dynamic, "time-domain thermal mission, hot and cold day, thermal masses (Eq. 8)"),
     "conventions": (study_conventions, "headline ranges under the paper's open conventions"),
-    "assumptions": (study_assumptions, "leverage of our assumptions: battery specific power, engine calibration, "
-                                       "fuel heating value"),
-    "engine-part-power": (study_engine_part_power, "engine PSFC vs power (maps, fixed exhaust throat), single "
-                                                    "spool and free turbine; headline designs with each; envelope"),
+    "assumptions": (
+        study_assumptions,
+        "leverage of our assumptions: battery specific power, engine calibration, fuel heating value",
+    ),
+    "engine-part-power": (
+        study_engine_part_power,
+        "engine PSFC vs power (maps, fixed exhaust throat), single "
+        "spool and free turbine; headline designs with each; envelope",
+    ),
     "all": (study_all, "the paper's studies (hybridization ... tms-effect), all figures, the comparison table"),
-    "readme": (study_readme, "every study the README reports on (all, conventions, assumptions, dynamic, envelope, "
-                             "optimization) and designs.json; then `quadrotor-eap report --readme README.md`"),
+    "readme": (
+        study_readme,
+        "every study the README reports on (all, conventions, assumptions, dynamic, envelope, "
+        "optimization) and designs.json; then `quadrotor-eap report --readme README.md`",
+    ),
 }
 
 
 #: studies that honour ``resume`` (their sweeps keep finished cases; ``all`` and ``readme`` resume
 #: their sweeps and rerun their quick single designs); the others reject it
-RESUMABLE = frozenset(("hybridization", "peaker", "backup", "power-sensitivity", "tms-effect", "envelope",
-                       "grid", "all", "readme"))
+RESUMABLE = frozenset(
+    ("hybridization", "peaker", "backup", "power-sensitivity", "tms-effect", "envelope", "grid", "all", "readme")
+)
 
 
-def run_study(name: str, out_dir: str | Path, cfg: Config | None = None, progress: bool = True,
-              resume: bool = False, plot: bool = True, session: SweepSession | None = None):
+def run_study(
+    name: str,
+    out_dir: str | Path,
+    cfg: Config | None = None,
+    progress: bool = True,
+    resume: bool = False,
+    plot: bool = True,
+    session: SweepSession | None = None,
+):
     """Run study ``name`` into ``out_dir`` (and its figures)."""
     if name not in STUDIES:
         raise ConfigError(f"study: unknown study {name!r} (known: {', '.join(STUDIES)})")
     if resume and name not in RESUMABLE:
-        raise ConfigError(f"study {name}: --resume is not supported (a single design or a few seconds of "
-                          f"work: rerun it without --resume; resumable: {', '.join(sorted(RESUMABLE))})")
+        raise ConfigError(
+            f"study {name}: --resume is not supported (a single design or a few seconds of "
+            f"work: rerun it without --resume; resumable: {', '.join(sorted(RESUMABLE))})"
+        )
     cfg = cfg or Config()
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     res = STUDIES[name][0](out, cfg, progress, resume, session=session)
     if plot and name != "all" and parallel.is_root():
         from . import figures
+
         figures.plot_for_study(name, out)
     return res

@@ -19,6 +19,7 @@ stock driver in three ways that matter to users of a Newton-solved model:
 The case list is a list of dicts ``{promoted input name: value}``; each case also carries ``labels``
 (e.g. the configuration name) that go to the CSV as they are.
 """
+
 from __future__ import annotations
 
 import csv
@@ -45,6 +46,7 @@ __all__ = ["SweepDriver", "Column", "run_sweep", "SweepResult", "Progress", "wri
 class Column:
     """A CSV column read from the problem after a case: variable ``var`` in ``units`` (scalar or
     ``index`` into an array)."""
+
     name: str
     var: str
     units: str | None = None
@@ -74,6 +76,7 @@ class Progress:
         isatty = getattr(self.stream, "isatty", None)
         if isatty is not None and isatty():
             from tqdm import tqdm
+
             self._bar = tqdm(total=total or None, desc=name, unit="case", file=self.stream, leave=True)
 
     def update(self, index: int, ok: bool, reason: str, n_failed: int) -> None:
@@ -83,8 +86,10 @@ class Progress:
             self._bar.update(1)
             return
         state = "ok" if ok else f"FAILED: {reason}"
-        self.stream.write(f"{self.name}: case {index} ({self.done}/{self.total or '?'}, "
-                          f"{time.perf_counter() - self._t0:.1f} s) {state}\n")
+        self.stream.write(
+            f"{self.name}: case {index} ({self.done}/{self.total or '?'}, "
+            f"{time.perf_counter() - self._t0:.1f} s) {state}\n"
+        )
         self.stream.flush()
 
     def close(self) -> None:
@@ -207,6 +212,7 @@ class _CaseFileRecorder(om.SqliteRecorder):
 @dataclass
 class SweepResult:
     """What a sweep produced: rows (dicts, in case order), the CSV and case-file paths."""
+
     rows: list[dict[str, Any]]
     csv_path: Path
     case_file: Path | None
@@ -221,16 +227,24 @@ def _fmt(v: Any) -> Any:
     return v
 
 
-def run_sweep(prob: om.Problem, cases: Sequence[dict[str, Any]], labels: Sequence[dict[str, Any]],
-              columns: Sequence[Column], csv_path: str | Path, case_file: str | Path | None = None,
-              check: Callable[[om.Problem], tuple[bool, str]] | None = None,
-              before_case: Callable[[om.Problem, int], None] | None = None,
-              progress: bool = True, resume: bool = False,
-              row_fn: Callable[[om.Problem, int, bool, str], dict[str, Any]] | None = None,
-              reset: Callable[[om.Problem], None] | None = None,
-              record_includes: Sequence[str] | None = None,
-              after_setup: Callable[[om.Problem], None] | None = None, set_up: bool = False,
-              name: str | None = None) -> SweepResult:
+def run_sweep(
+    prob: om.Problem,
+    cases: Sequence[dict[str, Any]],
+    labels: Sequence[dict[str, Any]],
+    columns: Sequence[Column],
+    csv_path: str | Path,
+    case_file: str | Path | None = None,
+    check: Callable[[om.Problem], tuple[bool, str]] | None = None,
+    before_case: Callable[[om.Problem, int], None] | None = None,
+    progress: bool = True,
+    resume: bool = False,
+    row_fn: Callable[[om.Problem, int, bool, str], dict[str, Any]] | None = None,
+    reset: Callable[[om.Problem], None] | None = None,
+    record_includes: Sequence[str] | None = None,
+    after_setup: Callable[[om.Problem], None] | None = None,
+    set_up: bool = False,
+    name: str | None = None,
+) -> SweepResult:
     """Run ``cases`` on the (not yet set up) ``prob`` with a :class:`SweepDriver`.
 
     Every key of a case must be a promoted input of the model; it is declared as a design variable so
@@ -272,8 +286,10 @@ def run_sweep(prob: om.Problem, cases: Sequence[dict[str, Any]], labels: Sequenc
         if n in declared:
             continue
         if set_up:
-            raise ValueError(f"run_sweep: the Problem is already set up without the design variable {n!r}; "
-                             "build a new Problem for this sweep")
+            raise ValueError(
+                f"run_sweep: the Problem is already set up without the design variable {n!r}; "
+                "build a new Problem for this sweep"
+            )
         prob.model.add_design_var(n)
     if case_file is not None:
         case_file = Path(case_file)
@@ -287,9 +303,10 @@ def run_sweep(prob: om.Problem, cases: Sequence[dict[str, Any]], labels: Sequenc
             case_file = case_file.with_name(f"{case_file.stem}.resume{k}{case_file.suffix}")
         rec = _CaseFileRecorder(str(case_file), record_viewer_data=False)
         driver.add_recorder(rec)
-        driver.recording_options["includes"] = list(record_includes) if record_includes is not None else \
-            [c.var for c in columns]
-    if not todo:   # nothing left to run
+        driver.recording_options["includes"] = (
+            list(record_includes) if record_includes is not None else [c.var for c in columns]
+        )
+    if not todo:  # nothing left to run
         rows = [_parse_row(done[i], header) for i in range(len(cases))]
         n_failed = sum(1 for r in rows if not _truthy(r["converged"]))
         return SweepResult(rows=rows, csv_path=csv_path, case_file=None, n_failed=n_failed, wall_time=0.0)
@@ -304,10 +321,10 @@ def run_sweep(prob: om.Problem, cases: Sequence[dict[str, Any]], labels: Sequenc
         row: dict[str, Any] = {"case": index, "converged": ok, "reason": reason}
         row.update(labels[index])
         values = row_fn(prob, index, ok, reason) if row_fn is not None else {}
-        if values.get("reason"):     # row_fn's reason (e.g. why a converged case is infeasible)
+        if values.get("reason"):  # row_fn's reason (e.g. why a converged case is infeasible)
             row["reason"] = values["reason"]
         for col in columns:
-            if row_fn is not None:   # row_fn itself never reports a failed solve's numbers
+            if row_fn is not None:  # row_fn itself never reports a failed solve's numbers
                 val = values.get(col.name, float("nan"))
             else:
                 try:
@@ -319,8 +336,7 @@ def run_sweep(prob: om.Problem, cases: Sequence[dict[str, Any]], labels: Sequenc
         writer.writerow({k: _fmt(v) for k, v in row.items()})
         fh.flush()
 
-    driver.options["generator"] = om.ListGenerator([[(n, cases[i][n]) for n in names if n in cases[i]]
-                                                    for i in todo])
+    driver.options["generator"] = om.ListGenerator([[(n, cases[i][n]) for n in names if n in cases[i]] for i in todo])
     driver.options["check"] = check
     driver.options["before_case"] = before_case
     driver.options["reset"] = reset
@@ -339,7 +355,7 @@ def run_sweep(prob: om.Problem, cases: Sequence[dict[str, Any]], labels: Sequenc
         prob.run_driver()
     finally:
         fh.close()
-        prob.driver.cleanup()   # closes the case file; the model's own recorders stay (a reused Problem)
+        prob.driver.cleanup()  # closes the case file; the model's own recorders stay (a reused Problem)
     wall = time.perf_counter() - t0
     rows: list[dict[str, Any]] = []
     for i in range(len(cases)):
@@ -378,12 +394,13 @@ def _read_finished(csv_path: Path, header: list[str], labels: Sequence[dict[str,
     if not text.strip():
         return {}
     if not text.endswith("\n"):
-        text = text[:text.rfind("\n") + 1]
+        text = text[: text.rfind("\n") + 1]
     reader = csv.reader(text.splitlines())
     head = next(reader, None)
     if head != header:
-        raise ConfigError(f"{csv_path}: columns differ from this sweep's; cannot resume "
-                         "(delete the file or use another --out folder)")
+        raise ConfigError(
+            f"{csv_path}: columns differ from this sweep's; cannot resume (delete the file or use another --out folder)"
+        )
     done: dict[int, dict[str, Any]] = {}
     for fields in reader:
         if len(fields) != len(header):
@@ -397,8 +414,10 @@ def _read_finished(csv_path: Path, header: list[str], labels: Sequence[dict[str,
             raise ConfigError(f"{csv_path}: case {i} is not in this sweep; cannot resume")
         for k, v in labels[i].items():
             if str(_fmt(v)) != row.get(k, ""):
-                raise ConfigError(f"{csv_path}: case {i} has {k} = {row.get(k)!r}, this sweep {_fmt(v)!r}; "
-                                 "cannot resume (delete the file or use another --out folder)")
+                raise ConfigError(
+                    f"{csv_path}: case {i} has {k} = {row.get(k)!r}, this sweep {_fmt(v)!r}; "
+                    "cannot resume (delete the file or use another --out folder)"
+                )
         done[i] = row
     return done
 

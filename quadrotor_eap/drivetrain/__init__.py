@@ -1,5 +1,6 @@
 """Drive shaft and gearboxes: :class:`Gearbox` (one set of identical gearboxes) and
 :class:`Drivetrain` (engine, motor and rotor gearboxes)."""
+
 from .drivetrain import Drivetrain
 from .gearbox import Gearbox
 

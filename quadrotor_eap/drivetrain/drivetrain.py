@@ -1,4 +1,5 @@
 """Drivetrain: engine, motor and rotor gearboxes on the drive shaft (weights and losses)."""
+
 from __future__ import annotations
 
 import numpy as np
@@ -44,22 +45,35 @@ class Drivetrain(om.Group):
         if n < 1 or abs(n - cfg.power.n_rotors) > 1e-12:
             raise ValueError(f"Drivetrain: power.n_rotors = {cfg.power.n_rotors} must be a positive integer")
         common = ["weight_coefficient", "weight_exponent", "weight_floor"]
-        for name, units, speed in (("engine_gearbox", 1, "drive_shaft_speed"),
-                                   ("motor_gearbox", n, "drive_shaft_speed"),
-                                   ("rotor_gearbox", n, "rotor_speed")):
-            self.add_subsystem(name, Gearbox(num_nodes=nn, n_units=units),
-                               promotes_inputs=common + [("rated_power", name.split("_")[0] + "_rated_power"),
-                                                         ("output_speed", speed),
-                                                         ("power_in", name + "_power_in"),
-                                                         ("efficiency", name + "_efficiency")])
+        for name, units, speed in (
+            ("engine_gearbox", 1, "drive_shaft_speed"),
+            ("motor_gearbox", n, "drive_shaft_speed"),
+            ("rotor_gearbox", n, "rotor_speed"),
+        ):
+            self.add_subsystem(
+                name,
+                Gearbox(num_nodes=nn, n_units=units),
+                promotes_inputs=common
+                + [
+                    ("rated_power", name.split("_")[0] + "_rated_power"),
+                    ("output_speed", speed),
+                    ("power_in", name + "_power_in"),
+                    ("efficiency", name + "_efficiency"),
+                ],
+            )
             self.set_input_defaults(name + "_efficiency", val=getattr(d, name + "_efficiency") * np.ones(nn))
         total = om.AddSubtractComp()
         total.add_equation("mass", ["engine_mass", "motor_mass", "rotor_mass"], units="lbm")
         self.add_subsystem("total", total, promotes_outputs=["mass"])
         for s in ("engine", "motor", "rotor"):
             self.connect(f"{s}_gearbox.mass", f"total.{s}_mass")
-        for name in ("rotor_speed", "drive_shaft_speed", "gearbox_weight_exponent", "gearbox_weight_coefficient",
-                     "gearbox_weight_floor"):
+        for name in (
+            "rotor_speed",
+            "drive_shaft_speed",
+            "gearbox_weight_exponent",
+            "gearbox_weight_coefficient",
+            "gearbox_weight_floor",
+        ):
             prom = name.replace("gearbox_", "")
             self.set_input_defaults(prom, val=cfg.value(f"drivetrain.{name}"), units=cfg.units(f"drivetrain.{name}"))
         P = cfg.value("power.climb_power", "hp")

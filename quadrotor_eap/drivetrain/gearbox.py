@@ -1,4 +1,5 @@
 """Gearbox: torque-based gearbox weight and its efficiency loss."""
+
 from __future__ import annotations
 
 import numpy as np
@@ -60,8 +61,9 @@ class Gearbox(om.ExplicitComponent):
         self.add_output("mass", val=10.0, units="lbm")
         self.add_output("power_out", val=np.ones(nn), units="hp")
         self.add_output("heat_loss", val=np.ones(nn), units="kW")
-        self.declare_partials("mass", ["rated_power", "output_speed", "weight_coefficient", "weight_exponent",
-                                       "weight_floor"])
+        self.declare_partials(
+            "mass", ["rated_power", "output_speed", "weight_coefficient", "weight_exponent", "weight_floor"]
+        )
         ar = np.arange(nn)
         for o in ("power_out", "heat_loss"):
             self.declare_partials(o, ["power_in", "efficiency"], rows=ar, cols=ar)
@@ -74,7 +76,7 @@ class Gearbox(om.ExplicitComponent):
             raise om.AnalysisError(f"{self.pathname}: input output_speed must be > 0 rpm")
         x = i["rated_power"] / (n * i["output_speed"])
         f, e = i["weight_floor"], i["weight_exponent"]
-        g = x ** 2 + f ** 2
+        g = x**2 + f**2
         return n, x, f, e, g
 
     def compute(self, inputs, outputs):
@@ -82,7 +84,7 @@ class Gearbox(om.ExplicitComponent):
         if np.any(np.real(eff) <= 0.0) or np.any(np.real(eff) > 1.0):
             raise om.AnalysisError(f"{self.pathname}: input efficiency = {np.real(eff)} outside (0, 1]")
         n, x, f, e, g = self._mass_terms(inputs)
-        outputs["mass"] = n * inputs["weight_coefficient"] * (g ** (e / 2.0) - f ** e)
+        outputs["mass"] = n * inputs["weight_coefficient"] * (g ** (e / 2.0) - f**e)
         outputs["power_out"] = eff * inputs["power_in"]
         outputs["heat_loss"] = (1.0 - eff) * inputs["power_in"] * _KW_PER_HP
 
@@ -92,8 +94,8 @@ class Gearbox(om.ExplicitComponent):
         dm_dx = n * k * e * g ** (e / 2.0 - 1.0) * x
         J["mass", "rated_power"] = dm_dx / (n * inputs["output_speed"])
         J["mass", "output_speed"] = -dm_dx * x / inputs["output_speed"]
-        J["mass", "weight_coefficient"] = n * (g ** (e / 2.0) - f ** e)
-        J["mass", "weight_exponent"] = n * k * (g ** (e / 2.0) * 0.5 * np.log(g) - f ** e * np.log(f))
+        J["mass", "weight_coefficient"] = n * (g ** (e / 2.0) - f**e)
+        J["mass", "weight_exponent"] = n * k * (g ** (e / 2.0) * 0.5 * np.log(g) - f**e * np.log(f))
         J["mass", "weight_floor"] = n * k * e * (g ** (e / 2.0 - 1.0) * f - f ** (e - 1.0))
         J["power_out", "power_in"] = inputs["efficiency"]
         J["power_out", "efficiency"] = inputs["power_in"]

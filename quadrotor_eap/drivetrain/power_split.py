@@ -1,4 +1,5 @@
 """Power split on the drive shaft of the parallel hybrid (paper Sec. III.A, IV; MODEL_NOTES sec. 4)."""
+
 from __future__ import annotations
 
 import numpy as np
@@ -98,8 +99,7 @@ class DesignPower(om.ExplicitComponent):
         for name in ("engine_design_power", "electrical_design_power", "rotor_design_power"):
             self.add_output(name, val=607.0, units="hp")
         self.declare_partials("engine_design_power", ["design_power", "power_scale", "engine_sizing_fraction"])
-        self.declare_partials("electrical_design_power",
-                              ["design_power", "power_scale", "electrical_sizing_fraction"])
+        self.declare_partials("electrical_design_power", ["design_power", "power_scale", "electrical_sizing_fraction"])
         self.declare_partials("rotor_design_power", ["design_power", "power_scale"])
 
     def compute(self, inputs, outputs):
@@ -114,8 +114,10 @@ class DesignPower(om.ExplicitComponent):
 
     def compute_partials(self, inputs, J):
         P, k = inputs["design_power"], inputs["power_scale"]
-        for out, f in (("engine_design_power", "engine_sizing_fraction"),
-                       ("electrical_design_power", "electrical_sizing_fraction")):
+        for out, f in (
+            ("engine_design_power", "engine_sizing_fraction"),
+            ("electrical_design_power", "electrical_sizing_fraction"),
+        ):
             J[out, "design_power"] = inputs[f] * k
             J[out, "power_scale"] = inputs[f] * P
             J[out, f] = P * k

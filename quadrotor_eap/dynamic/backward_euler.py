@@ -1,4 +1,5 @@
 """Backward-Euler time integration of lumped thermal states over all mission time steps at once."""
+
 from __future__ import annotations
 
 import numpy as np

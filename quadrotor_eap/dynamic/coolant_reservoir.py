@@ -1,4 +1,5 @@
 """Well-mixed coolant inventory of a cooling loop, with an on/off HX bypass (paper Eq. 8 form)."""
+
 from __future__ import annotations
 
 import numpy as np
@@ -139,15 +140,20 @@ class CoolantReservoir(om.ExplicitComponent):
         J["heat_capacity", "hx_cp"] = mh
         q = W * (s["hr"] - s["h"])
         # Q_net = W (h_return - h(T))
-        dq = {"W": s["hr"] - s["h"], "T": -W * cp, "T_hx_in": W * dhr["T_hx_in"],
-              "T_hx_out": W * dhr["T_hx_out"], "bypass": W * dhi}
+        dq = {
+            "W": s["hr"] - s["h"],
+            "T": -W * cp,
+            "T_hx_in": W * dhr["T_hx_in"],
+            "T_hx_out": W * dhr["T_hx_out"],
+            "bypass": W * dhi,
+        }
         for k, v in dq.items():
             J["Q_net", k] = v / K
             J["dT_dt", k] = v / C
-        J["dT_dt", "T"] = -W * cp / C - q * mc * s["dcp"] / C ** 2
-        J["dT_dt", "coolant_mass"] = -q * cp / C ** 2
-        J["dT_dt", "hx_mass"] = -q * ch / C ** 2
-        J["dT_dt", "hx_cp"] = -q * mh / C ** 2
+        J["dT_dt", "T"] = -W * cp / C - q * mc * s["dcp"] / C**2
+        J["dT_dt", "coolant_mass"] = -q * cp / C**2
+        J["dT_dt", "hx_mass"] = -q * ch / C**2
+        J["dT_dt", "hx_cp"] = -q * mh / C**2
         # Q_rejected = W (h_in - h_return) = W (1 - b)(h_in - h_out)
         J["Q_rejected", "W"] = (1.0 - b) * dhi / K
         J["Q_rejected", "T_hx_in"] = W * (1.0 - b) * cpi / K

@@ -18,6 +18,7 @@ lumped specific heat); coolant inventory ``coolant_residence_time * W_coolant`` 
 well mixed at the pump inlet. Initial condition: every mass at the ground ambient
 (+ ``initial_temperature_offset``). Heat loads do not depend on temperature (constant efficiencies).
 """
+
 from __future__ import annotations
 
 import dataclasses
@@ -38,9 +39,20 @@ from quadrotor_eap.tms.tms import DESIGN_TO_OFF_DESIGN
 
 from .transient_cooling_loop import TransientCoolingLoop
 
-__all__ = ["LoopSizing", "SizedDesign", "ThermalMissionHistory", "build_history", "DynamicThermalMission",
-           "DynamicResult", "DynamicMission", "simulate", "simulate_with_thermostat", "thermostat_schedule",
-           "time_above", "LOOP_LOADS"]
+__all__ = [
+    "LoopSizing",
+    "SizedDesign",
+    "ThermalMissionHistory",
+    "build_history",
+    "DynamicThermalMission",
+    "DynamicResult",
+    "DynamicMission",
+    "simulate",
+    "simulate_with_thermostat",
+    "thermostat_schedule",
+    "time_above",
+    "LOOP_LOADS",
+]
 
 #: loop name -> the loads of its loop (flow order), given a Config
 LOOP_LOADS = {"motor": lambda cfg: MOTOR_LOOP, "battery": lambda cfg: battery_loop_limits(cfg, False)}
@@ -51,15 +63,22 @@ _DEG_F = 459.67
 class LoopSizing:
     """Design -> off-design variables of one sized loop (``CoolingLoopDesign`` outputs), in lbm/s,
     ft**3, inch**2 and degR."""
+
     W_coolant: float
     V_hx: float
     A_nozzle: float
     W_air: float
     T_air_in: float
-    T1_des: float        # HX coolant inlet at design (= the last load's exit)
+    T1_des: float  # HX coolant inlet at design (= the last load's exit)
 
-    _UNITS = {"W_coolant": "lbm/s", "V_hx": "ft**3", "A_nozzle": "inch**2", "W_air": "lbm/s",
-              "T_air_in": "degR", "T1_des": "degR"}
+    _UNITS = {
+        "W_coolant": "lbm/s",
+        "V_hx": "ft**3",
+        "A_nozzle": "inch**2",
+        "W_air": "lbm/s",
+        "T_air_in": "degR",
+        "T1_des": "degR",
+    }
 
     @classmethod
     def from_problem(cls, p: om.Problem, prefix: str, last_load: str) -> LoopSizing:
@@ -77,11 +96,12 @@ class LoopSizing:
 @dataclass
 class SizedDesign:
     """What the dynamic mission needs from a converged steady design."""
+
     configuration: str
     cruise_time_s: float
-    heat_kW: dict[str, dict[str, float]]       # node -> {"driver", "motor" (per rotor), "battery"}
-    motor_mass_lbm: float                      # per rotor
-    driver_mass_lbm: float                     # per rotor
+    heat_kW: dict[str, dict[str, float]]  # node -> {"driver", "motor" (per rotor), "battery"}
+    motor_mass_lbm: float  # per rotor
+    driver_mass_lbm: float  # per rotor
     battery_mass_lbm: float
     loops: dict[str, LoopSizing] = field(default_factory=dict)
     n_rotors: float = 4.0
@@ -104,32 +124,46 @@ class SizedDesign:
         loops = {}
         for name in ("motor", "battery"):
             ref = LoopSizing.from_problem(p, f"tms.{name}_design", LOOP_LOADS[name](cfg)[-1][0])
-            loops[name] = dataclasses.replace(ref, W_coolant=size * ref.W_coolant, V_hx=size * ref.V_hx,
-                                              A_nozzle=size * ref.A_nozzle, W_air=size * ref.W_air)
-        heat = {n: {"driver": v["driver_heat_kW"], "motor": v["motor_heat_kW"], "battery": v["battery_heat_kW"]}
-                for n, v in res.nodes.items()}
-        return cls(configuration=res.configuration, cruise_time_s=60.0 * res.cruise_time_min, heat_kW=heat,
-                   motor_mass_lbm=size * get("electrical.points.motor.mass") / n_rot,
-                   driver_mass_lbm=size * get("electrical.points.driver.mass") / n_rot,
-                   battery_mass_lbm=get("storage.battery_mass"), loops=loops, n_rotors=n_rot)
+            loops[name] = dataclasses.replace(
+                ref,
+                W_coolant=size * ref.W_coolant,
+                V_hx=size * ref.V_hx,
+                A_nozzle=size * ref.A_nozzle,
+                W_air=size * ref.W_air,
+            )
+        heat = {
+            n: {"driver": v["driver_heat_kW"], "motor": v["motor_heat_kW"], "battery": v["battery_heat_kW"]}
+            for n, v in res.nodes.items()
+        }
+        return cls(
+            configuration=res.configuration,
+            cruise_time_s=60.0 * res.cruise_time_min,
+            heat_kW=heat,
+            motor_mass_lbm=size * get("electrical.points.motor.mass") / n_rot,
+            driver_mass_lbm=size * get("electrical.points.driver.mass") / n_rot,
+            battery_mass_lbm=get("storage.battery_mass"),
+            loops=loops,
+            n_rotors=n_rot,
+        )
 
 
 @dataclass
 class ThermalMissionHistory:
     """Backward-Euler steps of the mission; arrays have one entry per step (its end)."""
-    t: np.ndarray                # s, end of each step
-    dt: np.ndarray               # s
-    segment: np.ndarray          # index into profile.segments
-    label: list                  # "f1:climb", "reserve", ...
-    node: list                   # mission node name of each step
+
+    t: np.ndarray  # s, end of each step
+    dt: np.ndarray  # s
+    segment: np.ndarray  # index into profile.segments
+    label: list  # "f1:climb", "reserve", ...
+    node: list  # mission node name of each step
     altitude_ft: np.ndarray
-    T_amb: np.ndarray            # degR
-    P_amb: np.ndarray            # psi
+    T_amb: np.ndarray  # degR
+    P_amb: np.ndarray  # psi
     V_kn: np.ndarray
     fan_on: np.ndarray
-    heat_kW: dict                # "driver", "motor" (per rotor), "battery" -> array
+    heat_kW: dict  # "driver", "motor" (per rotor), "battery" -> array
     delta_isa_degR: float
-    T_ground: float              # degR, ground ambient (initial condition reference)
+    T_ground: float  # degR, ground ambient (initial condition reference)
 
     @property
     def num_nodes(self) -> int:
@@ -138,26 +172,46 @@ class ThermalMissionHistory:
     def window(self, i0: int, i1: int) -> ThermalMissionHistory:
         """Steps ``i0 .. i1-1`` (times stay mission times)."""
         sl = slice(i0, i1)
-        return ThermalMissionHistory(t=self.t[sl], dt=self.dt[sl], segment=self.segment[sl], label=self.label[sl],
-                                     node=self.node[sl], altitude_ft=self.altitude_ft[sl], T_amb=self.T_amb[sl],
-                                     P_amb=self.P_amb[sl], V_kn=self.V_kn[sl], fan_on=self.fan_on[sl],
-                                     heat_kW={k: v[sl] for k, v in self.heat_kW.items()},
-                                     delta_isa_degR=self.delta_isa_degR, T_ground=self.T_ground)
+        return ThermalMissionHistory(
+            t=self.t[sl],
+            dt=self.dt[sl],
+            segment=self.segment[sl],
+            label=self.label[sl],
+            node=self.node[sl],
+            altitude_ft=self.altitude_ft[sl],
+            T_amb=self.T_amb[sl],
+            P_amb=self.P_amb[sl],
+            V_kn=self.V_kn[sl],
+            fan_on=self.fan_on[sl],
+            heat_kW={k: v[sl] for k, v in self.heat_kW.items()},
+            delta_isa_degR=self.delta_isa_degR,
+            T_ground=self.T_ground,
+        )
 
     @staticmethod
     def concatenate(parts) -> ThermalMissionHistory:
         parts = list(parts)
         cat = lambda a: np.concatenate([getattr(h, a) for h in parts])  # noqa: E731
-        return ThermalMissionHistory(t=cat("t"), dt=cat("dt"), segment=cat("segment"),
-                                     label=sum((h.label for h in parts), []), node=sum((h.node for h in parts), []),
-                                     altitude_ft=cat("altitude_ft"), T_amb=cat("T_amb"), P_amb=cat("P_amb"),
-                                     V_kn=cat("V_kn"), fan_on=cat("fan_on"),
-                                     heat_kW={k: np.concatenate([h.heat_kW[k] for h in parts]) for k in parts[0].heat_kW},
-                                     delta_isa_degR=parts[0].delta_isa_degR, T_ground=parts[0].T_ground)
+        return ThermalMissionHistory(
+            t=cat("t"),
+            dt=cat("dt"),
+            segment=cat("segment"),
+            label=sum((h.label for h in parts), []),
+            node=sum((h.node for h in parts), []),
+            altitude_ft=cat("altitude_ft"),
+            T_amb=cat("T_amb"),
+            P_amb=cat("P_amb"),
+            V_kn=cat("V_kn"),
+            fan_on=cat("fan_on"),
+            heat_kW={k: np.concatenate([h.heat_kW[k] for h in parts]) for k in parts[0].heat_kW},
+            delta_isa_degR=parts[0].delta_isa_degR,
+            T_ground=parts[0].T_ground,
+        )
 
 
-def build_history(design: SizedDesign, cfg: Config | None = None, delta_isa: float | None = None,
-                  time_step: float | None = None) -> ThermalMissionHistory:
+def build_history(
+    design: SizedDesign, cfg: Config | None = None, delta_isa: float | None = None, time_step: float | None = None
+) -> ThermalMissionHistory:
     """The mission of ``design`` as a time history at ISA + ``delta_isa`` (degR; default the hot
     mission day ``mission.delta_isa``) with steps no longer than ``time_step`` (s)."""
     cfg = cfg if cfg is not None else Config()
@@ -187,10 +241,21 @@ def build_history(design: SizedDesign, cfg: Config | None = None, delta_isa: flo
     heat = {k: np.array([design.heat_kW[nd][k] for nd in cols["node"]]) for k in ("driver", "motor", "battery")}
     dt = np.array(cols["dt"])
     Tg = float(isa(cfg.value("mission.ground_altitude", "ft"), dT)[0])
-    return ThermalMissionHistory(t=np.cumsum(dt), dt=dt, segment=np.array(cols["seg"]), label=cols["label"],
-                                 node=cols["node"], altitude_ft=alt, T_amb=np.asarray(T, float),
-                                 P_amb=np.asarray(P, float), V_kn=np.array(cols["V"]), fan_on=np.array(cols["fan"]),
-                                 heat_kW=heat, delta_isa_degR=dT, T_ground=Tg)
+    return ThermalMissionHistory(
+        t=np.cumsum(dt),
+        dt=dt,
+        segment=np.array(cols["seg"]),
+        label=cols["label"],
+        node=cols["node"],
+        altitude_ft=alt,
+        T_amb=np.asarray(T, float),
+        P_amb=np.asarray(P, float),
+        V_kn=np.array(cols["V"]),
+        fan_on=np.array(cols["fan"]),
+        heat_kW=heat,
+        delta_isa_degR=dT,
+        T_ground=Tg,
+    )
 
 
 class DynamicThermalMission(om.Group):
@@ -218,9 +283,11 @@ class DynamicThermalMission(om.Group):
         for name in self.options["loops"]:
             if name not in LOOP_LOADS:
                 raise ValueError(f"{self.msginfo}: unknown loop {name!r} (known: {', '.join(LOOP_LOADS)})")
-            self.add_subsystem(f"{name}_loop", TransientCoolingLoop(num_nodes=nn, loads=LOOP_LOADS[name](cfg),
-                                                                    config=cfg),
-                               promotes_inputs=["dt", "T_amb", "P_amb", "V", "fan_on"])
+            self.add_subsystem(
+                f"{name}_loop",
+                TransientCoolingLoop(num_nodes=nn, loads=LOOP_LOADS[name](cfg), config=cfg),
+                promotes_inputs=["dt", "T_amb", "P_amb", "V", "fan_on"],
+            )
         T_d, P_d, _r, _a = isa(cfg.value("mission.cruise_altitude", "ft"), cfg.value("mission.delta_isa", "degR"))
         self.set_input_defaults("T_amb", np.full(nn, T_d), units="degR")
         self.set_input_defaults("P_amb", np.full(nn, P_d), units="psi")
@@ -243,14 +310,15 @@ def time_above(T, limit, dt):
 @dataclass
 class DynamicResult:
     """Time histories (degF unless named otherwise) and checks of one dynamic mission."""
+
     configuration: str
     day: str
     delta_isa_degR: float
     history: ThermalMissionHistory
-    series: dict            # column name -> array over the steps
-    energy: dict            # loop -> {"generated_kJ", "rejected_kJ", "stored_kJ", "relative_error"}
-    limits: dict            # check -> {"limit_degF", "peak_degF" | "min_degF", "time_s", "longest_s", "ok"}
-    bypass: dict            # loop -> bypass schedule used
+    series: dict  # column name -> array over the steps
+    energy: dict  # loop -> {"generated_kJ", "rejected_kJ", "stored_kJ", "relative_error"}
+    limits: dict  # check -> {"limit_degF", "peak_degF" | "min_degF", "time_s", "longest_s", "ok"}
+    bypass: dict  # loop -> bypass schedule used
 
     def csv_text(self) -> str:
         cols = ["t_s", "dt_s", "segment", "node"] + list(self.series)
@@ -264,11 +332,18 @@ class DynamicResult:
 
 
 #: raw per-loop quantities read from a solved problem: (key, variable, units)
-_RAW = (("T_pump_in", "T_pump_in", "degR"), ("pump_out", "pump.T_out", "degR"), ("hx_out", "T_hx_out", "degR"),
-        ("return", "reservoir.T_return", "degR"), ("W_air", "W_air", "lbm/s"),
-        ("Q_rejected", "reservoir.Q_rejected", "kW"), ("power_draw", "power_draw", "kW"),
-        ("pump_heat", "pump.heat_loss", "kW"), ("C_coolant", "reservoir.heat_capacity", "Btu/degR"),
-        ("bypass", "bypass", None))
+_RAW = (
+    ("T_pump_in", "T_pump_in", "degR"),
+    ("pump_out", "pump.T_out", "degR"),
+    ("hx_out", "T_hx_out", "degR"),
+    ("return", "reservoir.T_return", "degR"),
+    ("W_air", "W_air", "lbm/s"),
+    ("Q_rejected", "reservoir.Q_rejected", "kW"),
+    ("power_draw", "power_draw", "kW"),
+    ("pump_heat", "pump.heat_loss", "kW"),
+    ("C_coolant", "reservoir.heat_capacity", "Btu/degR"),
+    ("bypass", "bypass", None),
+)
 
 
 class DynamicMission:
@@ -279,8 +354,14 @@ class DynamicMission:
     ``thermal_mass.initial_temperature_offset``). Thermal masses and coolant inventory from
     ``thermal_mass``; a new history of the same length can be set with ``set_history``."""
 
-    def __init__(self, design: SizedDesign, cfg: Config | None = None, delta_isa: float | None = None,
-                 history: ThermalMissionHistory | None = None, day: str | None = None):
+    def __init__(
+        self,
+        design: SizedDesign,
+        cfg: Config | None = None,
+        delta_isa: float | None = None,
+        history: ThermalMissionHistory | None = None,
+        day: str | None = None,
+    ):
         self.cfg = cfg if cfg is not None else Config()
         self.design = design
         h = history if history is not None else build_history(design, self.cfg, delta_isa)
@@ -293,8 +374,11 @@ class DynamicMission:
         p = self.prob = om.Problem(DynamicThermalMission(num_nodes=nn, loops=self.loops, config=cfg), reports=False)
         p.setup()
         tm = "thermal_mass."
-        self._mass = {"driver": design.driver_mass_lbm, "motor": design.motor_mass_lbm,
-                      "battery": design.battery_mass_lbm}
+        self._mass = {
+            "driver": design.driver_mass_lbm,
+            "motor": design.motor_mass_lbm,
+            "battery": design.battery_mass_lbm,
+        }
         self._cp = {ld: cfg.value(tm + f"{ld}_specific_heat", "Btu/(lbm*degR)") for ld in self._mass}
         for name in self.loops:
             lp, siz = f"{name}_loop.", design.loops[name]
@@ -303,8 +387,11 @@ class DynamicMission:
             for ld, _path in LOOP_LOADS[name](cfg):
                 p.set_val(lp + f"{ld}_thermal_mass", np.full(nn, self._mass[ld]), units="lbm")
                 p.set_val(lp + f"{ld}_cp", np.full(nn, self._cp[ld]), units="Btu/(lbm*degR)")
-            p.set_val(lp + "coolant_mass", np.full(nn, cfg.value(tm + "coolant_residence_time", "s") * siz.W_coolant),
-                      units="lbm")
+            p.set_val(
+                lp + "coolant_mass",
+                np.full(nn, cfg.value(tm + "coolant_residence_time", "s") * siz.W_coolant),
+                units="lbm",
+            )
         self.set_history(h)
 
     def states(self, name):
@@ -313,8 +400,10 @@ class DynamicMission:
 
     def set_history(self, h: ThermalMissionHistory) -> None:
         if h.num_nodes != self.prob.model.options["num_nodes"]:
-            raise ValueError(f"DynamicMission.set_history: {h.num_nodes} steps, the problem has "
-                             f"{self.prob.model.options['num_nodes']}")
+            raise ValueError(
+                f"DynamicMission.set_history: {h.num_nodes} steps, the problem has "
+                f"{self.prob.model.options['num_nodes']}"
+            )
         p = self.prob
         self.history = h
         p.set_val("dt", h.dt, units="s")
@@ -379,18 +468,33 @@ class DynamicMission:
             for ld, _p in loads:
                 s = f"T_{ld}_surface"
                 stored += self._mass[ld] * self._cp[ld] * (r[s][-1] - r["init"][s]) * K
-            energy[name] = {"generated_kJ": float(gen), "rejected_kJ": float(rej), "stored_kJ": float(stored),
-                            "relative_error": float((gen - rej - stored) / gen)}
+            energy[name] = {
+                "generated_kJ": float(gen),
+                "rejected_kJ": float(rej),
+                "stored_kJ": float(stored),
+                "relative_error": float((gen - rej - stored) / gen),
+            }
             all_st = np.array([F(r[k]) for k in st])
             Lmin = cfg.value("thermal_mass.coolant_min_temperature")
             tmin, lmin = time_above(-all_st.min(axis=0), -Lmin, h.dt)
-            limits[f"{name}_coolant_min"] = {"limit_degF": Lmin, "min_degF": float(all_st.min()), "time_s": tmin,
-                                             "longest_s": lmin, "ok": tmin == 0.0, "_col": all_st.min(axis=0)}
+            limits[f"{name}_coolant_min"] = {
+                "limit_degF": Lmin,
+                "min_degF": float(all_st.min()),
+                "time_s": tmin,
+                "longest_s": lmin,
+                "ok": tmin == 0.0,
+                "_col": all_st.min(axis=0),
+            }
             tmax, lmax = time_above(all_st.max(axis=0), lim.coolant, h.dt)
-            limits[f"{name}_coolant_max"] = {"limit_degF": lim.coolant, "peak_degF": float(all_st.max()),
-                                             "time_s": tmax, "longest_s": lmax, "ok": tmax == 0.0,
-                                             "_col": all_st.max(axis=0)}
-        short = convert_units(limits_table.SHORT_TERM_MINUTES, "min", "s")   # Table 4: short-term battery limit
+            limits[f"{name}_coolant_max"] = {
+                "limit_degF": lim.coolant,
+                "peak_degF": float(all_st.max()),
+                "time_s": tmax,
+                "longest_s": lmax,
+                "ok": tmax == 0.0,
+                "_col": all_st.max(axis=0),
+            }
+        short = convert_units(limits_table.SHORT_TERM_MINUTES, "min", "s")  # Table 4: short-term battery limit
         checks = limits_table.limit_table(cfg)
         for key, loop, ld, L in checks:
             col = f"{loop}_coolant_{ld}_out_degF"
@@ -399,25 +503,49 @@ class DynamicMission:
             tot, longest = time_above(series[col], L, h.dt)
             # above the continuous battery limit is allowed in stretches shorter than 10 minutes
             ok = longest < short if key == "battery_continuous" else tot == 0.0
-            limits[key] = {"limit_degF": L, "peak_degF": float(np.max(series[col])),
-                           "peak_component_degF": float(np.max(series[f"{loop}_{ld}_component_degF"])),
-                           "time_s": tot, "longest_s": longest, "ok": bool(ok), "_col": series[col]}
+            limits[key] = {
+                "limit_degF": L,
+                "peak_degF": float(np.max(series[col])),
+                "peak_component_degF": float(np.max(series[f"{loop}_{ld}_component_degF"])),
+                "time_s": tot,
+                "longest_s": longest,
+                "ok": bool(ok),
+                "_col": series[col],
+            }
         if "motor_coolant_driver_out_degF" in series:
             Ld = cfg.value("thermal_mass.driver_min_temperature")
             tot, longest = time_above(-series["motor_coolant_driver_out_degF"], -Ld, h.dt)
-            limits["driver_min"] = {"limit_degF": Ld, "min_degF": float(np.min(series["motor_coolant_driver_out_degF"])),
-                                    "time_s": tot, "longest_s": longest, "ok": tot == 0.0,
-                                    "_col": series["motor_coolant_driver_out_degF"]}
-        for v in limits.values():           # mission time at the end of the last step beyond the limit
+            limits["driver_min"] = {
+                "limit_degF": Ld,
+                "min_degF": float(np.min(series["motor_coolant_driver_out_degF"])),
+                "time_s": tot,
+                "longest_s": longest,
+                "ok": tot == 0.0,
+                "_col": series["motor_coolant_driver_out_degF"],
+            }
+        for v in limits.values():  # mission time at the end of the last step beyond the limit
             col = v.pop("_col")
             beyond = col > v["limit_degF"] if "peak_degF" in v else col < v["limit_degF"]
             v["last_beyond_s"] = float(h.t[beyond][-1]) if beyond.any() else 0.0
-        return DynamicResult(configuration=self.design.configuration, day=self.day, delta_isa_degR=h.delta_isa_degR,
-                             history=h, series=series, energy=energy, limits=limits, bypass=sched)
+        return DynamicResult(
+            configuration=self.design.configuration,
+            day=self.day,
+            delta_isa_degR=h.delta_isa_degR,
+            history=h,
+            series=series,
+            energy=energy,
+            limits=limits,
+            bypass=sched,
+        )
 
 
-def simulate(design: SizedDesign, cfg: Config | None = None, delta_isa: float | None = None,
-             bypass: dict | None = None, day: str | None = None) -> DynamicResult:
+def simulate(
+    design: SizedDesign,
+    cfg: Config | None = None,
+    delta_isa: float | None = None,
+    bypass: dict | None = None,
+    day: str | None = None,
+) -> DynamicResult:
     """Set up and run the dynamic mission of ``design`` at ISA + ``delta_isa``."""
     return DynamicMission(design, cfg, delta_isa, day=day).run(bypass)
 
@@ -439,9 +567,14 @@ def thermostat_schedule(T_degF, T_prev_degF, open_below, close_above, state=None
     return b
 
 
-def simulate_with_thermostat(design: SizedDesign, cfg: Config | None = None, delta_isa: float | None = None,
-                             window: int = 30, max_passes: int = 100,
-                             day: str | None = None) -> tuple[DynamicResult, int, bool]:
+def simulate_with_thermostat(
+    design: SizedDesign,
+    cfg: Config | None = None,
+    delta_isa: float | None = None,
+    window: int = 30,
+    max_passes: int = 100,
+    day: str | None = None,
+) -> tuple[DynamicResult, int, bool]:
     """The dynamic mission with an on/off coolant bypass thermostat in every loop
     (``thermal_mass.bypass_open_temperature`` / ``bypass_close_temperature``).
 
@@ -454,8 +587,9 @@ def simulate_with_thermostat(design: SizedDesign, cfg: Config | None = None, del
     lo = cfg.value("thermal_mass.bypass_open_temperature")
     hi = cfg.value("thermal_mass.bypass_close_temperature")
     if not hi > lo:
-        raise ValueError("simulate_with_thermostat: thermal_mass.bypass_close_temperature must be above "
-                         "bypass_open_temperature")
+        raise ValueError(
+            "simulate_with_thermostat: thermal_mass.bypass_close_temperature must be above bypass_open_temperature"
+        )
     if window < 1:
         raise ValueError(f"simulate_with_thermostat: window must be >= 1 step, got {window}")
     full = build_history(design, cfg, delta_isa)

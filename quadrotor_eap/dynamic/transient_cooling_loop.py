@@ -19,6 +19,7 @@ things make it transient:
 In steady state (rates zero) ``Q_coolant = Q_loss`` and ``T_return = T_pump_in``: exactly the
 equations of :class:`~quadrotor_eap.tms.CoolingLoopOffDesign`.
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -69,46 +70,65 @@ class TransientCoolingLoop(LoopGroup):
         names = [ld for ld, _p in self.options["loads"]]
         states = ("T_pump_in",) + tuple(f"T_{ld}_surface" for ld in names)
         self._guessed = False
-        self.add_subsystem("loop", CoolingLoop(num_nodes=nn, loads=self.options["loads"], config=cfg),
-                           promotes=["*"])
+        self.add_subsystem("loop", CoolingLoop(num_nodes=nn, loads=self.options["loads"], config=cfg), promotes=["*"])
         up_T = "pump.T_out"
         for ld in names:
-            self.add_subsystem(f"{ld}_thermal", CoolantLoad(num_nodes=nn),
-                               promotes_inputs=[("W", "W_coolant"), ("Q_load", f"{ld}_loss"),
-                                                ("effectiveness", "load_effectiveness"),
-                                                ("thermal_mass", f"{ld}_thermal_mass"), ("cp_thermal", f"{ld}_cp")])
+            self.add_subsystem(
+                f"{ld}_thermal",
+                CoolantLoad(num_nodes=nn),
+                promotes_inputs=[
+                    ("W", "W_coolant"),
+                    ("Q_load", f"{ld}_loss"),
+                    ("effectiveness", "load_effectiveness"),
+                    ("thermal_mass", f"{ld}_thermal_mass"),
+                    ("cp_thermal", f"{ld}_cp"),
+                ],
+            )
             self.connect(up_T, f"{ld}_thermal.T_in")
             self.connect(f"T_{ld}_surface", f"{ld}_thermal.T_surface")
             self.connect(f"{ld}_thermal.Q_coolant", f"{ld}_heat")
             self.connect(f"{ld}_thermal.dT_dt", f"integrator.T_{ld}_surface_rate")
             up_T = f"T_{ld}_out"
-        self.add_subsystem("reservoir", CoolantReservoir(num_nodes=nn),
-                           promotes_inputs=[("W", "W_coolant"), "bypass", "coolant_mass",
-                                            ("hx_cp", "hx_specific_heat")])
+        self.add_subsystem(
+            "reservoir",
+            CoolantReservoir(num_nodes=nn),
+            promotes_inputs=[("W", "W_coolant"), "bypass", "coolant_mass", ("hx_cp", "hx_specific_heat")],
+        )
         self.connect("T_pump_in", "reservoir.T")
-        self.connect(up_T, "reservoir.T_hx_in")            # piping is adiabatic: HX inlet = last load exit
+        self.connect(up_T, "reservoir.T_hx_in")  # piping is adiabatic: HX inlet = last load exit
         self.connect("T_hx_out", "reservoir.T_hx_out")
         self.connect("hx.mass", "reservoir.hx_mass")
         self.connect("reservoir.dT_dt", "integrator.T_pump_in_rate")
-        self.add_subsystem("integrator", BackwardEulerIntegrator(num_nodes=nn, states=states),
-                           promotes_inputs=["dt"] + [f"{s}_init" for s in states],
-                           promotes_outputs=list(states))
-        self.add_subsystem("closure", LoopClosure(num_nodes=nn, pairs=(("W_air", "W_nozzle", "lbm/s", 1e-9, 1.0),)),
-                           promotes=["*"])
+        self.add_subsystem(
+            "integrator",
+            BackwardEulerIntegrator(num_nodes=nn, states=states),
+            promotes_inputs=["dt"] + [f"{s}_init" for s in states],
+            promotes_outputs=list(states),
+        )
+        self.add_subsystem(
+            "closure", LoopClosure(num_nodes=nn, pairs=(("W_air", "W_nozzle", "lbm/s", 1e-9, 1.0),)), promotes=["*"]
+        )
 
         tm = cfg.thermal_mass
-        self.set_input_defaults("hx_specific_heat", np.full(nn, tm.hx_specific_heat),
-                                units=cfg.units("thermal_mass.hx_specific_heat"))
+        self.set_input_defaults(
+            "hx_specific_heat", np.full(nn, tm.hx_specific_heat), units=cfg.units("thermal_mass.hx_specific_heat")
+        )
         self.set_input_defaults("load_effectiveness", np.full(nn, cfg.value("tms.load_effectiveness")))
         # placeholders until the design sizing is connected or set (the HX map design flows)
         hx_map = load_hx_map(cfg.get("tms.hx_map"))
         w1, w2 = hx_map.scalars["W1MapDes"], hx_map.scalars["W2MapDes"]
-        for name, val in (("W_coolant", w1), ("W_coolant_rated", w1), ("W1_des", w1), ("W2_des", w2),
-                          ("W_air_rated", w2)):
+        for name, val in (
+            ("W_coolant", w1),
+            ("W_coolant_rated", w1),
+            ("W1_des", w1),
+            ("W2_des", w2),
+            ("W_air_rated", w2),
+        ):
             self.set_input_defaults(name, np.full(nn, val), units="lbm/s")
 
-        newton = self.nonlinear_solver = om.NewtonSolver(solve_subsystems=True, maxiter=40, iprint=-1,
-                                                         atol=1e-9, rtol=1e-14, err_on_non_converge=True)
+        newton = self.nonlinear_solver = om.NewtonSolver(
+            solve_subsystems=True, maxiter=40, iprint=-1, atol=1e-9, rtol=1e-14, err_on_non_converge=True
+        )
         newton.linesearch = om.ArmijoGoldsteinLS(bound_enforcement="scalar", iprint=-1, maxiter=8)
         # all steps at once: an assembled sparse (CSC) Jacobian, factorized once per Newton iteration
         self.linear_solver = om.DirectSolver(assemble_jac=True)
@@ -130,5 +150,6 @@ class TransientCoolingLoop(LoopGroup):
         pre = 1.0 + g["fan_on"] * (g["fan_pressure_ratio"] - 1.0)
         Pn = (g["Pt"] - g["air_duct_dP"] - g["dP2_des"]) * pre
         if np.all(Pn > g["P_amb"]):
-            outputs["W_air"] = self._val(inputs, "A_nozzle") * nozzle_flux(Pn, g["Tt"], g["P_amb"],
-                                                                            g["nozzle_discharge_coefficient"])
+            outputs["W_air"] = self._val(inputs, "A_nozzle") * nozzle_flux(
+                Pn, g["Tt"], g["P_amb"], g["nozzle_discharge_coefficient"]
+            )

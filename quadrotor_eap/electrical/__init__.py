@@ -19,6 +19,7 @@ Groups: :class:`ElectricalSizing` (design instance: ratings and masses), :class:
 (``num_nodes`` mission points, ratings as inputs, ``RATING_NAMES``) and :class:`ElectricalSystem`
 (both, ratings connected explicitly).
 """
+
 from .battery import Battery
 from .breaker import Breaker
 from .cable import Cable
@@ -31,6 +32,19 @@ from .sizing import ElectricalSizing
 from .system import ElectricalSystem
 from .totals import ElectricalTotals
 
-__all__ = ["Battery", "Breaker", "Cable", "DCBus", "Motor", "MotorDriver", "ElectricalRatings",
-           "ElectricalTotals", "ElectricalPerformance", "ElectricalSizing", "ElectricalSystem",
-           "RATING_NAMES", "CONFIG_INPUTS", "SIZING_OUTPUTS"]
+__all__ = [
+    "Battery",
+    "Breaker",
+    "Cable",
+    "DCBus",
+    "Motor",
+    "MotorDriver",
+    "ElectricalRatings",
+    "ElectricalTotals",
+    "ElectricalPerformance",
+    "ElectricalSizing",
+    "ElectricalSystem",
+    "RATING_NAMES",
+    "CONFIG_INPUTS",
+    "SIZING_OUTPUTS",
+]

@@ -12,11 +12,19 @@ load (the fixed part a0) and at overload (the quadratic part a2). ``sizing_margi
 the throughput equally; inputs and outputs are totals over the units except ``rated_power`` and
 ``heat_per_unit``. Mass = num_units * P_r / specific_power.
 """
+
 import numpy as np
 import openmdao.api as om
 
-from ._perunit import (LBM_PER_KG, add_scalar_partials, check_efficiency, check_load, check_nonnegative,
-                       loss_shape, safe_ratio)
+from ._perunit import (
+    LBM_PER_KG,
+    add_scalar_partials,
+    check_efficiency,
+    check_load,
+    check_nonnegative,
+    loss_shape,
+    safe_ratio,
+)
 
 
 class RatedConverter(om.ExplicitComponent):
@@ -32,10 +40,16 @@ class RatedConverter(om.ExplicitComponent):
 
     def initialize(self):
         self.options.declare("num_nodes", default=1, types=int, lower=1, desc="mission points")
-        self.options.declare("num_units", default=1, types=int, lower=1,
-                             desc="identical units in parallel (one per rotor)")
-        self.options.declare("rating_floor", default=1.0e-6, types=float, lower=0.0,
-                             desc="kW, regularization of the per-unit load ratio (electrical.rating_floor)")
+        self.options.declare(
+            "num_units", default=1, types=int, lower=1, desc="identical units in parallel (one per rotor)"
+        )
+        self.options.declare(
+            "rating_floor",
+            default=1.0e-6,
+            types=float,
+            lower=0.0,
+            desc="kW, regularization of the per-unit load ratio (electrical.rating_floor)",
+        )
 
     def setup(self):
         nn = self.options["num_nodes"]
@@ -85,7 +99,7 @@ class RatedConverter(om.ExplicitComponent):
 
     def compute(self, inputs, outputs):
         self._check(inputs)
-        n, pr, eta, k, lam, *_ , g, _dg, _a0, _a1 = self._terms(inputs)
+        n, pr, eta, k, lam, *_, g, _dg, _a0, _a1 = self._terms(inputs)
         loss1 = k * pr * g
         outputs["heat_per_unit"] = loss1
         outputs["heat_loss"] = n * loss1

@@ -9,6 +9,7 @@ regularized::
 with ``floor`` the configuration value ``electrical.rating_floor`` (1e-6 kW by default: at a 100 kW
 rating the error is 1e-16). All functions are complex-step safe.
 """
+
 import numpy as np
 import openmdao.api as om
 from openmdao.utils.units import convert_units
@@ -66,12 +67,15 @@ def check_load(comp, load_name, load, rating_name, rating, units):
     """AnalysisError for a negative load, or a positive load on a zero rating (an absent element)."""
     p = np.real(np.atleast_1d(load))
     if np.any(p < 0.0):
-        raise om.AnalysisError(f"{who(comp)}: '{load_name}' must be >= 0 {units} (no regeneration is "
-                               f"modeled), got min {p.min():g}")
+        raise om.AnalysisError(
+            f"{who(comp)}: '{load_name}' must be >= 0 {units} (no regeneration is modeled), got min {p.min():g}"
+        )
     if np.real(rating) == 0.0 and np.any(p > 0.0):
-        raise om.AnalysisError(f"{who(comp)}: '{rating_name}' is zero (no such element sized) but "
-                               f"'{load_name}' asks for up to {p.max():g} {units}; size the element for "
-                               f"a positive rating")
+        raise om.AnalysisError(
+            f"{who(comp)}: '{rating_name}' is zero (no such element sized) but "
+            f"'{load_name}' asks for up to {p.max():g} {units}; size the element for "
+            f"a positive rating"
+        )
 
 
 def add_scalar_partials(comp, of, wrt_list, nn):
@@ -94,9 +98,13 @@ def series_element(u, v_in, dv_r, i_r, n):
     loss = n * u * u * dv_r * i_r * KW_PER_W
     one = np.ones_like(u)
     d = {
-        ("v_out", "u"): -dv_r * one, ("v_out", "v_in"): one, ("v_out", "dv_r"): -u,
-        ("current", "u"): i_r * one, ("current", "i_r"): u,
-        ("loss", "u"): 2.0 * n * u * dv_r * i_r * KW_PER_W, ("loss", "dv_r"): n * u * u * i_r * KW_PER_W,
+        ("v_out", "u"): -dv_r * one,
+        ("v_out", "v_in"): one,
+        ("v_out", "dv_r"): -u,
+        ("current", "u"): i_r * one,
+        ("current", "i_r"): u,
+        ("loss", "u"): 2.0 * n * u * dv_r * i_r * KW_PER_W,
+        ("loss", "dv_r"): n * u * u * i_r * KW_PER_W,
         ("loss", "i_r"): n * u * u * dv_r * KW_PER_W,
     }
     return v_out, cur, loss, d
@@ -106,5 +114,4 @@ def check_current_fraction(comp, u):
     """AnalysisError for a negative per-unit current (reverse power flow is not modeled)."""
     v = np.real(np.atleast_1d(u))
     if np.any(v < 0.0):
-        raise om.AnalysisError(f"{who(comp)}: 'current_fraction' must be >= 0 (discharge only), got "
-                               f"min {v.min():g}")
+        raise om.AnalysisError(f"{who(comp)}: 'current_fraction' must be >= 0 (discharge only), got min {v.min():g}")

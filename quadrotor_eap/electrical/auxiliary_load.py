@@ -1,4 +1,5 @@
 """TMS pumps and fans drawn from the battery (paper Sec. III.C: the coupling of the TMS to the powertrain)."""
+
 from __future__ import annotations
 
 import numpy as np
@@ -73,14 +74,17 @@ class AuxiliaryLoad(om.ExplicitComponent):
     def compute_partials(self, inputs, J):
         eff = inputs["battery_op_efficiency"]
         J["battery_power_total", "aux_power"] = 1.0 / eff
-        J["battery_power_total", "battery_op_efficiency"] = -inputs["aux_power"] / eff ** 2
+        J["battery_power_total", "battery_op_efficiency"] = -inputs["aux_power"] / eff**2
         J["battery_heat_total", "aux_power"] = 1.0 / eff - 1.0
-        J["battery_heat_total", "battery_op_efficiency"] = -inputs["aux_power"] / eff ** 2
+        J["battery_heat_total", "battery_op_efficiency"] = -inputs["aux_power"] / eff**2
         tot = inputs["chain_power"] + inputs["aux_power"] / eff
         k = int(np.argmax(tot.real))
         nn = len(tot)
-        for name, d in (("chain_power", 1.0), ("aux_power", 1.0 / eff[k]),
-                        ("battery_op_efficiency", -inputs["aux_power"][k] / eff[k] ** 2)):
+        for name, d in (
+            ("chain_power", 1.0),
+            ("aux_power", 1.0 / eff[k]),
+            ("battery_op_efficiency", -inputs["aux_power"][k] / eff[k] ** 2),
+        ):
             row = np.zeros(nn)
             row[k] = d
             J["battery_peak_power", name] = row

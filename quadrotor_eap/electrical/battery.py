@@ -1,9 +1,19 @@
 """Battery pack (paper Table 3: 1000 V DC, efficiency 0.944, 400 Wh/kg)."""
+
 import numpy as np
 import openmdao.api as om
 
-from ._perunit import (LBM_PER_KG, KW_PER_W, add_scalar_partials, check_current_fraction, check_efficiency,
-                       check_nonnegative, check_positive, safe_ratio, who)
+from ._perunit import (
+    KW_PER_W,
+    LBM_PER_KG,
+    add_scalar_partials,
+    check_current_fraction,
+    check_efficiency,
+    check_nonnegative,
+    check_positive,
+    safe_ratio,
+    who,
+)
 
 
 class Battery(om.ExplicitComponent):
@@ -44,8 +54,13 @@ class Battery(om.ExplicitComponent):
 
     def initialize(self):
         self.options.declare("num_nodes", default=1, types=int, lower=1, desc="mission points")
-        self.options.declare("rating_floor", default=1.0e-6, types=float, lower=0.0,
-                             desc="kW (kW*h for the C-rate), regularization of per-unit ratios")
+        self.options.declare(
+            "rating_floor",
+            default=1.0e-6,
+            types=float,
+            lower=0.0,
+            desc="kW (kW*h for the C-rate), regularization of per-unit ratios",
+        )
 
     def setup(self):
         nn = self.options["num_nodes"]
@@ -57,13 +72,18 @@ class Battery(om.ExplicitComponent):
         self.add_input("specific_power", val=2.0, units="kW/kg", desc="pack specific power")
         self.add_input("energy_required", val=0.0, units="kW*h", desc="energy capacity needed")
         self.add_input("mass_smoothing", val=0.1, units="kg", desc="smooth-max width")
-        for name, units, val in (("chemical_power", "kW", 1.0), ("terminal_power", "kW", 1.0),
-                                 ("heat_loss", "kW", 0.0), ("terminal_voltage", "V", 1000.0),
-                                 ("current", "A", 1.0), ("efficiency", None, 1.0), ("c_rate", "1/h", 0.0)):
+        for name, units, val in (
+            ("chemical_power", "kW", 1.0),
+            ("terminal_power", "kW", 1.0),
+            ("heat_loss", "kW", 0.0),
+            ("terminal_voltage", "V", 1000.0),
+            ("current", "A", 1.0),
+            ("efficiency", None, 1.0),
+            ("c_rate", "1/h", 0.0),
+        ):
             self.add_output(name, val=val * np.ones(nn), units=units)
         self.add_output("sizing_margin", val=np.zeros(nn), desc="1 - current / design current")
-        self.declare_partials("sizing_margin", "current_fraction", rows=np.arange(nn), cols=np.arange(nn),
-                              val=-1.0)
+        self.declare_partials("sizing_margin", "current_fraction", rows=np.arange(nn), cols=np.arange(nn), val=-1.0)
         self.add_output("max_power", val=1.0, units="kW", desc="maximum terminal power V0^2/(4R)")
         self.add_output("energy_capacity", val=0.0, units="kW*h", desc="full energy capacity")
         self.add_output("mass", val=0.0, units="lbm", desc="battery pack mass")
@@ -78,8 +98,14 @@ class Battery(om.ExplicitComponent):
         add_scalar_partials(self, "current", ["rated_power", "open_circuit_voltage"], nn)
         add_scalar_partials(self, "terminal_voltage", ["open_circuit_voltage", "design_efficiency"], nn)
         add_scalar_partials(self, "efficiency", ["design_efficiency"], nn)
-        self._mass_in = ["rated_power", "design_efficiency", "specific_energy", "specific_power",
-                         "energy_required", "mass_smoothing"]
+        self._mass_in = [
+            "rated_power",
+            "design_efficiency",
+            "specific_energy",
+            "specific_power",
+            "energy_required",
+            "mass_smoothing",
+        ]
         add_scalar_partials(self, "c_rate", self._mass_in, nn)
         self.declare_partials("max_power", ["rated_power", "design_efficiency"])
         self.declare_partials("mass", self._mass_in)
@@ -96,9 +122,14 @@ class Battery(om.ExplicitComponent):
         m = 0.5 * (a + b + s - dlt)
         dm_da = 0.5 * (1.0 + (a - b) / s)
         dm_db = 0.5 * (1.0 - (a - b) / s)
-        dm = {"rated_power": dm_db * eta / p, "design_efficiency": dm_db * pr / p,
-              "specific_energy": -dm_da * ereq / e**2, "specific_power": -dm_db * b / p,
-              "energy_required": dm_da / e, "mass_smoothing": 0.5 * (dlt / s - 1.0)}
+        dm = {
+            "rated_power": dm_db * eta / p,
+            "design_efficiency": dm_db * pr / p,
+            "specific_energy": -dm_da * ereq / e**2,
+            "specific_power": -dm_db * b / p,
+            "energy_required": dm_da / e,
+            "mass_smoothing": 0.5 * (dlt / s - 1.0),
+        }
         return m, dm
 
     def _check(self, inputs):
@@ -117,7 +148,8 @@ class Battery(om.ExplicitComponent):
             raise om.AnalysisError(
                 f"{who(self)}: voltage collapse: the current asked for ({u[k]:.3g} x rated) is beyond the "
                 f"battery's maximum-power point; terminal power would be {demand:.4g} kW on the unstable "
-                f"branch, the battery's maximum is V0^2/(4R) = {pr * u_star / 2.0:.4g} kW")
+                f"branch, the battery's maximum is V0^2/(4R) = {pr * u_star / 2.0:.4g} kW"
+            )
 
     def compute(self, inputs, outputs):
         self._check(inputs)

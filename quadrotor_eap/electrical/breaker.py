@@ -1,4 +1,5 @@
 """Solid-state / DC circuit breaker (paper Table 3: 250 kW/kg, efficiency 0.995)."""
+
 import numpy as np
 import openmdao.api as om
 
@@ -59,9 +60,13 @@ class Breaker(om.ExplicitComponent):
         self.declare_partials("mass", ["rated_power", "specific_power"])
 
     def _run(self, inputs):
-        return series_element(inputs["current_fraction"], inputs["voltage_in"],
-                              inputs["rated_voltage_drop"], inputs["rated_current"],
-                              self.options["num_units"])
+        return series_element(
+            inputs["current_fraction"],
+            inputs["voltage_in"],
+            inputs["rated_voltage_drop"],
+            inputs["rated_current"],
+            self.options["num_units"],
+        )
 
     def compute(self, inputs, outputs):
         check_current_fraction(self, inputs["current_fraction"])
@@ -72,13 +77,19 @@ class Breaker(om.ExplicitComponent):
         outputs["current"] = cur
         outputs["sizing_margin"] = 1.0 - inputs["current_fraction"]
         outputs["heat_loss"] = loss
-        outputs["mass"] = (self.options["num_units"] * inputs["rated_power"] / inputs["specific_power"]
-                           * LBM_PER_KG)
+        outputs["mass"] = self.options["num_units"] * inputs["rated_power"] / inputs["specific_power"] * LBM_PER_KG
 
     def compute_partials(self, inputs, J):
         *_, d = self._run(inputs)
-        names = {"u": "current_fraction", "v_in": "voltage_in", "dv_r": "rated_voltage_drop",
-                 "i_r": "rated_current", "v_out": "voltage_out", "current": "current", "loss": "heat_loss"}
+        names = {
+            "u": "current_fraction",
+            "v_in": "voltage_in",
+            "dv_r": "rated_voltage_drop",
+            "i_r": "rated_current",
+            "v_out": "voltage_out",
+            "current": "current",
+            "loss": "heat_loss",
+        }
         for (of, wrt), val in d.items():
             J[names[of], names[wrt]] = val
         n, sp = self.options["num_units"], inputs["specific_power"]

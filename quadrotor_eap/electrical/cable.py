@@ -1,4 +1,5 @@
 """DC feeder cable of a rotor pylon (paper Table 3: 5 m per rotor pylon)."""
+
 import numpy as np
 import openmdao.api as om
 from openmdao.utils.units import convert_units
@@ -17,8 +18,12 @@ def cable_rated_drop(resistivity, conductors, length, current_density):
     """
     nl = conductors * length
     drop = resistivity * nl * current_density
-    return drop, (nl * current_density, resistivity * length * current_density,
-                  resistivity * conductors * current_density, resistivity * nl)
+    return drop, (
+        nl * current_density,
+        resistivity * length * current_density,
+        resistivity * conductors * current_density,
+        resistivity * nl,
+    )
 
 
 class Cable(om.ExplicitComponent):
@@ -81,21 +86,23 @@ class Cable(om.ExplicitComponent):
         self.declare_partials("heat_loss", geo + ["rated_current"], rows=ar, cols=z)
         self.declare_partials("conductor_area", ["rated_current", "current_density"])
         self.declare_partials("rated_voltage_drop", geo)
-        self.declare_partials("mass", ["rated_current", "current_density", "density", "insulation_factor",
-                                       "conductors", "length"])
+        self.declare_partials(
+            "mass", ["rated_current", "current_density", "density", "insulation_factor", "conductors", "length"]
+        )
 
     def _run(self, inputs):
-        drop, ddrop = cable_rated_drop(inputs["resistivity"], inputs["conductors"], inputs["length"],
-                                       inputs["current_density"])
-        out = series_element(inputs["current_fraction"], inputs["voltage_in"], drop,
-                             inputs["rated_current"], self.options["num_units"])
+        drop, ddrop = cable_rated_drop(
+            inputs["resistivity"], inputs["conductors"], inputs["length"], inputs["current_density"]
+        )
+        out = series_element(
+            inputs["current_fraction"], inputs["voltage_in"], drop, inputs["rated_current"], self.options["num_units"]
+        )
         return drop, ddrop, out
 
     def compute(self, inputs, outputs):
         check_current_fraction(self, inputs["current_fraction"])
         check_nonnegative(self, "rated_current", inputs["rated_current"], "A")
-        for name in ("length", "resistivity", "current_density", "density", "insulation_factor",
-                     "conductors"):
+        for name in ("length", "resistivity", "current_density", "density", "insulation_factor", "conductors"):
             check_positive(self, name, inputs[name])
         drop, _, (v_out, cur, loss, _) = self._run(inputs)
         n = self.options["num_units"]
@@ -106,8 +113,15 @@ class Cable(om.ExplicitComponent):
         outputs["heat_loss"] = loss
         outputs["rated_voltage_drop"] = drop
         outputs["conductor_area"] = area * MM2_PER_M2
-        outputs["mass"] = (n * inputs["density"] * area * inputs["conductors"] * inputs["length"]
-                           * inputs["insulation_factor"] * LBM_PER_KG)
+        outputs["mass"] = (
+            n
+            * inputs["density"]
+            * area
+            * inputs["conductors"]
+            * inputs["length"]
+            * inputs["insulation_factor"]
+            * LBM_PER_KG
+        )
 
     def compute_partials(self, inputs, J):
         drop, ddrop, (_, _, _, d) = self._run(inputs)

@@ -1,4 +1,5 @@
 """DC bus node: Kirchhoff balances between the battery side and the rotor branches."""
+
 import numpy as np
 import openmdao.api as om
 
@@ -44,8 +45,9 @@ class DCBus(om.ImplicitComponent):
 
     def initialize(self):
         self.options.declare("num_nodes", default=1, types=int, lower=1, desc="mission points")
-        self.options.declare("rating_floor", default=1.0e-6, types=float, lower=0.0,
-                             desc="kW, regularization of the per-unit load ratio")
+        self.options.declare(
+            "rating_floor", default=1.0e-6, types=float, lower=0.0, desc="kW, regularization of the per-unit load ratio"
+        )
 
     def setup(self):
         nn = self.options["num_nodes"]
@@ -57,14 +59,20 @@ class DCBus(om.ImplicitComponent):
         self.add_input("open_circuit_voltage", val=1000.0, units="V", desc="battery open-circuit voltage")
         self.add_input("rated_series_drop", val=0.0, units="V", desc="battery+breakers+cable drop at rating")
         self.add_output("current_fraction", val=np.ones(nn), lower=0.0, desc="current / rated current")
-        self.add_output("bus_voltage", val=1000.0 * np.ones(nn), units="V", lower=0.0, ref=1000.0,
-                        res_ref=1000.0, desc="bus voltage")
+        self.add_output(
+            "bus_voltage",
+            val=1000.0 * np.ones(nn),
+            units="V",
+            lower=0.0,
+            ref=1000.0,
+            res_ref=1000.0,
+            desc="bus voltage",
+        )
         ar = np.arange(nn)
         z = np.zeros(nn, dtype=int)
         self.declare_partials("bus_voltage", "bus_voltage", rows=ar, cols=ar, val=1.0)
         self.declare_partials("bus_voltage", "source_voltage", rows=ar, cols=ar, val=-1.0)
-        self.declare_partials("current_fraction", ["current_fraction", "load_voltage", "load_power"],
-                              rows=ar, cols=ar)
+        self.declare_partials("current_fraction", ["current_fraction", "load_voltage", "load_power"], rows=ar, cols=ar)
         self.declare_partials("current_fraction", ["rated_load_voltage", "rated_load_power"], rows=ar, cols=z)
 
     def _lam(self, inputs):
@@ -91,7 +99,8 @@ class DCBus(om.ImplicitComponent):
                 f"{who(self)}: voltage collapse: the drivers demand {np.real(inputs['load_power'][k]):.4g} kW "
                 f"but the battery (open-circuit {np.real(v0[0]):.4g} V) can deliver through its internal "
                 f"resistance, the breakers and the cables at most V0^2/(4 R_total) = {p_max:.4g} kW to "
-                f"them: resize the battery (battery_rated_power) or reduce the demand")
+                f"them: resize the battery (battery_rated_power) or reduce the demand"
+            )
         return u
 
     def solve_nonlinear(self, inputs, outputs):
@@ -103,19 +112,19 @@ class DCBus(om.ImplicitComponent):
     def apply_nonlinear(self, inputs, outputs, residuals):
         u = outputs["current_fraction"]
         residuals["bus_voltage"] = outputs["bus_voltage"] - inputs["source_voltage"]
-        residuals["current_fraction"] = (u * inputs["load_voltage"] / inputs["rated_load_voltage"]
-                                         - self._lam(inputs)[0])
+        residuals["current_fraction"] = u * inputs["load_voltage"] / inputs["rated_load_voltage"] - self._lam(inputs)[0]
 
     def guess_nonlinear(self, inputs, outputs, residuals):
-        if inputs_unchanged(self, inputs):   # converged state of the same inputs: keep it
+        if inputs_unchanged(self, inputs):  # converged state of the same inputs: keep it
             return
         # The guess runs before the group's first pass, so ``load_power`` may still be the previous
         # case's (e.g. the h = 1 demand against an h = 0.2 rating): where the stale demand would
         # collapse the bus, keep the current state; apply_nonlinear checks the real demand.
         u, bad, _ = self._closed_form(inputs)
         outputs["current_fraction"] = np.where(bad, outputs["current_fraction"], u)
-        outputs["bus_voltage"] = np.where(bad, outputs["bus_voltage"],
-                                          inputs["open_circuit_voltage"] - u * inputs["rated_series_drop"])
+        outputs["bus_voltage"] = np.where(
+            bad, outputs["bus_voltage"], inputs["open_circuit_voltage"] - u * inputs["rated_series_drop"]
+        )
 
     def linearize(self, inputs, outputs, J):
         u = outputs["current_fraction"]

@@ -1,4 +1,5 @@
 """Electric motor (paper Table 3: 13 kW/kg, efficiency 0.96; one per rotor, geared to the drive shaft)."""
+
 from ._converter import RatedConverter
 
 

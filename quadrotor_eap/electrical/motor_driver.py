@@ -1,4 +1,5 @@
 """Motor driver / inverter (paper Table 3: power electronics 9 kW/kg, efficiency 0.95)."""
+
 from ._converter import RatedConverter
 
 
@@ -24,7 +25,7 @@ class MotorDriver(RatedConverter):
     (-, nn, 1 - load_fraction); ``mass`` (lbm).
     """
 
-    CHECK_ZERO_RATING = False   # its load comes from the Motor, which checks the external demand
+    CHECK_ZERO_RATING = False  # its load comes from the Motor, which checks the external demand
     OUT = "output_power"
     IN = "input_power"
     OUT_DOC = "AC power delivered to the motors by all drivers"

@@ -1,4 +1,5 @@
 """Electrical power system at mission points (off design: ratings are inputs)."""
+
 import numpy as np
 import openmdao.api as om
 
@@ -36,9 +37,19 @@ CONFIG_INPUTS = {
 }
 
 #: outputs of ElectricalPerformance that do not depend on the operating point (sizing results)
-SIZING_OUTPUTS = ("mass", "motor_mass", "driver_mass", "cable_mass", "breaker_mass", "main_breaker_mass",
-                  "branch_breaker_mass", "battery_mass", "battery_energy_capacity", "battery_max_power",
-                  "cable_conductor_area")
+SIZING_OUTPUTS = (
+    "mass",
+    "motor_mass",
+    "driver_mass",
+    "cable_mass",
+    "breaker_mass",
+    "main_breaker_mass",
+    "branch_breaker_mass",
+    "battery_mass",
+    "battery_energy_capacity",
+    "battery_max_power",
+    "cable_conductor_area",
+)
 
 
 def num_branches(cfg):
@@ -83,8 +94,9 @@ class ElectricalPerformance(om.Group):
 
     def initialize(self):
         self.options.declare("num_nodes", default=1, types=int, lower=1, desc="mission points")
-        self.options.declare("config", default=None, types=(Config, type(None)),
-                             desc="configuration (None: paper baseline)")
+        self.options.declare(
+            "config", default=None, types=(Config, type(None)), desc="configuration (None: paper baseline)"
+        )
 
     def setup(self):
         nn = self.options["num_nodes"]
@@ -92,45 +104,114 @@ class ElectricalPerformance(om.Group):
         n = num_branches(cfg)
         floor = cfg.value("electrical.rating_floor", "kW")
 
-        self.add_subsystem("motor", Motor(num_nodes=nn, num_units=n, rating_floor=floor), promotes=[
-            "shaft_power", ("rated_power", "motor_rated_power"), ("efficiency", "motor_efficiency"),
-            ("specific_power", "motor_specific_power"), ("fixed_loss_fraction", "motor_fixed_loss_fraction"),
-            ("linear_loss_fraction", "motor_linear_loss_fraction"), ("heat_per_unit", "motor_heat"),
-            ("heat_loss", "motor_heat_total"), ("mass", "motor_mass"), ("load_fraction", "motor_load_fraction")])
-        self.add_subsystem("driver", MotorDriver(num_nodes=nn, num_units=n, rating_floor=floor), promotes=[
-            ("rated_power", "driver_rated_power"), ("efficiency", "driver_efficiency"),
-            ("specific_power", "driver_specific_power"), ("fixed_loss_fraction", "driver_fixed_loss_fraction"),
-            ("linear_loss_fraction", "driver_linear_loss_fraction"), ("heat_per_unit", "driver_heat"),
-            ("heat_loss", "driver_heat_total"), ("mass", "driver_mass"),
-            ("load_fraction", "driver_load_fraction")])
-        self.add_subsystem("battery", Battery(num_nodes=nn, rating_floor=floor), promotes=[
-            ("rated_power", "battery_rated_power"), ("open_circuit_voltage", "battery_voltage"),
-            ("design_efficiency", "battery_efficiency"), ("specific_energy", "battery_specific_energy"),
-            ("specific_power", "battery_specific_power"), ("energy_required", "battery_energy_required"),
-            ("mass_smoothing", "battery_mass_smoothing"), ("chemical_power", "battery_chem_power"),
-            ("terminal_power", "battery_terminal_power"), ("heat_loss", "battery_heat"),
-            ("terminal_voltage", "battery_terminal_voltage"), ("current", "battery_current"),
-            ("efficiency", "battery_op_efficiency"), "c_rate", ("max_power", "battery_max_power"),
-            ("energy_capacity", "battery_energy_capacity"), ("mass", "battery_mass")])
-        self.add_subsystem("main_breaker", Breaker(num_nodes=nn, num_units=1), promotes=[
-            ("rated_current", "main_breaker_rated_current"), ("rated_voltage_drop", "main_breaker_rated_drop"),
-            ("rated_power", "main_breaker_rated_power"), ("specific_power", "breaker_specific_power"),
-            ("heat_loss", "main_breaker_heat"), ("mass", "main_breaker_mass")])
-        self.add_subsystem("bus", DCBus(num_nodes=nn, rating_floor=floor), promotes=[
-            "rated_load_power", "rated_load_voltage", "rated_series_drop", "bus_voltage",
-            ("open_circuit_voltage", "battery_voltage")])
-        self.add_subsystem("branch_breaker", Breaker(num_nodes=nn, num_units=n), promotes=[
-            ("rated_current", "branch_rated_current"), ("rated_voltage_drop", "branch_breaker_rated_drop"),
-            ("rated_power", "branch_breaker_rated_power"), ("specific_power", "breaker_specific_power"),
-            ("heat_loss", "branch_breaker_heat"), ("mass", "branch_breaker_mass"),
-            ("voltage_in", "bus_voltage")])
-        self.add_subsystem("cable", Cable(num_nodes=nn, num_units=n), promotes=[
-            ("rated_current", "branch_rated_current"), ("length", "cable_length"),
-            ("resistivity", "cable_resistivity"), ("current_density", "cable_current_density"),
-            ("density", "cable_density"), ("insulation_factor", "cable_insulation_factor"),
-            ("conductors", "cable_conductors"), ("heat_loss", "cable_heat"), ("mass", "cable_mass"),
-            ("conductor_area", "cable_conductor_area"), ("current", "branch_current"),
-            ("voltage_out", "driver_voltage")])
+        self.add_subsystem(
+            "motor",
+            Motor(num_nodes=nn, num_units=n, rating_floor=floor),
+            promotes=[
+                "shaft_power",
+                ("rated_power", "motor_rated_power"),
+                ("efficiency", "motor_efficiency"),
+                ("specific_power", "motor_specific_power"),
+                ("fixed_loss_fraction", "motor_fixed_loss_fraction"),
+                ("linear_loss_fraction", "motor_linear_loss_fraction"),
+                ("heat_per_unit", "motor_heat"),
+                ("heat_loss", "motor_heat_total"),
+                ("mass", "motor_mass"),
+                ("load_fraction", "motor_load_fraction"),
+            ],
+        )
+        self.add_subsystem(
+            "driver",
+            MotorDriver(num_nodes=nn, num_units=n, rating_floor=floor),
+            promotes=[
+                ("rated_power", "driver_rated_power"),
+                ("efficiency", "driver_efficiency"),
+                ("specific_power", "driver_specific_power"),
+                ("fixed_loss_fraction", "driver_fixed_loss_fraction"),
+                ("linear_loss_fraction", "driver_linear_loss_fraction"),
+                ("heat_per_unit", "driver_heat"),
+                ("heat_loss", "driver_heat_total"),
+                ("mass", "driver_mass"),
+                ("load_fraction", "driver_load_fraction"),
+            ],
+        )
+        self.add_subsystem(
+            "battery",
+            Battery(num_nodes=nn, rating_floor=floor),
+            promotes=[
+                ("rated_power", "battery_rated_power"),
+                ("open_circuit_voltage", "battery_voltage"),
+                ("design_efficiency", "battery_efficiency"),
+                ("specific_energy", "battery_specific_energy"),
+                ("specific_power", "battery_specific_power"),
+                ("energy_required", "battery_energy_required"),
+                ("mass_smoothing", "battery_mass_smoothing"),
+                ("chemical_power", "battery_chem_power"),
+                ("terminal_power", "battery_terminal_power"),
+                ("heat_loss", "battery_heat"),
+                ("terminal_voltage", "battery_terminal_voltage"),
+                ("current", "battery_current"),
+                ("efficiency", "battery_op_efficiency"),
+                "c_rate",
+                ("max_power", "battery_max_power"),
+                ("energy_capacity", "battery_energy_capacity"),
+                ("mass", "battery_mass"),
+            ],
+        )
+        self.add_subsystem(
+            "main_breaker",
+            Breaker(num_nodes=nn, num_units=1),
+            promotes=[
+                ("rated_current", "main_breaker_rated_current"),
+                ("rated_voltage_drop", "main_breaker_rated_drop"),
+                ("rated_power", "main_breaker_rated_power"),
+                ("specific_power", "breaker_specific_power"),
+                ("heat_loss", "main_breaker_heat"),
+                ("mass", "main_breaker_mass"),
+            ],
+        )
+        self.add_subsystem(
+            "bus",
+            DCBus(num_nodes=nn, rating_floor=floor),
+            promotes=[
+                "rated_load_power",
+                "rated_load_voltage",
+                "rated_series_drop",
+                "bus_voltage",
+                ("open_circuit_voltage", "battery_voltage"),
+            ],
+        )
+        self.add_subsystem(
+            "branch_breaker",
+            Breaker(num_nodes=nn, num_units=n),
+            promotes=[
+                ("rated_current", "branch_rated_current"),
+                ("rated_voltage_drop", "branch_breaker_rated_drop"),
+                ("rated_power", "branch_breaker_rated_power"),
+                ("specific_power", "breaker_specific_power"),
+                ("heat_loss", "branch_breaker_heat"),
+                ("mass", "branch_breaker_mass"),
+                ("voltage_in", "bus_voltage"),
+            ],
+        )
+        self.add_subsystem(
+            "cable",
+            Cable(num_nodes=nn, num_units=n),
+            promotes=[
+                ("rated_current", "branch_rated_current"),
+                ("length", "cable_length"),
+                ("resistivity", "cable_resistivity"),
+                ("current_density", "cable_current_density"),
+                ("density", "cable_density"),
+                ("insulation_factor", "cable_insulation_factor"),
+                ("conductors", "cable_conductors"),
+                ("heat_loss", "cable_heat"),
+                ("mass", "cable_mass"),
+                ("conductor_area", "cable_conductor_area"),
+                ("current", "branch_current"),
+                ("voltage_out", "driver_voltage"),
+            ],
+        )
         self.add_subsystem("totals", ElectricalTotals(num_nodes=nn), promotes=["*"])
 
         for tgt in ("battery", "main_breaker", "branch_breaker", "cable"):
@@ -146,7 +227,8 @@ class ElectricalPerformance(om.Group):
         self.set_input_defaults("battery_energy_required", 0.0, units="kW*h")
         set_config_defaults(self, cfg, CONFIG_INPUTS)
 
-        newton = self.nonlinear_solver = om.NewtonSolver(solve_subsystems=True, maxiter=20, iprint=-1,
-                                                         atol=1e-10, rtol=1e-14, err_on_non_converge=True)
+        newton = self.nonlinear_solver = om.NewtonSolver(
+            solve_subsystems=True, maxiter=20, iprint=-1, atol=1e-10, rtol=1e-14, err_on_non_converge=True
+        )
         newton.linesearch = om.BoundsEnforceLS(bound_enforcement="scalar", iprint=-1)
         self.linear_solver = om.DirectSolver()

@@ -1,4 +1,5 @@
 """Design-point ratings of the electrical chain (the pyCycle 'design' calculation)."""
+
 import numpy as np
 import openmdao.api as om
 
@@ -7,35 +8,63 @@ from .cable import cable_rated_drop
 
 #: Ratings passed from the design instance (``ElectricalSizing``) to off-design instances
 #: (``ElectricalPerformance``), explicitly connected, pyCycle style.
-RATING_NAMES = ("motor_rated_power", "driver_rated_power", "branch_rated_current",
-                "branch_breaker_rated_power", "branch_breaker_rated_drop", "main_breaker_rated_current",
-                "main_breaker_rated_power", "main_breaker_rated_drop", "battery_rated_power",
-                "rated_load_power", "rated_load_voltage", "rated_series_drop")
+RATING_NAMES = (
+    "motor_rated_power",
+    "driver_rated_power",
+    "branch_rated_current",
+    "branch_breaker_rated_power",
+    "branch_breaker_rated_drop",
+    "main_breaker_rated_current",
+    "main_breaker_rated_power",
+    "main_breaker_rated_drop",
+    "battery_rated_power",
+    "rated_load_power",
+    "rated_load_voltage",
+    "rated_series_drop",
+)
 
-_UNITS = {"motor_rated_power": "kW", "driver_rated_power": "kW", "branch_rated_current": "A",
-          "branch_breaker_rated_power": "kW", "branch_breaker_rated_drop": "V",
-          "main_breaker_rated_current": "A", "main_breaker_rated_power": "kW", "main_breaker_rated_drop": "V",
-          "battery_rated_power": "kW", "rated_load_power": "kW", "rated_load_voltage": "V",
-          "rated_series_drop": "V"}
+_UNITS = {
+    "motor_rated_power": "kW",
+    "driver_rated_power": "kW",
+    "branch_rated_current": "A",
+    "branch_breaker_rated_power": "kW",
+    "branch_breaker_rated_drop": "V",
+    "main_breaker_rated_current": "A",
+    "main_breaker_rated_power": "kW",
+    "main_breaker_rated_drop": "V",
+    "battery_rated_power": "kW",
+    "rated_load_power": "kW",
+    "rated_load_voltage": "V",
+    "rated_series_drop": "V",
+}
 
-_DOC = {"motor_rated_power": "rated shaft power per motor",
-        "driver_rated_power": "rated AC output power per driver (= rated motor input)",
-        "branch_rated_current": "design current of each rotor branch (branch breaker and cable)",
-        "branch_breaker_rated_power": "design input power per branch breaker",
-        "branch_breaker_rated_drop": "branch breaker voltage drop at its rated current",
-        "main_breaker_rated_current": "design current of the battery breaker (= bus current)",
-        "main_breaker_rated_power": "design input power of the battery breaker",
-        "main_breaker_rated_drop": "battery breaker voltage drop at its rated current",
-        "battery_rated_power": "battery chemical power at the design discharge (V0 I_r)",
-        "rated_load_power": "DC power of all drivers at design",
-        "rated_load_voltage": "voltage at the drivers at design",
-        "rated_series_drop": "total drop battery -> drivers at rated current"}
+_DOC = {
+    "motor_rated_power": "rated shaft power per motor",
+    "driver_rated_power": "rated AC output power per driver (= rated motor input)",
+    "branch_rated_current": "design current of each rotor branch (branch breaker and cable)",
+    "branch_breaker_rated_power": "design input power per branch breaker",
+    "branch_breaker_rated_drop": "branch breaker voltage drop at its rated current",
+    "main_breaker_rated_current": "design current of the battery breaker (= bus current)",
+    "main_breaker_rated_power": "design input power of the battery breaker",
+    "main_breaker_rated_drop": "battery breaker voltage drop at its rated current",
+    "battery_rated_power": "battery chemical power at the design discharge (V0 I_r)",
+    "rated_load_power": "DC power of all drivers at design",
+    "rated_load_voltage": "voltage at the drivers at design",
+    "rated_series_drop": "total drop battery -> drivers at rated current",
+}
 
-_INPUTS = (("design_shaft_power", "kW", 452.6), ("motor_efficiency", None, 0.96),
-           ("driver_efficiency", None, 0.95), ("breaker_efficiency", None, 0.995),
-           ("battery_efficiency", None, 0.944), ("battery_voltage", "V", 1000.0),
-           ("cable_length", "m", 5.0), ("cable_resistivity", "ohm*m", 2.0e-8),
-           ("cable_current_density", "A/m**2", 4.0e6), ("cable_conductors", None, 2.0))
+_INPUTS = (
+    ("design_shaft_power", "kW", 452.6),
+    ("motor_efficiency", None, 0.96),
+    ("driver_efficiency", None, 0.95),
+    ("breaker_efficiency", None, 0.995),
+    ("battery_efficiency", None, 0.944),
+    ("battery_voltage", "V", 1000.0),
+    ("cable_length", "m", 5.0),
+    ("cable_resistivity", "ohm*m", 2.0e-8),
+    ("cable_current_density", "A/m**2", 4.0e6),
+    ("cable_conductors", None, 2.0),
+)
 
 
 class _Q:
@@ -131,37 +160,51 @@ class ElectricalRatings(om.ExplicitComponent):
         eb = x["breaker_efficiency"]
         v_bus = eb * v_t
         v_c = eb * v_bus
-        drop, ddrop = cable_rated_drop(x["cable_resistivity"].v, x["cable_conductors"].v,
-                                       x["cable_length"].v, x["cable_current_density"].v)
+        drop, ddrop = cable_rated_drop(
+            x["cable_resistivity"].v, x["cable_conductors"].v, x["cable_length"].v, x["cable_current_density"].v
+        )
         g = np.zeros(n_in, dtype=v_c.g.dtype)
-        for name, dd in zip(("cable_resistivity", "cable_conductors", "cable_length",
-                             "cable_current_density"), ddrop):
+        for name, dd in zip(("cable_resistivity", "cable_conductors", "cable_length", "cable_current_density"), ddrop):
             g[[k for k, (nm, _, _) in enumerate(_INPUTS) if nm == name][0]] = dd
         v_load = v_c - _Q(drop, g)
         if not np.real(v_load.v) > 0.0:
-            raise ValueError(f"{who(self)}: the cable drop ({np.real(drop):.4g} V at rated current) leaves no "
-                             f"voltage at the drivers; check cable_resistivity / cable_current_density / "
-                             f"cable_length")
+            raise ValueError(
+                f"{who(self)}: the cable drop ({np.real(drop):.4g} V at rated current) leaves no "
+                f"voltage at the drivers; check cable_resistivity / cable_current_density / "
+                f"cable_length"
+            )
         i_b = p_di / v_load / KW_PER_W
-        out = {"motor_rated_power": p_m, "driver_rated_power": p_d, "branch_rated_current": i_b,
-               "branch_breaker_rated_power": v_bus * i_b * KW_PER_W,
-               "branch_breaker_rated_drop": (one - eb) * v_bus,
-               "main_breaker_rated_current": i_b * n,
-               "main_breaker_rated_power": v_t * i_b * (n * KW_PER_W),
-               "main_breaker_rated_drop": (one - eb) * v_t,
-               "battery_rated_power": v0 * i_b * (n * KW_PER_W),
-               "rated_load_power": p_di * n, "rated_load_voltage": v_load,
-               "rated_series_drop": v0 - v_load}
+        out = {
+            "motor_rated_power": p_m,
+            "driver_rated_power": p_d,
+            "branch_rated_current": i_b,
+            "branch_breaker_rated_power": v_bus * i_b * KW_PER_W,
+            "branch_breaker_rated_drop": (one - eb) * v_bus,
+            "main_breaker_rated_current": i_b * n,
+            "main_breaker_rated_power": v_t * i_b * (n * KW_PER_W),
+            "main_breaker_rated_drop": (one - eb) * v_t,
+            "battery_rated_power": v0 * i_b * (n * KW_PER_W),
+            "rated_load_power": p_di * n,
+            "rated_load_voltage": v_load,
+            "rated_series_drop": v0 - v_load,
+        }
         return out
 
     def _check(self, inputs):
         if not np.real(inputs["design_shaft_power"][0]) >= 0.0:
-            raise ValueError(f"{who(self)}: input 'design_shaft_power' must be >= 0 kW (0: no electrical "
-                             f"system), got {np.real(inputs['design_shaft_power'][0]):g}")
+            raise ValueError(
+                f"{who(self)}: input 'design_shaft_power' must be >= 0 kW (0: no electrical "
+                f"system), got {np.real(inputs['design_shaft_power'][0]):g}"
+            )
         for name in ("motor_efficiency", "driver_efficiency", "breaker_efficiency", "battery_efficiency"):
             check_efficiency(self, name, inputs[name])
-        for name in ("battery_voltage", "cable_length", "cable_resistivity", "cable_current_density",
-                     "cable_conductors"):
+        for name in (
+            "battery_voltage",
+            "cable_length",
+            "cable_resistivity",
+            "cable_current_density",
+            "cable_conductors",
+        ):
             check_positive(self, name, inputs[name])
 
     def compute(self, inputs, outputs):

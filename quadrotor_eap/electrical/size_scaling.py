@@ -11,6 +11,7 @@ no electrical system, zero mass and zero loss, the same Problem and no singular 
 weight (Eqs. 2-3, an offset plus a power law) is not homogeneous; it is recomputed at the actual flow
 (:class:`quadrotor_eap.tms.accounting.TMSAccounting`).
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -66,15 +67,15 @@ class ElectricalLoadShare(om.ExplicitComponent):
         s = inputs["electrical_design_power"] / Pref
         e = self.options["size_floor"]
         outputs["size_fraction"] = s
-        outputs["reference_load"] = inputs["electric_power"] * s / (s ** 2 + e ** 2)
+        outputs["reference_load"] = inputs["electric_power"] * s / (s**2 + e**2)
 
     def compute_partials(self, inputs, J):
         Pref, Pel, P = inputs["reference_power"], inputs["electrical_design_power"], inputs["electric_power"]
         e = self.options["size_floor"]
         s = Pel / Pref
-        g = s / (s ** 2 + e ** 2)
-        dg_ds = (e ** 2 - s ** 2) / (s ** 2 + e ** 2) ** 2
-        ds_dPel, ds_dPref = 1.0 / Pref, -Pel / Pref ** 2
+        g = s / (s**2 + e**2)
+        dg_ds = (e**2 - s**2) / (s**2 + e**2) ** 2
+        ds_dPel, ds_dPref = 1.0 / Pref, -Pel / Pref**2
         J["reference_load", "electric_power"] = np.broadcast_to(g, P.shape)
         J["reference_load", "electrical_design_power"] = P * dg_ds * ds_dPel
         J["reference_load", "reference_power"] = P * dg_ds * ds_dPref

@@ -1,4 +1,5 @@
 """Electrical power system sizing (design instance, pyCycle style)."""
+
 import openmdao.api as om
 
 from ..config import Config
@@ -26,16 +27,24 @@ class ElectricalSizing(om.Group):
     """
 
     def initialize(self):
-        self.options.declare("config", default=None, types=(Config, type(None)),
-                             desc="configuration (None: paper baseline)")
+        self.options.declare(
+            "config", default=None, types=(Config, type(None)), desc="configuration (None: paper baseline)"
+        )
 
     def setup(self):
         cfg = self.options["config"] if self.options["config"] is not None else Config()
         self.add_subsystem("ratings", ElectricalRatings(num_branches=num_branches(cfg)), promotes=["*"])
-        self.add_subsystem("design_point", ElectricalPerformance(num_nodes=1, config=cfg),
-                           promotes_inputs=[("shaft_power", "design_shaft_power"), "battery_energy_required",
-                                            *CONFIG_INPUTS, *RATING_NAMES],
-                           promotes_outputs=["*"])
+        self.add_subsystem(
+            "design_point",
+            ElectricalPerformance(num_nodes=1, config=cfg),
+            promotes_inputs=[
+                ("shaft_power", "design_shaft_power"),
+                "battery_energy_required",
+                *CONFIG_INPUTS,
+                *RATING_NAMES,
+            ],
+            promotes_outputs=["*"],
+        )
         self.set_input_defaults("design_shaft_power", cfg.value("power.climb_power", "hp"), units="hp")
         self.set_input_defaults("battery_energy_required", 0.0, units="kW*h")
         set_config_defaults(self, cfg, CONFIG_INPUTS)

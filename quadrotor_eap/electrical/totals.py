@@ -1,9 +1,16 @@
 """Bookkeeping sums of the electrical system (not a physical element)."""
+
 import numpy as np
 import openmdao.api as om
 
-HEATS = ("battery_heat", "main_breaker_heat", "branch_breaker_heat", "cable_heat", "driver_heat_total",
-         "motor_heat_total")
+HEATS = (
+    "battery_heat",
+    "main_breaker_heat",
+    "branch_breaker_heat",
+    "cable_heat",
+    "driver_heat_total",
+    "motor_heat_total",
+)
 MASSES = ("motor_mass", "driver_mass", "cable_mass", "main_breaker_mass", "branch_breaker_mass")
 
 

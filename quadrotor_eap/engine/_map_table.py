@@ -3,6 +3,7 @@ smooth, complex-step-safe interpolants (OpenMDAO ``InterpND``, Akima: C1, so the
 sees continuous derivatives). Lookups outside the table extrapolate (Akima end slopes) with one
 ``UserWarning`` per component naming the table and the offending coordinates (documented choice:
 MODEL_NOTES sec. 1, never a silent NaN)."""
+
 from __future__ import annotations
 
 import warnings
@@ -48,6 +49,10 @@ class MapTables:
         out = (r0 < g0[0]) | (r0 > g0[-1]) | (r1 < g1[0]) | (r1 > g1[-1])
         if np.any(out):
             self.warned = True
-            warnings.warn(f"{self.who}: map lookup outside the table ({self.args[0]} {r0[out]}, table "
-                          f"{g0[0]:g}-{g0[-1]:g}; {self.args[1]} {r1[out]}, table {g1[0]:g}-{g1[-1]:g}); "
-                          "extrapolating", UserWarning, stacklevel=3)
+            warnings.warn(
+                f"{self.who}: map lookup outside the table ({self.args[0]} {r0[out]}, table "
+                f"{g0[0]:g}-{g0[-1]:g}; {self.args[1]} {r1[out]}, table {g1[0]:g}-{g1[-1]:g}); "
+                "extrapolating",
+                UserWarning,
+                stacklevel=3,
+            )

@@ -1,5 +1,6 @@
 """Shared set-up of the engine groups: defaults and initial guesses (the configuration's values are
 validated once, by :class:`~quadrotor_eap.config.Config`: kinds and bounds of every engine field)."""
+
 from __future__ import annotations
 
 import numpy as np
@@ -8,7 +9,6 @@ import openmdao.api as om
 from ..config import Config
 from ..properties import gas
 
-
 #: Newton sub-solves of the engine groups (solve_subsystems=True): a forward pass through the elements
 #: in flow order before every Newton iteration (>= maxiter), so the explicit elements are re-evaluated
 #: from the unknowns (the balance outputs) and a map output (an efficiency, the interstage pressure)
@@ -16,14 +16,22 @@ from ..properties import gas
 #: Newton then works in the space of the balance unknowns, which the line search keeps in bounds.
 SUB_SOLVES = 100
 
+
 def line_search():
     """Line search of the engine Newton solvers: the unknowns kept within their bounds (scalar
     enforcement), and a step that makes an element reject its state (an AnalysisError: e.g. turbine
     work below compressor work, an efficiency past 1 on a map extrapolation) is halved and retried
     (``retry_on_analysis_error``). Armijo constant 0 (any step that does not raise is accepted), so a
     full Newton step is taken whenever the elements accept it."""
-    return om.ArmijoGoldsteinLS(bound_enforcement="scalar", retry_on_analysis_error=True, c=0.0, rho=0.5,
-                                maxiter=12, iprint=-1, err_on_non_converge=False)
+    return om.ArmijoGoldsteinLS(
+        bound_enforcement="scalar",
+        retry_on_analysis_error=True,
+        c=0.0,
+        rho=0.5,
+        maxiter=12,
+        iprint=-1,
+        err_on_non_converge=False,
+    )
 
 
 # (promoted input name, config path) pairs shared by design and off design
@@ -53,4 +61,3 @@ def guess_far(T_amb, PR, eff_c, T4, eff_b, lhv):
     h3 = h2 + (gas.h(Ts, 0.0) - h2) / np.real(eff_c)
     h4 = gas.h(np.real(T4) + 0.0 * T_amb, 0.0)
     return np.clip((h4 - h3) / (np.real(eff_b) * np.real(lhv) - h4), 1e-3, 0.05)
-

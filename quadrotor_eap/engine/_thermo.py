@@ -9,6 +9,7 @@ Wraps :mod:`quadrotor_eap.properties.gas` (the single source of gas properties) 
   the turbine, the turbine map and the nozzle (one function, called from each);
 * unit-conversion constants computed from OpenMDAO's unit table (no hand-typed factors).
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -17,11 +18,11 @@ from openmdao.utils.units import convert_units
 
 from ..properties import gas
 
-BTU_S_PER_HP = float(convert_units(1.0, "hp", "Btu/s"))        # 0.7068 Btu/s per hp
-KW_PER_BTU_S = float(convert_units(1.0, "Btu/s", "kW"))        # 1.055 kW per Btu/s
-FT2_S2_PER_BTU_LBM = float(convert_units(1.0, "Btu/lbm", "ft**2/s**2"))   # 25037 (g_c * J)
-FT_S_PER_KN = float(convert_units(1.0, "kn", "ft/s"))          # 1.6878
-S_PER_HR = float(convert_units(1.0, "h", "s"))                 # 3600
+BTU_S_PER_HP = float(convert_units(1.0, "hp", "Btu/s"))  # 0.7068 Btu/s per hp
+KW_PER_BTU_S = float(convert_units(1.0, "Btu/s", "kW"))  # 1.055 kW per Btu/s
+FT2_S2_PER_BTU_LBM = float(convert_units(1.0, "Btu/lbm", "ft**2/s**2"))  # 25037 (g_c * J)
+FT_S_PER_KN = float(convert_units(1.0, "kn", "ft/s"))  # 1.6878
+S_PER_HR = float(convert_units(1.0, "h", "s"))  # 3600
 
 
 def real(x):
@@ -51,8 +52,9 @@ def _invert(f, df, target, far, T0, name, what):
     else:
         raise om.AnalysisError(f"{name}: {what} inverse of the gas properties did not converge")
     if np.any(T < gas.T_MIN) or np.any(T > gas.T_MAX):
-        raise om.AnalysisError(f"{name}: temperature {T} degR outside the gas-property range "
-                               f"{gas.T_MIN}-{gas.T_MAX} degR")
+        raise om.AnalysisError(
+            f"{name}: temperature {T} degR outside the gas-property range {gas.T_MIN}-{gas.T_MAX} degR"
+        )
     return T
 
 
@@ -119,6 +121,8 @@ class CachedState:
             st = self._state(inputs)
         except gas.PropertyRangeError as exc:
             raise om.AnalysisError(f"{self.pathname}: {exc}") from None
-        self._state_cache = (x.copy(), tuple(np.copy(v) if isinstance(v, np.ndarray) else v for v in st)
-                             if isinstance(st, tuple) else st)
+        self._state_cache = (
+            x.copy(),
+            tuple(np.copy(v) if isinstance(v, np.ndarray) else v for v in st) if isinstance(st, tuple) else st,
+        )
         return self._state_cache[1]

@@ -1,4 +1,5 @@
 """Combustor: Jet-A burner with combustion efficiency and total-pressure loss."""
+
 from __future__ import annotations
 
 import numpy as np
@@ -73,7 +74,7 @@ class Combustor(th.CachedState, om.ExplicitComponent):
             raise om.AnalysisError(f"{self.pathname}: input far = {th.real(f)} must be >= 0")
         hin = th.guard(self.pathname, gas.h, T, 0.0)
         hout = (hin + f * eff * lhv) / (1.0 + f)
-        cp_est = gas.cp(T + 0.5 * (hout - hin) / gas.cp(T, f), f)    # cp near the mean temperature
+        cp_est = gas.cp(T + 0.5 * (hout - hin) / gas.cp(T, f), f)  # cp near the mean temperature
         Tout = th.T_from_h(hout, f, self.pathname, T0=th.real(T + (hout - gas.h(T, f)) / cp_est))
         return T, f, eff, lhv, hout, Tout
 
@@ -86,10 +87,12 @@ class Combustor(th.CachedState, om.ExplicitComponent):
     def compute_partials(self, inputs, J):
         T, f, eff, lhv, hout, Tout = self._cached_state(inputs)
         cpo = gas.cp(Tout, f)
-        d = {"Tt_in": gas.cp(T, 0.0) / (1.0 + f) / cpo,
-             "far": ((eff * lhv - hout) / (1.0 + f) - gas.dh_dfar(Tout, f)) / cpo,
-             "eff": f * lhv / (1.0 + f) / cpo,
-             "LHV": f * eff / (1.0 + f) / cpo}
+        d = {
+            "Tt_in": gas.cp(T, 0.0) / (1.0 + f) / cpo,
+            "far": ((eff * lhv - hout) / (1.0 + f) - gas.dh_dfar(Tout, f)) / cpo,
+            "eff": f * lhv / (1.0 + f) / cpo,
+            "LHV": f * eff / (1.0 + f) / cpo,
+        }
         for k, v in d.items():
             J["Tt_out", k] = v
             J["sizing_margin", k] = -v

@@ -1,4 +1,5 @@
 """Compressor: single-stage radial compressor thermodynamics (pressure ratio and efficiency given)."""
+
 from __future__ import annotations
 
 import numpy as np

@@ -1,4 +1,5 @@
 """CompressorMap: the compressor's performance map (NPSS syntax, ``maps/``), scaled NPSS-style."""
+
 from __future__ import annotations
 
 import numpy as np
@@ -114,10 +115,16 @@ class CompressorMap(th.CachedState, om.ExplicitComponent):
         choke = self._t("WcMap", x, self._rc + 0.0 * R)
         eff = i["eff_des"] * tab["effMap"][0] / self._des["effMap"]
         Wc = tab["WcMap"][0] / self._des["WcMap"]
-        if np.any(th.real(eff) <= 0.0) or np.any(th.real(eff) > 1.0) or np.any(th.real(Wc) <= 0.0) \
-                or np.any(th.real(tab["PRmap"][0]) <= 1.0):
-            raise om.AnalysisError(f"{self.pathname}: operating point (Nc {th.real(Nc)} x design, Rline "
-                                   f"{th.real(R)}) is off the compressor map (efficiency {th.real(eff)})")
+        if (
+            np.any(th.real(eff) <= 0.0)
+            or np.any(th.real(eff) > 1.0)
+            or np.any(th.real(Wc) <= 0.0)
+            or np.any(th.real(tab["PRmap"][0]) <= 1.0)
+        ):
+            raise om.AnalysisError(
+                f"{self.pathname}: operating point (Nc {th.real(Nc)} x design, Rline "
+                f"{th.real(R)}) is off the compressor map (efficiency {th.real(eff)})"
+            )
         return r, Nc, x, R, tab, stall, choke, eff, Wc
 
     def compute(self, inputs, outputs):
@@ -142,10 +149,10 @@ class CompressorMap(th.CachedState, om.ExplicitComponent):
         dNc = linear_combination((i["N_rel"], dr), (1.0, {"N_rel": r}))
         dx = linear_combination((self._nc0, dNc))
 
-        def dtab(v):   # partial dict of a looked-up value (value, d/dx, d/dR)
+        def dtab(v):  # partial dict of a looked-up value (value, d/dx, d/dR)
             return linear_combination((v[1], dx), (1.0, {"Rline": v[2]}))
 
-        def dtab_x(v):   # at a fixed R-line
+        def dtab_x(v):  # at a fixed R-line
             return linear_combination((v[1], dx))
 
         den = self._des["PRmap"] - 1.0
@@ -157,15 +164,27 @@ class CompressorMap(th.CachedState, om.ExplicitComponent):
         dWc = linear_combination((1.0 / self._des["WcMap"], dtab(tab["WcMap"])))
         pr = i["Pt_in"] / i["Pt_in_des"]
         W = Wc * pr * r
-        dW = linear_combination((pr * r, dWc), (Wc * pr, dr), (1.0, {"Pt_in": Wc * r / i["Pt_in_des"],
-                                                          "Pt_in_des": -W / i["Pt_in_des"]}))
-        de = linear_combination((i["eff_des"] / self._des["effMap"], dtab(tab["effMap"])), (1.0, {"eff_des": eff / i["eff_des"]}))
+        dW = linear_combination(
+            (pr * r, dWc), (Wc * pr, dr), (1.0, {"Pt_in": Wc * r / i["Pt_in_des"], "Pt_in_des": -W / i["Pt_in_des"]})
+        )
+        de = linear_combination(
+            (i["eff_des"] / self._des["effMap"], dtab(tab["effMap"])), (1.0, {"eff_des": eff / i["eff_des"]})
+        )
         wm, ws = tab["WcMap"][0], stall["WcMap"][0]
         S = (wm / ws) * (PRs / PR)
-        dS = linear_combination((S / wm, dtab(tab["WcMap"])), (-S / ws, dtab_x(stall["WcMap"])), (S / PRs, dPRs), (-S / PR, dPR))
+        dS = linear_combination(
+            (S / wm, dtab(tab["WcMap"])), (-S / ws, dtab_x(stall["WcMap"])), (S / PRs, dPRs), (-S / PR, dPR)
+        )
         C = choke[0] / wm
         dC = linear_combination((1.0 / wm, dtab_x(choke)), (-C / wm, dtab(tab["WcMap"])))
-        for name, d in (("Nc_rel", dNc), ("PR", dPR), ("Wc_rel", dWc), ("W_rel", dW), ("eff", de),
-                        ("SMN", dS), ("choke_margin", dC)):
+        for name, d in (
+            ("Nc_rel", dNc),
+            ("PR", dPR),
+            ("Wc_rel", dWc),
+            ("W_rel", dW),
+            ("eff", de),
+            ("SMN", dS),
+            ("choke_margin", dC),
+        ):
             for kk, v in d.items():
                 J[name, kk] = v

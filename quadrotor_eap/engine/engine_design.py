@@ -1,4 +1,5 @@
 """EngineDesign: on-design (sizing) point of the single-spool turboshaft."""
+
 from __future__ import annotations
 
 import numpy as np
@@ -11,11 +12,11 @@ from .combustor import Combustor
 from .compressor import Compressor
 from .engine_weight import EngineWeight
 from .inlet import Inlet
+from .interstage import InterstagePressure
 from .nozzle import Nozzle
 from .shaft import Shaft
 from .size_effect import SizeEffect
 from .spool_balance import SpoolBalance
-from .interstage import InterstagePressure
 from .turbine import Turbine
 
 #: free-turbine engine: first guess of the gas-generator turbine's share of the log expansion (~0.6 at
@@ -83,79 +84,155 @@ class EngineDesign(om.Group):
         e = cfg.engine
         free = e.architecture == "free-turbine"
         self.add_subsystem("inlet", Inlet(), promotes_inputs=["T_amb", "P_amb", "V", "ram_recovery"])
-        self.add_subsystem("size", SizeEffect(),
-                           promotes_inputs=[("eff_c_ref", "eff_c_ref"), ("eff_t_ref", "eff_t_ref"),
-                                            ("exponent", "size_exponent"), "Wc_ref", "Wc_floor", "T_std",
-                                            "P_std", "W"],
-                           promotes_outputs=["Wc", "eff_c", "eff_t"])
+        self.add_subsystem(
+            "size",
+            SizeEffect(),
+            promotes_inputs=[
+                ("eff_c_ref", "eff_c_ref"),
+                ("eff_t_ref", "eff_t_ref"),
+                ("exponent", "size_exponent"),
+                "Wc_ref",
+                "Wc_floor",
+                "T_std",
+                "P_std",
+                "W",
+            ],
+            promotes_outputs=["Wc", "eff_c", "eff_t"],
+        )
         self.add_subsystem("comp", Compressor(), promotes_inputs=["PR", ("eff", "eff_c")])
-        self.add_subsystem("burner", Combustor(),
-                           promotes_inputs=["far", ("eff", "combustor_efficiency"),
-                                            ("dPqP", "combustor_pressure_loss"), ("LHV", "fuel_lhv"),
-                                            ("T4_max", "T4_design")],
-                           promotes_outputs=["sizing_margin"])
+        self.add_subsystem(
+            "burner",
+            Combustor(),
+            promotes_inputs=[
+                "far",
+                ("eff", "combustor_efficiency"),
+                ("dPqP", "combustor_pressure_loss"),
+                ("LHV", "fuel_lhv"),
+                ("T4_max", "T4_design"),
+            ],
+            promotes_outputs=["sizing_margin"],
+        )
         if free:
             # gas-generator turbine expands to the interstage pressure P45 (a Newton unknown set by
             # the spool balance); the power turbine from P45 to the exhaust
-            self.add_subsystem("interstage", InterstagePressure(), promotes_inputs=[("P_back", "P_amb"),
-                                                                                   "exhaust_pressure_ratio"],
-                               promotes_outputs=["P45"])
+            self.add_subsystem(
+                "interstage",
+                InterstagePressure(),
+                promotes_inputs=[("P_back", "P_amb"), "exhaust_pressure_ratio"],
+                promotes_outputs=["P45"],
+            )
             self.add_subsystem("turb", Turbine(), promotes_inputs=["far", ("eff", "eff_t")])
             self.add_subsystem("spool", SpoolBalance(), promotes_inputs=["far", ("eff_mech", "mechanical_efficiency")])
-            self.add_subsystem("pt", Turbine(), promotes_inputs=["far", ("P_back", "P_amb"), "exhaust_pressure_ratio",
-                                                                  ("eff", "eff_t")])
+            self.add_subsystem(
+                "pt",
+                Turbine(),
+                promotes_inputs=["far", ("P_back", "P_amb"), "exhaust_pressure_ratio", ("eff", "eff_t")],
+            )
             self.set_input_defaults("turb.exhaust_pressure_ratio", 1.0)
         else:
-            self.add_subsystem("turb", Turbine(), promotes_inputs=["far", ("P_back", "P_amb"),
-                                                                    "exhaust_pressure_ratio", ("eff", "eff_t")])
+            self.add_subsystem(
+                "turb",
+                Turbine(),
+                promotes_inputs=["far", ("P_back", "P_amb"), "exhaust_pressure_ratio", ("eff", "eff_t")],
+            )
         self.add_subsystem("nozzle", Nozzle(), promotes_inputs=["far", "P_amb"])
-        self.add_subsystem("shaft", Shaft(), promotes_inputs=["far", ("eff_mech", "mechanical_efficiency"),
-                                                               "shaft_power"],
-                           promotes_outputs=["W", "psfc", "fuel_flow", "specific_power", "heat_loss"])
-        self.add_subsystem("weight", EngineWeight(), promotes_inputs=[("W_des", "W"), ("weight_per_flow",
-                                                                                        "weight_per_flow")],
-                           promotes_outputs=["mass"])
+        self.add_subsystem(
+            "shaft",
+            Shaft(),
+            promotes_inputs=["far", ("eff_mech", "mechanical_efficiency"), "shaft_power"],
+            promotes_outputs=["W", "psfc", "fuel_flow", "specific_power", "heat_loss"],
+        )
+        self.add_subsystem(
+            "weight",
+            EngineWeight(),
+            promotes_inputs=[("W_des", "W"), ("weight_per_flow", "weight_per_flow")],
+            promotes_outputs=["mass"],
+        )
         bal = om.BalanceComp()
-        bal.add_balance("far", val=0.0, lower=1e-5, upper=0.06, lhs_name="T4", rhs_name="T4_target",
-                        units=None, eq_units="degR", normalize=True)
+        bal.add_balance(
+            "far",
+            val=0.0,
+            lower=1e-5,
+            upper=0.06,
+            lhs_name="T4",
+            rhs_name="T4_target",
+            units=None,
+            eq_units="degR",
+            normalize=True,
+        )
         if free:
             bal.add_balance("gg_expansion", val=0.0, lower=0.02, upper=0.98, lhs_name="spool_error", rhs_val=0.0)
-        self.add_subsystem("balance", bal, promotes_inputs=[("T4_target", "T4_design")],
-                           promotes_outputs=["far"] + (["gg_expansion"] if free else []))
+        self.add_subsystem(
+            "balance",
+            bal,
+            promotes_inputs=[("T4_target", "T4_design")],
+            promotes_outputs=["far"] + (["gg_expansion"] if free else []),
+        )
         last = "pt" if free else "turb"
-        conns = [("inlet.Tt", "size.Tt_in"), ("inlet.Pt", "size.Pt_in"), ("inlet.Tt", "comp.Tt_in"),
-                 ("inlet.Pt", "comp.Pt_in"), ("comp.Tt_out", "burner.Tt_in"),
-                 ("comp.Pt_out", "burner.Pt_in"), ("burner.Tt_out", "turb.Tt_in"),
-                 ("burner.Pt_out", "turb.Pt_in"), (f"{last}.Tt_out", "nozzle.Tt_in"),
-                 (f"{last}.Pt_out", "nozzle.Pt_in"), ("comp.work", "shaft.work_c"),
-                 ("turb.work", "shaft.work_t"), ("burner.Tt_out", "balance.T4")]
+        conns = [
+            ("inlet.Tt", "size.Tt_in"),
+            ("inlet.Pt", "size.Pt_in"),
+            ("inlet.Tt", "comp.Tt_in"),
+            ("inlet.Pt", "comp.Pt_in"),
+            ("comp.Tt_out", "burner.Tt_in"),
+            ("comp.Pt_out", "burner.Pt_in"),
+            ("burner.Tt_out", "turb.Tt_in"),
+            ("burner.Pt_out", "turb.Pt_in"),
+            (f"{last}.Tt_out", "nozzle.Tt_in"),
+            (f"{last}.Pt_out", "nozzle.Pt_in"),
+            ("comp.work", "shaft.work_c"),
+            ("turb.work", "shaft.work_t"),
+            ("burner.Tt_out", "balance.T4"),
+        ]
         if free:
-            conns += [("P45", "turb.P_back"), ("burner.Pt_out", "interstage.P4"), ("gg_expansion", "interstage.x"),
-                      ("turb.Tt_out", "pt.Tt_in"), ("turb.Pt_out", "pt.Pt_in"),
-                      ("pt.work", "shaft.work_pt"), ("comp.work", "spool.work_c"), ("turb.work", "spool.work_t"),
-                      ("spool.spool_error", "balance.spool_error")]
+            conns += [
+                ("P45", "turb.P_back"),
+                ("burner.Pt_out", "interstage.P4"),
+                ("gg_expansion", "interstage.x"),
+                ("turb.Tt_out", "pt.Tt_in"),
+                ("turb.Pt_out", "pt.Pt_in"),
+                ("pt.work", "shaft.work_pt"),
+                ("comp.work", "spool.work_c"),
+                ("turb.work", "spool.work_t"),
+                ("spool.spool_error", "balance.spool_error"),
+            ]
         for a, b in conns:
             self.connect(a, b)
-        _setup.set_defaults(self, cfg, _setup.COMMON_INPUTS + (
-            ("PR", "engine.pressure_ratio"), ("T4_design", "engine.t4_design"),
-            ("eff_c_ref", "engine.compressor_efficiency"),
-            ("eff_t_ref", "engine.free_turbine_efficiency" if free else "engine.turbine_efficiency"),
-            ("Wc_ref", "engine.size_effect_reference_flow"),
-            ("Wc_floor", "engine.free_turbine_flow_floor" if free else "engine.size_effect_flow_floor"),
-            ("T_std", "engine.corrected_flow_T_std"), ("P_std", "engine.corrected_flow_P_std"),
-            ("weight_per_flow", "engine.weight_per_airflow")), 1)
+        _setup.set_defaults(
+            self,
+            cfg,
+            _setup.COMMON_INPUTS
+            + (
+                ("PR", "engine.pressure_ratio"),
+                ("T4_design", "engine.t4_design"),
+                ("eff_c_ref", "engine.compressor_efficiency"),
+                ("eff_t_ref", "engine.free_turbine_efficiency" if free else "engine.turbine_efficiency"),
+                ("Wc_ref", "engine.size_effect_reference_flow"),
+                ("Wc_floor", "engine.free_turbine_flow_floor" if free else "engine.size_effect_flow_floor"),
+                ("T_std", "engine.corrected_flow_T_std"),
+                ("P_std", "engine.corrected_flow_P_std"),
+                ("weight_per_flow", "engine.weight_per_airflow"),
+            ),
+            1,
+        )
         self.set_input_defaults("size_exponent", val=e.size_effect_exponent if e.size_effects else 0.0)
         self.set_input_defaults("shaft_power", val=cfg.value("power.climb_power", "hp"), units="hp")
         self.set_input_defaults("V", val=cfg.value("design.speed", "kn"), units="kn")
 
-        newton = self.nonlinear_solver = om.NewtonSolver(solve_subsystems=True, maxiter=30, iprint=-1,
-                                                         atol=1e-10, rtol=1e-12, err_on_non_converge=True,
-                                                         max_sub_solves=_setup.SUB_SOLVES)
+        newton = self.nonlinear_solver = om.NewtonSolver(
+            solve_subsystems=True,
+            maxiter=30,
+            iprint=-1,
+            atol=1e-10,
+            rtol=1e-12,
+            err_on_non_converge=True,
+            max_sub_solves=_setup.SUB_SOLVES,
+        )
         newton.linesearch = _setup.line_search()
         self.linear_solver = om.DirectSolver()
 
     def guess_nonlinear(self, inputs, outputs, residuals):
-        if inputs_unchanged(self, inputs):   # converged state of the same inputs: keep it
+        if inputs_unchanged(self, inputs):  # converged state of the same inputs: keep it
             return
         # The size effect reads the air flow W before the shaft recomputes it (a feedback), so a
         # reused Problem starts from W = shaft_power / (last specific power): the new size at the
@@ -165,9 +242,14 @@ class EngineDesign(om.Group):
         if np.real(outputs["far"][0]) > 1e-5 and np.all(sp_prev > 0.0):
             outputs["W"] = np.real(inputs["shaft.shaft_power"]) / sp_prev
         first = np.real(outputs["far"][0]) <= 1e-5
-        if first:   # first solve only: reused problems start from the last solution
-            outputs["far"] = _setup.guess_far(inputs["inlet.T_amb"], inputs["comp.PR"], inputs["size.eff_c_ref"],
-                                              inputs["burner.T4_max"], inputs["burner.eff"],
-                                              inputs["burner.LHV"])
+        if first:  # first solve only: reused problems start from the last solution
+            outputs["far"] = _setup.guess_far(
+                inputs["inlet.T_amb"],
+                inputs["comp.PR"],
+                inputs["size.eff_c_ref"],
+                inputs["burner.T4_max"],
+                inputs["burner.eff"],
+                inputs["burner.LHV"],
+            )
         if "gg_expansion" in outputs and (first or np.real(outputs["gg_expansion"][0]) <= 0.0):
             outputs["gg_expansion"] = GG_EXPANSION_GUESS

@@ -1,12 +1,16 @@
 """EngineOffDesign: fixed-geometry part-power operation of a sized turboshaft (single spool at
 constant speed, or free power turbine), from the component maps and a fixed exhaust throat."""
+
 from __future__ import annotations
 
 import numpy as np
 import openmdao.api as om
 
 from ..config import Config
+from ..guess import inputs_unchanged
+from ..properties import gas
 from . import _setup
+from . import _thermo as th
 from .combustor import Combustor
 from .compressor import Compressor
 from .compressor_map import CompressorMap
@@ -19,24 +23,41 @@ from .shaft import Shaft
 from .spool_balance import SpoolBalance
 from .turbine import Turbine
 from .turbine_map import TurbineMap
-from ..guess import inputs_unchanged
-from ..properties import gas
-from . import _thermo as th
 
 #: bounds of the off-design unknowns (line-search bound enforcement; also clip the computed initial guess)
 RLINE_BOUNDS = (0.2, 4.0)
 FAR_BOUNDS = (1e-5, 0.06)
 NPR_BOUNDS = (1.00001, 1.8)
-GGX_BOUNDS = (0.02, 0.98)         # free turbine: gas-generator share of the log expansion
-NGG_BOUNDS = (0.45, 1.2)          # gas-generator speed / design (the compressor map spans 0.4-1.1)
+GGX_BOUNDS = (0.02, 0.98)  # free turbine: gas-generator share of the log expansion
+NGG_BOUNDS = (0.45, 1.2)  # gas-generator speed / design (the compressor map spans 0.4-1.1)
 
-_COMMON = (("des_Tt2", "degR"), ("des_Pt2", "psi"), ("des_PR", None), ("des_T4", "degR"), ("des_P4", "psi"),
-           ("des_far", None), ("des_eff_c", None), ("des_eff_t", None), ("des_P5", "psi"),
-           ("des_G", "lbm/(s*ft**2)"), ("des_specific_power", "hp*s/lbm"), ("des_shaft_power", "hp"))
-_COMMON_SRC = {"des_Tt2": "inlet.Tt", "des_Pt2": "inlet.Pt", "des_PR": "PR", "des_T4": "burner.Tt_out",
-               "des_P4": "burner.Pt_out", "des_far": "far", "des_eff_c": "eff_c", "des_eff_t": "eff_t",
-               "des_G": "nozzle.mass_flux", "des_specific_power": "specific_power",
-               "des_shaft_power": "shaft_power"}
+_COMMON = (
+    ("des_Tt2", "degR"),
+    ("des_Pt2", "psi"),
+    ("des_PR", None),
+    ("des_T4", "degR"),
+    ("des_P4", "psi"),
+    ("des_far", None),
+    ("des_eff_c", None),
+    ("des_eff_t", None),
+    ("des_P5", "psi"),
+    ("des_G", "lbm/(s*ft**2)"),
+    ("des_specific_power", "hp*s/lbm"),
+    ("des_shaft_power", "hp"),
+)
+_COMMON_SRC = {
+    "des_Tt2": "inlet.Tt",
+    "des_Pt2": "inlet.Pt",
+    "des_PR": "PR",
+    "des_T4": "burner.Tt_out",
+    "des_P4": "burner.Pt_out",
+    "des_far": "far",
+    "des_eff_c": "eff_c",
+    "des_eff_t": "eff_t",
+    "des_G": "nozzle.mass_flux",
+    "des_specific_power": "specific_power",
+    "des_shaft_power": "shaft_power",
+}
 
 #: design quantities an off-design instance takes (promoted input name, units), per architecture; connect
 #: each from the EngineDesign output named in DESIGN_SOURCES_BY_ARCH (connect_design does it).
@@ -150,98 +171,192 @@ class EngineOffDesign(om.Group):
         self._free = free
         spd = "N_gg" if free else "N_rel"
         self.add_subsystem("inlet", Inlet(num_nodes=nn), promotes_inputs=["T_amb", "P_amb", "V", "ram_recovery"])
-        cmap = self.add_subsystem("cmap", CompressorMap(num_nodes=nn, map=e.compressor_map),
-                                  promotes_inputs=["Rline", ("N_rel", spd)],
-                                  promotes_outputs=["W_rel", ("eff", "eff_c"), "PR", "SMN", "choke_margin"])
+        cmap = self.add_subsystem(
+            "cmap",
+            CompressorMap(num_nodes=nn, map=e.compressor_map),
+            promotes_inputs=["Rline", ("N_rel", spd)],
+            promotes_outputs=["W_rel", ("eff", "eff_c"), "PR", "SMN", "choke_margin"],
+        )
         self.add_subsystem("comp", Compressor(num_nodes=nn), promotes_inputs=["PR", ("eff", "eff_c")])
-        self.add_subsystem("burner", Combustor(num_nodes=nn),
-                           promotes_inputs=["far", ("eff", "combustor_efficiency"),
-                                            ("dPqP", "combustor_pressure_loss"), ("LHV", "fuel_lhv"),
-                                            ("T4_max", "T4_max")],
-                           promotes_outputs=["sizing_margin"])
+        self.add_subsystem(
+            "burner",
+            Combustor(num_nodes=nn),
+            promotes_inputs=[
+                "far",
+                ("eff", "combustor_efficiency"),
+                ("dPqP", "combustor_pressure_loss"),
+                ("LHV", "fuel_lhv"),
+                ("T4_max", "T4_max"),
+            ],
+            promotes_outputs=["sizing_margin"],
+        )
         if free:
-            self.add_subsystem("interstage", InterstagePressure(num_nodes=nn),
-                               promotes_inputs=[("P_back", "P_amb"), "exhaust_pressure_ratio"],
-                               promotes_outputs=["P45"])
-            self.add_subsystem("tmap", TurbineMap(num_nodes=nn, map=e.gg_turbine_map),
-                               promotes_inputs=["far", "W_rel", ("P_back", "P45"), ("N_rel", "N_gg")],
-                               promotes_outputs=[("eff", "eff_t")])
-            self.add_subsystem("turb", Turbine(num_nodes=nn), promotes_inputs=["far", ("P_back", "P45"),
-                                                                                ("eff", "eff_t")])
-            self.add_subsystem("spool", SpoolBalance(num_nodes=nn),
-                               promotes_inputs=["far", ("eff_mech", "mechanical_efficiency")])
-            self.add_subsystem("ptmap", TurbineMap(num_nodes=nn, map=e.power_turbine_map),
-                               promotes_inputs=["far", "W_rel", ("P_back", "P_amb"), "exhaust_pressure_ratio",
-                                                ("N_rel", "N_pt")],
-                               promotes_outputs=[("eff", "eff_pt")])
-            self.add_subsystem("pt", Turbine(num_nodes=nn), promotes_inputs=["far", ("P_back", "P_amb"),
-                                                                              "exhaust_pressure_ratio",
-                                                                              ("eff", "eff_pt")])
+            self.add_subsystem(
+                "interstage",
+                InterstagePressure(num_nodes=nn),
+                promotes_inputs=[("P_back", "P_amb"), "exhaust_pressure_ratio"],
+                promotes_outputs=["P45"],
+            )
+            self.add_subsystem(
+                "tmap",
+                TurbineMap(num_nodes=nn, map=e.gg_turbine_map),
+                promotes_inputs=["far", "W_rel", ("P_back", "P45"), ("N_rel", "N_gg")],
+                promotes_outputs=[("eff", "eff_t")],
+            )
+            self.add_subsystem(
+                "turb", Turbine(num_nodes=nn), promotes_inputs=["far", ("P_back", "P45"), ("eff", "eff_t")]
+            )
+            self.add_subsystem(
+                "spool", SpoolBalance(num_nodes=nn), promotes_inputs=["far", ("eff_mech", "mechanical_efficiency")]
+            )
+            self.add_subsystem(
+                "ptmap",
+                TurbineMap(num_nodes=nn, map=e.power_turbine_map),
+                promotes_inputs=["far", "W_rel", ("P_back", "P_amb"), "exhaust_pressure_ratio", ("N_rel", "N_pt")],
+                promotes_outputs=[("eff", "eff_pt")],
+            )
+            self.add_subsystem(
+                "pt",
+                Turbine(num_nodes=nn),
+                promotes_inputs=["far", ("P_back", "P_amb"), "exhaust_pressure_ratio", ("eff", "eff_pt")],
+            )
         else:
-            self.add_subsystem("tmap", TurbineMap(num_nodes=nn, map=e.turbine_map),
-                               promotes_inputs=["far", "W_rel", ("P_back", "P_amb"), "exhaust_pressure_ratio",
-                                                "N_rel"],
-                               promotes_outputs=[("eff", "eff_t")])
-            self.add_subsystem("turb", Turbine(num_nodes=nn),
-                               promotes_inputs=["far", ("P_back", "P_amb"), "exhaust_pressure_ratio", ("eff", "eff_t")])
+            self.add_subsystem(
+                "tmap",
+                TurbineMap(num_nodes=nn, map=e.turbine_map),
+                promotes_inputs=["far", "W_rel", ("P_back", "P_amb"), "exhaust_pressure_ratio", "N_rel"],
+                promotes_outputs=[("eff", "eff_t")],
+            )
+            self.add_subsystem(
+                "turb",
+                Turbine(num_nodes=nn),
+                promotes_inputs=["far", ("P_back", "P_amb"), "exhaust_pressure_ratio", ("eff", "eff_t")],
+            )
         self.add_subsystem("nozzle", Nozzle(num_nodes=nn), promotes_inputs=["far", "P_amb"])
         self.add_subsystem("nmatch", FlowMatch(num_nodes=nn), promotes_inputs=["W_rel", "far"])
-        self.add_subsystem("shaft", Shaft(num_nodes=nn),
-                           promotes_inputs=["far", ("eff_mech", "mechanical_efficiency"), "shaft_power"],
-                           promotes_outputs=["W", "psfc", "fuel_flow", "specific_power", "heat_loss"])
-        self.add_subsystem("load", LoadMatch(num_nodes=nn),
-                           promotes_inputs=["W_rel", "specific_power", "shaft_power", "power_floor", "min_load"],
-                           promotes_outputs=["load", "load_eff"])
+        self.add_subsystem(
+            "shaft",
+            Shaft(num_nodes=nn),
+            promotes_inputs=["far", ("eff_mech", "mechanical_efficiency"), "shaft_power"],
+            promotes_outputs=["W", "psfc", "fuel_flow", "specific_power", "heat_loss"],
+        )
+        self.add_subsystem(
+            "load",
+            LoadMatch(num_nodes=nn),
+            promotes_inputs=["W_rel", "specific_power", "shaft_power", "power_floor", "min_load"],
+            promotes_outputs=["load", "load_eff"],
+        )
         bal = om.BalanceComp()
-        bal.add_balance("Rline", val=np.zeros(nn), lower=RLINE_BOUNDS[0], upper=RLINE_BOUNDS[1],
-                        lhs_name="flow_error", rhs_val=0.0)
-        bal.add_balance("far", val=np.zeros(nn), lower=FAR_BOUNDS[0], upper=FAR_BOUNDS[1],
-                        lhs_name="load_error", rhs_val=0.0)
-        bal.add_balance("exhaust_pressure_ratio", val=np.zeros(nn), lower=NPR_BOUNDS[0], upper=NPR_BOUNDS[1],
-                        lhs_name="nozzle_error", rhs_val=0.0)
+        bal.add_balance(
+            "Rline", val=np.zeros(nn), lower=RLINE_BOUNDS[0], upper=RLINE_BOUNDS[1], lhs_name="flow_error", rhs_val=0.0
+        )
+        bal.add_balance(
+            "far", val=np.zeros(nn), lower=FAR_BOUNDS[0], upper=FAR_BOUNDS[1], lhs_name="load_error", rhs_val=0.0
+        )
+        bal.add_balance(
+            "exhaust_pressure_ratio",
+            val=np.zeros(nn),
+            lower=NPR_BOUNDS[0],
+            upper=NPR_BOUNDS[1],
+            lhs_name="nozzle_error",
+            rhs_val=0.0,
+        )
         outs = ["Rline", "far", "exhaust_pressure_ratio"]
         if free:
-            bal.add_balance("gg_expansion", val=np.zeros(nn), lower=GGX_BOUNDS[0], upper=GGX_BOUNDS[1],
-                            lhs_name="pt_flow_error", rhs_val=0.0)
-            bal.add_balance("N_gg", val=np.zeros(nn), lower=NGG_BOUNDS[0], upper=NGG_BOUNDS[1],
-                            lhs_name="spool_error", rhs_val=0.0)
+            bal.add_balance(
+                "gg_expansion",
+                val=np.zeros(nn),
+                lower=GGX_BOUNDS[0],
+                upper=GGX_BOUNDS[1],
+                lhs_name="pt_flow_error",
+                rhs_val=0.0,
+            )
+            bal.add_balance(
+                "N_gg", val=np.zeros(nn), lower=NGG_BOUNDS[0], upper=NGG_BOUNDS[1], lhs_name="spool_error", rhs_val=0.0
+            )
             outs += ["gg_expansion", "N_gg"]
         self.add_subsystem("balance", bal, promotes_outputs=outs)
         last = "pt" if free else "turb"
-        conns = [("inlet.Tt", "cmap.Tt_in"), ("inlet.Pt", "cmap.Pt_in"), ("inlet.Tt", "comp.Tt_in"),
-                 ("inlet.Pt", "comp.Pt_in"), ("comp.Tt_out", "burner.Tt_in"),
-                 ("comp.Pt_out", "burner.Pt_in"), ("burner.Tt_out", "tmap.Tt_in"),
-                 ("burner.Pt_out", "tmap.Pt_in"), ("burner.Tt_out", "turb.Tt_in"),
-                 ("burner.Pt_out", "turb.Pt_in"), (f"{last}.Tt_out", "nozzle.Tt_in"),
-                 (f"{last}.Pt_out", "nozzle.Pt_in"), ("nozzle.mass_flux", "nmatch.G"),
-                 ("comp.work", "shaft.work_c"), ("turb.work", "shaft.work_t"),
-                 ("tmap.flow_error", "balance.flow_error"), ("load.load_error", "balance.load_error"),
-                 ("nmatch.flow_error", "balance.nozzle_error")]
+        conns = [
+            ("inlet.Tt", "cmap.Tt_in"),
+            ("inlet.Pt", "cmap.Pt_in"),
+            ("inlet.Tt", "comp.Tt_in"),
+            ("inlet.Pt", "comp.Pt_in"),
+            ("comp.Tt_out", "burner.Tt_in"),
+            ("comp.Pt_out", "burner.Pt_in"),
+            ("burner.Tt_out", "tmap.Tt_in"),
+            ("burner.Pt_out", "tmap.Pt_in"),
+            ("burner.Tt_out", "turb.Tt_in"),
+            ("burner.Pt_out", "turb.Pt_in"),
+            (f"{last}.Tt_out", "nozzle.Tt_in"),
+            (f"{last}.Pt_out", "nozzle.Pt_in"),
+            ("nozzle.mass_flux", "nmatch.G"),
+            ("comp.work", "shaft.work_c"),
+            ("turb.work", "shaft.work_t"),
+            ("tmap.flow_error", "balance.flow_error"),
+            ("load.load_error", "balance.load_error"),
+            ("nmatch.flow_error", "balance.nozzle_error"),
+        ]
         if free:
-            conns += [("burner.Pt_out", "interstage.P4"), ("gg_expansion", "interstage.x"),
-                      ("turb.Tt_out", "ptmap.Tt_in"), ("turb.Pt_out", "ptmap.Pt_in"), ("turb.Tt_out", "pt.Tt_in"),
-                      ("turb.Pt_out", "pt.Pt_in"), ("pt.work", "shaft.work_pt"), ("comp.work", "spool.work_c"),
-                      ("turb.work", "spool.work_t"), ("ptmap.flow_error", "balance.pt_flow_error"),
-                      ("spool.spool_error", "balance.spool_error")]
+            conns += [
+                ("burner.Pt_out", "interstage.P4"),
+                ("gg_expansion", "interstage.x"),
+                ("turb.Tt_out", "ptmap.Tt_in"),
+                ("turb.Pt_out", "ptmap.Pt_in"),
+                ("turb.Tt_out", "pt.Tt_in"),
+                ("turb.Pt_out", "pt.Pt_in"),
+                ("pt.work", "shaft.work_pt"),
+                ("comp.work", "spool.work_c"),
+                ("turb.work", "spool.work_t"),
+                ("ptmap.flow_error", "balance.pt_flow_error"),
+                ("spool.spool_error", "balance.spool_error"),
+            ]
         for a, b in conns:
             self.connect(a, b)
         # design quantities: scalars broadcast to every node
-        pairs = [("cmap", (("Tt_in_des", "des_Tt2"), ("Pt_in_des", "des_Pt2"), ("PR_des", "des_PR"),
-                           ("eff_des", "des_eff_c"))),
-                 ("tmap", (("Tt_in_des", "des_T4"), ("Pt_in_des", "des_P4"), ("far_des", "des_far"),
-                           ("eff_des", "des_eff_t"), ("Pt_out_des", "des_P45" if free else "des_P5"))),
-                 ("nmatch", (("far_des", "des_far"), ("G_des", "des_G"))),
-                 ("load", (("specific_power_des", "des_specific_power"), ("shaft_power_des", "des_shaft_power")))]
+        pairs = [
+            (
+                "cmap",
+                (("Tt_in_des", "des_Tt2"), ("Pt_in_des", "des_Pt2"), ("PR_des", "des_PR"), ("eff_des", "des_eff_c")),
+            ),
+            (
+                "tmap",
+                (
+                    ("Tt_in_des", "des_T4"),
+                    ("Pt_in_des", "des_P4"),
+                    ("far_des", "des_far"),
+                    ("eff_des", "des_eff_t"),
+                    ("Pt_out_des", "des_P45" if free else "des_P5"),
+                ),
+            ),
+            ("nmatch", (("far_des", "des_far"), ("G_des", "des_G"))),
+            ("load", (("specific_power_des", "des_specific_power"), ("shaft_power_des", "des_shaft_power"))),
+        ]
         if free:
-            pairs.append(("ptmap", (("Tt_in_des", "des_T45"), ("Pt_in_des", "des_P45"), ("far_des", "des_far"),
-                                    ("eff_des", "des_eff_t"), ("Pt_out_des", "des_P5"))))
+            pairs.append(
+                (
+                    "ptmap",
+                    (
+                        ("Tt_in_des", "des_T45"),
+                        ("Pt_in_des", "des_P45"),
+                        ("far_des", "des_far"),
+                        ("eff_des", "des_eff_t"),
+                        ("Pt_out_des", "des_P5"),
+                    ),
+                )
+            )
         zeros = np.zeros(nn, dtype=int)
         for sub, prs in pairs:
             for a, b in prs:
                 self.promotes(sub, inputs=[(a, b)], src_indices=zeros, src_shape=(1,))
         common = tuple(pr for pr in _setup.COMMON_INPUTS if pr[0] != "exhaust_pressure_ratio")
-        _setup.set_defaults(self, cfg, common + (
-            ("T4_max", "engine.t4_max"), ("power_floor", "engine.power_floor"), ("min_load", "engine.min_load")), nn)
+        _setup.set_defaults(
+            self,
+            cfg,
+            common
+            + (("T4_max", "engine.t4_max"), ("power_floor", "engine.power_floor"), ("min_load", "engine.min_load")),
+            nn,
+        )
         if free:
             self.set_input_defaults("N_pt", val=np.ones(nn))
             self.set_input_defaults("tmap.exhaust_pressure_ratio", val=np.ones(nn))
@@ -256,9 +371,15 @@ class EngineOffDesign(om.Group):
         self._npr_des = e.exhaust_pressure_ratio
         self._r_des = cmap  # the map's design R-line is read after setup (guess_nonlinear)
 
-        newton = self.nonlinear_solver = om.NewtonSolver(solve_subsystems=True, maxiter=40, iprint=-1,
-                                                         atol=1e-10, rtol=1e-12, err_on_non_converge=True,
-                                                         max_sub_solves=_setup.SUB_SOLVES)
+        newton = self.nonlinear_solver = om.NewtonSolver(
+            solve_subsystems=True,
+            maxiter=40,
+            iprint=-1,
+            atol=1e-10,
+            rtol=1e-12,
+            err_on_non_converge=True,
+            max_sub_solves=_setup.SUB_SOLVES,
+        )
         newton.linesearch = _setup.line_search()
         self.linear_solver = om.DirectSolver()
 
@@ -273,19 +394,22 @@ class EngineOffDesign(om.Group):
         # must start on the high-power side of the solution (see guess_nonlinear)
         f_node = _setup.guess_far(T, pr_des, args[0], T4d * T / T2d, args[1], args[2])
         f_des = _setup.guess_far(T2d, pr_des, args[0], T4d, args[1], args[2])
-        g = {"Rline": self._r_des._r0 + 0.0 * T, "far": np.real(inputs["tmap.far_des"]) * f_node / f_des,
-             "exhaust_pressure_ratio": self._npr_des + 0.0 * T}
+        g = {
+            "Rline": self._r_des._r0 + 0.0 * T,
+            "far": np.real(inputs["tmap.far_des"]) * f_node / f_des,
+            "exhaust_pressure_ratio": self._npr_des + 0.0 * T,
+        }
         if self._free:
             P4d, P45d = np.real(inputs["tmap.Pt_in_des"]), np.real(inputs["tmap.Pt_out_des"])
             P5d = np.real(inputs["ptmap.Pt_out_des"])
             ok = (P4d > P45d) & (P45d > P5d) & (P5d > 0.0)
             x = np.log(np.where(ok, P4d / P45d, 2.0)) / np.log(np.where(ok, P4d / P5d, 4.0))
-            g["gg_expansion"] = x + 0.0 * T    # the design split of the expansion
+            g["gg_expansion"] = x + 0.0 * T  # the design split of the expansion
             # the design corrected speed (inlet total temperature as the Inlet computes it, so the guess
             # is exactly 1 at the design conditions)
             V = np.real(inputs["inlet.V"]) * th.FT_S_PER_KN
-            ht = gas.h(T, 0.0) + 0.5 * V ** 2 / th.FT2_S2_PER_BTU_LBM
-            Tt = th.T_from_h(ht, 0.0 * T, self.pathname, T0=T + 0.5 * V ** 2 / th.FT2_S2_PER_BTU_LBM / 0.24)
+            ht = gas.h(T, 0.0) + 0.5 * V**2 / th.FT2_S2_PER_BTU_LBM
+            Tt = th.T_from_h(ht, 0.0 * T, self.pathname, T0=T + 0.5 * V**2 / th.FT2_S2_PER_BTU_LBM / 0.24)
             g["N_gg"] = np.sqrt(np.real(Tt) / T2d)
         return g
 
@@ -307,22 +431,22 @@ class EngineOffDesign(om.Group):
         turbine work under the compressor work (negative specific power); from the high-power side it
         does not.
         """
-        if inputs_unchanged(self, inputs):   # converged state of the same inputs: keep it
+        if inputs_unchanged(self, inputs):  # converged state of the same inputs: keep it
             return
         T = np.real(inputs["inlet.T_amb"])
         T2d = np.real(inputs["cmap.Tt_in_des"])
         if np.any(T <= 0.0) or np.any(T2d <= 0.0):
-            return   # Inlet raises the clear error
+            return  # Inlet raises the clear error
         k = self.load.options["floor_sharpness"]
         P = np.real(inputs["load.shaft_power"])
         Pd = np.real(inputs["load.shaft_power_des"])
         fl = np.real(inputs["load.power_floor"])
         m = np.real(inputs["load.min_load"])
         if np.any(P < 0.0) or np.any(Pd < 0.0) or np.any(fl <= 0.0) or np.any(m <= 0.0):
-            return   # LoadMatch raises the clear error
+            return  # LoadMatch raises the clear error
         des = self._design_guess(inputs)
         first = np.real(outputs["far"]) < FAR_BOUNDS[0]
-        L_new = (((P + fl) / (Pd + fl)) ** k + m ** k) ** (1.0 / k)
+        L_new = (((P + fl) / (Pd + fl)) ** k + m**k) ** (1.0 / k)
         L_prev = np.real(outputs["load_eff"])
         span = 1.0 - L_prev
         ok = np.abs(span) > 1e-9
@@ -336,8 +460,13 @@ class EngineOffDesign(om.Group):
         # can land inside atol with an error proportional to the change, which a central difference of
         # the system totals then sees (measured: d range/d h at h = 0.05 off by 3.4e-6 relative)
         w = np.where(np.abs(L_new - L_prev) < 1e-4, 0.0, w)
-        bounds = {"Rline": RLINE_BOUNDS, "far": FAR_BOUNDS, "exhaust_pressure_ratio": NPR_BOUNDS,
-                  "gg_expansion": GGX_BOUNDS, "N_gg": NGG_BOUNDS}
+        bounds = {
+            "Rline": RLINE_BOUNDS,
+            "far": FAR_BOUNDS,
+            "exhaust_pressure_ratio": NPR_BOUNDS,
+            "gg_expansion": GGX_BOUNDS,
+            "N_gg": NGG_BOUNDS,
+        }
         for name, d in des.items():
             u = np.real(outputs[name])
             outputs[name] = np.clip(np.where(first, d, u + w * (d - u)), *bounds[name])

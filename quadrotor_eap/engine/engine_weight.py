@@ -1,4 +1,5 @@
 """EngineWeight: turboshaft weight from its design air mass flow."""
+
 from __future__ import annotations
 
 import numpy as np

@@ -1,4 +1,5 @@
 """FlowMatch: fixed-area flow compatibility (exhaust throat sized at the design point)."""
+
 from __future__ import annotations
 
 import numpy as np

@@ -1,4 +1,5 @@
 """Inlet: ram compression with a total-pressure recovery."""
+
 from __future__ import annotations
 
 import numpy as np
@@ -54,7 +55,7 @@ class Inlet(th.CachedState, om.ExplicitComponent):
         if np.any(th.real(P) <= 0.0):
             raise om.AnalysisError(f"{self.pathname}: input P_amb = {th.real(P)} psi must be > 0")
         Vf = V * th.FT_S_PER_KN
-        dh = 0.5 * Vf ** 2 / th.FT2_S2_PER_BTU_LBM
+        dh = 0.5 * Vf**2 / th.FT2_S2_PER_BTU_LBM
         ht = th.guard(self.pathname, gas.h, T, 0.0) + dh
         Tt = th.T_from_h(ht, 0.0 * T, self.pathname, T0=th.real(T + dh / gas.cp(T, 0.0)))
         R = gas.R_gas(0.0)

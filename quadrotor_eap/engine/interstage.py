@@ -1,4 +1,5 @@
 """InterstagePressure: the free-turbine engine's interstage pressure from the split of the expansion."""
+
 from __future__ import annotations
 
 import numpy as np
@@ -47,8 +48,10 @@ class InterstagePressure(om.ExplicitComponent):
     def _state(self, i):
         P5 = i["P_back"] * i["exhaust_pressure_ratio"]
         if np.any(th.real(P5) <= 0.0) or np.any(th.real(i["P4"]) <= th.real(P5)):
-            raise om.AnalysisError(f"{self.pathname}: inlet pressure P4 = {th.real(i['P4'])} psi must exceed the "
-                                   f"exit pressure {th.real(P5)} psi")
+            raise om.AnalysisError(
+                f"{self.pathname}: inlet pressure P4 = {th.real(i['P4'])} psi must exceed the "
+                f"exit pressure {th.real(P5)} psi"
+            )
         r = P5 / i["P4"]
         return P5, r, i["P4"] * r ** i["x"]
 

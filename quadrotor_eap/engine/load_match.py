@@ -1,4 +1,5 @@
 """LoadMatch: off-design power residual written per unit of design size."""
+
 from __future__ import annotations
 
 import numpy as np
@@ -68,21 +69,35 @@ class LoadMatch(om.ExplicitComponent):
         self.add_output("load_error", val=np.zeros(nn))
         th.declare_diag(self, "load", ["shaft_power", "shaft_power_des", "power_floor"], nn)
         th.declare_diag(self, "load_eff", ["shaft_power", "shaft_power_des", "power_floor", "min_load"], nn)
-        th.declare_diag(self, "load_error", ["W_rel", "specific_power", "specific_power_des", "shaft_power",
-                                             "shaft_power_des", "power_floor", "min_load"], nn)
+        th.declare_diag(
+            self,
+            "load_error",
+            [
+                "W_rel",
+                "specific_power",
+                "specific_power_des",
+                "shaft_power",
+                "shaft_power_des",
+                "power_floor",
+                "min_load",
+            ],
+            nn,
+        )
 
     def _loads(self, i):
         if np.any(th.real(i["power_floor"]) <= 0.0):
             raise om.AnalysisError(f"{self.pathname}: input power_floor must be > 0")
         if np.any(th.real(i["shaft_power"]) < 0.0) or np.any(th.real(i["shaft_power_des"]) < 0.0):
-            raise om.AnalysisError(f"{self.pathname}: inputs shaft_power = {th.real(i['shaft_power'])} and "
-                                   f"shaft_power_des = {th.real(i['shaft_power_des'])} hp must be >= 0")
+            raise om.AnalysisError(
+                f"{self.pathname}: inputs shaft_power = {th.real(i['shaft_power'])} and "
+                f"shaft_power_des = {th.real(i['shaft_power_des'])} hp must be >= 0"
+            )
         if np.any(th.real(i["min_load"]) <= 0.0):
             raise om.AnalysisError(f"{self.pathname}: input min_load must be > 0")
         k = self.options["floor_sharpness"]
         load = (i["shaft_power"] + i["power_floor"]) / (i["shaft_power_des"] + i["power_floor"])
         m = i["min_load"]
-        L = (load ** k + m ** k) ** (1.0 / k)
+        L = (load**k + m**k) ** (1.0 / k)
         return k, load, m, L
 
     def compute(self, inputs, outputs):
@@ -98,14 +113,13 @@ class LoadMatch(om.ExplicitComponent):
         dL_dl = (load / L) ** (k - 1.0)
         den = i["shaft_power_des"] + i["power_floor"]
         num = i["shaft_power"] + i["power_floor"]
-        dl = {"shaft_power": 1.0 / den, "shaft_power_des": -num / den ** 2,
-              "power_floor": 1.0 / den - num / den ** 2}
+        dl = {"shaft_power": 1.0 / den, "shaft_power_des": -num / den**2, "power_floor": 1.0 / den - num / den**2}
         for n, v in dl.items():
             J["load", n] = v
             J["load_eff", n] = dL_dl * v
             J["load_error", n] = -dL_dl * v
         J["load_eff", "min_load"] = (m / L) ** (k - 1.0)
-        J["load_error", "min_load"] = -(m / L) ** (k - 1.0)
+        J["load_error", "min_load"] = -((m / L) ** (k - 1.0))
         J["load_error", "W_rel"] = i["specific_power"] / i["specific_power_des"]
         J["load_error", "specific_power"] = i["W_rel"] / i["specific_power_des"]
         J["load_error", "specific_power_des"] = -i["W_rel"] * i["specific_power"] / i["specific_power_des"] ** 2

@@ -1,4 +1,5 @@
 """Nozzle: exhaust of the turboshaft, expanded to ambient pressure; its throat flow function."""
+
 from __future__ import annotations
 
 import numpy as np
@@ -7,7 +8,6 @@ from openmdao.utils.units import convert_units
 
 from ..properties import gas
 from . import _thermo as th
-
 
 #: psi -> lbf/ft**2 over Btu -> ft*lbf: rho = P/(R T) in lbm/ft**3 with P in psi, R in Btu/(lbm*degR)
 _FP = float(convert_units(1.0, "psi", "lbf/ft**2")) / float(convert_units(1.0, "Btu", "ft*lbf"))
@@ -70,15 +70,18 @@ class Nozzle(th.CachedState, om.ExplicitComponent):
     def _state(self, inputs):
         T, Pt, f, Pa = inputs["Tt_in"], inputs["Pt_in"], inputs["far"], inputs["P_amb"]
         if np.any(th.real(Pt) <= th.real(Pa)):
-            raise om.AnalysisError(f"{self.pathname}: input Pt_in = {th.real(Pt)} psi must exceed P_amb = "
-                                   f"{th.real(Pa)} psi")
+            raise om.AnalysisError(
+                f"{self.pathname}: input Pt_in = {th.real(Pt)} psi must exceed P_amb = {th.real(Pa)} psi"
+            )
         Ts, d = th.isentropic_T(T, f, np.log(Pa / Pt), self.pathname)
         V = np.sqrt(2.0 * th.FT2_S2_PER_BTU_LBM * (gas.h(T, f) - gas.h(Ts, f)))
         R, cps = gas.R_gas(f), gas.cp(Ts, f)
-        a2 = th.FT2_S2_PER_BTU_LBM * cps / (cps - R) * R * Ts        # speed of sound squared
+        a2 = th.FT2_S2_PER_BTU_LBM * cps / (cps - R) * R * Ts  # speed of sound squared
         if np.any(th.real(V) ** 2 >= th.real(a2)):
-            raise om.AnalysisError(f"{self.pathname}: exhaust exit choked (Mach {np.sqrt(th.real(V**2 / a2))}); "
-                                   f"Pt_in/P_amb = {th.real(Pt / Pa)} is beyond the subsonic exhaust model")
+            raise om.AnalysisError(
+                f"{self.pathname}: exhaust exit choked (Mach {np.sqrt(th.real(V**2 / a2))}); "
+                f"Pt_in/P_amb = {th.real(Pt / Pa)} is beyond the subsonic exhaust model"
+            )
         return T, Pt, f, Pa, Ts, d, V
 
     def compute(self, inputs, outputs):

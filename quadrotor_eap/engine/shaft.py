@@ -1,4 +1,5 @@
 """Shaft: power balance of the single spool and the engine's flows."""
+
 from __future__ import annotations
 
 import numpy as np
@@ -75,8 +76,10 @@ class Shaft(th.CachedState, om.ExplicitComponent):
             raise om.AnalysisError(f"{self.pathname}: input eff_mech = {th.real(em)} outside (0, 1]")
         net = em * (1.0 + f) * wt - wc
         if np.any(th.real(net) <= 0.0):
-            raise om.AnalysisError(f"{self.pathname}: turbine work does not exceed compressor work "
-                                   f"(specific power {th.real(net) / th.BTU_S_PER_HP} hp*s/lbm <= 0)")
+            raise om.AnalysisError(
+                f"{self.pathname}: turbine work does not exceed compressor work "
+                f"(specific power {th.real(net) / th.BTU_S_PER_HP} hp*s/lbm <= 0)"
+            )
         return wc, wt, f, em, P, net / th.BTU_S_PER_HP
 
     def compute(self, inputs, outputs):
@@ -91,16 +94,25 @@ class Shaft(th.CachedState, om.ExplicitComponent):
     def compute_partials(self, inputs, J):
         wc, wt, f, em, P, sp = self._cached_state(inputs)
         k = 1.0 / th.BTU_S_PER_HP
-        dsp = {"work_c": -k + 0.0 * sp, "work_t": k * em * (1.0 + f), "work_pt": k * em * (1.0 + f),
-               "far": k * em * wt,
-               "eff_mech": k * (1.0 + f) * wt, "shaft_power": 0.0 * sp}
+        dsp = {
+            "work_c": -k + 0.0 * sp,
+            "work_t": k * em * (1.0 + f),
+            "work_pt": k * em * (1.0 + f),
+            "far": k * em * wt,
+            "eff_mech": k * (1.0 + f) * wt,
+            "shaft_power": 0.0 * sp,
+        }
         W = P / sp
         psfc = th.S_PER_HR * f / sp
         loss = (1.0 - em) * (1.0 + f) * wt * th.KW_PER_BTU_S
-        dloss = {"work_c": 0.0, "work_t": (1.0 - em) * (1.0 + f) * th.KW_PER_BTU_S,
-                 "work_pt": (1.0 - em) * (1.0 + f) * th.KW_PER_BTU_S,
-                 "far": (1.0 - em) * wt * th.KW_PER_BTU_S, "eff_mech": -(1.0 + f) * wt * th.KW_PER_BTU_S,
-                 "shaft_power": 0.0}
+        dloss = {
+            "work_c": 0.0,
+            "work_t": (1.0 - em) * (1.0 + f) * th.KW_PER_BTU_S,
+            "work_pt": (1.0 - em) * (1.0 + f) * th.KW_PER_BTU_S,
+            "far": (1.0 - em) * wt * th.KW_PER_BTU_S,
+            "eff_mech": -(1.0 + f) * wt * th.KW_PER_BTU_S,
+            "shaft_power": 0.0,
+        }
         for n, ds in dsp.items():
             if n != "shaft_power":
                 J["specific_power", n] = ds

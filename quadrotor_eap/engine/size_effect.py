@@ -1,4 +1,5 @@
 """SizeEffect: component efficiencies fall as the engine (its corrected flow) gets smaller."""
+
 from __future__ import annotations
 
 import numpy as np
@@ -77,7 +78,7 @@ class SizeEffect(th.CachedState, om.ExplicitComponent):
             raise om.AnalysisError(f"{self.pathname}: inputs Wc_floor and Wc_ref must be > 0")
         a = np.sqrt(i["Tt_in"] / i["T_std"]) * i["P_std"] / i["Pt_in"]
         Wc = i["W"] * a
-        We = np.sqrt(Wc ** 2 + i["Wc_floor"] ** 2)
+        We = np.sqrt(Wc**2 + i["Wc_floor"] ** 2)
         s = (i["Wc_ref"] / We) ** i["exponent"]
         return a, Wc, We, s
 
@@ -90,8 +91,13 @@ class SizeEffect(th.CachedState, om.ExplicitComponent):
     def compute_partials(self, inputs, J):
         i = inputs
         a, Wc, We, s = self._cached_state(i)
-        dWc = {"W": a, "Tt_in": Wc / (2.0 * i["Tt_in"]), "T_std": -Wc / (2.0 * i["T_std"]),
-               "P_std": Wc / i["P_std"], "Pt_in": -Wc / i["Pt_in"]}
+        dWc = {
+            "W": a,
+            "Tt_in": Wc / (2.0 * i["Tt_in"]),
+            "T_std": -Wc / (2.0 * i["T_std"]),
+            "P_std": Wc / i["P_std"],
+            "Pt_in": -Wc / i["Pt_in"],
+        }
         n = i["exponent"]
         ds_dWe = -n * s / We
         ds = {k: ds_dWe * Wc / We * v for k, v in dWc.items()}

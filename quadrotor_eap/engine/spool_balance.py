@@ -1,4 +1,5 @@
 """SpoolBalance: power balance of a free gas-generator spool (free-turbine turboshaft)."""
+
 from __future__ import annotations
 
 import numpy as np
@@ -51,7 +52,7 @@ class SpoolBalance(om.ExplicitComponent):
 
     def compute_partials(self, inputs, J):
         wc, wt, f, em = (inputs[k] for k in ("work_c", "work_t", "far", "eff_mech"))
-        J["spool_error", "work_c"] = -em * (1.0 + f) * wt / wc ** 2
+        J["spool_error", "work_c"] = -em * (1.0 + f) * wt / wc**2
         J["spool_error", "work_t"] = em * (1.0 + f) / wc
         J["spool_error", "far"] = em * wt / wc
         J["spool_error", "eff_mech"] = (1.0 + f) * wt / wc

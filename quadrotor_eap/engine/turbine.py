@@ -1,4 +1,5 @@
 """Turbine: expansion of the combustion products to the exhaust pressure."""
+
 from __future__ import annotations
 
 import numpy as np
@@ -68,8 +69,10 @@ class Turbine(th.CachedState, om.ExplicitComponent):
         if np.any(th.real(eff) <= 0.0) or np.any(th.real(eff) > 1.0):
             raise om.AnalysisError(f"{self.pathname}: input eff = {th.real(eff)} outside (0, 1]")
         if np.any(th.real(Pout) >= th.real(Pin)):
-            raise om.AnalysisError(f"{self.pathname}: exit pressure {th.real(Pout)} psi >= inlet pressure "
-                                   f"Pt_in = {th.real(Pin)} psi (no expansion possible)")
+            raise om.AnalysisError(
+                f"{self.pathname}: exit pressure {th.real(Pout)} psi >= inlet pressure "
+                f"Pt_in = {th.real(Pin)} psi (no expansion possible)"
+            )
         Ts, d = th.isentropic_T(T, f, np.log(Pout / Pin), self.pathname)
         hin = gas.h(T, f)
         dh_is = hin - gas.h(Ts, f)
@@ -88,12 +91,14 @@ class Turbine(th.CachedState, om.ExplicitComponent):
         T, Pin, Pout, f, eff, Ts, d, dh_is, work, Tout = self._cached_state(inputs)
         cps, cpin, cpo = gas.cp(Ts, f), gas.cp(T, f), gas.cp(Tout, f)
         pb, npr = inputs["P_back"], inputs["exhaust_pressure_ratio"]
-        ddh = {"Tt_in": cpin - cps * d["T"],
-               "Pt_in": cps * d["lnpr"] / Pin,
-               "P_back": -cps * d["lnpr"] / pb,
-               "exhaust_pressure_ratio": -cps * d["lnpr"] / npr,
-               "far": gas.dh_dfar(T, f) - cps * d["far"] - gas.dh_dfar(Ts, f),
-               "eff": 0.0 * T}
+        ddh = {
+            "Tt_in": cpin - cps * d["T"],
+            "Pt_in": cps * d["lnpr"] / Pin,
+            "P_back": -cps * d["lnpr"] / pb,
+            "exhaust_pressure_ratio": -cps * d["lnpr"] / npr,
+            "far": gas.dh_dfar(T, f) - cps * d["far"] - gas.dh_dfar(Ts, f),
+            "eff": 0.0 * T,
+        }
         dhin = {"Tt_in": cpin, "far": gas.dh_dfar(T, f)}
         for k, v in ddh.items():
             dw = eff * v + (dh_is if k == "eff" else 0.0)

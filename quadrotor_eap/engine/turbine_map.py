@@ -1,4 +1,5 @@
 """TurbineMap: the turbine's performance map (NPSS syntax, ``maps/``), scaled NPSS-style."""
+
 from __future__ import annotations
 
 import numpy as np
@@ -94,8 +95,10 @@ class TurbineMap(th.CachedState, om.ExplicitComponent):
         PR = i["Pt_in"] / Pout
         PRd = i["Pt_in_des"] / i["Pt_out_des"]
         if np.any(th.real(PR) <= 1.0) or np.any(th.real(PRd) <= 1.0):
-            raise om.AnalysisError(f"{self.pathname}: exit pressure {th.real(Pout)} psi >= Pt_in = "
-                                   f"{th.real(i['Pt_in'])} psi (no expansion possible)")
+            raise om.AnalysisError(
+                f"{self.pathname}: exit pressure {th.real(Pout)} psi >= Pt_in = "
+                f"{th.real(i['Pt_in'])} psi (no expansion possible)"
+            )
         r = np.sqrt(i["Tt_in_des"] / i["Tt_in"])
         x = self._np0 * i["N_rel"] * r
         kp = (self._pr0 - 1.0) / (PRd - 1.0)
@@ -104,8 +107,10 @@ class TurbineMap(th.CachedState, om.ExplicitComponent):
         wp, ef = self._t("WpMap", x, y), self._t("effMap", x, y)
         eff = i["eff_des"] * ef[0] / self._des["effMap"]
         if np.any(th.real(wp[0]) <= 0.0) or np.any(th.real(eff) <= 0.0) or np.any(th.real(eff) > 1.0):
-            raise om.AnalysisError(f"{self.pathname}: operating point (Np {th.real(x)}, PRmap {th.real(y)}) is off "
-                                   f"the turbine map (efficiency {th.real(eff)})")
+            raise om.AnalysisError(
+                f"{self.pathname}: operating point (Np {th.real(x)}, PRmap {th.real(y)}) is off "
+                f"the turbine map (efficiency {th.real(eff)})"
+            )
         q = (1.0 + i["far"]) / (1.0 + i["far_des"]) / r * i["Pt_in_des"] / i["Pt_in"]
         return Pout, PR, PRd, r, x, kp, y, wp, ef, eff, q
 
@@ -123,16 +128,29 @@ class TurbineMap(th.CachedState, om.ExplicitComponent):
         dr = {"Tt_in": -r / (2.0 * T), "Tt_in_des": r / (2.0 * Td)}
         dNp = linear_combination((i["N_rel"], dr), (1.0, {"N_rel": r}))
         dx = linear_combination((self._np0, dNp))
-        dPR = {"Pt_in": 1.0 / Pout, "P_back": -PR / i["P_back"],
-               "exhaust_pressure_ratio": -PR / i["exhaust_pressure_ratio"]}
+        dPR = {
+            "Pt_in": 1.0 / Pout,
+            "P_back": -PR / i["P_back"],
+            "exhaust_pressure_ratio": -PR / i["exhaust_pressure_ratio"],
+        }
         dPRd = {"Pt_in_des": 1.0 / i["Pt_out_des"], "Pt_out_des": -PRd / i["Pt_out_des"]}
         dy = linear_combination((kp, dPR), (-(PR - 1.0) * kp / (PRd - 1.0), dPRd))
         dwp = linear_combination((wp[1], dx), (wp[2], dy))
         def_ = linear_combination((ef[1], dx), (ef[2], dy))
         de = linear_combination((i["eff_des"] / self._des["effMap"], def_), (1.0, {"eff_des": eff / i["eff_des"]}))
         F = i["W_rel"] * q * self._des["WpMap"] / wp[0]
-        dq = linear_combination((-q / r, dr), (1.0, {"far": q / (1.0 + i["far"]), "far_des": -q / (1.0 + i["far_des"]),
-                                       "Pt_in_des": q / i["Pt_in_des"], "Pt_in": -q / i["Pt_in"]}))
+        dq = linear_combination(
+            (-q / r, dr),
+            (
+                1.0,
+                {
+                    "far": q / (1.0 + i["far"]),
+                    "far_des": -q / (1.0 + i["far_des"]),
+                    "Pt_in_des": q / i["Pt_in_des"],
+                    "Pt_in": -q / i["Pt_in"],
+                },
+            ),
+        )
         dF = linear_combination((F / q, dq), (-F / wp[0], dwp), (1.0, {"W_rel": q * self._des["WpMap"] / wp[0]}))
         for name, d in (("Np_rel", dNp), ("PR", dPR), ("eff", de), ("flow_error", dF)):
             for kk, v in d.items():

@@ -1,4 +1,5 @@
 """The energy a backup system stores: 20 minutes at its rated power (paper Table 5, Sec. IV.B)."""
+
 from __future__ import annotations
 
 import numpy as np
@@ -63,8 +64,10 @@ class BackupReserve(om.ExplicitComponent):
     def setup(self):
         res = np.asarray(self.options["reserve_segments"], dtype=bool)
         if res.ndim != 1 or not np.any(res):
-            raise ValueError(f"{self.pathname or 'BackupReserve'}: reserve_segments must be a 1-D mask with "
-                             f"at least one reserve segment, got {res.tolist()}")
+            raise ValueError(
+                f"{self.pathname or 'BackupReserve'}: reserve_segments must be a 1-D mask with "
+                f"at least one reserve segment, got {res.tolist()}"
+            )
         ns = res.size
         self._res = res.astype(float)
         self._kh = convert_units(1.0, "lbm/h", "lbm/s")
@@ -82,13 +85,23 @@ class BackupReserve(om.ExplicitComponent):
         self.add_output("fuel_stored", val=0.0, units="lbm")
         self.add_output("battery_energy_stored", val=0.0, units="kW*h")
         self.add_output("battery_power_required", val=0.0, units="kW")
-        self.declare_partials("fuel_stored", ["fuel_used", "segment_fuel", "segment_time", "backup_fuel_flow",
-                                              "fuel_reserve_at_rated_power"])
-        self.declare_partials("battery_energy_stored", ["battery_energy_used", "segment_battery_energy",
-                                                        "segment_time", "backup_battery_power",
-                                                        "battery_reserve_at_rated_power"])
-        self.declare_partials("battery_power_required", ["battery_peak_power", "backup_battery_power",
-                                                         "battery_reserve_at_rated_power"])
+        self.declare_partials(
+            "fuel_stored",
+            ["fuel_used", "segment_fuel", "segment_time", "backup_fuel_flow", "fuel_reserve_at_rated_power"],
+        )
+        self.declare_partials(
+            "battery_energy_stored",
+            [
+                "battery_energy_used",
+                "segment_battery_energy",
+                "segment_time",
+                "backup_battery_power",
+                "battery_reserve_at_rated_power",
+            ],
+        )
+        self.declare_partials(
+            "battery_power_required", ["battery_peak_power", "backup_battery_power", "battery_reserve_at_rated_power"]
+        )
 
     def _parts(self, inputs):
         t_res = np.sum(self._res * inputs["segment_time"])

@@ -1,4 +1,5 @@
 """Battery C-rate over the mission (paper Sec. IV.B, Fig. 12; MODEL_NOTES sec. 4)."""
+
 from __future__ import annotations
 
 import numpy as np
@@ -49,7 +50,7 @@ class CRate(om.ExplicitComponent):
 
     def _cap(self, cap):
         f = self.options["capacity_floor"]
-        return np.sqrt(cap ** 2 + f ** 2)
+        return np.sqrt(cap**2 + f**2)
 
     def compute(self, inputs, outputs):
         cap = inputs["battery_capacity"]
@@ -67,7 +68,7 @@ class CRate(om.ExplicitComponent):
         dce = cap / ce
         P = inputs["battery_power"]
         J["c_rate", "battery_power"] = 1.0 / ce
-        J["c_rate", "battery_capacity"] = -P / ce ** 2 * dce
+        J["c_rate", "battery_capacity"] = -P / ce**2 * dce
         k = int(np.argmax((P / ce).real))
         Preq = inputs["battery_power_required"]
         d = np.zeros(len(P))

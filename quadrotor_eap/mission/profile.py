@@ -29,6 +29,7 @@ The mission is described twice:
 
 Range (MODEL_NOTES.md sec. 2) is the ground distance of ONE flight: climb + cruise ground distance.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -48,14 +49,15 @@ NODE_NAMES = ("taxi", "hover", "climb", "cruise", "reserve")
 class MissionNode:
     """One operating condition. ``kind`` is the Table 2 point type whose rotor calibration applies
     (``taxi`` has no rotor condition: ground idle at a fraction of hover power, ``thrust_lbf`` None)."""
+
     name: str
     kind: str
     altitude_ft: float
     airspeed_kn: float
     climb_rate_fpm: float
     delta_isa_degR: float
-    power_hp: float                 # shaft power demand before power_scale
-    thrust_lbf: float | None        # per rotor (Table 3 / config), None for taxi
+    power_hp: float  # shaft power demand before power_scale
+    thrust_lbf: float | None  # per rotor (Table 3 / config), None for taxi
     density_slug_ft3: float
     temperature_degR: float
     pressure_psi: float
@@ -64,19 +66,20 @@ class MissionNode:
 @dataclass(frozen=True)
 class Segment:
     """One Table 1 segment of one flight (``flight`` = 1..n_flights) or the reserve (``flight`` = 0)."""
-    number: int                     # Table 1 segment number, 1-10
+
+    number: int  # Table 1 segment number, 1-10
     flight: int
     name: str
     node: str
     node_index: int
-    time_s: float | None            # None: cruise (unknown of the integrated model)
+    time_s: float | None  # None: cruise (unknown of the integrated model)
     altitude_start_ft: float
     altitude_end_ft: float
     airspeed_kn: float
     ground_speed_kn: float
     climb_rate_fpm: float
-    power_fraction: float           # of hover power (Table 1 "percent of max power")
-    counts_for_range: bool          # climb and cruise of the flights
+    power_fraction: float  # of hover power (Table 1 "percent of max power")
+    counts_for_range: bool  # climb and cruise of the flights
 
     @property
     def is_cruise(self) -> bool:
@@ -86,6 +89,7 @@ class Segment:
 @dataclass(frozen=True)
 class MissionProfile:
     """Nodes and segments of the mission, with array views for the OpenMDAO components."""
+
     nodes: tuple[MissionNode, ...]
     segments: tuple[Segment, ...]
     n_flights: int
@@ -145,13 +149,21 @@ class MissionProfile:
 
     def table(self, cruise_time_s: float | None = None) -> str:
         """A readable listing of the segments."""
-        lines = [f"{'seg':>4} {'flt':>3} {'name':<10} {'node':<8} {'time s':>8} {'alt ft':>13} "
-                 f"{'TAS kt':>7} {'GS kt':>6} {'P/Phov':>7}"]
+        lines = [
+            f"{'seg':>4} {'flt':>3} {'name':<10} {'node':<8} {'time s':>8} {'alt ft':>13} "
+            f"{'TAS kt':>7} {'GS kt':>6} {'P/Phov':>7}"
+        ]
         for s in self.segments:
-            t = (f"{cruise_time_s:8.1f}" if cruise_time_s is not None else "  t_crz ") if s.is_cruise else f"{s.time_s:8.1f}"
-            lines.append(f"{s.number:>4} {s.flight:>3} {s.name:<10} {s.node:<8} {t} "
-                         f"{s.altitude_start_ft:6.0f}-{s.altitude_end_ft:<6.0f} {s.airspeed_kn:7.1f} "
-                         f"{s.ground_speed_kn:6.1f} {s.power_fraction:7.3f}")
+            t = (
+                (f"{cruise_time_s:8.1f}" if cruise_time_s is not None else "  t_crz ")
+                if s.is_cruise
+                else f"{s.time_s:8.1f}"
+            )
+            lines.append(
+                f"{s.number:>4} {s.flight:>3} {s.name:<10} {s.node:<8} {t} "
+                f"{s.altitude_start_ft:6.0f}-{s.altitude_end_ft:<6.0f} {s.airspeed_kn:7.1f} "
+                f"{s.ground_speed_kn:6.1f} {s.power_fraction:7.3f}"
+            )
         return "\n".join(lines)
 
 
@@ -168,11 +180,15 @@ def build_profile(cfg: Config | None = None) -> MissionProfile:
     m, pw = cfg.mission, cfg.power
     n_flights = _count(m.n_flights, "mission.n_flights")
     if not m.cruise_altitude > m.climb_start_altitude:
-        raise ValueError("build_profile: mission.cruise_altitude must be above mission.climb_start_altitude "
-                         f"(got {m.cruise_altitude:g} and {m.climb_start_altitude:g} ft)")
+        raise ValueError(
+            "build_profile: mission.cruise_altitude must be above mission.climb_start_altitude "
+            f"(got {m.cruise_altitude:g} and {m.climb_start_altitude:g} ft)"
+        )
     if not m.headwind < min(pw.climb_speed, pw.cruise_speed):
-        raise ValueError(f"build_profile: mission.headwind ({m.headwind:g} kn) must be below the climb and "
-                         f"cruise airspeeds ({pw.climb_speed:g}, {pw.cruise_speed:g} kn)")
+        raise ValueError(
+            f"build_profile: mission.headwind ({m.headwind:g} kn) must be below the climb and "
+            f"cruise airspeeds ({pw.climb_speed:g}, {pw.cruise_speed:g} kn)"
+        )
     dT = m.delta_isa
     climb_rate_fps = convert_units(m.climb_rate, "ft/min", "ft/s")
     climb_time = (m.cruise_altitude - m.climb_start_altitude) / climb_rate_fps
@@ -182,10 +198,19 @@ def build_profile(cfg: Config | None = None) -> MissionProfile:
 
     def node(name, kind, alt, speed, roc, power, thrust):
         a = isa(alt, dT)
-        return MissionNode(name=name, kind=kind, altitude_ft=alt, airspeed_kn=speed, climb_rate_fpm=roc,
-                           delta_isa_degR=dT, power_hp=power, thrust_lbf=thrust,
-                           density_slug_ft3=a.density_slug_ft3, temperature_degR=a.temperature_degR,
-                           pressure_psi=a.pressure_psi)
+        return MissionNode(
+            name=name,
+            kind=kind,
+            altitude_ft=alt,
+            airspeed_kn=speed,
+            climb_rate_fpm=roc,
+            delta_isa_degR=dT,
+            power_hp=power,
+            thrust_lbf=thrust,
+            density_slug_ft3=a.density_slug_ft3,
+            temperature_degR=a.temperature_degR,
+            pressure_psi=a.pressure_psi,
+        )
 
     nodes = (
         node("taxi", "taxi", m.ground_altitude, 0.0, 0.0, m.taxi_power_fraction * pw.hover_power, None),
@@ -213,13 +238,41 @@ def build_profile(cfg: Config | None = None) -> MissionProfile:
     )
     segs = []
     for f in range(1, n_flights + 1):
-        for (num, name, nd, t, a0, a1, v, gs, roc, rng) in one_flight:
-            segs.append(Segment(number=num, flight=f, name=name, node=nd, node_index=idx[nd], time_s=t,
-                                altitude_start_ft=a0, altitude_end_ft=a1, airspeed_kn=v, ground_speed_kn=gs,
-                                climb_rate_fpm=roc, power_fraction=frac[nd], counts_for_range=rng))
-    segs.append(Segment(number=10, flight=0, name="reserve", node="reserve", node_index=idx["reserve"],
-                        time_s=m.reserve_time, altitude_start_ft=hc, altitude_end_ft=hc,
-                        airspeed_kn=pw.cruise_speed, ground_speed_kn=pw.cruise_speed - w, climb_rate_fpm=0.0,
-                        power_fraction=frac["reserve"], counts_for_range=False))
-    return MissionProfile(nodes=nodes, segments=tuple(segs), n_flights=n_flights, climb_time_s=climb_time,
-                          headwind_kn=w)
+        for num, name, nd, t, a0, a1, v, gs, roc, rng in one_flight:
+            segs.append(
+                Segment(
+                    number=num,
+                    flight=f,
+                    name=name,
+                    node=nd,
+                    node_index=idx[nd],
+                    time_s=t,
+                    altitude_start_ft=a0,
+                    altitude_end_ft=a1,
+                    airspeed_kn=v,
+                    ground_speed_kn=gs,
+                    climb_rate_fpm=roc,
+                    power_fraction=frac[nd],
+                    counts_for_range=rng,
+                )
+            )
+    segs.append(
+        Segment(
+            number=10,
+            flight=0,
+            name="reserve",
+            node="reserve",
+            node_index=idx["reserve"],
+            time_s=m.reserve_time,
+            altitude_start_ft=hc,
+            altitude_end_ft=hc,
+            airspeed_kn=pw.cruise_speed,
+            ground_speed_kn=pw.cruise_speed - w,
+            climb_rate_fpm=0.0,
+            power_fraction=frac["reserve"],
+            counts_for_range=False,
+        )
+    )
+    return MissionProfile(
+        nodes=nodes, segments=tuple(segs), n_flights=n_flights, climb_time_s=climb_time, headwind_kn=w
+    )

@@ -1,4 +1,5 @@
 """Range of one flight."""
+
 from __future__ import annotations
 
 import numpy as np
@@ -51,8 +52,10 @@ class Range(om.ExplicitComponent):
         gc = inputs["climb_speed"] - inputs["headwind"]
         gr = inputs["cruise_speed"] - inputs["headwind"]
         if np.real(gc) <= 0.0 or np.real(gr) <= 0.0:
-            raise om.AnalysisError(f"{self.pathname}: headwind {np.real(inputs['headwind'])} kn must be below the "
-                                   f"climb and cruise airspeeds")
+            raise om.AnalysisError(
+                f"{self.pathname}: headwind {np.real(inputs['headwind'])} kn must be below the "
+                f"climb and cruise airspeeds"
+            )
         outputs["climb_distance"] = self._k * gc * inputs["climb_time"]
         outputs["cruise_distance"] = self._k * gr * inputs["cruise_time"]
         outputs["range"] = outputs["climb_distance"] + outputs["cruise_distance"]

@@ -1,4 +1,5 @@
 """Fuel and battery energy of every mission segment, and their mission totals."""
+
 from __future__ import annotations
 
 import numpy as np
@@ -56,11 +57,14 @@ class SegmentEnergy(om.ExplicitComponent):
         seg = np.asarray(self.options["segment_nodes"], dtype=int)
         crz = np.asarray(self.options["cruise_segments"], dtype=bool)
         if seg.ndim != 1 or crz.shape != seg.shape:
-            raise ValueError(f"{self.pathname or 'SegmentEnergy'}: segment_nodes and cruise_segments must be "
-                             f"1-D and of equal length (got {seg.shape} and {crz.shape})")
+            raise ValueError(
+                f"{self.pathname or 'SegmentEnergy'}: segment_nodes and cruise_segments must be "
+                f"1-D and of equal length (got {seg.shape} and {crz.shape})"
+            )
         if seg.size and (seg.min() < 0 or seg.max() >= nn):
-            raise ValueError(f"{self.pathname or 'SegmentEnergy'}: segment_nodes must be in [0, {nn - 1}], "
-                             f"got {seg.tolist()}")
+            raise ValueError(
+                f"{self.pathname or 'SegmentEnergy'}: segment_nodes must be in [0, {nn - 1}], got {seg.tolist()}"
+            )
         ns = seg.size
         self._seg, self._crz = seg, crz.astype(float)
         self._kf = convert_units(1.0, "lbm/h", "lbm/s")
@@ -88,14 +92,17 @@ class SegmentEnergy(om.ExplicitComponent):
             self.declare_partials(out, "cruise_time", rows=cz, cols=np.zeros(cz.size, dtype=int))
         self.declare_partials("segment_battery_energy", "battery_accounting_efficiency", rows=ar, cols=z)
         self.declare_partials("fuel_used", ["fuel_flow", "segment_fixed_time", "cruise_time"])
-        self.declare_partials("battery_energy_used", ["battery_power", "segment_fixed_time", "cruise_time",
-                                                      "battery_accounting_efficiency"])
+        self.declare_partials(
+            "battery_energy_used",
+            ["battery_power", "segment_fixed_time", "cruise_time", "battery_accounting_efficiency"],
+        )
 
     def compute(self, inputs, outputs):
         eta = inputs["battery_accounting_efficiency"]
         if np.real(eta) <= 0.0 or np.real(eta) > 1.0:
-            raise om.AnalysisError(f"{self.pathname}: battery_accounting_efficiency must be in (0, 1], "
-                                   f"got {np.real(eta)}")
+            raise om.AnalysisError(
+                f"{self.pathname}: battery_accounting_efficiency must be in (0, 1], got {np.real(eta)}"
+            )
         dt = inputs["segment_fixed_time"] + self._crz * inputs["cruise_time"]
         fuel = inputs["fuel_flow"][self._seg] * dt * self._kf
         ebat = inputs["battery_power"][self._seg] * dt * self._ke / eta
@@ -109,7 +116,7 @@ class SegmentEnergy(om.ExplicitComponent):
         nn = self.options["num_nodes"]
         eta = inputs["battery_accounting_efficiency"]
         dt = inputs["segment_fixed_time"] + self._crz * inputs["cruise_time"]
-        wf = inputs["fuel_flow"][self._seg] * self._kf          # d fuel_j / d dt_j
+        wf = inputs["fuel_flow"][self._seg] * self._kf  # d fuel_j / d dt_j
         wb = inputs["battery_power"][self._seg] * self._ke / eta
         J["segment_fuel", "fuel_flow"] = dt * self._kf
         J["segment_fuel", "segment_fixed_time"] = wf

@@ -1,5 +1,6 @@
 """Energy storage balance: the fixed powertrain weight left after the hardware is fuel and battery,
 sized so that both run out at the end of the reserve; the balance finds the cruise time."""
+
 from __future__ import annotations
 
 import numpy as np
@@ -76,40 +77,65 @@ class EnergyStorageBalance(om.Group):
         cfg = self.options["config"] or Config()
         prof = self.options["profile"] or build_profile(cfg)
         self._profile = prof
-        if self.options["closure"] == "inequality":     # the cruise time is a design variable
+        if self.options["closure"] == "inequality":  # the cruise time is a design variable
             ivc = self.add_subsystem("cruise_time_ivc", om.IndepVarComp(), promotes=["*"])
             ivc.add_output("cruise_time", val=0.0, units="s")
-        self.add_subsystem("segments", SegmentEnergy(num_nodes=prof.num_nodes, segment_nodes=prof.segment_nodes,
-                                                     cruise_segments=prof.cruise_mask),
-                           promotes=["*"])
+        self.add_subsystem(
+            "segments",
+            SegmentEnergy(num_nodes=prof.num_nodes, segment_nodes=prof.segment_nodes, cruise_segments=prof.cruise_mask),
+            promotes=["*"],
+        )
         self.add_subsystem("reserve", BackupReserve(reserve_segments=prof.reserve_mask), promotes=["*"])
         # the stores carry what the mission draws, a backup store 20 minutes at its rated power
-        self.add_subsystem("storage", EnergyStorageMass(),
-                           promotes_inputs=[("fuel_used", "fuel_stored"), ("battery_energy_used", "battery_energy_stored"),
-                                            ("battery_peak_power", "battery_power_required"), "*"],
-                           promotes_outputs=["*"])
+        self.add_subsystem(
+            "storage",
+            EnergyStorageMass(),
+            promotes_inputs=[
+                ("fuel_used", "fuel_stored"),
+                ("battery_energy_used", "battery_energy_stored"),
+                ("battery_peak_power", "battery_power_required"),
+                "*",
+            ],
+            promotes_outputs=["*"],
+        )
         if self.options["closure"] == "inequality":
-            margin = om.AddSubtractComp("closure_margin", ["storage_mass_available", "storage_mass_needed"],
-                                        scaling_factors=[1.0, -1.0], units="lbm")
+            margin = om.AddSubtractComp(
+                "closure_margin",
+                ["storage_mass_available", "storage_mass_needed"],
+                scaling_factors=[1.0, -1.0],
+                units="lbm",
+            )
             self.add_subsystem("closure", margin, promotes=["*"])
         else:
             bal = om.BalanceComp()
-            bal.add_balance("cruise_time", val=0.0, units="s", eq_units="lbm", lhs_name="storage_mass_needed",
-                            rhs_name="storage_mass_available", normalize=True)
+            bal.add_balance(
+                "cruise_time",
+                val=0.0,
+                units="s",
+                eq_units="lbm",
+                lhs_name="storage_mass_needed",
+                rhs_name="storage_mass_available",
+                normalize=True,
+            )
             self.add_subsystem("balance", bal, promotes=["*"])
         self.set_input_defaults("segment_fixed_time", prof.segment_fixed_time, units="s")
         self.set_input_defaults("battery_accounting_efficiency", battery_accounting_efficiency(cfg))
-        self.set_input_defaults("battery_specific_energy", cfg.value("electrical.battery_specific_energy"),
-                                units=cfg.units("electrical.battery_specific_energy"))
+        self.set_input_defaults(
+            "battery_specific_energy",
+            cfg.value("electrical.battery_specific_energy"),
+            units=cfg.units("electrical.battery_specific_energy"),
+        )
         self.set_input_defaults("battery_usable_fraction", cfg.value("mission.battery_usable_fraction"))
-        self.set_input_defaults("fixed_powertrain_weight", cfg.value("drivetrain.fixed_powertrain_weight", "lbm"),
-                                units="lbm")
+        self.set_input_defaults(
+            "fixed_powertrain_weight", cfg.value("drivetrain.fixed_powertrain_weight", "lbm"), units="lbm"
+        )
         # solve_subsystems: the explicit chain is evaluated before each linearization, so a
         # power-limited battery start (flat residual in an unevaluated chain) cannot arise
-        if self.options["closure"] == "inequality":     # no unknown: explicit chain
+        if self.options["closure"] == "inequality":  # no unknown: explicit chain
             return
-        self.nonlinear_solver = om.NewtonSolver(solve_subsystems=True, maxiter=20, iprint=-1, atol=1e-10,
-                                                rtol=1e-12, err_on_non_converge=True)
+        self.nonlinear_solver = om.NewtonSolver(
+            solve_subsystems=True, maxiter=20, iprint=-1, atol=1e-10, rtol=1e-12, err_on_non_converge=True
+        )
         self.linear_solver = om.DirectSolver()
 
     def guess_nonlinear(self, inputs, outputs, residuals):
@@ -122,15 +148,15 @@ class EnergyStorageBalance(om.Group):
             return
         prof = self._profile
         seg_nodes, crz = prof.segment_nodes, prof.cruise_mask
-        ff = inputs["fuel_flow"] / 3600.0                    # lbm/s per node
+        ff = inputs["fuel_flow"] / 3600.0  # lbm/s per node
         eta = inputs["battery_accounting_efficiency"][0]
-        pb = inputs["battery_power"] / eta                  # kW per node
-        e_kJ_kg = inputs["battery_specific_energy"][0] * 3.6   # W*h/kg -> kJ/kg
+        pb = inputs["battery_power"] / eta  # kW per node
+        e_kJ_kg = inputs["battery_specific_energy"][0] * 3.6  # W*h/kg -> kJ/kg
         u = inputs["battery_usable_fraction"][0]
         t_fix = inputs["segment_fixed_time"]
         kg_per_kJ = 1.0 / (e_kJ_kg * u)
         lbm_per_kg = 1.0 / 0.45359237
-        per_s = ff[seg_nodes] + pb[seg_nodes] * kg_per_kJ * lbm_per_kg      # storage mass per second
+        per_s = ff[seg_nodes] + pb[seg_nodes] * kg_per_kJ * lbm_per_kg  # storage mass per second
         fixed = np.sum(per_s * np.where(crz, 0.0, t_fix))
         rate = np.sum(per_s * crz)
         # a backup store: the reserve time at rated power instead of the reserve's own draw
@@ -138,8 +164,12 @@ class EnergyStorageBalance(om.Group):
         t_res = np.sum(t_fix[res])
         f_f, f_b = inputs["fuel_reserve_at_rated_power"][0], inputs["battery_reserve_at_rated_power"][0]
         fixed += f_f * (inputs["backup_fuel_flow"][0] / 3600.0 * t_res - np.sum((ff[seg_nodes] * t_fix)[res]))
-        fixed += f_b * (inputs["backup_battery_power"][0] * t_res
-                        - np.sum((pb[seg_nodes] * t_fix)[res])) * kg_per_kJ * lbm_per_kg
+        fixed += (
+            f_b
+            * (inputs["backup_battery_power"][0] * t_res - np.sum((pb[seg_nodes] * t_fix)[res]))
+            * kg_per_kJ
+            * lbm_per_kg
+        )
         avail = inputs["fixed_powertrain_weight"][0] - inputs["hardware_mass"][0]
         if rate > 0.0 and np.isfinite(avail):
             outputs["cruise_time"] = (avail - fixed) / rate

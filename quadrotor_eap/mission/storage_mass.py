@@ -1,9 +1,9 @@
 """Fuel and battery masses of the energy storage, and the mass the fixed powertrain weight leaves."""
+
 from __future__ import annotations
 
 import numpy as np
 import openmdao.api as om
-
 
 __all__ = ["EnergyStorageMass"]
 
@@ -65,8 +65,14 @@ class EnergyStorageMass(om.ExplicitComponent):
         self.add_output("storage_mass_available", val=2524.0, units="lbm")
         self.declare_partials("fuel_mass", "fuel_used", val=1.0)
         self.declare_partials("storage_mass_needed", "fuel_used", val=1.0)
-        bm_in = ["battery_energy_used", "battery_specific_energy", "battery_usable_fraction", "battery_peak_power",
-                 "battery_specific_power", "battery_mass_smoothing"]
+        bm_in = [
+            "battery_energy_used",
+            "battery_specific_energy",
+            "battery_usable_fraction",
+            "battery_peak_power",
+            "battery_specific_power",
+            "battery_mass_smoothing",
+        ]
         for out in ("battery_mass", "storage_mass_needed", "battery_capacity"):
             self.declare_partials(out, bm_in)
         self.declare_partials("storage_mass_available", "fixed_powertrain_weight", val=1.0)
@@ -79,15 +85,20 @@ class EnergyStorageMass(om.ExplicitComponent):
         ke = 1000.0  # (kW*h) / (W*h/kg) -> kg
         a = ke * E / (u * e)
         b = P / sp
-        r = np.sqrt((a - b) ** 2 + d ** 2)
-        m = 0.5 * (a + b + r - d ** 2 / r)
-        c = (a - b) / r * (1.0 + d ** 2 / r ** 2)
+        r = np.sqrt((a - b) ** 2 + d**2)
+        m = 0.5 * (a + b + r - d**2 / r)
+        c = (a - b) / r * (1.0 + d**2 / r**2)
         dm_da = 0.5 * (1.0 + c)
         dm_db = 0.5 * (1.0 - c)
-        dm_dd = 0.5 * (d ** 3 / r ** 3 - d / r)
-        dm = {"battery_energy_used": dm_da * ke / (u * e), "battery_specific_energy": -dm_da * a / e,
-              "battery_usable_fraction": -dm_da * a / u, "battery_peak_power": dm_db / sp,
-              "battery_specific_power": -dm_db * b / sp, "battery_mass_smoothing": dm_dd}
+        dm_dd = 0.5 * (d**3 / r**3 - d / r)
+        dm = {
+            "battery_energy_used": dm_da * ke / (u * e),
+            "battery_specific_energy": -dm_da * a / e,
+            "battery_usable_fraction": -dm_da * a / u,
+            "battery_peak_power": dm_db / sp,
+            "battery_specific_power": -dm_db * b / sp,
+            "battery_mass_smoothing": dm_dd,
+        }
         return m, dm
 
     def compute(self, inputs, outputs):

@@ -1,4 +1,5 @@
 """AirProperties: ideal-gas cp, gamma and enthalpy of air or Jet-A combustion products."""
+
 from __future__ import annotations
 
 import numpy as np

@@ -20,6 +20,7 @@ extrapolation outside), so ``dh/dT = cp`` exactly and h is C3 inside the table.
 complex-step exact) and gives ``(T, cp(T))``, with ``dT/dh = 1/cp(T)``. Liquid: h does not depend
 on pressure (the flow work of the pressure drop is neglected, as in Eqs. 6-7).
 """
+
 from __future__ import annotations
 
 import functools
@@ -29,8 +30,14 @@ import numpy as np
 import openmdao.api as om
 from scipy.interpolate import CubicSpline
 
-__all__ = ["CoolantProperties", "coolant_props", "coolant_enthalpy", "coolant_temperature", "CoolantTable",
-           "load_table"]
+__all__ = [
+    "CoolantProperties",
+    "coolant_props",
+    "coolant_enthalpy",
+    "coolant_temperature",
+    "CoolantTable",
+    "load_table",
+]
 
 _DEGF_OFFSET = 459.67  # T[degF] = T[degR] - 459.67
 
@@ -79,7 +86,7 @@ class CoolantTable:
         # per interval: cp coefficients of dx^3, dx^2, dx, 1 and h at the interval start
         self._hcoef = np.column_stack([c[0], c[1], c[2], c[3], self._h_knots[:-1]])
         self._x = np.ascontiguousarray(spl.x)
-        self._cp_end = (spl(spl.x[[0, -1]]), spl(spl.x[[0, -1]], 1))   # (values, slopes) at both ends
+        self._cp_end = (spl(spl.x[[0, -1]]), spl(spl.x[[0, -1]], 1))  # (values, slopes) at both ends
         if np.any(self._cp_end[0] <= 0.0):
             raise ValueError(f"coolant table {self.path}: cp must be positive")
 
@@ -129,8 +136,11 @@ class CoolantTable:
         if T_guess is None:
             (y0, yn), _s = self._cp_end
             Tr = np.interp(hr, self._h_knots, self._x) + _DEGF_OFFSET
-            Tr = Tr + np.where(hr < 0.0, hr / y0, 0.0) + np.where(hr > self._h_knots[-1],
-                                                                   (hr - self._h_knots[-1]) / yn, 0.0)
+            Tr = (
+                Tr
+                + np.where(hr < 0.0, hr / y0, 0.0)
+                + np.where(hr > self._h_knots[-1], (hr - self._h_knots[-1]) / yn, 0.0)
+            )
         else:
             Tr = np.real(np.asarray(T_guess)).astype(float) + 0.0 * hr
         for _k in range(maxiter):
@@ -146,7 +156,7 @@ class CoolantTable:
         if not np.iscomplexobj(h):
             return Tr, cp
         hv, cp, _d = self.enthalpy(Tr)
-        return Tr + (h - hv) / cp, cp        # carries the complex part of h exactly (dT/dh = 1/cp)
+        return Tr + (h - hv) / cp, cp  # carries the complex part of h exactly (dT/dh = 1/cp)
 
     def evaluate(self, T_degR):
         """Dict ``name -> (value, d value / d T[degR])`` for cp, rho, mu, k (arrays like T_degR)."""
@@ -194,8 +204,12 @@ def coolant_props(T_degR, table: str = "pgw30_properties.csv") -> dict:
     tab = load_table(table)
     if tab.out_of_range(T_degR) and table not in _warned_tables:
         _warned_tables.add(table)
-        warnings.warn(f"coolant_props: temperature outside the table range {tab.T_lo:g}-{tab.T_hi:g} degF "
-                      f"of {table}; properties extrapolated linearly", UserWarning, stacklevel=2)
+        warnings.warn(
+            f"coolant_props: temperature outside the table range {tab.T_lo:g}-{tab.T_hi:g} degF "
+            f"of {table}; properties extrapolated linearly",
+            UserWarning,
+            stacklevel=2,
+        )
     return {k: v for k, (v, _d) in tab.evaluate(T_degR).items()}
 
 
@@ -246,8 +260,9 @@ class CoolantProperties(om.ExplicitComponent):
 
     def initialize(self):
         self.options.declare("num_nodes", default=1, types=int, lower=1, desc="number of analysis points")
-        self.options.declare("table", default="pgw30_properties.csv", types=str,
-                             desc="coolant property CSV (file in maps/ or path)")
+        self.options.declare(
+            "table", default="pgw30_properties.csv", types=str, desc="coolant property CSV (file in maps/ or path)"
+        )
 
     def setup(self):
         nn = self.options["num_nodes"]
@@ -266,10 +281,14 @@ class CoolantProperties(om.ExplicitComponent):
             raise om.AnalysisError(f"{self.msginfo}: input 'T' = {tr} degR must be finite and > 0 degR")
         if not self._warned and self._table.out_of_range(T):
             self._warned = True
-            warnings.warn(f"{self.msginfo}: input 'T' (min {tr.min() - _DEGF_OFFSET:.1f}, max "
-                          f"{tr.max() - _DEGF_OFFSET:.1f} degF) outside the coolant table range "
-                          f"{self._table.T_lo:g}-{self._table.T_hi:g} degF ({self.options['table']}); "
-                          "properties extrapolated linearly", UserWarning, stacklevel=2)
+            warnings.warn(
+                f"{self.msginfo}: input 'T' (min {tr.min() - _DEGF_OFFSET:.1f}, max "
+                f"{tr.max() - _DEGF_OFFSET:.1f} degF) outside the coolant table range "
+                f"{self._table.T_lo:g}-{self._table.T_hi:g} degF ({self.options['table']}); "
+                "properties extrapolated linearly",
+                UserWarning,
+                stacklevel=2,
+            )
         return self._table.evaluate(T)
 
     def compute(self, inputs, outputs):

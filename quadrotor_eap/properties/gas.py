@@ -36,14 +36,33 @@ Btu/(lbm*degR), h in Btu/lbm. Every function is vectorized (numpy broadcasting) 
 safe; range checks are done on real inputs only and raise :class:`PropertyRangeError` (a
 ``ValueError``) naming the range. Isentropic relation: ``ln(P2/P1) = (phi(T2) - phi(T1)) / R``.
 """
+
 from __future__ import annotations
 
 import numpy as np
 
 __all__ = [
-    "PropertyRangeError", "T_MIN", "T_MAX", "FAR_MAX", "T_REF",
-    "cp", "dcp_dT", "dcp_dfar", "h", "dh_dT", "dh_dfar", "phi", "dphi_dT", "dphi_dfar",
-    "R_gas", "dR_dfar", "gamma", "dgamma_dT", "dgamma_dfar", "T_from_h", "T_from_phi",
+    "PropertyRangeError",
+    "T_MIN",
+    "T_MAX",
+    "FAR_MAX",
+    "T_REF",
+    "cp",
+    "dcp_dT",
+    "dcp_dfar",
+    "h",
+    "dh_dT",
+    "dh_dfar",
+    "phi",
+    "dphi_dT",
+    "dphi_dfar",
+    "R_gas",
+    "dR_dfar",
+    "gamma",
+    "dgamma_dT",
+    "dgamma_dfar",
+    "T_from_h",
+    "T_from_phi",
 ]
 
 
@@ -52,34 +71,32 @@ class PropertyRangeError(ValueError):
 
 
 # --- coefficients (Walsh & Fletcher F3.23 / F3.24), kJ/(kg K) with TZ = T[K]/1000 -------------
-_A = np.array([0.992313, 0.236688, -1.852148, 6.083152, -8.893933, 7.097112, -3.234725, 0.794571,
-               -0.081873])
-_B = np.array([-0.718874, 8.747481, -15.863157, 17.254096, -10.233795, 3.081778, -0.361112,
-               -0.003919])
+_A = np.array([0.992313, 0.236688, -1.852148, 6.083152, -8.893933, 7.097112, -3.234725, 0.794571, -0.081873])
+_B = np.array([-0.718874, 8.747481, -15.863157, 17.254096, -10.233795, 3.081778, -0.361112, -0.003919])
 
 # --- unit conversions (exact, International Table Btu) ----------------------------------------
-_KJKGK_PER_BTULBMR = 4.1868      # 1 Btu/(lbm R) = 4.1868 kJ/(kg K)
-_KJKG_PER_BTULBM = 2.326         # 1 Btu/lbm = 2.326 kJ/kg
+_KJKGK_PER_BTULBMR = 4.1868  # 1 Btu/(lbm R) = 4.1868 kJ/(kg K)
+_KJKG_PER_BTULBM = 2.326  # 1 Btu/lbm = 2.326 kJ/kg
 _K_PER_R = 1.0 / 1.8
 
 # --- gas constant ---------------------------------------------------------------------------
-_M_AIR = 28.9647                            # g/mol, dry air
-_Y_FUEL = 1.9                               # Jet-A as CH_1.9
-_M_FUEL = 12.011 + 1.008 * _Y_FUEL          # g/mol of CH_1.9
-_N_AIR = 1.0 / _M_AIR                       # mol per g of air
-_DN_FAR = _Y_FUEL / (4.0 * _M_FUEL)         # extra product moles per g of fuel
+_M_AIR = 28.9647  # g/mol, dry air
+_Y_FUEL = 1.9  # Jet-A as CH_1.9
+_M_FUEL = 12.011 + 1.008 * _Y_FUEL  # g/mol of CH_1.9
+_N_AIR = 1.0 / _M_AIR  # mol per g of air
+_DN_FAR = _Y_FUEL / (4.0 * _M_FUEL)  # extra product moles per g of fuel
 
-T_MIN = 360.0      # degR
-T_MAX = 4000.0     # degR
-FAR_MAX = 0.068    # about stoichiometric for CH_1.9 in air
-T_REF = 518.67     # degR, h = phi = 0 here
+T_MIN = 360.0  # degR
+T_MAX = 4000.0  # degR
+FAR_MAX = 0.068  # about stoichiometric for CH_1.9 in air
+T_REF = 518.67  # degR, h = phi = 0 here
 
 
 def _out_of_range(x, lo, hi) -> bool:
     """True when a real ``x`` (scalar or array) has a value outside [lo, hi] or a non-finite one;
     complex ``x`` (a complex-step perturbation) is never range-checked. Two reductions (min, max)
     instead of five ``np.any`` passes: NaN propagates through min/max and fails the comparison."""
-    if isinstance(x, float):          # Python float and numpy float64
+    if isinstance(x, float):  # Python float and numpy float64
         return not (lo <= x <= hi)
     if type(x) is np.ndarray:
         if x.dtype.kind == "c":
@@ -101,13 +118,15 @@ def check_range(T=None, far=None):
     if T is not None and _out_of_range(T, T_MIN, T_MAX):
         Ta = np.asarray(T, dtype=float)
         bad = Ta[~((Ta >= T_MIN) & (Ta <= T_MAX))]
-        raise PropertyRangeError(f"gas properties: temperature {bad.ravel()[:3]} degR outside the valid "
-                                 f"range {T_MIN}-{T_MAX} degR")
+        raise PropertyRangeError(
+            f"gas properties: temperature {bad.ravel()[:3]} degR outside the valid range {T_MIN}-{T_MAX} degR"
+        )
     if far is not None and _out_of_range(far, 0.0, FAR_MAX):
         fa = np.asarray(far, dtype=float)
         bad = fa[~((fa >= 0.0) & (fa <= FAR_MAX))]
-        raise PropertyRangeError(f"gas properties: fuel-air ratio {bad.ravel()[:3]} outside the valid "
-                                 f"range 0-{FAR_MAX}")
+        raise PropertyRangeError(
+            f"gas properties: fuel-air ratio {bad.ravel()[:3]} outside the valid range 0-{FAR_MAX}"
+        )
 
 
 def _poly(c, x):
@@ -122,7 +141,7 @@ def _poly(c, x):
     else:
         for ci in c[-3::-1]:
             out = out * x + ci
-        if type(out) is float:        # a Python float argument: numpy scalar, as before
+        if type(out) is float:  # a Python float argument: numpy scalar, as before
             out = np.float64(out)
     return out
 
@@ -161,7 +180,7 @@ def _pair_coef(ca, cb):
     zeros at the top degree: 0 * x + c exactly equals c, so each row is bit-identical to _poly)."""
     n = max(len(ca), len(cb))
     pad = lambda c: np.concatenate([np.asarray(c, dtype=float), np.zeros(n - len(c))])  # noqa: E731
-    return np.stack([pad(ca), pad(cb)], axis=1)          # shape (n, 2)
+    return np.stack([pad(ca), pad(cb)], axis=1)  # shape (n, 2)
 
 
 def _poly_pair(C, x):
@@ -346,8 +365,10 @@ def _newton(f, df, target, far, T0, what):
     # h and phi increase monotonically with T (cp > 0): the target must lie between the range ends
     f_lo, f_hi = f(T_MIN, far), f(T_MAX, far)
     if np.any(~np.isfinite(target)) or np.any(target < f_lo) or np.any(target > f_hi):
-        raise PropertyRangeError(f"{what}: value {target.ravel()[:3]} corresponds to a temperature outside "
-                                 f"the valid range {T_MIN}-{T_MAX} degR")
+        raise PropertyRangeError(
+            f"{what}: value {target.ravel()[:3]} corresponds to a temperature outside "
+            f"the valid range {T_MIN}-{T_MAX} degR"
+        )
     T = np.broadcast_to(np.asarray(T0, dtype=float), np.broadcast(target, far).shape).copy()
     for _ in range(60):
         # keep iterates inside the polynomial range while converging

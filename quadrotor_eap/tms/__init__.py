@@ -5,6 +5,7 @@ Shared with the dynamic (time-domain) loops: ``real`` (the real part of a possib
 value), ``BTU_S_PER_KW`` (unit factor) and ``declare_coolant_table`` (the PGW30 property table
 option of a coolant element).
 """
+
 from ._common import BTU_S_PER_KW, declare_coolant_table, real
 from .coolant_load import CoolantLoad
 from .coolant_pump import CoolantPump
@@ -18,7 +19,26 @@ from .puller_fan import PullerFan
 from .temperature_limits import TemperatureLimits
 from .tms import TMS, TMSTotals
 
-__all__ = ["CoolantLoad", "CoolantPump", "CoolingLoop", "CoolingLoopDesign", "CoolingLoopOffDesign", "Duct",
-           "ExhaustNozzle", "HeatExchanger", "HeatExchangerCore", "HeatExchangerSurface", "Inlet", "LoopClosure",
-           "MOTOR_LOOP", "PullerFan", "TMS", "TMSTotals", "TemperatureLimits", "battery_loop_limits",
-           "BTU_S_PER_KW", "declare_coolant_table", "real"]
+__all__ = [
+    "CoolantLoad",
+    "CoolantPump",
+    "CoolingLoop",
+    "CoolingLoopDesign",
+    "CoolingLoopOffDesign",
+    "Duct",
+    "ExhaustNozzle",
+    "HeatExchanger",
+    "HeatExchangerCore",
+    "HeatExchangerSurface",
+    "Inlet",
+    "LoopClosure",
+    "MOTOR_LOOP",
+    "PullerFan",
+    "TMS",
+    "TMSTotals",
+    "TemperatureLimits",
+    "battery_loop_limits",
+    "BTU_S_PER_KW",
+    "declare_coolant_table",
+    "real",
+]

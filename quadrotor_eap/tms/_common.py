@@ -4,6 +4,7 @@
 Every function here is vectorized and complex-step safe; derivatives are returned alongside values
 so components and group initial guesses use the same code.
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -11,12 +12,12 @@ import openmdao.api as om
 from openmdao.utils.units import convert_units
 
 # --- unit factors (definitions, not physical parameters) --------------------------------------
-BTU_S_PER_KW = convert_units(1.0, "kW", "Btu/s")                   # 0.9478 Btu/s per kW
-KW_PER_PSI_FT3_S = convert_units(1.0, "psi*ft**3/s", "kW")         # (lbm/s)*psi/(lbm/ft**3) -> kW
-IN3_PER_FT3 = convert_units(1.0, "ft**3", "inch**3")               # 1728
+BTU_S_PER_KW = convert_units(1.0, "kW", "Btu/s")  # 0.9478 Btu/s per kW
+KW_PER_PSI_FT3_S = convert_units(1.0, "psi*ft**3/s", "kW")  # (lbm/s)*psi/(lbm/ft**3) -> kW
+IN3_PER_FT3 = convert_units(1.0, "ft**3", "inch**3")  # 1728
 CP_FT2_PER_BTU = convert_units(1.0, "Btu/(lbm*degR)", "ft**2/(s**2*degR)")  # 25037 (g_c * J)
-P_MASS_PER_PSI = convert_units(1.0, "psi", "lbm/(ft*s**2)")         # 4633 (144 g_c)
-FT2_PER_IN2 = convert_units(1.0, "inch**2", "ft**2")                # 1/144
+P_MASS_PER_PSI = convert_units(1.0, "psi", "lbm/(ft*s**2)")  # 4633 (144 g_c)
+FT2_PER_IN2 = convert_units(1.0, "inch**2", "ft**2")  # 1/144
 
 # --- Eq. 14 exponents (empirical constants of the correlation) ---------------------------------
 _E1 = 0.22
@@ -28,12 +29,12 @@ def crossflow_effectiveness(ntu, cr):
     ``eps = 1 - exp[(1/CR) NTU^0.22 (exp(-CR NTU^0.78) - 1)]``.
 
     Returns ``(eps, deps_dntu, deps_dcr)``. Requires NTU > 0 and CR > 0 (real parts)."""
-    g = np.exp(-cr * ntu ** _E2)
-    E = ntu ** _E1 * (g - 1.0) / cr
+    g = np.exp(-cr * ntu**_E2)
+    E = ntu**_E1 * (g - 1.0) / cr
     ex = np.exp(E)
     eps = 1.0 - ex
     dE_dntu = _E1 * ntu ** (_E1 - 1.0) * (g - 1.0) / cr - _E2 * g
-    dE_dcr = -ntu ** _E1 * (g - 1.0) / cr ** 2 - ntu * g / cr
+    dE_dcr = -(ntu**_E1) * (g - 1.0) / cr**2 - ntu * g / cr
     return eps, -ex * dE_dntu, -ex * dE_dcr
 
 
@@ -59,12 +60,12 @@ def nozzle_flow_function(pr, gam):
     Valid for the unchoked range ``pr_crit < pr < 1`` (callers check)."""
     a = 1.0 / gam
     b = 1.0 - a
-    pb = pr ** b
+    pb = pr**b
     one = 1.0 - pb
-    f = pr ** a * np.sqrt(2.0 / b * one)
+    f = pr**a * np.sqrt(2.0 / b * one)
     lnpr = np.log(pr)
     dlnf_dpr = a / pr - 0.5 * b * pr ** (b - 1.0) / one
-    db_dg = a * a                      # d((g-1)/g)/dg = 1/g^2
+    db_dg = a * a  # d((g-1)/g)/dg = 1/g^2
     dlnf_dg = -db_dg * lnpr - 0.5 * db_dg / b - 0.5 * pb * lnpr * db_dg / one
     return f, f * dlnf_dpr, f * dlnf_dg
 
@@ -94,8 +95,12 @@ def add_coolant_inlet(comp, nn):
 def declare_coolant_table(comp, name="table"):
     """Declare the option naming the coolant property table (file in ``maps/`` or a path) of an
     element that evaluates coolant cp and enthalpy itself."""
-    comp.options.declare(name, default="pgw30_properties.csv", types=str,
-                         desc="coolant property CSV (file in maps/ or path), see properties.coolant")
+    comp.options.declare(
+        name,
+        default="pgw30_properties.csv",
+        types=str,
+        desc="coolant property CSV (file in maps/ or path), see properties.coolant",
+    )
 
 
 def coolant_outlet(comp, tab, T_in, dh):
@@ -107,11 +112,12 @@ def coolant_outlet(comp, tab, T_in, dh):
         raise om.AnalysisError(f"{comp.msginfo}: coolant inlet temperature {real(T_in)} degR must be finite, > 0")
     h_in, cp_in, dcp_in = tab.enthalpy(T_in)
     try:
-        x = real(dh / cp_in)              # second-order guess: h(T_in + d) ~ h_in + cp d + cp' d^2/2
+        x = real(dh / cp_in)  # second-order guess: h(T_in + d) ~ h_in + cp d + cp' d^2/2
         T_out, cp_out = tab.temperature(h_in + dh, T_guess=real(T_in) + x - real(dcp_in / (2.0 * cp_in)) * x * x)
     except ValueError as err:
         raise om.AnalysisError(f"{comp.msginfo}: {err}") from None
     if np.any(real(T_out) <= 0.0) or np.any(real(cp_out) <= 0.0):
-        raise om.AnalysisError(f"{comp.msginfo}: coolant outlet temperature {real(T_out)} degR is not physical "
-                               f"(heat {real(dh)} Btu/lbm)")
+        raise om.AnalysisError(
+            f"{comp.msginfo}: coolant outlet temperature {real(T_out)} degR is not physical (heat {real(dh)} Btu/lbm)"
+        )
     return T_out, cp_in, dcp_in, cp_out, h_in

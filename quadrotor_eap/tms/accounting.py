@@ -1,4 +1,5 @@
 """The TMS the vehicle carries and powers: actual size, and the paper's "TMS effect" study."""
+
 from __future__ import annotations
 
 import numpy as np
@@ -61,8 +62,9 @@ class TMSAccounting(om.ExplicitComponent):
         self.add_output("power_counted_ref", val=np.zeros(nn), units="kW")
         ar = np.arange(nn)
         z = np.zeros(nn, dtype=int)
-        mass_in = ["size_fraction"] + [f"{n}_{q}" for n, _ in self.options["loops"]
-                                       for q in ("mass_ref", "pump_mass_ref", "pump_mass")]
+        mass_in = ["size_fraction"] + [
+            f"{n}_{q}" for n, _ in self.options["loops"] for q in ("mass_ref", "pump_mass_ref", "pump_mass")
+        ]
         self.declare_partials("mass", mass_in)
         self.declare_partials("mass_counted", mass_in + ["weight_factor"])
         for out in ("power_draw", "power_counted"):
@@ -73,8 +75,8 @@ class TMSAccounting(om.ExplicitComponent):
         self.declare_partials("power_counted_ref", "power_factor", rows=ar, cols=z)
 
     def _ind(self, s):
-        r = np.sqrt(s ** 2 + self._D ** 2)
-        return s / r, self._D ** 2 / r ** 3
+        r = np.sqrt(s**2 + self._D**2)
+        return s / r, self._D**2 / r**3
 
     def compute(self, inputs, outputs):
         for f in ("weight_factor", "power_factor"):
@@ -87,8 +89,9 @@ class TMSAccounting(om.ExplicitComponent):
         ind, _ = self._ind(s)
         m = 0.0
         for name, n in self.options["loops"]:
-            m = m + n * (s * (inputs[f"{name}_mass_ref"] - inputs[f"{name}_pump_mass_ref"])
-                         + ind * inputs[f"{name}_pump_mass"])
+            m = m + n * (
+                s * (inputs[f"{name}_mass_ref"] - inputs[f"{name}_pump_mass_ref"]) + ind * inputs[f"{name}_pump_mass"]
+            )
         p = s * inputs["power_draw_ref"]
         outputs["mass"] = m
         outputs["mass_counted"] = inputs["weight_factor"] * m

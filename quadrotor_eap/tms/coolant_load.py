@@ -1,4 +1,5 @@
 """Coolant load (cold plate of an electrical component): paper Eqs. 4-8."""
+
 from __future__ import annotations
 
 import numpy as np
@@ -77,8 +78,12 @@ class CoolantLoad(om.ExplicitComponent):
         self.declare_partials("P_out", ["P_in", "dP"], rows=ar, cols=ar)
         self.declare_partials("T_surface_ss", ["T_in", "Q_load", "W", "effectiveness"], rows=ar, cols=ar)
         self.declare_partials("Q_coolant", ["effectiveness", "W", "T_surface", "T_in"], rows=ar, cols=ar)
-        self.declare_partials("dT_dt", ["Q_load", "effectiveness", "W", "T_surface", "T_in",
-                                        "thermal_mass", "cp_thermal"], rows=ar, cols=ar)
+        self.declare_partials(
+            "dT_dt",
+            ["Q_load", "effectiveness", "W", "T_surface", "T_in", "thermal_mass", "cp_thermal"],
+            rows=ar,
+            cols=ar,
+        )
         self.declare_partials("heat_loss", "Q_load", rows=ar, cols=ar, val=1.0)
 
     def _check(self, inputs):
@@ -90,14 +95,14 @@ class CoolantLoad(om.ExplicitComponent):
 
     def _state(self, inputs):
         self._check(inputs)
-        q = inputs["Q_load"] * BTU_S_PER_KW            # Btu/s
+        q = inputs["Q_load"] * BTU_S_PER_KW  # Btu/s
         T_out, cp_in, dcp_in, cp_out, _h = coolant_outlet(self, self._tab, inputs["T_in"], q / inputs["W"])
         return q, T_out, cp_in, dcp_in, cp_out
 
     def compute(self, inputs, outputs):
         q, T_out, cp, _d, _c = self._state(inputs)
         W, eps = inputs["W"], inputs["effectiveness"]
-        C = W * cp                                     # Eq. 4: cp at the coolant inlet
+        C = W * cp  # Eq. 4: cp at the coolant inlet
         outputs["T_out"] = T_out
         outputs["P_out"] = inputs["P_in"] - inputs["dP"]
         outputs["T_surface_ss"] = inputs["T_in"] + q / (eps * C)
@@ -116,19 +121,18 @@ class CoolantLoad(om.ExplicitComponent):
         mc = inputs["thermal_mass"] * inputs["cp_thermal"]
         J["T_out", "T_in"] = cp / cp_out
         J["T_out", "Q_load"] = K / (W * cp_out)
-        J["T_out", "W"] = -q / (W ** 2 * cp_out)
+        J["T_out", "W"] = -q / (W**2 * cp_out)
         J["P_out", "P_in"] = 1.0
         J["P_out", "dP"] = -1.0
-        J["T_surface_ss", "T_in"] = 1.0 - q / (eps * C ** 2) * dC_dTin
+        J["T_surface_ss", "T_in"] = 1.0 - q / (eps * C**2) * dC_dTin
         J["T_surface_ss", "Q_load"] = K / (eps * C)
-        J["T_surface_ss", "W"] = -q / (eps * C ** 2) * cp
-        J["T_surface_ss", "effectiveness"] = -q / (eps ** 2 * C)
-        dqc = {"effectiveness": C * dT, "W": eps * cp * dT, "T_surface": eps * C,
-               "T_in": eps * (dC_dTin * dT - C)}
+        J["T_surface_ss", "W"] = -q / (eps * C**2) * cp
+        J["T_surface_ss", "effectiveness"] = -q / (eps**2 * C)
+        dqc = {"effectiveness": C * dT, "W": eps * cp * dT, "T_surface": eps * C, "T_in": eps * (dC_dTin * dT - C)}
         for k, v in dqc.items():
             J["Q_coolant", k] = v / K
             J["dT_dt", k] = -v / mc
         qc = eps * C * dT
         J["dT_dt", "Q_load"] = K / mc
-        J["dT_dt", "thermal_mass"] = -(q - qc) / mc ** 2 * inputs["cp_thermal"]
-        J["dT_dt", "cp_thermal"] = -(q - qc) / mc ** 2 * inputs["thermal_mass"]
+        J["dT_dt", "thermal_mass"] = -(q - qc) / mc**2 * inputs["cp_thermal"]
+        J["dT_dt", "cp_thermal"] = -(q - qc) / mc**2 * inputs["thermal_mass"]

@@ -1,4 +1,5 @@
 """Coolant pump: paper Eqs. 1-3."""
+
 from __future__ import annotations
 
 import numpy as np
@@ -6,8 +7,15 @@ import openmdao.api as om
 
 from quadrotor_eap.properties.coolant import load_table
 
-from ._common import (BTU_S_PER_KW, IN3_PER_FT3, KW_PER_PSI_FT3_S, add_coolant_inlet, coolant_outlet,
-                      declare_coolant_table, real)
+from ._common import (
+    BTU_S_PER_KW,
+    IN3_PER_FT3,
+    KW_PER_PSI_FT3_S,
+    add_coolant_inlet,
+    coolant_outlet,
+    declare_coolant_table,
+    real,
+)
 
 # Empirical pump correlation constants, paper Eqs. 2-3 (mdot lbm/s, rho lbm/in^3, displacement
 # in^3/rev, weight lbm).
@@ -80,7 +88,7 @@ class CoolantPump(om.ExplicitComponent):
     def _outlet(self, inputs):
         """``(T_out, cp_in, cp_out, specific work)``; work = dP/(rho eta) in Btu/lbm."""
         W, rho, eta = inputs["W"], inputs["rho"], inputs["efficiency"]
-        if np.any(real(W) < 0.0):   # zero flow is a pump that does not exist (no electrical system)
+        if np.any(real(W) < 0.0):  # zero flow is a pump that does not exist (no electrical system)
             raise om.AnalysisError(f"{self.msginfo}: input 'W' = {real(W)} must be >= 0")
         for name in ("rho", "efficiency"):
             if np.any(real(inputs[name]) <= 0.0):
@@ -112,8 +120,8 @@ class CoolantPump(om.ExplicitComponent):
         for out in ("power_draw", "heat_loss"):
             J[out, "W"] = dP / (rho * eta) * K
             J[out, "dP"] = W / (rho * eta) * K
-            J[out, "rho"] = -W * dP / (rho ** 2 * eta) * K
-            J[out, "efficiency"] = -W * dP / (rho * eta ** 2) * K
+            J[out, "rho"] = -W * dP / (rho**2 * eta) * K
+            J[out, "efficiency"] = -W * dP / (rho * eta**2) * K
         x = W / rho * IN3_PER_FT3
         dd_dx = DISP_COEF * DISP_EXP * x ** (DISP_EXP - 1.0)
         J["displacement", "W"] = dd_dx * IN3_PER_FT3 / rho

@@ -36,6 +36,7 @@ placeholder defaults here, so ``<load>.dT_dt`` is meaningful only when a dynamic
 With linear (``slinear``) maps the design point sits on the map's T breakpoint, so derivatives
 there are one-sided (a kink); choose ``tms.hx_map_method = "akima"`` for C1 maps.
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -46,11 +47,19 @@ from quadrotor_eap.config import Config
 from quadrotor_eap.limits import MOTOR_LOOP, battery_loop_limits
 from quadrotor_eap.properties import gas
 from quadrotor_eap.properties.air import AirProperties
-from quadrotor_eap.properties.coolant import (CoolantProperties, coolant_enthalpy, coolant_props,
-                                              coolant_temperature)
+from quadrotor_eap.properties.coolant import CoolantProperties, coolant_enthalpy, coolant_props, coolant_temperature
 
-from ._common import (BTU_S_PER_KW, CP_FT2_PER_BTU, FT2_PER_IN2, KW_PER_PSI_FT3_S, P_MASS_PER_PSI,
-                      crossflow_effectiveness, crossflow_ntu, nozzle_flow_function)
+from ..guess import NEAR_RTOL, inputs_unchanged
+from ._common import (
+    BTU_S_PER_KW,
+    CP_FT2_PER_BTU,
+    FT2_PER_IN2,
+    KW_PER_PSI_FT3_S,
+    P_MASS_PER_PSI,
+    crossflow_effectiveness,
+    crossflow_ntu,
+    nozzle_flow_function,
+)
 from .coolant_load import CoolantLoad
 from .coolant_pump import CoolantPump
 from .duct import Duct
@@ -60,7 +69,6 @@ from .inlet import Inlet
 from .loop_closure import LoopClosure
 from .puller_fan import PullerFan
 from .temperature_limits import TemperatureLimits
-from ..guess import NEAR_RTOL, inputs_unchanged
 
 #: MOTOR_LOOP and battery_loop_limits (the loads of each loop and the Table 4 limit each is sized to)
 #: are defined once, in quadrotor_eap.limits, and re-exported here
@@ -99,47 +107,107 @@ class CoolingLoop(om.Group):
         hx_map = load_hx_map(cfg.get("tms.hx_map"))
 
         self.add_subsystem("coolant_props", CoolantProperties(num_nodes=nn), promotes_inputs=[("T", "T_pump_in")])
-        self.add_subsystem("pump", CoolantPump(num_nodes=nn),
-                           promotes_inputs=[("W", "W_coolant"), ("T_in", "T_pump_in"), ("P_in", "P_pump_in"),
-                                            ("efficiency", "pump_efficiency")])
+        self.add_subsystem(
+            "pump",
+            CoolantPump(num_nodes=nn),
+            promotes_inputs=[
+                ("W", "W_coolant"),
+                ("T_in", "T_pump_in"),
+                ("P_in", "P_pump_in"),
+                ("efficiency", "pump_efficiency"),
+            ],
+        )
         for ld in names:
-            self.add_subsystem(ld, CoolantLoad(num_nodes=nn),
-                               promotes_inputs=[("W", "W_coolant"), ("Q_load", f"{ld}_heat"),
-                                                ("effectiveness", "load_effectiveness"), ("dP", f"{ld}_dP")],
-                               promotes_outputs=[("T_out", f"T_{ld}_out")])
-        self.add_subsystem("piping", Duct(num_nodes=nn),
-                           promotes_inputs=[("dP", "coolant_duct_dP"), ("W_rated", "W_coolant_rated"),
-                                            ("mass_per_flow", "coolant_inventory_time")])
-        self.add_subsystem("inlet", Inlet(num_nodes=nn), promotes_inputs=["T_amb", "P_amb", "V",
-                                                                          "ram_recovery"],
-                           promotes_outputs=[("Tt", "T_air_in")])
-        self.add_subsystem("air_duct", Duct(num_nodes=nn),
-                           promotes_inputs=[("dP", "air_duct_dP"), ("W_rated", "W_air_rated"),
-                                            ("mass_per_flow", "air_ducting_specific_weight")])
+            self.add_subsystem(
+                ld,
+                CoolantLoad(num_nodes=nn),
+                promotes_inputs=[
+                    ("W", "W_coolant"),
+                    ("Q_load", f"{ld}_heat"),
+                    ("effectiveness", "load_effectiveness"),
+                    ("dP", f"{ld}_dP"),
+                ],
+                promotes_outputs=[("T_out", f"T_{ld}_out")],
+            )
+        self.add_subsystem(
+            "piping",
+            Duct(num_nodes=nn),
+            promotes_inputs=[
+                ("dP", "coolant_duct_dP"),
+                ("W_rated", "W_coolant_rated"),
+                ("mass_per_flow", "coolant_inventory_time"),
+            ],
+        )
+        self.add_subsystem(
+            "inlet",
+            Inlet(num_nodes=nn),
+            promotes_inputs=["T_amb", "P_amb", "V", "ram_recovery"],
+            promotes_outputs=[("Tt", "T_air_in")],
+        )
+        self.add_subsystem(
+            "air_duct",
+            Duct(num_nodes=nn),
+            promotes_inputs=[
+                ("dP", "air_duct_dP"),
+                ("W_rated", "W_air_rated"),
+                ("mass_per_flow", "air_ducting_specific_weight"),
+            ],
+        )
         self.add_subsystem("air_props", AirProperties(num_nodes=nn), promotes_inputs=[("T", "T_air_in")])
-        self.add_subsystem("hx", HeatExchanger(num_nodes=nn, hx_map=hx_map, method=cfg.get("tms.hx_map_method")),
-                           promotes_inputs=[("V", "V_hx"), ("W1", "W_coolant"), ("W2", "W_air"),
-                                            ("T2_in", "T_air_in"), "W1_des", "T1_des", "W2_des", "T2_des",
-                                            "dP1_des", "dP2_des"],
-                           promotes_outputs=[("T1_out", "T_hx_out"), ("T2_out", "T_air_out"), ("Q", "Q_hx")])
-        self.add_subsystem("fan", PullerFan(num_nodes=nn),
-                           promotes_inputs=[("W", "W_air"), "fan_on", ("W_rated", "W_air_rated"),
-                                            ("PR", "fan_pressure_ratio"), ("efficiency", "fan_efficiency"),
-                                            ("specific_weight", "fan_specific_weight")])
-        self.add_subsystem("nozzle", ExhaustNozzle(num_nodes=nn),
-                           promotes_inputs=["P_amb", ("A", "A_nozzle"), ("Cd", "nozzle_discharge_coefficient")],
-                           promotes_outputs=[("W", "W_nozzle")])
+        self.add_subsystem(
+            "hx",
+            HeatExchanger(num_nodes=nn, hx_map=hx_map, method=cfg.get("tms.hx_map_method")),
+            promotes_inputs=[
+                ("V", "V_hx"),
+                ("W1", "W_coolant"),
+                ("W2", "W_air"),
+                ("T2_in", "T_air_in"),
+                "W1_des",
+                "T1_des",
+                "W2_des",
+                "T2_des",
+                "dP1_des",
+                "dP2_des",
+            ],
+            promotes_outputs=[("T1_out", "T_hx_out"), ("T2_out", "T_air_out"), ("Q", "Q_hx")],
+        )
+        self.add_subsystem(
+            "fan",
+            PullerFan(num_nodes=nn),
+            promotes_inputs=[
+                ("W", "W_air"),
+                "fan_on",
+                ("W_rated", "W_air_rated"),
+                ("PR", "fan_pressure_ratio"),
+                ("efficiency", "fan_efficiency"),
+                ("specific_weight", "fan_specific_weight"),
+            ],
+        )
+        self.add_subsystem(
+            "nozzle",
+            ExhaustNozzle(num_nodes=nn),
+            promotes_inputs=["P_amb", ("A", "A_nozzle"), ("Cd", "nozzle_discharge_coefficient")],
+            promotes_outputs=[("W", "W_nozzle")],
+        )
         lim = TemperatureLimits(num_nodes=nn, loads=tuple(names))
-        self.add_subsystem("limits", lim, promotes_inputs=["coolant_limit"] + [f"limit_{ld}" for ld in names],
-                           promotes_outputs=["*"])
+        self.add_subsystem(
+            "limits", lim, promotes_inputs=["coolant_limit"] + [f"limit_{ld}" for ld in names], promotes_outputs=["*"]
+        )
         dps = [f"{ld}_dP" for ld in names] + ["coolant_duct_dP", "hx_dP1"]
-        self.add_subsystem("dp_sum", om.AddSubtractComp("dP_pump", dps, vec_size=nn, units="psi"),
-                           promotes_inputs=[n for n in dps if n != "hx_dP1"])
-        self.add_subsystem("power", om.AddSubtractComp("power_draw", ["pump", "fan"], vec_size=nn, units="kW"),
-                           promotes_outputs=["power_draw"])
+        self.add_subsystem(
+            "dp_sum",
+            om.AddSubtractComp("dP_pump", dps, vec_size=nn, units="psi"),
+            promotes_inputs=[n for n in dps if n != "hx_dP1"],
+        )
+        self.add_subsystem(
+            "power",
+            om.AddSubtractComp("power_draw", ["pump", "fan"], vec_size=nn, units="kW"),
+            promotes_outputs=["power_draw"],
+        )
         parts = ["hx", "pump", "fan", "piping", "air_duct"]
-        self.add_subsystem("weight", om.AddSubtractComp("mass", parts, vec_size=nn, units="lbm"),
-                           promotes_outputs=["mass"])
+        self.add_subsystem(
+            "weight", om.AddSubtractComp("mass", parts, vec_size=nn, units="lbm"), promotes_outputs=["mass"]
+        )
 
         # coolant chain (cp and enthalpy: each element from the coolant table at its own inlet)
         self.connect("coolant_props.rho", "pump.rho")
@@ -172,16 +240,21 @@ class CoolingLoop(om.Group):
         # parameters from the configuration
         t = "tms."
         s = hx_map.scalars
-        defaults = [("P_pump_in", t + "coolant_loop_pressure"), ("pump_efficiency", t + "pump_efficiency"),
-                    ("load_effectiveness", t + "load_effectiveness"),
-                    ("coolant_duct_dP", t + "coolant_duct_pressure_drop"),
-                    ("coolant_inventory_time", t + "coolant_inventory_time"),
-                    ("ram_recovery", t + "inlet_ram_recovery"), ("air_duct_dP", t + "air_duct_pressure_drop"),
-                    ("air_ducting_specific_weight", t + "air_ducting_specific_weight"),
-                    ("fan_pressure_ratio", t + "fan_pressure_ratio"), ("fan_efficiency", t + "fan_efficiency"),
-                    ("fan_specific_weight", t + "fan_specific_weight"),
-                    ("nozzle_discharge_coefficient", t + "nozzle_discharge_coefficient"),
-                    ("coolant_limit", "limits.coolant")]
+        defaults = [
+            ("P_pump_in", t + "coolant_loop_pressure"),
+            ("pump_efficiency", t + "pump_efficiency"),
+            ("load_effectiveness", t + "load_effectiveness"),
+            ("coolant_duct_dP", t + "coolant_duct_pressure_drop"),
+            ("coolant_inventory_time", t + "coolant_inventory_time"),
+            ("ram_recovery", t + "inlet_ram_recovery"),
+            ("air_duct_dP", t + "air_duct_pressure_drop"),
+            ("air_ducting_specific_weight", t + "air_ducting_specific_weight"),
+            ("fan_pressure_ratio", t + "fan_pressure_ratio"),
+            ("fan_efficiency", t + "fan_efficiency"),
+            ("fan_specific_weight", t + "fan_specific_weight"),
+            ("nozzle_discharge_coefficient", t + "nozzle_discharge_coefficient"),
+            ("coolant_limit", "limits.coolant"),
+        ]
         defaults += [(f"{ld}_dP", t + "load_pressure_drop") for ld in names]
         defaults += [(f"limit_{ld}", path) for ld, path in self.options["loads"]]
         for name, path in defaults:
@@ -192,8 +265,9 @@ class CoolingLoop(om.Group):
         T_d, P_d, _rho, _a = isa(cfg.value("design.altitude", "ft"), cfg.value("design.tms_delta_isa", "degR"))
         self.set_input_defaults("T_amb", _vec(nn, T_d), units="degR")
         self.set_input_defaults("P_amb", _vec(nn, P_d), units="psi")
-        self.set_input_defaults("T_pump_in", _vec(nn, cfg.value("tms.motor_loop_pump_inlet_temperature", "degR")),
-                                units="degR")
+        self.set_input_defaults(
+            "T_pump_in", _vec(nn, cfg.value("tms.motor_loop_pump_inlet_temperature", "degR")), units="degR"
+        )
 
 
 def _newton(group, maxiter=30):
@@ -201,8 +275,9 @@ def _newton(group, maxiter=30):
     iteration so every explicit output (e.g. the nozzle pressure) is consistent with the unknowns
     before the step; the Armijo line search backs off an ``AnalysisError`` (e.g. a trial air flow
     that the nozzle cannot pass) and enforces the bounds."""
-    newton = group.nonlinear_solver = om.NewtonSolver(solve_subsystems=True, maxiter=maxiter, iprint=-1,
-                                                      atol=1e-10, rtol=1e-15, err_on_non_converge=True)
+    newton = group.nonlinear_solver = om.NewtonSolver(
+        solve_subsystems=True, maxiter=maxiter, iprint=-1, atol=1e-10, rtol=1e-15, err_on_non_converge=True
+    )
     newton.linesearch = om.ArmijoGoldsteinLS(bound_enforcement="scalar", iprint=-1, maxiter=8)
     group.linear_solver = om.DirectSolver()
 
@@ -211,7 +286,7 @@ def _air_inlet(T_amb, P_amb, V_fts, eta):
     """Inlet total state (same relations as ``Inlet``), real numbers, for initial guesses."""
     c = gas.cp(T_amb) * CP_FT2_PER_BTU
     g = gas.gamma(T_amb)
-    Tt = T_amb + V_fts ** 2 / (2.0 * c)
+    Tt = T_amb + V_fts**2 / (2.0 * c)
     return Tt, P_amb + eta * (P_amb * (Tt / T_amb) ** (g / (g - 1.0)) - P_amb)
 
 
@@ -239,11 +314,23 @@ class LoopGroup(om.Group):
     def _common(self, inputs):
         """Real values (per node) needed by the initial guesses."""
         names = [ld for ld, _p in self.options["loads"]]
-        keys = ["T_amb", "P_amb", "V", "ram_recovery", "air_duct_dP", "dP2_des", "fan_on", "fan_pressure_ratio",
-                "nozzle_discharge_coefficient", "pump_efficiency", "coolant_duct_dP", "dP1_des"]
+        keys = [
+            "T_amb",
+            "P_amb",
+            "V",
+            "ram_recovery",
+            "air_duct_dP",
+            "dP2_des",
+            "fan_on",
+            "fan_pressure_ratio",
+            "nozzle_discharge_coefficient",
+            "pump_efficiency",
+            "coolant_duct_dP",
+            "dP1_des",
+        ]
         keys += [f"{ld}_heat" for ld in names] + [f"{ld}_dP" for ld in names]
         g = {k: self._val(inputs, k) for k in keys}
-        g["q"] = np.array([g[f"{ld}_heat"] for ld in names]) * BTU_S_PER_KW          # Btu/s per load
+        g["q"] = np.array([g[f"{ld}_heat"] for ld in names]) * BTU_S_PER_KW  # Btu/s per load
         g["dP_loop"] = sum(g[f"{ld}_dP"] for ld in names) + g["coolant_duct_dP"] + g["dP1_des"]
         g["Tt"], g["Pt"] = _air_inlet(g["T_amb"], g["P_amb"], g["V"], g["ram_recovery"])
         g["cp_air"] = gas.cp(g["Tt"])
@@ -251,14 +338,27 @@ class LoopGroup(om.Group):
 
 
 # role name -> one absolute (relative to the loop group) input carrying it, for initial guesses
-_SRC = {"T_amb": "loop.inlet.T_amb", "P_amb": "loop.nozzle.P_amb", "V": "loop.inlet.V",
-        "ram_recovery": "loop.inlet.ram_recovery", "air_duct_dP": "loop.air_duct.dP",
-        "dP2_des": "loop.hx.air_side.dP_des", "dP1_des": "loop.hx.coolant_side.dP_des", "fan_on": "loop.fan.fan_on",
-        "fan_pressure_ratio": "loop.fan.PR", "nozzle_discharge_coefficient": "loop.nozzle.Cd",
-        "pump_efficiency": "loop.pump.efficiency", "coolant_duct_dP": "loop.piping.dP",
-        "T_pump_in": "loop.pump.T_in", "coolant_limit": "loop.limits.coolant_limit",
-        "exhaust_delta_t": "exhaust_target.dT", "A_nozzle": "loop.nozzle.A", "W_coolant": "loop.pump.W",
-        "V_hx": "loop.hx.core.V", "T1_des": "loop.hx.coolant_side.T_des"}
+_SRC = {
+    "T_amb": "loop.inlet.T_amb",
+    "P_amb": "loop.nozzle.P_amb",
+    "V": "loop.inlet.V",
+    "ram_recovery": "loop.inlet.ram_recovery",
+    "air_duct_dP": "loop.air_duct.dP",
+    "dP2_des": "loop.hx.air_side.dP_des",
+    "dP1_des": "loop.hx.coolant_side.dP_des",
+    "fan_on": "loop.fan.fan_on",
+    "fan_pressure_ratio": "loop.fan.PR",
+    "nozzle_discharge_coefficient": "loop.nozzle.Cd",
+    "pump_efficiency": "loop.pump.efficiency",
+    "coolant_duct_dP": "loop.piping.dP",
+    "T_pump_in": "loop.pump.T_in",
+    "coolant_limit": "loop.limits.coolant_limit",
+    "exhaust_delta_t": "exhaust_target.dT",
+    "A_nozzle": "loop.nozzle.A",
+    "W_coolant": "loop.pump.W",
+    "V_hx": "loop.hx.core.V",
+    "T1_des": "loop.hx.coolant_side.T_des",
+}
 
 
 def _load_src(name):
@@ -294,20 +394,26 @@ class CoolingLoopDesign(LoopGroup):
             raise ValueError(f"{self.msginfo}: the design group is one point (num_nodes=1)")
         cfg = self._cfg()
         names = [ld for ld, _p in self.options["loads"]]
-        self.add_subsystem("loop", CoolingLoop(num_nodes=1, loads=self.options["loads"], config=cfg),
-                           promotes=["*"])
-        self.add_subsystem("exhaust_target", om.AddSubtractComp("T_target", ["T_amb", "dT"], units="degR"),
-                           promotes_inputs=["T_amb", ("dT", "exhaust_delta_t")])
+        self.add_subsystem("loop", CoolingLoop(num_nodes=1, loads=self.options["loads"], config=cfg), promotes=["*"])
+        self.add_subsystem(
+            "exhaust_target",
+            om.AddSubtractComp("T_target", ["T_amb", "dT"], units="degR"),
+            promotes_inputs=["T_amb", ("dT", "exhaust_delta_t")],
+        )
         bal = self.add_subsystem("balance", om.BalanceComp(), promotes_outputs=["*"])
-        bal.add_balance("W_coolant", units="lbm/s", lower=1e-9, val=1.0, lhs_name="margin", rhs_val=0.0,
-                        eq_units="degR")
-        bal.add_balance("V_hx", units="ft**3", lower=1e-12, val=0.1, lhs_name="T_hx_out", rhs_name="T_pump_in",
-                        eq_units="degR")
-        bal.add_balance("W_air", units="lbm/s", lower=1e-9, val=1.0, lhs_name="T_air_out", rhs_name="T_target",
-                        eq_units="degR")
+        bal.add_balance(
+            "W_coolant", units="lbm/s", lower=1e-9, val=1.0, lhs_name="margin", rhs_val=0.0, eq_units="degR"
+        )
+        bal.add_balance(
+            "V_hx", units="ft**3", lower=1e-12, val=0.1, lhs_name="T_hx_out", rhs_name="T_pump_in", eq_units="degR"
+        )
+        bal.add_balance(
+            "W_air", units="lbm/s", lower=1e-9, val=1.0, lhs_name="T_air_out", rhs_name="T_target", eq_units="degR"
+        )
         nbal = self.add_subsystem("nozzle_balance", om.BalanceComp(), promotes_outputs=["*"])
-        nbal.add_balance("A_nozzle", units="inch**2", lower=1e-12, val=10.0, lhs_name="W_nozzle",
-                         rhs_name="W_air", eq_units="lbm/s")
+        nbal.add_balance(
+            "A_nozzle", units="inch**2", lower=1e-12, val=10.0, lhs_name="W_nozzle", rhs_name="W_air", eq_units="lbm/s"
+        )
         self.connect("sizing_margin", "balance.margin")
         self.connect("T_hx_out", "balance.T_hx_out")
         self.promotes("balance", inputs=[("T_pump_in", "T_pump_in")])
@@ -329,44 +435,52 @@ class CoolingLoopDesign(LoopGroup):
     def guess_nonlinear(self, inputs, outputs, residuals):
         """Explicit sizing from the inputs: at the design point the map reads its design values, so
         this is the answer up to the air-side pressure and the pump-heat details."""
-        if inputs_unchanged(self, inputs):   # converged state of the same inputs: keep it
+        if inputs_unchanged(self, inputs):  # converged state of the same inputs: keep it
             return
-        if self.under_complex_step:   # keep the converged complex iterate (complex-step totals)
+        if self.under_complex_step:  # keep the converged complex iterate (complex-step totals)
             return
-        g = {k: np.asarray(v)[..., 0] for k, v in self._common(inputs).items()}     # the one node
+        g = {k: np.asarray(v)[..., 0] for k, v in self._common(inputs).items()}  # the one node
         Tp = float(self._val(inputs, "T_pump_in")[0])
         rho = coolant_props(Tp)["rho"]
         w_pump = g["dP_loop"] * KW_PER_PSI_FT3_S * BTU_S_PER_KW / (rho * g["pump_efficiency"])  # Btu/lbm
-        h0 = coolant_enthalpy(Tp) + w_pump                  # pump exit (enthalpy balance, Eq. 7)
+        h0 = coolant_enthalpy(Tp) + w_pump  # pump exit (enthalpy balance, Eq. 7)
         T0 = float(coolant_temperature(h0))
         qcum = np.cumsum(g["q"])
         cool = float(self._val(inputs, "coolant_limit")[0])
         lims = np.array([min(float(self._val(inputs, f"limit_{ld}")[0]), cool) for ld, _p in self.options["loads"]])
         if qcum[-1] <= 0.0:
-            raise om.AnalysisError(f"{self.msginfo}: total design heat load {qcum[-1] / BTU_S_PER_KW:g} kW must "
-                                   "be > 0 for a sized loop (omit a loop without load)")
+            raise om.AnalysisError(
+                f"{self.msginfo}: total design heat load {qcum[-1] / BTU_S_PER_KW:g} kW must "
+                "be > 0 for a sized loop (omit a loop without load)"
+            )
         room = lims - T0
         if np.any(room <= 0.0):
-            raise om.AnalysisError(f"{self.msginfo}: a temperature limit ({lims - 459.67} degF) is at or below "
-                                   f"the pump-outlet coolant temperature {T0 - 459.67:.2f} degF; lower "
-                                   "'T_pump_in'")
+            raise om.AnalysisError(
+                f"{self.msginfo}: a temperature limit ({lims - 459.67} degF) is at or below "
+                f"the pump-outlet coolant temperature {T0 - 459.67:.2f} degF; lower "
+                "'T_pump_in'"
+            )
         Wc = float(np.max(qcum / (coolant_enthalpy(lims) - h0)))
         T_hot = float(coolant_temperature(h0 + qcum[-1] / Wc))
-        cp = float(coolant_props(T_hot)["cp"])              # HX coolant inlet cp (Cmin, Eq. 13)
+        cp = float(coolant_props(T_hot)["cp"])  # HX coolant inlet cp (Cmin, Eq. 13)
         Q = qcum[-1] + Wc * w_pump
         Tt, Pt, cpa = float(g["Tt"]), float(g["Pt"]), float(g["cp_air"])
         T_target = float(g["T_amb"] + self._val(inputs, "exhaust_delta_t")[0])
         if T_target <= Tt:
-            raise om.AnalysisError(f"{self.msginfo}: exhaust target {T_target:.2f} degR is not above the air "
-                                   f"inlet total temperature {Tt:.2f} degR")
+            raise om.AnalysisError(
+                f"{self.msginfo}: exhaust target {T_target:.2f} degR is not above the air "
+                f"inlet total temperature {Tt:.2f} degR"
+            )
         Wa = Q / (cpa * (T_target - Tt))
         C1, C2 = Wc * cp, Wa * cpa
         cmin, cmax = min(C1, C2), max(C1, C2)
         eps = Q / (cmin * (T_hot - Tt))
         if not 0.0 < eps < 1.0:
-            raise om.AnalysisError(f"{self.msginfo}: the design needs HX effectiveness {eps:.3f} >= 1: pump-inlet "
-                                   f"temperature {Tp - 459.67:.2f} degF too close to the air inlet "
-                                   f"{Tt - 459.67:.2f} degF; raise 'T_pump_in'")
+            raise om.AnalysisError(
+                f"{self.msginfo}: the design needs HX effectiveness {eps:.3f} >= 1: pump-inlet "
+                f"temperature {Tp - 459.67:.2f} degF too close to the air inlet "
+                f"{Tt - 459.67:.2f} degF; raise 'T_pump_in'"
+            )
         ntu = crossflow_ntu(eps, cmin / cmax)
         hx_map = load_hx_map(self._cfg().get("tms.hx_map"))
         Vhx = ntu * cmin / hx_design_auqv(hx_map)
@@ -395,8 +509,7 @@ class CoolingLoopOffDesign(LoopGroup):
     def setup(self):
         nn = self.options["num_nodes"]
         cfg = self._cfg()
-        self.add_subsystem("loop", CoolingLoop(num_nodes=nn, loads=self.options["loads"], config=cfg),
-                           promotes=["*"])
+        self.add_subsystem("loop", CoolingLoop(num_nodes=nn, loads=self.options["loads"], config=cfg), promotes=["*"])
         pairs = (("T_pump_in", "T_hx_out", "degR", 1.0, 550.0), ("W_air", "W_nozzle", "lbm/s", 1e-9, 1.0))
         self.add_subsystem("closure", LoopClosure(num_nodes=nn, pairs=pairs), promotes=["*"])
         _newton(self)
@@ -406,9 +519,9 @@ class CoolingLoopOffDesign(LoopGroup):
         temperature from the design AU and Eq. 14 at that flow. Not applied when no external input
         moved by more than NEAR_RTOL (1 %) since the last call: inside the coupled thermal Newton
         the outer step has already moved this loop's state, which this estimate would throw away."""
-        if inputs_unchanged(self, inputs, near=NEAR_RTOL):   # (nearly) the same inputs: keep the state
+        if inputs_unchanged(self, inputs, near=NEAR_RTOL):  # (nearly) the same inputs: keep the state
             return
-        if self.under_complex_step:   # keep the converged complex iterate (complex-step totals)
+        if self.under_complex_step:  # keep the converged complex iterate (complex-step totals)
             return
         g = self._common(inputs)
         A = self._val(inputs, "A_nozzle")
@@ -416,7 +529,7 @@ class CoolingLoopOffDesign(LoopGroup):
         Pn = (g["Pt"] - g["air_duct_dP"] - g["dP2_des"]) * pre
         ok = Pn > g["P_amb"]
         if not np.all(ok):
-            return                        # no forward flow estimate: keep the current iterate
+            return  # no forward flow estimate: keep the current iterate
         Wa = A * nozzle_flux(Pn, g["Tt"], g["P_amb"], g["nozzle_discharge_coefficient"])
         Wc = self._val(inputs, "W_coolant")
         cp = coolant_props(self._val(inputs, "T1_des"))["cp"]

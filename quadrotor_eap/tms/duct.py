@@ -1,4 +1,5 @@
 """Duct (coolant piping or air ducting) with a stated pressure drop (paper Sec. II)."""
+
 from __future__ import annotations
 
 import numpy as np

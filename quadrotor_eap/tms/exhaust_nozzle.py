@@ -1,4 +1,5 @@
 """Exhaust nozzle of a cooling loop's air side (NPSS default nozzle)."""
+
 from __future__ import annotations
 
 import numpy as np
@@ -53,7 +54,7 @@ class ExhaustNozzle(om.ExplicitComponent):
         ar = np.arange(nn)
         self.declare_partials("W", ["Pt", "Tt", "P_amb", "A", "Cd"], rows=ar, cols=ar)
         self.declare_partials("pressure_ratio", ["Pt", "P_amb"], rows=ar, cols=ar)
-        self._R = gas.R_gas(0.0) * CP_FT2_PER_BTU            # ft^2/(s^2 degR)
+        self._R = gas.R_gas(0.0) * CP_FT2_PER_BTU  # ft^2/(s^2 degR)
 
     def _parts(self, i):
         Pt, Tt, Ps = i["Pt"], i["Tt"], i["P_amb"]
@@ -63,11 +64,14 @@ class ExhaustNozzle(om.ExplicitComponent):
             raise om.AnalysisError(f"{self.msginfo}: input 'Tt': {err}") from None
         pr = Ps / Pt
         if np.any(real(pr) >= 1.0) or np.any(real(Ps) <= 0.0):
-            raise om.AnalysisError(f"{self.msginfo}: nozzle total pressure {real(Pt)} psi not above ambient "
-                                   f"{real(Ps)} psi: no exhaust flow (fan off at low speed?)")
+            raise om.AnalysisError(
+                f"{self.msginfo}: nozzle total pressure {real(Pt)} psi not above ambient "
+                f"{real(Ps)} psi: no exhaust flow (fan off at low speed?)"
+            )
         if np.any(real(pr) <= real(critical_pressure_ratio(g))):
-            raise om.AnalysisError(f"{self.msginfo}: nozzle pressure ratio {real(1 / pr)} above critical "
-                                   "(choked flow is not modelled)")
+            raise om.AnalysisError(
+                f"{self.msginfo}: nozzle pressure ratio {real(1 / pr)} above critical (choked flow is not modelled)"
+            )
         f, df_dpr, df_dg = nozzle_flow_function(pr, g)
         k0 = P_MASS_PER_PSI * FT2_PER_IN2 / np.sqrt(self._R * Tt)
         k = i["Cd"] * i["A"] * k0
@@ -81,10 +85,10 @@ class ExhaustNozzle(om.ExplicitComponent):
     def compute_partials(self, inputs, J):
         Pt, Tt, Ps, pr, f, df_dpr, df_dg, dg, k, k0 = self._parts(inputs)
         W = k * Pt * f
-        J["W", "Pt"] = k * f + k * Pt * df_dpr * (-Ps / Pt ** 2)
+        J["W", "Pt"] = k * f + k * Pt * df_dpr * (-Ps / Pt**2)
         J["W", "P_amb"] = k * Pt * df_dpr / Pt
         J["W", "Tt"] = -0.5 * W / Tt + k * Pt * df_dg * dg
         J["W", "A"] = inputs["Cd"] * k0 * Pt * f
         J["W", "Cd"] = inputs["A"] * k0 * Pt * f
         J["pressure_ratio", "Pt"] = 1.0 / Ps
-        J["pressure_ratio", "P_amb"] = -Pt / Ps ** 2
+        J["pressure_ratio", "P_amb"] = -Pt / Ps**2

@@ -14,6 +14,7 @@
 and returns the sources the system connects instead of the paper-accounting ones. The pump and
 fan power gate (``PowerOnDemand``) sits in the coupled thermal group: :func:`add_power_on_demand`.
 """
+
 from __future__ import annotations
 
 import openmdao.api as om
@@ -63,13 +64,15 @@ def add_full_tms_costs(system: om.Group, cfg: Config, profile, loops) -> dict[st
         system.connect(f"tms.{lp}_design.V_hx", f"tms_full_costs.{lp}_coolant.V_hx")
         system.connect(f"tms.{lp}_design.W_coolant", f"tms_full_costs.{lp}_coolant.W_coolant")
         system.connect(f"tms.{lp}_design.coolant_props.rho", f"tms_full_costs.{lp}_coolant.rho")
-        for name, path in ((f"{lp}_fan.specific_power", "fan_specific_power"),
-                           (f"{lp}_duct.wall_areal_density", "air_duct_wall_areal_density"),
-                           (f"{lp}_duct.length_ratio", "air_duct_length_ratio"),
-                           (f"{lp}_duct.duct_velocity", "air_duct_velocity"),
-                           (f"{lp}_coolant.volume_fraction", "hx_coolant_volume_fraction"),
-                           (f"{lp}_coolant.line_length", "coolant_line_length"),
-                           (f"{lp}_coolant.line_velocity", "coolant_line_velocity")):
+        for name, path in (
+            (f"{lp}_fan.specific_power", "fan_specific_power"),
+            (f"{lp}_duct.wall_areal_density", "air_duct_wall_areal_density"),
+            (f"{lp}_duct.length_ratio", "air_duct_length_ratio"),
+            (f"{lp}_duct.duct_velocity", "air_duct_velocity"),
+            (f"{lp}_coolant.volume_fraction", "hx_coolant_volume_fraction"),
+            (f"{lp}_coolant.line_length", "coolant_line_length"),
+            (f"{lp}_coolant.line_velocity", "coolant_line_velocity"),
+        ):
             costs.set_input_defaults(name, cfg.value(t + path), units=cfg.units(t + path))
         parts += [f"{lp}_{p}" for p in FULL_MASS_PARTS]
     total = om.AddSubtractComp("mass", [f"{p}_mass" for p in parts], units="lbm")
@@ -109,5 +112,9 @@ def add_full_tms_costs(system: om.Group, cfg: Config, profile, loops) -> dict[st
     system.connect("battery_actual.battery_power_total", "drag_charge.battery_power")
     system.connect("split.demand", "drag_charge.demand")
     system.connect("drag_power.power", "drag_charge.drag_power")
-    return {"mass": "tms_full_mass.mass", "fuel_flow": "drag_charge.fuel_flow_total",
-            "battery_power": "drag_charge.battery_power_total", "drag_power": "drag_power.power"}
+    return {
+        "mass": "tms_full_mass.mass",
+        "fuel_flow": "drag_charge.fuel_flow_total",
+        "battery_power": "drag_charge.battery_power_total",
+        "drag_power": "drag_power.power",
+    }

@@ -22,6 +22,7 @@ Each mass component takes one loop's design-point quantities and multiplies by `
 number of identical loops). Everything is linear in the loop size, so the costs of the reference-size
 loops scale with the electrical size fraction like the rest of the TMS (``ExtensiveScale``).
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -35,7 +36,7 @@ from ._common import CP_FT2_PER_BTU, real
 __all__ = ["FanMass", "AirDuctMass", "CoolantInventoryMass", "CoolingAirDrag", "PowerOnDemand"]
 
 _LBM_PER_KG = 1.0 / 0.45359237
-_LBF_PER_LBM_FT_S2 = convert_units(1.0, "lbm*ft/s**2", "lbf")     # 1 / g_c
+_LBF_PER_LBM_FT_S2 = convert_units(1.0, "lbm*ft/s**2", "lbf")  # 1 / g_c
 
 
 class FanMass(om.ExplicitComponent):
@@ -64,7 +65,7 @@ class FanMass(om.ExplicitComponent):
         k = self.options["count"] * _LBM_PER_KG
         sp = inputs["specific_power"]
         J["mass", "fan_power"] = k / sp
-        J["mass", "specific_power"] = -k * inputs["fan_power"] / sp ** 2
+        J["mass", "specific_power"] = -k * inputs["fan_power"] / sp**2
 
 
 class AirDuctMass(om.ExplicitComponent):
@@ -135,15 +136,15 @@ class CoolantInventoryMass(om.ExplicitComponent):
         self.add_input("line_length", val=15.0, units="ft")
         self.add_input("line_velocity", val=6.0, units="ft/s")
         self.add_output("mass", val=1.0, units="lbm")
-        self.declare_partials("mass", ["V_hx", "W_coolant", "rho", "volume_fraction", "line_length",
-                                       "line_velocity"])
+        self.declare_partials("mass", ["V_hx", "W_coolant", "rho", "volume_fraction", "line_length", "line_velocity"])
 
     def compute(self, inputs, outputs):
         if real(inputs["line_velocity"][0]) <= 0.0:
             raise om.AnalysisError(f"{self.msginfo}: line_velocity must be > 0")
         i = inputs
-        outputs["mass"] = self.options["count"] * (i["rho"] * i["volume_fraction"] * i["V_hx"]
-                                                   + i["line_length"] * i["W_coolant"] / i["line_velocity"])
+        outputs["mass"] = self.options["count"] * (
+            i["rho"] * i["volume_fraction"] * i["V_hx"] + i["line_length"] * i["W_coolant"] / i["line_velocity"]
+        )
 
     def compute_partials(self, inputs, J):
         i, n = inputs, self.options["count"]
@@ -193,16 +194,19 @@ class CoolingAirDrag(om.ExplicitComponent):
             raise om.AnalysisError(f"{self.msginfo}: input 'Tt': {err}") from None
         x = P / Pt
         b = (g - 1.0) / g
-        xb = x ** b
+        xb = x**b
         y = 1.0 - xb
         if np.any(real(y) <= 0.0):
             raise om.AnalysisError(f"{self.msginfo}: nozzle Pt {real(Pt)} psi not above ambient {real(P)} psi")
         Ve = np.sqrt(2.0 * cp * T * y)
         dy_dPt = b * xb / Pt
         dy_dP = -b * xb / P
-        dy_dT = -xb * np.log(x) * dg / g ** 2
-        dVe = {"Pt": cp * T * dy_dPt / Ve, "P_amb": cp * T * dy_dP / Ve,
-               "Tt": (dcp * T * y + cp * y + cp * T * dy_dT) / Ve}
+        dy_dT = -xb * np.log(x) * dg / g**2
+        dVe = {
+            "Pt": cp * T * dy_dPt / Ve,
+            "P_amb": cp * T * dy_dP / Ve,
+            "Tt": (dcp * T * y + cp * y + cp * T * dy_dT) / Ve,
+        }
         return Ve, dVe
 
     def compute(self, inputs, outputs):
@@ -248,8 +252,8 @@ class PowerOnDemand(om.ExplicitComponent):
 
     def _ind(self, inputs):
         L, d = inputs["load"], inputs["threshold"]
-        r = np.sqrt(L ** 2 + d ** 2)
-        return L / r, d ** 2 / r ** 3, -L * d / r ** 3
+        r = np.sqrt(L**2 + d**2)
+        return L / r, d**2 / r**3, -L * d / r**3
 
     def compute(self, inputs, outputs):
         if real(inputs["threshold"][0]) <= 0.0:

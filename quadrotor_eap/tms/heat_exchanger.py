@@ -16,6 +16,7 @@ for ``slinear``), which keeps derivatives non-zero so a Newton iterate can come 
 ``UserWarning`` naming the surface and the coordinate is issued once per instance, and a
 non-positive AUqV or dP raises ``om.AnalysisError`` (never a NaN).
 """
+
 from __future__ import annotations
 
 import warnings
@@ -90,10 +91,8 @@ class HeatExchangerSurface(om.ExplicitComponent):
         if tuple(self._tab_au.args) != ("T", "W"):
             raise ValueError(f"{self.msginfo}: TB_AUqVol{k} arguments {self._tab_au.args}, expected ('T','W')")
         meth = self.options["method"]
-        self._i_au = InterpND(method=meth, points=self._tab_au.grids, values=self._tab_au.values,
-                              extrapolate=True)
-        self._i_dp = InterpND(method=meth, points=self._tab_dp.grids, values=self._tab_dp.values,
-                              extrapolate=True)
+        self._i_au = InterpND(method=meth, points=self._tab_au.grids, values=self._tab_au.values, extrapolate=True)
+        self._i_dp = InterpND(method=meth, points=self._tab_dp.grids, values=self._tab_dp.values, extrapolate=True)
         self._au_ref = float(self._i_au.interpolate(np.array([[self._tmd, self._wmd]]))[0])
         self._dp_ref = float(self._i_dp.interpolate(np.array([[self._wmd]]))[0])
         self._warned = False
@@ -121,20 +120,26 @@ class HeatExchangerSurface(om.ExplicitComponent):
         tm = inputs["T"] * (self._tmd / inputs["T_des"])
         if not self._warned:
             gT, gW = self._tab_au.grids
-            out = ((real(wm) < gW[0]) | (real(wm) > gW[-1]) | (real(tm) < gT[0]) | (real(tm) > gT[-1]))
+            out = (real(wm) < gW[0]) | (real(wm) > gW[-1]) | (real(tm) < gT[0]) | (real(tm) > gT[-1])
             if np.any(out):
                 self._warned = True
-                warnings.warn(f"{self.msginfo}: map lookup outside TB_AUqVol{self.options['side']} "
-                              f"(W_map {real(wm)[out]}, table {gW[0]:g}-{gW[-1]:g}; T_map {real(tm)[out]}, "
-                              f"table {gT[0]:g}-{gT[-1]:g}); extrapolating", UserWarning, stacklevel=2)
+                warnings.warn(
+                    f"{self.msginfo}: map lookup outside TB_AUqVol{self.options['side']} "
+                    f"(W_map {real(wm)[out]}, table {gW[0]:g}-{gW[-1]:g}; T_map {real(tm)[out]}, "
+                    f"table {gT[0]:g}-{gT[-1]:g}); extrapolating",
+                    UserWarning,
+                    stacklevel=2,
+                )
         au, dau = self._i_au.interpolate(np.column_stack([tm, wm]), compute_derivative=True)
         dp, ddp = self._i_dp.interpolate(wm.reshape(-1, 1), compute_derivative=True)
         sa = self._audes / self._au_ref
         sd = inputs["dP_des"] / self._dp_ref
         auqv, dpv = au * sa, dp * sd
         if np.any(real(auqv) <= 0.0) or np.any(real(dpv) < 0.0):
-            raise om.AnalysisError(f"{self.msginfo}: map extrapolation gives AUqV {real(auqv)} / dP "
-                                   f"{real(dpv)} at W_map {real(wm)}, T_map {real(tm)}: flow far off the map")
+            raise om.AnalysisError(
+                f"{self.msginfo}: map extrapolation gives AUqV {real(auqv)} / dP "
+                f"{real(dpv)} at W_map {real(wm)}, T_map {real(tm)}: flow far off the map"
+            )
         return wm, tm, auqv, dpv, dau[:, 0] * sa, dau[:, 1] * sa, ddp[:, 0] * sd, dp
 
     def compute(self, inputs, outputs):
@@ -212,8 +217,16 @@ class HeatExchangerCore(om.ExplicitComponent):
         nn = self.options["num_nodes"]
         self._tab = load_table(self.options["coolant_table"])
         one = np.ones(nn)
-        units = dict(V="ft**3", W1="lbm/s", W2="lbm/s", cp2="Btu/(lbm*degR)",
-                     T1_in="degR", T2_in="degR", AUqV1="Btu/(s*degR*ft**3)", AUqV2="Btu/(s*degR*ft**3)")
+        units = dict(
+            V="ft**3",
+            W1="lbm/s",
+            W2="lbm/s",
+            cp2="Btu/(lbm*degR)",
+            T1_in="degR",
+            T2_in="degR",
+            AUqV1="Btu/(s*degR*ft**3)",
+            AUqV2="Btu/(s*degR*ft**3)",
+        )
         vals = dict(V=0.65, W1=1.0, W2=4.3, cp2=0.24, T1_in=600.0, T2_in=530.0, AUqV1=40.0, AUqV2=3.0)
         for n in _CORE_IN:
             self.add_input(n, val=vals[n] * one, units=units[n])
@@ -256,7 +269,7 @@ class HeatExchangerCore(om.ExplicitComponent):
         au = V * a1 * a2 / (a1 + a2)
         _h1, cp1, dcp1 = self._tab.enthalpy(i["T1_in"])
         C1, C2 = i["W1"] * cp1, i["W2"] * i["cp2"]
-        sel = real(C1) <= real(C2)                 # coolant is Cmin
+        sel = real(C1) <= real(C2)  # coolant is Cmin
         cmin, cmax = np.where(sel, C1, C2), np.where(sel, C2, C1)
         ntu, cr = au / cmin, cmin / cmax
         eps, de_dn, de_dcr = crossflow_effectiveness(ntu, cr)
@@ -264,9 +277,28 @@ class HeatExchangerCore(om.ExplicitComponent):
         Q = eps * cmin * dT
         # Eq. 7 on the coolant side: h1_out = h1_in - Q/W1, T1_out = T(h1_out)
         T1o, _c, _d, cp1o, _h = coolant_outlet(self, self._tab, i["T1_in"], -Q / i["W1"])
-        return dict(a1=a1, a2=a2, V=V, au=au, C1=C1, C2=C2, sel=sel, cmin=cmin, cmax=cmax, ntu=ntu,
-                    cr=cr, eps=eps, de_dn=de_dn, de_dcr=de_dcr, dT=dT, Q=Q, cp1=cp1, dcp1=dcp1, T1o=T1o,
-                    cp1o=cp1o)
+        return dict(
+            a1=a1,
+            a2=a2,
+            V=V,
+            au=au,
+            C1=C1,
+            C2=C2,
+            sel=sel,
+            cmin=cmin,
+            cmax=cmax,
+            ntu=ntu,
+            cr=cr,
+            eps=eps,
+            de_dn=de_dn,
+            de_dcr=de_dcr,
+            dT=dT,
+            Q=Q,
+            cp1=cp1,
+            dcp1=dcp1,
+            T1o=T1o,
+            cp1o=cp1o,
+        )
 
     def compute(self, inputs, outputs):
         s = self._solve(inputs)
@@ -289,7 +321,7 @@ class HeatExchangerCore(om.ExplicitComponent):
         C2 = s["C2"]
         z = np.zeros_like(au)
         # d(AU)
-        dau = dict(V=a1 * a2 / (a1 + a2), AUqV1=V * a2 ** 2 / (a1 + a2) ** 2, AUqV2=V * a1 ** 2 / (a1 + a2) ** 2)
+        dau = dict(V=a1 * a2 / (a1 + a2), AUqV1=V * a2**2 / (a1 + a2) ** 2, AUqV2=V * a1**2 / (a1 + a2) ** 2)
         # d(Cmin), d(Cmax) / d(C1, C2)
         f1, f2 = sel.astype(float), (~sel).astype(float)
         dcmin = dict(C1=f1, C2=f2)
@@ -304,15 +336,15 @@ class HeatExchangerCore(om.ExplicitComponent):
                 dC2_x = dcx if c == "C2" else z
             else:
                 dcmin_x = dcmax_x = dC2_x = z
-            dntu = dau_x / cmin - au / cmin ** 2 * dcmin_x
-            dcr = dcmin_x / cmax - cmin / cmax ** 2 * dcmax_x
+            dntu = dau_x / cmin - au / cmin**2 * dcmin_x
+            dcr = dcmin_x / cmax - cmin / cmax**2 * dcmax_x
             deps = s["de_dn"] * dntu + s["de_dcr"] * dcr
             ddT = 1.0 if x == "T1_in" else (-1.0 if x == "T2_in" else 0.0)
             dQ = deps * cmin * dT + eps * dcmin_x * dT + eps * cmin * ddT
             # h1_out = h(T1_in) - Q/W1, dT1_out = dh1_out/cp(T1_out)
-            dh1o = (cp1 if x == "T1_in" else 0.0) - dQ / W1 + (Q / W1 ** 2 if x == "W1" else 0.0)
+            dh1o = (cp1 if x == "T1_in" else 0.0) - dQ / W1 + (Q / W1**2 if x == "W1" else 0.0)
             dT1 = dh1o / cp1o
-            dT2 = (1.0 if x == "T2_in" else 0.0) + dQ / C2 - Q / C2 ** 2 * dC2_x
+            dT2 = (1.0 if x == "T2_in" else 0.0) + dQ / C2 - Q / C2**2 * dC2_x
             if x != "T2_in":
                 J["NTU", x] = dntu
                 J["effectiveness", x] = deps
@@ -355,14 +387,25 @@ class HeatExchanger(om.Group):
         nn = self.options["num_nodes"]
         m = load_hx_map(self.options["hx_map"])
         for k, name in ((1, "coolant_side"), (2, "air_side")):
-            self.add_subsystem(name, HeatExchangerSurface(num_nodes=nn, side=k, hx_map=m,
-                                                          method=self.options["method"]),
-                               promotes_inputs=[("W", f"W{k}"), ("T", f"T{k}_in"), ("W_des", f"W{k}_des"),
-                                                ("T_des", f"T{k}_des"), ("dP_des", f"dP{k}_des")],
-                               promotes_outputs=[("AUqV", f"AUqV{k}"), ("dP", f"dP{k}")])
-        self.add_subsystem("core", HeatExchangerCore(num_nodes=nn, s_weight=float(m.scalars["sWeight"]),
-                                                   coolant_table=self.options["coolant_table"]),
-                           promotes=["*"])
+            self.add_subsystem(
+                name,
+                HeatExchangerSurface(num_nodes=nn, side=k, hx_map=m, method=self.options["method"]),
+                promotes_inputs=[
+                    ("W", f"W{k}"),
+                    ("T", f"T{k}_in"),
+                    ("W_des", f"W{k}_des"),
+                    ("T_des", f"T{k}_des"),
+                    ("dP_des", f"dP{k}_des"),
+                ],
+                promotes_outputs=[("AUqV", f"AUqV{k}"), ("dP", f"dP{k}")],
+            )
+        self.add_subsystem(
+            "core",
+            HeatExchangerCore(
+                num_nodes=nn, s_weight=float(m.scalars["sWeight"]), coolant_table=self.options["coolant_table"]
+            ),
+            promotes=["*"],
+        )
         one = np.ones(nn)
         for k in (1, 2):
             self.set_input_defaults(f"W{k}", m.scalars[f"W{k}MapDes"] * one, units="lbm/s")

@@ -1,4 +1,5 @@
 """TMS air inlet with ram recovery."""
+
 from __future__ import annotations
 
 import numpy as np
@@ -60,19 +61,19 @@ class Inlet(om.ExplicitComponent):
         g, dg = gas.gamma(T), gas.dgamma_dT(T)
         k = g / (g - 1.0)
         dk = -dg / (g - 1.0) ** 2
-        s = V ** 2 / (2.0 * c * T)                 # Tt/T - 1
+        s = V**2 / (2.0 * c * T)  # Tt/T - 1
         r = 1.0 + s
-        rk = r ** k
+        rk = r**k
         return T, P, V, eta, c, dc, k, dk, s, r, rk
 
     def compute(self, inputs, outputs):
         T, P, V, eta, c, dc, k, dk, s, r, rk = self._parts(inputs)
-        outputs["Tt"] = T + V ** 2 / (2.0 * c)
+        outputs["Tt"] = T + V**2 / (2.0 * c)
         outputs["Pt"] = P + eta * (P * rk - P)
 
     def compute_partials(self, inputs, J):
         T, P, V, eta, c, dc, k, dk, s, r, rk = self._parts(inputs)
-        J["Tt", "T_amb"] = 1.0 - V ** 2 * dc / (2.0 * c ** 2)
+        J["Tt", "T_amb"] = 1.0 - V**2 * dc / (2.0 * c**2)
         J["Tt", "V"] = V / c
         ds_dT = -s * (1.0 / T + dc / c)
         ds_dV = V / (c * T)

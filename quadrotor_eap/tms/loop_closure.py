@@ -1,4 +1,5 @@
 """Closure of an open-chain model of a closed loop (NPSS FlowStart/FlowEnd pair)."""
+
 from __future__ import annotations
 
 import numpy as np

@@ -1,4 +1,5 @@
 """Puller fan of a cooling loop's air side (paper Sec. III.B, NPSS compressor element)."""
+
 from __future__ import annotations
 
 import numpy as np
@@ -64,8 +65,9 @@ class PullerFan(om.ExplicitComponent):
     def _parts(self, i):
         T, PR, on, eta = i["Tt_in"], i["PR"], i["fan_on"], i["efficiency"]
         if np.any(real(PR) < 1.0) or np.any(real(eta) <= 0.0) or np.any(real(eta) > 1.0):
-            raise om.AnalysisError(f"{self.msginfo}: inputs 'PR' ({real(PR)}) must be >= 1 and 'efficiency' "
-                                   f"({real(eta)}) in (0, 1]")
+            raise om.AnalysisError(
+                f"{self.msginfo}: inputs 'PR' ({real(PR)}) must be >= 1 and 'efficiency' ({real(eta)}) in (0, 1]"
+            )
         if np.any(real(on) < 0.0) or np.any(real(on) > 1.0):
             raise om.AnalysisError(f"{self.msginfo}: input 'fan_on' = {real(on)} must be in [0, 1]")
         try:
@@ -75,9 +77,9 @@ class PullerFan(om.ExplicitComponent):
             raise om.AnalysisError(f"{self.msginfo}: input 'Tt_in': {err}") from None
         pre = 1.0 + on * (PR - 1.0)
         b = (g - 1.0) / g
-        x = pre ** b - 1.0
+        x = pre**b - 1.0
         dx_dpre = b * pre ** (b - 1.0)
-        dx_dT = pre ** b * np.log(pre) * dg / g ** 2
+        dx_dT = pre**b * np.log(pre) * dg / g**2
         return T, PR, on, eta, cp, dcp, pre, x, dx_dpre, dx_dT
 
     def compute(self, inputs, outputs):

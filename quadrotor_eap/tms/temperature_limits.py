@@ -1,4 +1,5 @@
 """Temperature-limit margins of a cooling loop (paper Table 4)."""
+
 from __future__ import annotations
 
 import numpy as np
@@ -53,8 +54,12 @@ class TemperatureLimits(om.ExplicitComponent):
             self.declare_partials(m, lim, rows=ar, cols=ar, val=1.0)
             self.declare_partials(m, t, rows=ar, cols=ar, val=-1.0)
         self.add_output("sizing_margin", val=one, units="degR", desc="smallest margin")
-        self.declare_partials("sizing_margin", [lim for _m, lim, _t in self._margins] +
-                              [t for _m, _l, t in self._margins], rows=ar, cols=ar)
+        self.declare_partials(
+            "sizing_margin",
+            [lim for _m, lim, _t in self._margins] + [t for _m, _l, t in self._margins],
+            rows=ar,
+            cols=ar,
+        )
 
     def _stack(self, inputs):
         return np.array([inputs[lim] - inputs[t] for _m, lim, t in self._margins])

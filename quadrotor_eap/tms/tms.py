@@ -1,5 +1,6 @@
 """Thermal management system assembly (paper Sec. III.B, Fig. 7): one motor + driver loop per rotor
 and one battery loop, each sized at the TMS design point and run off design at every mission node."""
+
 from __future__ import annotations
 
 import numpy as np
@@ -13,9 +14,16 @@ from .cooling_loop import MOTOR_LOOP, CoolingLoopDesign, CoolingLoopOffDesign, b
 __all__ = ["TMS", "TMSTotals"]
 
 #: design-group outputs passed to the off-design group: (off-design input, design output)
-DESIGN_TO_OFF_DESIGN = (("W_coolant", "W_coolant"), ("W_coolant_rated", "W_coolant"), ("W1_des", "W_coolant"),
-                        ("V_hx", "V_hx"), ("A_nozzle", "A_nozzle"), ("W2_des", "W_air"),
-                        ("W_air_rated", "W_air"), ("T2_des", "T_air_in"))
+DESIGN_TO_OFF_DESIGN = (
+    ("W_coolant", "W_coolant"),
+    ("W_coolant_rated", "W_coolant"),
+    ("W1_des", "W_coolant"),
+    ("V_hx", "V_hx"),
+    ("A_nozzle", "A_nozzle"),
+    ("W2_des", "W_air"),
+    ("W_air_rated", "W_air"),
+    ("T2_des", "T_air_in"),
+)
 
 
 class TMSTotals(om.ExplicitComponent):
@@ -88,17 +96,29 @@ class TMS(om.Group):
         nn = self.options["num_nodes"]
         cfg = self.options["config"] or Config()
         n_rot = cfg.value("power.n_rotors")
-        loops = [("motor", MOTOR_LOOP, MOTOR_LOOP, "tms.motor_loop_pump_inlet_temperature", n_rot),
-                 ("battery", battery_loop_limits(cfg, True), battery_loop_limits(cfg, False),
-                  "tms.battery_loop_pump_inlet_temperature", 1.0)]
+        loops = [
+            ("motor", MOTOR_LOOP, MOTOR_LOOP, "tms.motor_loop_pump_inlet_temperature", n_rot),
+            (
+                "battery",
+                battery_loop_limits(cfg, True),
+                battery_loop_limits(cfg, False),
+                "tms.battery_loop_pump_inlet_temperature",
+                1.0,
+            ),
+        ]
         amb = ["T_amb", "P_amb", "V"]
         for name, dloads, oloads, path, _n in loops:
             heats = [f"{ld}_heat" for ld, _p in dloads]
-            self.add_subsystem(f"{name}_design", CoolingLoopDesign(loads=dloads, config=cfg, pump_inlet_path=path),
-                               promotes_inputs=[(a, f"{a}_design") for a in amb + heats] +
-                               [("T_pump_in", f"T_pump_in_{name}_design")])
-            self.add_subsystem(f"{name}_loop", CoolingLoopOffDesign(num_nodes=nn, loads=oloads, config=cfg),
-                               promotes_inputs=amb + heats + ["fan_on"])
+            self.add_subsystem(
+                f"{name}_design",
+                CoolingLoopDesign(loads=dloads, config=cfg, pump_inlet_path=path),
+                promotes_inputs=[(a, f"{a}_design") for a in amb + heats] + [("T_pump_in", f"T_pump_in_{name}_design")],
+            )
+            self.add_subsystem(
+                f"{name}_loop",
+                CoolingLoopOffDesign(num_nodes=nn, loads=oloads, config=cfg),
+                promotes_inputs=amb + heats + ["fan_on"],
+            )
             z = np.zeros(nn, dtype=int)
             for tgt, src in DESIGN_TO_OFF_DESIGN:
                 self.connect(f"{name}_design.{src}", f"{name}_loop.{tgt}", src_indices=z)
@@ -106,8 +126,11 @@ class TMS(om.Group):
             self.connect(f"{name}_design.T_{last}_out", f"{name}_loop.T1_des", src_indices=z)
             self.set_input_defaults(f"T_pump_in_{name}_design", cfg.value(path, "degR"), units="degR")
         names = [lp[0] for lp in loops]
-        self.add_subsystem("totals", TMSTotals(num_nodes=nn, loops=tuple((lp[0], lp[4]) for lp in loops)),
-                           promotes_outputs=["mass", "power_draw"])
+        self.add_subsystem(
+            "totals",
+            TMSTotals(num_nodes=nn, loops=tuple((lp[0], lp[4]) for lp in loops)),
+            promotes_outputs=["mass", "power_draw"],
+        )
         for n in names:
             self.connect(f"{n}_design.mass", f"totals.{n}_mass")
             self.connect(f"{n}_loop.power_draw", f"totals.{n}_power_draw")

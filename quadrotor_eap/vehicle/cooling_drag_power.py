@@ -12,6 +12,7 @@ is ~1 % of the node demand, so the engine's and battery's marginal and average s
 consumptions differ by a second-order amount; the sizing (engine T4, the electrical rating, the
 battery peak power) does not see it (stated in the report).
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -20,7 +21,7 @@ from openmdao.utils.units import convert_units
 
 __all__ = ["DragShaftPower", "DragPowerCharge"]
 
-_HP_PER_LBF_FT_S = convert_units(1.0, "lbf*ft/s", "hp")        # 1/550
+_HP_PER_LBF_FT_S = convert_units(1.0, "lbf*ft/s", "hp")  # 1/550
 
 
 class DragShaftPower(om.ExplicitComponent):
@@ -58,7 +59,7 @@ class DragShaftPower(om.ExplicitComponent):
         D, V = inputs["drag"], inputs["V"]
         J["power", "drag"] = V / eta * _HP_PER_LBF_FT_S
         J["power", "V"] = D / eta * _HP_PER_LBF_FT_S
-        J["power", "efficiency"] = -D * V / eta ** 2 * _HP_PER_LBF_FT_S
+        J["power", "efficiency"] = -D * V / eta**2 * _HP_PER_LBF_FT_S
 
 
 class DragPowerCharge(om.ExplicitComponent):

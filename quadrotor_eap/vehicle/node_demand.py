@@ -1,4 +1,5 @@
 """Shaft power demand at the mission nodes from the rotor model's three point types."""
+
 from __future__ import annotations
 
 import numpy as np

@@ -21,6 +21,7 @@ it also absorbs profile and parasite power, which momentum theory does not model
 smaller. One factor per Table 2 point type (hover, climb, cruise) is therefore needed to reproduce
 all three NDARC powers (see :class:`~quadrotor_eap.vehicle.rotor_calibration.RotorCalibration`).
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -30,6 +31,7 @@ from openmdao.utils.units import convert_units
 from quadrotor_eap.config import Config
 
 __all__ = ["RotorPower", "rotor_disk_area", "induced_velocity"]
+
 
 def rotor_disk_area(cfg: Config) -> float:
     """Disk area of one rotor, ft**2, from ``rotor.radius``."""
@@ -43,7 +45,7 @@ def induced_velocity(q, vx, vz, tol=1e-14, maxiter=60):
     residual is increasing and convex in v, so the iterates decrease monotonically to the root."""
     v = np.sqrt(q)
     for _ in range(maxiter):
-        s = np.sqrt(vx ** 2 + (vz + v) ** 2)
+        s = np.sqrt(vx**2 + (vz + v) ** 2)
         r = v * s - q
         drdv = s + v * (vz + v) / s
         dv = r / drdv
@@ -129,8 +131,10 @@ class RotorPower(om.ExplicitComponent):
         if v is None:
             raise om.AnalysisError(f"{name}: induced velocity iteration did not converge")
         if np.any(np.real(vz + v) <= 0.0):
-            raise om.AnalysisError(f"{name}: descent rate too large for momentum theory (vortex ring): "
-                                   f"climb_rate {np.real(inputs['climb_rate'])} ft/min")
+            raise om.AnalysisError(
+                f"{name}: descent rate too large for momentum theory (vortex ring): "
+                f"climb_rate {np.real(inputs['climb_rate'])} ft/min"
+            )
         return T, A, rho, vx, vz, q, v
 
     def compute(self, inputs, outputs):
@@ -145,7 +149,7 @@ class RotorPower(om.ExplicitComponent):
         T, A, rho, vx, vz, q, v = self._solve(inputs)
         n = self.options["n_rotors"]
         k, eta = inputs["power_scale"], inputs["efficiency"]
-        s = np.sqrt(vx ** 2 + (vz + v) ** 2)
+        s = np.sqrt(vx**2 + (vz + v) ** 2)
         drdv = s + v * (vz + v) / s
         # implicit function theorem on r = v s - q
         dv_dq = 1.0 / drdv
@@ -171,5 +175,5 @@ class RotorPower(om.ExplicitComponent):
             J["ideal_power", key] = dP[key]
             J["shaft_power", key] = k * dP[key] / eta
         ideal = c * T * (v + vz)
-        J["shaft_power", "efficiency"] = -k * ideal / eta ** 2
+        J["shaft_power", "efficiency"] = -k * ideal / eta**2
         J["shaft_power", "power_scale"] = ideal / eta

@@ -1,4 +1,5 @@
 """Calibration of the rotor efficiency factors to the NDARC powers (the paper's only calibration)."""
+
 from __future__ import annotations
 
 import numpy as np
@@ -30,14 +31,30 @@ def calibration_conditions(cfg: Config) -> dict[str, np.ndarray]:
     alt = np.array([m.hover_altitude, cfg.design.altitude, m.cruise_altitude])
     rho = np.array([isa(a, m.delta_isa).density_slug_ft3 for a in alt])
     return dict(
-        thrust=np.array([cfg.value("power.hover_thrust", "lbf"), cfg.value("power.climb_thrust", "lbf"),
-                         cfg.value("power.cruise_thrust", "lbf")]),
-        airspeed=np.array([cfg.value("power.hover_speed", "kn"), cfg.value("power.climb_speed", "kn"),
-                           cfg.value("power.cruise_speed", "kn")]),
+        thrust=np.array(
+            [
+                cfg.value("power.hover_thrust", "lbf"),
+                cfg.value("power.climb_thrust", "lbf"),
+                cfg.value("power.cruise_thrust", "lbf"),
+            ]
+        ),
+        airspeed=np.array(
+            [
+                cfg.value("power.hover_speed", "kn"),
+                cfg.value("power.climb_speed", "kn"),
+                cfg.value("power.cruise_speed", "kn"),
+            ]
+        ),
         climb_rate=np.array([0.0, cfg.value("mission.climb_rate", "ft/min"), 0.0]),
-        rho=rho, altitude=alt,
-        target_power=np.array([cfg.value("power.hover_power", "hp"), cfg.value("power.climb_power", "hp"),
-                               cfg.value("power.cruise_power", "hp")]),
+        rho=rho,
+        altitude=alt,
+        target_power=np.array(
+            [
+                cfg.value("power.hover_power", "hp"),
+                cfg.value("power.climb_power", "hp"),
+                cfg.value("power.cruise_power", "hp"),
+            ]
+        ),
     )
 
 
@@ -76,15 +93,28 @@ class RotorCalibration(om.Group):
         cfg = self.options["config"] or Config()
         c = calibration_conditions(cfg)
         n = len(CALIBRATION_POINTS)
-        self.add_subsystem("rotor", RotorPower(num_nodes=n, n_rotors=int(round(cfg.power.n_rotors))),
-                           promotes_inputs=["thrust", "airspeed", "climb_rate", "rho", "disk_area", "efficiency"],
-                           promotes_outputs=["shaft_power", "ideal_power", "induced_velocity"])
+        self.add_subsystem(
+            "rotor",
+            RotorPower(num_nodes=n, n_rotors=int(round(cfg.power.n_rotors))),
+            promotes_inputs=["thrust", "airspeed", "climb_rate", "rho", "disk_area", "efficiency"],
+            promotes_outputs=["shaft_power", "ideal_power", "induced_velocity"],
+        )
         bal = om.BalanceComp()
-        bal.add_balance("efficiency", val=0.5 * np.ones(n), lower=1e-3, upper=1.0, lhs_name="shaft_power",
-                        rhs_name="target_power", rhs_val=c["target_power"], units=None, eq_units="hp",
-                        normalize=True)
-        self.add_subsystem("balance", bal, promotes_inputs=["shaft_power", "target_power"],
-                           promotes_outputs=["efficiency"])
+        bal.add_balance(
+            "efficiency",
+            val=0.5 * np.ones(n),
+            lower=1e-3,
+            upper=1.0,
+            lhs_name="shaft_power",
+            rhs_name="target_power",
+            rhs_val=c["target_power"],
+            units=None,
+            eq_units="hp",
+            normalize=True,
+        )
+        self.add_subsystem(
+            "balance", bal, promotes_inputs=["shaft_power", "target_power"], promotes_outputs=["efficiency"]
+        )
         self.set_input_defaults("thrust", c["thrust"], units="lbf")
         self.set_input_defaults("airspeed", c["airspeed"], units="kn")
         self.set_input_defaults("climb_rate", c["climb_rate"], units="ft/min")
@@ -92,8 +122,9 @@ class RotorCalibration(om.Group):
         self.set_input_defaults("disk_area", rotor_disk_area(cfg), units="ft**2")
         self.set_input_defaults("target_power", c["target_power"], units="hp")
         self._n_rotors = int(round(cfg.power.n_rotors))
-        self.nonlinear_solver = om.NewtonSolver(solve_subsystems=False, maxiter=20, iprint=-1, atol=1e-12,
-                                                rtol=1e-14, err_on_non_converge=True)
+        self.nonlinear_solver = om.NewtonSolver(
+            solve_subsystems=False, maxiter=20, iprint=-1, atol=1e-12, rtol=1e-14, err_on_non_converge=True
+        )
         self.nonlinear_solver.linesearch = om.BoundsEnforceLS()
         self.linear_solver = om.DirectSolver()
 

@@ -1,4 +1,5 @@
 """Gearbox and Drivetrain: partials, paper weight (~250 lbm, nearly constant), power balance."""
+
 import numpy as np
 import openmdao.api as om
 import pytest
@@ -35,13 +36,13 @@ def test_gearbox_hand_values_and_power_balance():
     p = _gearbox(450.0)
     p.run_model()
     x = 450.0 / (4 * 420.0)
-    hand = 4 * 120.0 * ((x ** 2 + 2e-4 ** 2) ** 0.4 - 2e-4 ** 0.8)
+    hand = 4 * 120.0 * ((x**2 + 2e-4**2) ** 0.4 - 2e-4**0.8)
     assert p.get_val("mass")[0] == pytest.approx(hand, rel=1e-12)
     pin = p.get_val("power_in", units="kW")
     assert np.allclose(p.get_val("power_out", units="kW") + p.get_val("heat_loss", units="kW"), pin, rtol=1e-12)
     p.set_val("rated_power", 0.0)
     p.run_model()
-    assert p.get_val("mass")[0] == 0.0            # zero-size gearbox weighs nothing
+    assert p.get_val("mass")[0] == 0.0  # zero-size gearbox weighs nothing
 
 
 def test_gearbox_bad_efficiency():
@@ -71,4 +72,4 @@ def test_drivetrain_weight_paper():
     # has 250 lbm of gearboxes (README, calibrated constants)
     assert masses[0] == pytest.approx(250.0, rel=1e-3)
     # not circular: the weight changes little with hybridization (the paper's "in every design")
-    assert max(masses) / min(masses) - 1.0 < 0.05             # nearly constant with hybridization
+    assert max(masses) / min(masses) - 1.0 < 0.05  # nearly constant with hybridization

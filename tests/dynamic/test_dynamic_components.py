@@ -1,5 +1,6 @@
 """Components of the dynamic thermal mission: analytic partials (complex step), hand-calculated
 backward-Euler solutions, bad inputs."""
+
 import numpy as np
 import openmdao.api as om
 import pytest
@@ -24,19 +25,33 @@ def _prob(comp, **vals):
 
 
 def test_backward_euler_partials():
-    p = _prob(BackwardEulerIntegrator(num_nodes=NN, states=("Ta", "Tb")),
-              dt=RNG.uniform(1.0, 20.0, NN), Ta_rate=RNG.normal(0.0, 0.5, NN), Tb_rate=RNG.normal(0.0, 0.5, NN),
-              Ta_init=531.0, Tb_init=612.0, Ta=RNG.uniform(500, 600, NN), Tb=RNG.uniform(500, 600, NN))
+    p = _prob(
+        BackwardEulerIntegrator(num_nodes=NN, states=("Ta", "Tb")),
+        dt=RNG.uniform(1.0, 20.0, NN),
+        Ta_rate=RNG.normal(0.0, 0.5, NN),
+        Tb_rate=RNG.normal(0.0, 0.5, NN),
+        Ta_init=531.0,
+        Tb_init=612.0,
+        Ta=RNG.uniform(500, 600, NN),
+        Tb=RNG.uniform(500, 600, NN),
+    )
     p.run_model()
     data = p.check_partials(method="cs", compact_print=True, out_stream=None)
     assert_check_partials(data, atol=1e-10, rtol=1e-8)
 
 
 def test_coolant_reservoir_partials():
-    p = _prob(CoolantReservoir(num_nodes=NN), W=RNG.uniform(0.1, 1.0, NN),
-              T=RNG.uniform(430, 560, NN), T_hx_in=RNG.uniform(570, 600, NN), T_hx_out=RNG.uniform(520, 550, NN),
-              bypass=RNG.uniform(0.0, 1.0, NN), coolant_mass=RNG.uniform(2, 10, NN), hx_mass=RNG.uniform(1, 5, NN),
-              hx_cp=0.215 * np.ones(NN))
+    p = _prob(
+        CoolantReservoir(num_nodes=NN),
+        W=RNG.uniform(0.1, 1.0, NN),
+        T=RNG.uniform(430, 560, NN),
+        T_hx_in=RNG.uniform(570, 600, NN),
+        T_hx_out=RNG.uniform(520, 550, NN),
+        bypass=RNG.uniform(0.0, 1.0, NN),
+        coolant_mass=RNG.uniform(2, 10, NN),
+        hx_mass=RNG.uniform(1, 5, NN),
+        hx_cp=0.215 * np.ones(NN),
+    )
     p.run_model()
     data = p.check_partials(method="cs", compact_print=True, out_stream=None)
     assert_check_partials(data, atol=1e-12, rtol=1e-10)
@@ -47,21 +62,31 @@ def test_coolant_reservoir_hand_calc():
     T_hx_in; the net heat into the inventory is generated minus rejected (enthalpy closure);
     the heat capacity takes the inventory's cp at its temperature."""
     W, T, Ti, To = 0.5, 540.0, 580.0, 545.0
-    p = _prob(CoolantReservoir(num_nodes=3), W=W, T=T, T_hx_in=Ti, T_hx_out=To, bypass=[0.0, 1.0, 0.5],
-              coolant_mass=4.0, hx_mass=2.0, hx_cp=0.2)
+    p = _prob(
+        CoolantReservoir(num_nodes=3),
+        W=W,
+        T=T,
+        T_hx_in=Ti,
+        T_hx_out=To,
+        bypass=[0.0, 1.0, 0.5],
+        coolant_mass=4.0,
+        hx_mass=2.0,
+        hx_cp=0.2,
+    )
     p.run_model()
     h, cp = coolant_enthalpy, coolant_props(T)["cp"]
     C = 4.0 * cp + 2.0 * 0.2
     assert_near_equal(p.get_val("heat_capacity"), [C, C, C], 1e-14)
-    assert_near_equal(p.get_val("Q_rejected", units="Btu/s"), [W * (h(Ti) - h(To)), 0.0, 0.5 * W * (h(Ti) - h(To))],
-                      1e-12)
+    assert_near_equal(
+        p.get_val("Q_rejected", units="Btu/s"), [W * (h(Ti) - h(To)), 0.0, 0.5 * W * (h(Ti) - h(To))], 1e-12
+    )
     assert_near_equal(p.get_val("T_return")[:2], [To, Ti], 1e-14)
     # half bypass: adiabatic mixing of equal flows, the enthalpy midpoint (h convex: a little above the
     # temperature midpoint, by cp'/(8 cp) (Ti - To)^2 = 0.057 degR)
     assert_near_equal(h(p.get_val("T_return")[2]), 0.5 * (h(Ti) + h(To)), 1e-14)
     assert 0.05 < p.get_val("T_return")[2] - 0.5 * (Ti + To) < 0.065
     assert_near_equal(p.get_val("dT_dt")[:2], [W * (h(To) - h(T)) / C, W * (h(Ti) - h(T)) / C], 1e-12)
-    q_gen = W * (h(Ti) - h(T)) / BTU_S_PER_KW          # what the loads + pump put into the stream
+    q_gen = W * (h(Ti) - h(T)) / BTU_S_PER_KW  # what the loads + pump put into the stream
     assert_near_equal(p.get_val("Q_net", units="kW") + p.get_val("Q_rejected", units="kW"), [q_gen] * 3, 1e-12)
 
 
@@ -73,9 +98,20 @@ def test_backward_euler_lumped_mass_hand_recursion():
         dt = np.full(n, 200.0 / n)
         p = om.Problem(reports=False)
         p.model.add_subsystem("int", BackwardEulerIntegrator(num_nodes=n, states=("T",)), promotes=["*"])
-        p.model.add_subsystem("rate", om.ExecComp("T_rate = (Q - hA*(T - Ta))/C", T_rate={"val": np.zeros(n), "units": "degR/s"},
-                                                  T={"val": np.ones(n), "units": "degR"},
-                                                  Q=Q, hA=hA, Ta=Ta, C=C, has_diag_partials=True), promotes=["*"])
+        p.model.add_subsystem(
+            "rate",
+            om.ExecComp(
+                "T_rate = (Q - hA*(T - Ta))/C",
+                T_rate={"val": np.zeros(n), "units": "degR/s"},
+                T={"val": np.ones(n), "units": "degR"},
+                Q=Q,
+                hA=hA,
+                Ta=Ta,
+                C=C,
+                has_diag_partials=True,
+            ),
+            promotes=["*"],
+        )
         p.model.nonlinear_solver = om.NewtonSolver(solve_subsystems=False, iprint=-1, atol=1e-12, rtol=1e-14)
         p.model.linear_solver = om.DirectSolver()
         p.setup()
@@ -94,7 +130,7 @@ def test_backward_euler_lumped_mass_hand_recursion():
         err = np.max(np.abs(p.get_val("T") - exact))
         if n == 20:
             err20 = err
-    assert err < 0.6 * err20          # first order: halving the step about halves the error
+    assert err < 0.6 * err20  # first order: halving the step about halves the error
 
 
 def test_backward_euler_rejects_nonpositive_step():

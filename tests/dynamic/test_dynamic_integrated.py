@@ -1,6 +1,7 @@
 """The dynamic mission of a sized steady design (QuadrotorModel, all-electric): sizing, masses and
 cruise time come from the design; energy closes; the dynamic peaks stay below the steady climb
 values (thermal masses only delay the approach to the steady state)."""
+
 import warnings
 
 import numpy as np
@@ -40,7 +41,7 @@ def test_design_quantities_come_from_the_steady_design(design_and_run):
 
 def test_integrated_energy_and_peaks(design_and_run):
     res, design, run = design_and_run
-    for name, e in run.energy.items():     # README: heat generated = rejected + stored to 1e-13
+    for name, e in run.energy.items():  # README: heat generated = rejected + stored to 1e-13
         assert abs(e["relative_error"]) < 1e-13, (name, e)
     # hot day, same ISA+27 as the steady mission nodes: the transient never exceeds the steady climb
     # value (the hottest steady node), up to the climb's altitude variation (mid-climb node)
@@ -56,5 +57,6 @@ def test_integrated_energy_and_peaks(design_and_run):
     assert run.limits["battery_continuous"]["peak_degF"] < steady_climb["battery_out_degF"]
     # the reserve (20 min at cruise) brings the fast motor loop to the steady cruise temperature
     assert run.series["motor_coolant_pump_in_degF"][-1] == pytest.approx(
-        res.nodes["reserve"]["motor_coolant_T_pump_in_degF"], abs=0.05)
+        res.nodes["reserve"]["motor_coolant_T_pump_in_degF"], abs=0.05
+    )
     assert all(np.all(np.isfinite(v)) for v in run.series.values())

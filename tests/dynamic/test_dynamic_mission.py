@@ -1,6 +1,7 @@
 """Dynamic thermal mission: the transient loop converges to the steady off-design TMS solution at
 constant power, the mission energy balance closes (generated = rejected + stored), the time grid
 follows the segments, and the integrated path from a sized steady design works."""
+
 import numpy as np
 import openmdao.api as om
 import pytest
@@ -8,9 +9,16 @@ from openmdao.utils.assert_utils import assert_near_equal
 
 from quadrotor_eap.atmosphere import isa
 from quadrotor_eap.config import Config
-from quadrotor_eap.dynamic import (DynamicMission, DynamicThermalMission, LoopSizing, SizedDesign,
-                                   TransientCoolingLoop, build_history, simulate_with_thermostat,
-                                   thermostat_schedule)
+from quadrotor_eap.dynamic import (
+    DynamicMission,
+    DynamicThermalMission,
+    LoopSizing,
+    SizedDesign,
+    TransientCoolingLoop,
+    build_history,
+    simulate_with_thermostat,
+    thermostat_schedule,
+)
 from quadrotor_eap.dynamic.mission import LOOP_LOADS
 from quadrotor_eap.mission.profile import build_profile
 from quadrotor_eap.tms import CoolingLoopDesign, CoolingLoopOffDesign
@@ -25,7 +33,7 @@ CRUISE_HEAT = {"driver": 3.3, "motor": 2.5, "battery": 8.0}
 #: solve) closes to 6.9e-13 here (2.6e-13 in `study dynamic`, all-electric cold + bypass): above the
 #: README's 1e-13, asserted at what it achieves
 STEADY_RTOL = 1e-14
-ENERGY_RTOL = 3e-13   # measured 1.1e-13 with the enthalpy balance (inner T(h) solve)
+ENERGY_RTOL = 3e-13  # measured 1.1e-13 with the enthalpy balance (inner T(h) solve)
 WINDOWED_ENERGY_RTOL = 2e-12
 PATHS = {"motor": "tms.motor_loop_pump_inlet_temperature", "battery": "tms.battery_loop_pump_inlet_temperature"}
 
@@ -33,6 +41,7 @@ PATHS = {"motor": "tms.motor_loop_pump_inlet_temperature", "battery": "tms.batte
 def _design_loop(name):
     """Size one loop at the TMS design point (CoolingLoopDesign) and read its sizing."""
     from quadrotor_eap.tms import battery_loop_limits
+
     dl = LOOP_LOADS[name](CFG) if name == "motor" else battery_loop_limits(CFG, True)
     p = om.Problem(reports=False)
     p.model.add_subsystem("d", CoolingLoopDesign(loads=dl, config=CFG, pump_inlet_path=PATHS[name]))
@@ -54,8 +63,12 @@ def sizings():
 
 def _cruise_conditions(nn):
     T, P, _r, _a = isa(CFG.value("mission.cruise_altitude"), CFG.value("mission.delta_isa"))
-    return dict(T_amb=(np.full(nn, T), "degR"), P_amb=(np.full(nn, P), "psi"),
-                V=(np.full(nn, CFG.value("power.cruise_speed")), "kn"), fan_on=(np.zeros(nn), None))
+    return dict(
+        T_amb=(np.full(nn, T), "degR"),
+        P_amb=(np.full(nn, P), "psi"),
+        V=(np.full(nn, CFG.value("power.cruise_speed")), "kn"),
+        fan_on=(np.zeros(nn), None),
+    )
 
 
 @pytest.mark.parametrize("name", ["motor", "battery"])
@@ -69,7 +82,7 @@ def test_constant_power_converges_to_steady_tms(sizings, name):
     steady = om.Problem(reports=False)
     dyn = om.Problem(reports=False)
     for p, n, loop in ((steady, 1, CoolingLoopOffDesign), (dyn, nn, TransientCoolingLoop)):
-        ivc = p.model.add_subsystem("sizing", om.IndepVarComp(), promotes=["*"])   # as the TMS connects them
+        ivc = p.model.add_subsystem("sizing", om.IndepVarComp(), promotes=["*"])  # as the TMS connects them
         for tgt, val, u in siz.inputs():
             ivc.add_output(tgt, np.full(n, val), units=u)
         p.model.add_subsystem("s", loop(num_nodes=n, loads=loads, config=CFG), promotes=["*"])
@@ -90,21 +103,35 @@ def test_constant_power_converges_to_steady_tms(sizings, name):
     names = ["T_pump_in", "T_hx_out", "W_air", "Q_hx", "power_draw"] + [f"T_{ld}_out" for ld, _p in loads]
     for n in names:
         assert_near_equal(dyn.get_val(n)[-1], steady.get_val(n)[0], STEADY_RTOL)
-    for ld, _p in loads:     # component temperature = the steady surface temperature of Eqs. 4-5
-        assert_near_equal(dyn.get_val(f"T_{ld}_surface")[-1], steady.get_val(f"s.loop.{ld}.T_surface_ss")[0],
-                          STEADY_RTOL)
+    for ld, _p in loads:  # component temperature = the steady surface temperature of Eqs. 4-5
+        assert_near_equal(
+            dyn.get_val(f"T_{ld}_surface")[-1], steady.get_val(f"s.loop.{ld}.T_surface_ss")[0], STEADY_RTOL
+        )
     # and the first step is a real transient (the masses start cold)
     assert dyn.get_val("T_pump_in")[0] < steady.get_val("T_pump_in")[0]
 
 
 def _synthetic_design(sizings, cruise_s=600.0):
     """A SizedDesign without the full model: the sized loops above and Table 2-proportional heats."""
-    scale = {"taxi": 0.1 * 432.0 / 607.0, "hover": 432.0 / 607.0, "climb": 1.0, "cruise": 325.4 / 607.0,
-             "reserve": 325.4 / 607.0}
+    scale = {
+        "taxi": 0.1 * 432.0 / 607.0,
+        "hover": 432.0 / 607.0,
+        "climb": 1.0,
+        "cruise": 325.4 / 607.0,
+        "reserve": 325.4 / 607.0,
+    }
     design = {"driver": 6.2, "motor": 4.7, "battery": 28.0}
     heat = {n: {k: v * s for k, v in design.items()} for n, s in scale.items()}
-    return SizedDesign(configuration="synthetic", cruise_time_s=cruise_s, heat_kW=heat, motor_mass_lbm=19.0,
-                       driver_mass_lbm=29.0, battery_mass_lbm=1900.0, loops=dict(sizings), n_rotors=4.0)
+    return SizedDesign(
+        configuration="synthetic",
+        cruise_time_s=cruise_s,
+        heat_kW=heat,
+        motor_mass_lbm=19.0,
+        driver_mass_lbm=29.0,
+        battery_mass_lbm=1900.0,
+        loops=dict(sizings),
+        n_rotors=4.0,
+    )
 
 
 def test_history_follows_the_segments(sizings):
@@ -159,11 +186,11 @@ def test_thermostat_windows_match_one_solve(sizings):
     (states carried exactly across windows); the schedule obeys the thermostat law; energy closes
     (2e-12: the windows' separate solves; 1e-13 for one solve over all steps)."""
     d = _synthetic_design(sizings, cruise_s=60.0)
-    cfg = CFG.with_overrides({"mission.reserve_time": 60.0, "mission.climb_rate": 3000.0})   # a short mission
+    cfg = CFG.with_overrides({"mission.reserve_time": 60.0, "mission.climb_rate": 3000.0})  # a short mission
     cold = cfg.value("thermal_mass.cold_day_delta_isa")
     res, passes, ok = simulate_with_thermostat(d, cfg, cold, window=25)
     assert ok and passes >= 2 and res.history.num_nodes > 25
-    assert any(b.any() for b in res.bypass.values())          # the cold day needs the bypass somewhere
+    assert any(b.any() for b in res.bypass.values())  # the cold day needs the bypass somewhere
     whole = DynamicMission(d, cfg, delta_isa=cold).run(res.bypass)
     for k in ("motor_coolant_pump_in_degF", "motor_coolant_driver_out_degF", "battery_battery_component_degF"):
         assert_near_equal(res.series[k], whole.series[k], 1e-8)
@@ -201,9 +228,14 @@ def test_transient_loop_total_derivatives(sizings):
         p.set_val(f"{ld}_thermal_mass", np.full(nn, 25.0), units="lbm")
     p.set_val("dt", np.full(nn, 15.0), units="s")
     p.run_model()
-    data = p.check_totals(of=["T_driver_out", "T_driver_surface", "T_pump_in"],
-                          wrt=["driver_loss", "W_coolant", "coolant_mass"], method="fd", step=1e-6,
-                          form="central", out_stream=None)
+    data = p.check_totals(
+        of=["T_driver_out", "T_driver_surface", "T_pump_in"],
+        wrt=["driver_loss", "W_coolant", "coolant_mass"],
+        method="fd",
+        step=1e-6,
+        form="central",
+        out_stream=None,
+    )
     for key, d in data.items():
         J, Jfd = d["J_fwd"], d["J_fd"]
         assert np.allclose(J, Jfd, rtol=1e-4, atol=1e-6 * max(1.0, np.abs(Jfd).max())), key

@@ -1,11 +1,20 @@
 """Partials (complex step) and physics of every electrical element."""
+
 import numpy as np
 import openmdao.api as om
 import pytest
 from openmdao.utils.assert_utils import assert_check_partials, assert_near_equal
 
-from quadrotor_eap.electrical import (Battery, Breaker, Cable, DCBus, ElectricalRatings, ElectricalTotals,
-                                      Motor, MotorDriver)
+from quadrotor_eap.electrical import (
+    Battery,
+    Breaker,
+    Cable,
+    DCBus,
+    ElectricalRatings,
+    ElectricalTotals,
+    Motor,
+    MotorDriver,
+)
 
 NN = 4
 
@@ -25,8 +34,14 @@ def _check(p, atol=1e-10):
     assert_check_partials(data, atol=atol, rtol=1e-8)
 
 
-CONV = {"shaft_power": np.array([0.0, 150.0, 452.6, 600.0]), "rated_power": 113.15, "efficiency": 0.96,
-        "specific_power": 13.0, "fixed_loss_fraction": 0.3, "linear_loss_fraction": 0.1}
+CONV = {
+    "shaft_power": np.array([0.0, 150.0, 452.6, 600.0]),
+    "rated_power": 113.15,
+    "efficiency": 0.96,
+    "specific_power": 13.0,
+    "fixed_loss_fraction": 0.3,
+    "linear_loss_fraction": 0.1,
+}
 
 
 def test_motor_partials_and_calibration():
@@ -43,8 +58,7 @@ def test_motor_partials_and_calibration():
 
 
 def test_motor_driver_partials_and_calibration():
-    vals = dict(CONV, efficiency=0.95, specific_power=9.0, fixed_loss_fraction=0.05,
-                linear_loss_fraction=0.6)
+    vals = dict(CONV, efficiency=0.95, specific_power=9.0, fixed_loss_fraction=0.05, linear_loss_fraction=0.6)
     vals["output_power"] = vals.pop("shaft_power")
     p = _prob(MotorDriver(num_nodes=NN, num_units=4), vals)
     _check(p)
@@ -82,8 +96,14 @@ def test_zero_rating_converter_is_regular():
     assert np.all(p.get_val("heat_loss") == 0.0) and p.get_val("mass")[0] == 0.0
 
 
-BRK = {"current_fraction": np.array([0.0, 0.5, 1.0, 1.7]), "voltage_in": np.array([1000., 960., 944., 910.]),
-       "rated_current": 531.5, "rated_voltage_drop": 4.72, "rated_power": 501.7, "specific_power": 250.0}
+BRK = {
+    "current_fraction": np.array([0.0, 0.5, 1.0, 1.7]),
+    "voltage_in": np.array([1000.0, 960.0, 944.0, 910.0]),
+    "rated_current": 531.5,
+    "rated_voltage_drop": 4.72,
+    "rated_power": 501.7,
+    "specific_power": 250.0,
+}
 
 
 def test_breaker_partials_and_efficiency():
@@ -97,9 +117,17 @@ def test_breaker_partials_and_efficiency():
     assert_near_equal(p.get_val("mass", units="kg"), 501.7 / 250.0, 1e-12)
 
 
-CAB = {"current_fraction": np.array([0.0, 0.3, 1.0, 1.4]), "voltage_in": np.array([1000., 970., 939., 920.]),
-       "rated_current": 132.9, "length": 5.0, "resistivity": 1.995e-8, "current_density": 4.0e6,
-       "density": 8890.0, "insulation_factor": 1.4, "conductors": 2.0}
+CAB = {
+    "current_fraction": np.array([0.0, 0.3, 1.0, 1.4]),
+    "voltage_in": np.array([1000.0, 970.0, 939.0, 920.0]),
+    "rated_current": 132.9,
+    "length": 5.0,
+    "resistivity": 1.995e-8,
+    "current_density": 4.0e6,
+    "density": 8890.0,
+    "insulation_factor": 1.4,
+    "conductors": 2.0,
+}
 
 
 def test_cable_partials_and_hand_calc():
@@ -113,9 +141,16 @@ def test_cable_partials_and_hand_calc():
     assert_near_equal(p.get_val("mass", units="kg"), 4 * 8890.0 * area * 10.0 * 1.4, 1e-12)
 
 
-BAT = {"current_fraction": np.array([0.0, 0.5, 1.0, 2.0]), "rated_power": 531.5, "open_circuit_voltage": 1000.,
-       "design_efficiency": 0.944, "specific_energy": 0.4, "specific_power": 2.0, "energy_required": 400.0,
-       "mass_smoothing": 0.1}
+BAT = {
+    "current_fraction": np.array([0.0, 0.5, 1.0, 2.0]),
+    "rated_power": 531.5,
+    "open_circuit_voltage": 1000.0,
+    "design_efficiency": 0.944,
+    "specific_energy": 0.4,
+    "specific_power": 2.0,
+    "energy_required": 400.0,
+    "mass_smoothing": 0.1,
+}
 
 
 def test_battery_partials_and_physics():
@@ -141,16 +176,22 @@ def test_battery_power_limited_mass_and_zero():
     p = _prob(Battery(num_nodes=NN), dict(BAT, energy_required=10.0))
     _check(p)
     assert abs(p.get_val("mass", units="kg")[0] - 0.944 * 531.5 / 2.0) <= 0.05
-    p = _prob(Battery(num_nodes=NN), dict(BAT, current_fraction=np.zeros(NN), rated_power=0.0,
-                                          energy_required=0.0))
+    p = _prob(Battery(num_nodes=NN), dict(BAT, current_fraction=np.zeros(NN), rated_power=0.0, energy_required=0.0))
     _check(p)
     assert p.get_val("mass")[0] == 0.0 and np.all(p.get_val("c_rate") == 0.0)
 
 
-BUS = {"source_voltage": np.array([990., 960., 939.28, 900.]), "load_voltage": np.array([985., 955., 933.8, 890.]),
-       "load_power": np.array([10., 250., 496.3, 800.]), "rated_load_power": 496.3, "rated_load_voltage": 933.8,
-       "open_circuit_voltage": 1000.0, "rated_series_drop": 66.2,
-       "current_fraction": np.array([0.02, 0.5, 1.0, 1.7]), "bus_voltage": np.array([991., 955., 939., 901.])}
+BUS = {
+    "source_voltage": np.array([990.0, 960.0, 939.28, 900.0]),
+    "load_voltage": np.array([985.0, 955.0, 933.8, 890.0]),
+    "load_power": np.array([10.0, 250.0, 496.3, 800.0]),
+    "rated_load_power": 496.3,
+    "rated_load_voltage": 933.8,
+    "open_circuit_voltage": 1000.0,
+    "rated_series_drop": 66.2,
+    "current_fraction": np.array([0.02, 0.5, 1.0, 1.7]),
+    "bus_voltage": np.array([991.0, 955.0, 939.0, 901.0]),
+}
 
 
 def test_dc_bus_partials_and_guess():
@@ -165,9 +206,18 @@ def test_dc_bus_partials_and_guess():
     assert_near_equal(u * (1000.0 - 66.2 * u), BUS["load_power"] / 496.3 * 933.8, 1e-12)
 
 
-RAT = {"design_shaft_power": 452.6, "motor_efficiency": 0.96, "driver_efficiency": 0.95,
-       "breaker_efficiency": 0.995, "battery_efficiency": 0.944, "battery_voltage": 1000.0, "cable_length": 5.0,
-       "cable_resistivity": 1.995e-8, "cable_current_density": 4.0e6, "cable_conductors": 2.0}
+RAT = {
+    "design_shaft_power": 452.6,
+    "motor_efficiency": 0.96,
+    "driver_efficiency": 0.95,
+    "breaker_efficiency": 0.995,
+    "battery_efficiency": 0.944,
+    "battery_voltage": 1000.0,
+    "cable_length": 5.0,
+    "cable_resistivity": 1.995e-8,
+    "cable_current_density": 4.0e6,
+    "cable_conductors": 2.0,
+}
 
 
 def test_ratings_partials_and_hand_calc():
@@ -183,11 +233,19 @@ def test_ratings_partials_and_hand_calc():
 
 
 def test_totals_partials():
-    vals = {n: np.arange(1.0, NN + 1) for n in ("battery_heat", "main_breaker_heat", "branch_breaker_heat",
-                                                 "cable_heat", "driver_heat_total", "motor_heat_total",
-                                                 "battery_chem_power")}
-    vals.update(motor_mass=76.8, driver_mass=115.5, cable_mass=36.5, main_breaker_mass=4.4,
-                branch_breaker_mass=4.4)
+    vals = {
+        n: np.arange(1.0, NN + 1)
+        for n in (
+            "battery_heat",
+            "main_breaker_heat",
+            "branch_breaker_heat",
+            "cable_heat",
+            "driver_heat_total",
+            "motor_heat_total",
+            "battery_chem_power",
+        )
+    }
+    vals.update(motor_mass=76.8, driver_mass=115.5, cable_mass=36.5, main_breaker_mass=4.4, branch_breaker_mass=4.4)
     p = _prob(ElectricalTotals(num_nodes=NN), vals)
     _check(p)
     assert_near_equal(p.get_val("mass"), 76.8 + 115.5 + 36.5 + 8.8, 1e-14)
@@ -197,6 +255,7 @@ def test_totals_partials():
 def test_rated_converter_base_power_balance():
     """The shared base (RatedConverter) of Motor and MotorDriver on its own: input = output + loss."""
     from quadrotor_eap.electrical._converter import RatedConverter
+
     assert issubclass(Motor, RatedConverter) and issubclass(MotorDriver, RatedConverter)
     vals = dict(CONV)
     vals["output_power"] = vals.pop("shaft_power")

@@ -1,4 +1,5 @@
 """Bad input gives a clear error naming the element, never a NaN."""
+
 import numpy as np
 import openmdao.api as om
 import pytest
@@ -27,7 +28,7 @@ def test_battery_past_max_power_point():
     p = om.Problem(reports=False)
     p.model.add_subsystem("bat", Battery(num_nodes=2))
     p.setup()
-    p.set_val("bat.current_fraction", [1.0, 12.0])   # u* = 1 / (2 * 0.056) = 8.9
+    p.set_val("bat.current_fraction", [1.0, 12.0])  # u* = 1 / (2 * 0.056) = 8.9
     p.set_val("bat.rated_power", 500.0)
     with pytest.raises(om.AnalysisError, match=r"Battery 'bat'.*voltage collapse.*maximum is V0\^2/\(4R\)"):
         p.run_model()

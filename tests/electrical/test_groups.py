@@ -1,14 +1,15 @@
 """Physical checks of the electrical groups (sizing, performance, system)."""
+
 import numpy as np
 import openmdao.api as om
 from openmdao.utils.assert_utils import assert_check_totals, assert_near_equal
 from openmdao.utils.units import convert_units
 
 from quadrotor_eap.config import Config
-from quadrotor_eap.electrical import (RATING_NAMES, ElectricalPerformance, ElectricalSizing, ElectricalSystem)
+from quadrotor_eap.electrical import RATING_NAMES, ElectricalPerformance, ElectricalSizing, ElectricalSystem
 
 HP = convert_units(1.0, "hp", "kW")
-SHAFT_HP = np.array([0.0, 43.2, 325.4, 432.0, 607.0, 700.0])   # off, taxi, cruise, hover, climb, +15%
+SHAFT_HP = np.array([0.0, 43.2, 325.4, 432.0, 607.0, 700.0])  # off, taxi, cruise, hover, climb, +15%
 
 
 def _system(design_hp, shaft_hp, energy=400.0, cfg=None):
@@ -28,8 +29,17 @@ def test_power_balance_every_node():
     shaft = SHAFT_HP * HP
     losses = p.get_val("heat_loss", units="kW")
     # chemical power = shaft power out + every loss (battery, breakers, cables, drivers, motors)
-    parts = sum(p.get_val(n, units="kW") for n in ("battery_heat", "main_breaker_heat", "branch_breaker_heat",
-                                                    "cable_heat", "driver_heat_total", "motor_heat_total"))
+    parts = sum(
+        p.get_val(n, units="kW")
+        for n in (
+            "battery_heat",
+            "main_breaker_heat",
+            "branch_breaker_heat",
+            "cable_heat",
+            "driver_heat_total",
+            "motor_heat_total",
+        )
+    )
     assert_near_equal(losses, parts, 1e-14)
     # the first node (zero shaft power) still has the fixed losses of motors and drivers spinning
     assert_near_equal(chem, shaft + losses, 1e-10)
@@ -37,8 +47,11 @@ def test_power_balance_every_node():
     # electrical side: terminal power = what the drivers draw + breaker and cable losses
     drivers_dc = p.get_val("points.driver.input_power", units="kW")
     term = p.get_val("battery_terminal_power", units="kW")
-    assert_near_equal(term, drivers_dc + parts - p.get_val("battery_heat") - p.get_val("driver_heat_total")
-                      - p.get_val("motor_heat_total"), 1e-10)
+    assert_near_equal(
+        term,
+        drivers_dc + parts - p.get_val("battery_heat") - p.get_val("driver_heat_total") - p.get_val("motor_heat_total"),
+        1e-10,
+    )
     # and V I at the drivers = their DC power (the bus balance), for the four branches
     vi = 4 * p.get_val("driver_voltage", units="V") * p.get_val("branch_current", units="A") * 1e-3
     assert_near_equal(vi, drivers_dc, 1e-10)
@@ -47,17 +60,25 @@ def test_power_balance_every_node():
 
 def test_off_design_reproduces_design_point():
     p = _system(607.0, [607.0])
-    for name in ("battery_chem_power", "battery_terminal_power", "battery_heat", "motor_heat", "driver_heat",
-                 "heat_loss", "bus_voltage", "c_rate", "branch_current"):
-        assert_near_equal(p.get_val(name), p.get_val(f"sizing.{name}"), 1e-12)   # was 1e-8
+    for name in (
+        "battery_chem_power",
+        "battery_terminal_power",
+        "battery_heat",
+        "motor_heat",
+        "driver_heat",
+        "heat_loss",
+        "bus_voltage",
+        "c_rate",
+        "branch_current",
+    ):
+        assert_near_equal(p.get_val(name), p.get_val(f"sizing.{name}"), 1e-12)  # was 1e-8
     # at the design point each element runs at its Table 3 efficiency
     assert_near_equal(p.get_val("points.bus.current_fraction"), 1.0, 1e-12)
     assert_near_equal(p.get_val("battery_op_efficiency"), 0.944, 1e-12)
     assert_near_equal(p.get_val("battery_terminal_power") / p.get_val("battery_chem_power"), 0.944, 1e-12)
     shaft = 607.0 * HP
     assert_near_equal(shaft / p.get_val("points.motor.electrical_power"), 0.96, 1e-12)
-    assert_near_equal(p.get_val("points.motor.electrical_power") / p.get_val("points.driver.input_power"),
-                      0.95, 1e-12)
+    assert_near_equal(p.get_val("points.motor.electrical_power") / p.get_val("points.driver.input_power"), 0.95, 1e-12)
     v_t = p.get_val("battery_terminal_voltage")
     assert_near_equal(p.get_val("bus_voltage") / v_t, 0.995, 1e-12)
     assert_near_equal(p.get_val("points.branch_breaker.voltage_out") / p.get_val("bus_voltage"), 0.995, 1e-12)
@@ -106,24 +127,41 @@ def test_hybrid_share_scales_linearly():
 def test_zero_electrical_system_h0():
     """h = 0: no electrical system. Zero mass, zero losses, a regular (non-singular) solve."""
     p = _system(0.0, np.zeros(3), energy=0.0)
-    for name in ("mass", "motor_mass", "driver_mass", "cable_mass", "breaker_mass", "battery_mass",
-                 "battery_energy_capacity"):
+    for name in (
+        "mass",
+        "motor_mass",
+        "driver_mass",
+        "cable_mass",
+        "breaker_mass",
+        "battery_mass",
+        "battery_energy_capacity",
+    ):
         assert p.get_val(name)[0] == 0.0, name
     for name in ("battery_chem_power", "heat_loss", "motor_heat", "driver_heat", "c_rate"):
         assert np.all(p.get_val(name) == 0.0), name
     assert_near_equal(p.get_val("bus_voltage"), 1000.0 * np.ones(3), 1e-14)
     # derivatives exist (DirectSolver factorizes the Newton Jacobian) and are finite
-    tot = p.compute_totals(of=["battery_power", "mass", "heat_loss"],
-                           wrt=["design_shaft_power", "shaft_power", "battery_energy_required"])
+    tot = p.compute_totals(
+        of=["battery_power", "mass", "heat_loss"], wrt=["design_shaft_power", "shaft_power", "battery_energy_required"]
+    )
     assert all(np.all(np.isfinite(v)) for v in tot.values())
 
 
 def test_system_total_derivatives():
     p = _system(607.0, [150.0, 432.0, 650.0], energy=350.0)
-    data = p.check_totals(of=["battery_power", "heat_loss", "motor_heat", "c_rate", "mass", "battery_mass"],
-                          wrt=["design_shaft_power", "shaft_power", "battery_energy_required", "motor_efficiency",
-                               "cable_current_density", "battery_efficiency"],
-                          method="cs", out_stream=None)
+    data = p.check_totals(
+        of=["battery_power", "heat_loss", "motor_heat", "c_rate", "mass", "battery_mass"],
+        wrt=[
+            "design_shaft_power",
+            "shaft_power",
+            "battery_energy_required",
+            "motor_efficiency",
+            "cable_current_density",
+            "battery_efficiency",
+        ],
+        method="cs",
+        out_stream=None,
+    )
     assert_check_totals(data, atol=1e-8, rtol=1e-7)
 
 

@@ -1,4 +1,5 @@
 """Engine groups: hand-calculated Brayton cycle, energy balance, paper PSFC anchors, off design."""
+
 import numpy as np
 import openmdao.api as om
 import pytest
@@ -12,7 +13,7 @@ from quadrotor_eap.properties import gas
 # hand values from the definitions: 1 hp = 550 ft*lbf/s, 1 Btu(IT) = 778.169262 ft*lbf = 1055.05585 J,
 # 1 Btu/lbm = 2326 J/kg, 1 ft = 0.3048 m, 1 kn = 1852 m/h
 BTU_S_PER_HP = 550.0 / 778.169262
-GJ = 2326.0 / 0.3048 ** 2               # ft^2/s^2 per Btu/lbm
+GJ = 2326.0 / 0.3048**2  # ft^2/s^2 per Btu/lbm
 FT_S_PER_KN = 1852.0 / 3600.0 / 0.3048
 
 
@@ -41,15 +42,16 @@ def hand_cycle(e, T0, P0, V_kn, T4):
     """Independent scalar Brayton cycle with the gas functions and scalar root finding."""
     R0 = gas.R_gas(0.0)
     V = V_kn * FT_S_PER_KN
-    ht0 = gas.h(T0) + V ** 2 / (2.0 * GJ)
+    ht0 = gas.h(T0) + V**2 / (2.0 * GJ)
     T2 = brentq(lambda T: gas.h(T) - ht0, 400.0, 800.0, xtol=1e-13)
     P2 = e.ram_recovery * P0 * np.exp((gas.phi(T2) - gas.phi(T0)) / R0)
     T3s = brentq(lambda T: gas.phi(T) - gas.phi(T2) - R0 * np.log(e.pressure_ratio), 400.0, 2000.0, xtol=1e-13)
     wc = (gas.h(T3s) - gas.h(T2)) / e.compressor_efficiency
     T3 = brentq(lambda T: gas.h(T) - gas.h(T2) - wc, 400.0, 2000.0, xtol=1e-13)
     P4 = P2 * e.pressure_ratio * (1.0 - e.combustor_pressure_loss)
-    f = brentq(lambda f: (1 + f) * gas.h(T4, f) - gas.h(T3) - f * e.combustor_efficiency * e.fuel_lhv,
-               1e-4, 0.06, xtol=1e-15)
+    f = brentq(
+        lambda f: (1 + f) * gas.h(T4, f) - gas.h(T3) - f * e.combustor_efficiency * e.fuel_lhv, 1e-4, 0.06, xtol=1e-15
+    )
     P5 = P0 * e.exhaust_pressure_ratio
     Rg = gas.R_gas(f)
     T5s = brentq(lambda T: gas.phi(T, f) - gas.phi(T4, f) - Rg * np.log(P5 / P4), 500.0, 2500.0, xtol=1e-13)
@@ -97,8 +99,8 @@ def test_paper_psfc_anchors_size_effects_on():
         p.set_val("shaft_power", P, units="hp")
         p.run_model()
         out[P] = p.get_val("psfc", units="lbm/h/hp")[0]
-    assert out[607.0] == pytest.approx(0.62, rel=0.05)      # circular: calibration target
-    assert out[325.4] == pytest.approx(0.65, rel=0.05)      # circular: calibration target
+    assert out[607.0] == pytest.approx(0.62, rel=0.05)  # circular: calibration target
+    assert out[325.4] == pytest.approx(0.65, rel=0.05)  # circular: calibration target
     assert out[60.0] > 0.8
     assert out[607.0] < out[325.4] < out[60.0]
 
@@ -119,8 +121,7 @@ def test_engine_weight_and_zero_size():
 def test_design_totals_complex_step():
     p = design_problem()
     p.run_model()
-    data = p.check_totals(of=["psfc", "W", "mass"], wrt=["shaft_power", "T_amb", "V"], method="cs",
-                          out_stream=None)
+    data = p.check_totals(of=["psfc", "W", "mass"], wrt=["shaft_power", "T_amb", "V"], method="cs", out_stream=None)
     assert_check_totals(data, atol=1e-10, rtol=1e-6)
 
 
@@ -144,10 +145,12 @@ def arch_cfg(arch):
 def paired_problem(nn, design_power=607.0, cfg=None):
     p = om.Problem(reports=False)
     m = p.model
-    m.add_subsystem("des", EngineDesign(config=cfg),
-                    promotes_inputs=[("shaft_power", "P_des"), ("PR", "PR")])
-    m.add_subsystem("off", EngineOffDesign(num_nodes=nn, config=cfg),
-                    promotes_inputs=[("des_PR", "PR"), ("des_shaft_power", "P_des")])
+    m.add_subsystem("des", EngineDesign(config=cfg), promotes_inputs=[("shaft_power", "P_des"), ("PR", "PR")])
+    m.add_subsystem(
+        "off",
+        EngineOffDesign(num_nodes=nn, config=cfg),
+        promotes_inputs=[("des_PR", "PR"), ("des_shaft_power", "P_des")],
+    )
     connect_design(m, "des", "off")
     p.setup(force_alloc_complex=True)
     p.set_val("des.T_amb", T_DES, units="degR")
@@ -167,7 +170,7 @@ def test_design_energy_balance_and_psfc(arch):
     q, s, x, l = _energy_terms(p, last="pt" if arch == "free-turbine" else "turb")
     assert np.all(np.abs(q - (s + x + l)) <= 1e-10 * q)
     assert p.get_val("psfc")[0] == pytest.approx(0.6147, abs=2e-4)
-    if arch == "free-turbine":     # gas-generator turbine drives the compressor exactly
+    if arch == "free-turbine":  # gas-generator turbine drives the compressor exactly
         em, f = cfg.engine.mechanical_efficiency, p.get_val("far")[0]
         assert em * (1 + f) * p.get_val("turb.work")[0] == pytest.approx(p.get_val("comp.work")[0], rel=1e-10)
 
@@ -181,15 +184,29 @@ def test_off_design_at_design_reproduces_design(arch):
     p.set_val("off.V", V_DES, units="kn")
     p.set_val("off.shaft_power", 607.0, units="hp")
     p.run_model()
-    names = ["psfc", "W", "fuel_flow", "far", "heat_loss", "burner.Tt_out", "burner.Pt_out", "comp.Tt_out",
-             "turb.Tt_out", "turb.Pt_out", "nozzle.mass_flux", "eff_c", "eff_t", "specific_power"]
+    names = [
+        "psfc",
+        "W",
+        "fuel_flow",
+        "far",
+        "heat_loss",
+        "burner.Tt_out",
+        "burner.Pt_out",
+        "comp.Tt_out",
+        "turb.Tt_out",
+        "turb.Pt_out",
+        "nozzle.mass_flux",
+        "eff_c",
+        "eff_t",
+        "specific_power",
+    ]
     if arch == "free-turbine":
         names += ["pt.Tt_out", "pt.Pt_out", "P45"]
     for n in names:
         assert p.get_val("off." + n)[0] == pytest.approx(p.get_val("des." + n)[0], rel=1e-10), n
     assert p.get_val("off.PR")[0] == pytest.approx(8.5, rel=1e-10)
     assert p.get_val("off.exhaust_pressure_ratio")[0] == pytest.approx(cfg.engine.exhaust_pressure_ratio, rel=1e-10)
-    assert p.get_val("off.Rline")[0] == pytest.approx(2.0, rel=1e-10)      # the map's design R-line
+    assert p.get_val("off.Rline")[0] == pytest.approx(2.0, rel=1e-10)  # the map's design R-line
     if arch == "free-turbine":
         assert p.get_val("off.N_gg")[0] == pytest.approx(1.0, rel=1e-10)
 
@@ -211,7 +228,7 @@ def test_part_power_psfc_rises_and_energy_balance(arch):
     p.set_val("off.shaft_power", [607.0, 450.0, 325.4, 432.0], units="hp")
     p.run_model()
     psfc = p.get_val("off.psfc")
-    assert psfc[0] < psfc[1] < psfc[2]                  # PSFC rises as power falls
+    assert psfc[0] < psfc[1] < psfc[2]  # PSFC rises as power falls
     ratio, npr = PART_POWER[arch]
     des = p.get_val("des.psfc")[0]
     assert psfc[2] / des == pytest.approx(ratio, abs=0.01)
@@ -219,11 +236,12 @@ def test_part_power_psfc_rises_and_energy_balance(arch):
     e = p.get_val("off.exhaust_pressure_ratio")
     assert e[2] == pytest.approx(npr, abs=0.002) and e[2] < e[1] < cfg.engine.exhaust_pressure_ratio
     assert np.all(p.get_val("off.sizing_margin") >= -1e-6)
-    assert np.all(p.get_val("off.SMN") > 0.15)          # away from surge on the constant-speed line
+    assert np.all(p.get_val("off.SMN") > 0.15)  # away from surge on the constant-speed line
     q, s, x, l = _energy_terms(p, "off.", last="pt" if arch == "free-turbine" else "turb")
     assert np.all(np.abs(q - (s + x + l)) <= 1e-10 * q)
-    data = p.check_totals(of=["off.psfc", "off.fuel_flow"], wrt=["off.shaft_power", "P_des", "off.T_amb"],
-                          method="cs", out_stream=None)
+    data = p.check_totals(
+        of=["off.psfc", "off.fuel_flow"], wrt=["off.shaft_power", "P_des", "off.T_amb"], method="cs", out_stream=None
+    )
     assert_check_totals(data, atol=1e-9, rtol=1e-6)
 
 
@@ -235,17 +253,20 @@ def test_envelope_coarse_cold_start(arch):
     solved and flagged, not failed."""
     import itertools
     import warnings
+
     from quadrotor_eap.app.engine_part_power import _solve_nodes
+
     pts = list(itertools.product((0.15, 1.0), (0.0, 10000.0), (-40.0, 60.0))) + [(0.5, 5000.0, 20.0)]
     fr, alt, dT = (np.array(v) for v in zip(*pts))
     with warnings.catch_warnings():
-        warnings.simplefilter("ignore", UserWarning)     # map extrapolation notices at 15 % power
+        warnings.simplefilter("ignore", UserWarning)  # map extrapolation notices at 15 % power
         rows = _solve_nodes(arch_cfg(arch), fr, alt, dT, 0.0)
     assert all(r["converged"] for r in rows), [r["reason"] for r in rows if not r["converged"]]
     assert max(r["max_residual"] for r in rows) < 1e-9
-    hot_toc = [r for r in rows if r["power_fraction"] == 1.0 and r["altitude_ft"] == 10000.0
-               and r["delta_isa_degF"] == 60.0]
-    assert hot_toc[0]["t4_limited"] and hot_toc[0]["t4_margin_degR"] < 0.0     # flagged, not failed
+    hot_toc = [
+        r for r in rows if r["power_fraction"] == 1.0 and r["altitude_ft"] == 10000.0 and r["delta_isa_degF"] == 60.0
+    ]
+    assert hot_toc[0]["t4_limited"] and hot_toc[0]["t4_margin_degR"] < 0.0  # flagged, not failed
     assert sum(r["t4_limited"] for r in rows) >= 1 and not all(r["t4_limited"] for r in rows)
 
 
@@ -257,7 +278,7 @@ def test_power_limited_point_flagged(arch):
     p.set_val("off.V", V_DES, units="kn")
     p.set_val("off.shaft_power", 680.0, units="hp")
     p.run_model()
-    assert p.get_val("off.sizing_margin")[0] < 0.0          # needs T4 > t4_max: power-limited
+    assert p.get_val("off.sizing_margin")[0] < 0.0  # needs T4 > t4_max: power-limited
 
 
 @pytest.mark.parametrize("arch", ARCHS)
@@ -285,7 +306,7 @@ def test_zero_demand_on_real_engine_is_engine_off(arch):
     ff = p.get_val("off.fuel_flow")
     assert ff[0] == 0.0 and p.get_val("off.W")[0] == 0.0
     assert np.all(np.isfinite(p.get_val("off.psfc")))
-    assert p.get_val("off.load_eff")[1] == pytest.approx(0.05, rel=0.01)      # held at min_load
+    assert p.get_val("off.load_eff")[1] == pytest.approx(0.05, rel=0.01)  # held at min_load
     assert p.get_val("off.load_eff")[2] == pytest.approx(325.4 / 607.0, rel=1e-8)
     assert 0.0 < ff[1] < ff[2]
 
@@ -300,11 +321,27 @@ def test_engine_part_power_study_registered_and_table(tmp_path):
     the solves are covered above and by the study itself)."""
     from quadrotor_eap.app.engine_part_power import ARCHITECTURES, _md_table, plot_part_power
     from quadrotor_eap.app.studies import STUDIES
+
     assert "engine-part-power" in STUDIES
-    rows = [{"architecture": a, "condition": c, "power_fraction": f, "psfc": 0.6 / f ** 0.3, "converged": True}
-            for a in ARCHITECTURES for c in ("hover", "climb", "cruise") for f in (0.2, 0.6, 1.0)]
+    rows = [
+        {"architecture": a, "condition": c, "power_fraction": f, "psfc": 0.6 / f**0.3, "converged": True}
+        for a in ARCHITECTURES
+        for c in ("hover", "climb", "cruise")
+        for f in (0.2, 0.6, 1.0)
+    ]
     plot_part_power(rows, tmp_path / "f.png")
     assert (tmp_path / "f.png").stat().st_size > 10_000
-    md = _md_table([{"configuration": "all-engine", "architecture": "single-spool", "range_nmi": 296.8,
-                     "psfc_design": 0.6147, "fuel_mass": 1923.7, "status": "converged", "reason": ""}])
+    md = _md_table(
+        [
+            {
+                "configuration": "all-engine",
+                "architecture": "single-spool",
+                "range_nmi": 296.8,
+                "psfc_design": 0.6147,
+                "fuel_mass": 1923.7,
+                "status": "converged",
+                "reason": "",
+            }
+        ]
+    )
     assert "| all-engine | single-spool | 296.8 | 0.615 | 1923.7 | converged |  |" in md

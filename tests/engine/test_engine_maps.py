@@ -1,5 +1,6 @@
 """The engine component maps (maps/compressor_cc2.map, turbine_ax3/gg2/pt2.map) are what the mean-line
 generator maps/make_engine_maps.py writes, and show the physics the generator claims."""
+
 from __future__ import annotations
 
 import importlib.util
@@ -49,10 +50,10 @@ def test_compressor_map_physics():
     PR, W, eff = (m.tables[f"TB_{n}"].values for n in ("PRmap", "WcMap", "effMap"))
     i, j = list(N).index(1.0), list(R).index(2.0)
     assert PR[i, j] == pytest.approx(8.5, rel=1e-6) and W[i, j] == pytest.approx(1.0, rel=1e-6)
-    assert np.all(np.diff(PR, axis=1) < 0.0)            # surge (peak PR) at R-line 1, PR falls to choke
-    assert np.all(np.diff(W, axis=1) > 0.0)             # R-lines ordered by flow
-    assert np.all(np.diff(PR, axis=0) > 0.0)            # PR rises with speed
-    assert np.all(eff[:, -1] < eff[:, j] - 0.1)         # choking loss at R-line 3
+    assert np.all(np.diff(PR, axis=1) < 0.0)  # surge (peak PR) at R-line 1, PR falls to choke
+    assert np.all(np.diff(W, axis=1) > 0.0)  # R-lines ordered by flow
+    assert np.all(np.diff(PR, axis=0) > 0.0)  # PR rises with speed
+    assert np.all(eff[:, -1] < eff[:, j] - 0.1)  # choking loss at R-line 3
     assert 0.85 < eff[i, j] < 0.90 and eff[i, j] >= eff[i].max() - 0.005
 
 
@@ -67,8 +68,8 @@ def test_turbine_map_physics(name):
     pr_des = m.scalars["PRmapDes"]
     hi = P >= pr_des
     assert np.ptp(Wp[i, hi]) < 0.01 * Wp[i, hi].mean()  # choked
-    assert Wp[i, 0] < 0.9 * Wp[i, -1]                     # unchoked at low PR
+    assert Wp[i, 0] < 0.9 * Wp[i, -1]  # unchoked at low PR
     assert np.all(np.diff(Wp[i]) >= 0.0)
     k = int(np.argmin(np.abs(P - pr_des)))
     assert eff[i, k] == pytest.approx(eff.max(), abs=0.01)
-    assert eff[0, k] < eff[i, k] - 0.03 and eff[-1, k] < eff[i, k] - 0.03   # incidence off speed
+    assert eff[0, k] < eff[i, k] - 0.03 and eff[-1, k] < eff[i, k] - 0.03  # incidence off speed

@@ -1,4 +1,5 @@
 """Mission profile (Table 1) and the ISA model used for its nodes."""
+
 import numpy as np
 import pytest
 
@@ -17,7 +18,9 @@ def test_isa_reference_values():
     assert a10.pressure_psi == pytest.approx(10.108, rel=1e-3)
     hot = isa(10000.0, 27.0)
     assert hot.pressure_psi == pytest.approx(a10.pressure_psi)
-    assert hot.density_slug_ft3 == pytest.approx(a10.density_slug_ft3 * a10.temperature_degR / (a10.temperature_degR + 27.0))
+    assert hot.density_slug_ft3 == pytest.approx(
+        a10.density_slug_ft3 * a10.temperature_degR / (a10.temperature_degR + 27.0)
+    )
     with pytest.raises(ValueError, match="troposphere"):
         isa(40000.0)
 

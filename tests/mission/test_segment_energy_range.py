@@ -1,4 +1,5 @@
 """SegmentEnergy (energy accounting) and Range."""
+
 import openmdao.api as om
 import pytest
 from openmdao.utils.assert_utils import assert_check_partials, assert_near_equal
@@ -8,8 +9,11 @@ from quadrotor_eap.mission import Range, SegmentEnergy, build_profile
 
 def _segment_problem(prof, fuel_flow, battery_power, cruise_time, eta):
     p = om.Problem(reports=False)
-    p.model.add_subsystem("e", SegmentEnergy(num_nodes=prof.num_nodes, segment_nodes=prof.segment_nodes,
-                                             cruise_segments=prof.cruise_mask), promotes=["*"])
+    p.model.add_subsystem(
+        "e",
+        SegmentEnergy(num_nodes=prof.num_nodes, segment_nodes=prof.segment_nodes, cruise_segments=prof.cruise_mask),
+        promotes=["*"],
+    )
     p.setup(force_alloc_complex=True)
     p.set_val("fuel_flow", fuel_flow, units="lbm/h")
     p.set_val("battery_power", battery_power, units="kW")
@@ -29,13 +33,22 @@ def test_segment_energy_partials():
 def test_energy_accounting_by_hand():
     """Sum the segment energies outside the model, walking the Table 1 profile by hand."""
     prof = build_profile()
-    wf = {"taxi": 20.0, "hover": 180.0, "climb": 260.0, "cruise": 150.0, "reserve": 140.0}    # lbm/h
-    pb = {"taxi": 30.0, "hover": 200.0, "climb": 310.0, "cruise": 160.0, "reserve": 170.0}    # kW
+    wf = {"taxi": 20.0, "hover": 180.0, "climb": 260.0, "cruise": 150.0, "reserve": 140.0}  # lbm/h
+    pb = {"taxi": 30.0, "hover": 200.0, "climb": 310.0, "cruise": 160.0, "reserve": 170.0}  # kW
     t_cruise, eta = 1011.0, 0.944
     p = _segment_problem(prof, [wf[n] for n in prof.node_names], [pb[n] for n in prof.node_names], t_cruise, eta)
     t_climb = 3950.0 / 900.0 * 60.0
-    flight = [("taxi", 15.0), ("hover", 30.0), ("hover", 10.0), ("climb", t_climb), ("cruise", t_cruise),
-              ("hover", 10.0), ("hover", 30.0), ("hover", 30.0), ("taxi", 15.0)]
+    flight = [
+        ("taxi", 15.0),
+        ("hover", 30.0),
+        ("hover", 10.0),
+        ("climb", t_climb),
+        ("cruise", t_cruise),
+        ("hover", 10.0),
+        ("hover", 30.0),
+        ("hover", 30.0),
+        ("taxi", 15.0),
+    ]
     legs = flight + flight + [("reserve", 1200.0)]
     fuel = sum(wf[n] * t / 3600.0 for n, t in legs)
     ebat = sum(pb[n] * t / 3600.0 / eta for n, t in legs)

@@ -1,4 +1,5 @@
 """EnergyStorageMass and EnergyStorageBalance: fixed powertrain weight -> fuel + battery -> cruise time."""
+
 import numpy as np
 import openmdao.api as om
 import pytest
@@ -10,7 +11,7 @@ from quadrotor_eap.mission.storage_balance import battery_accounting_efficiency
 
 KW_PER_HP = om.convert_units(1.0, "hp", "kW")
 KG_PER_LBM = om.convert_units(1.0, "lbm", "kg")
-PSFC = 0.62          # lbm/h/hp, a stand-in engine for these tests
+PSFC = 0.62  # lbm/h/hp, a stand-in engine for these tests
 
 
 def test_storage_mass_partials():
@@ -62,7 +63,7 @@ def test_balance_converges_and_conserves_mass(h):
     # both stores exactly exhausted at the end of the reserve: recompute the mission's needs by hand
     dt = prof.segment_durations(p.get_val("cruise_time", "s")[0])
     fuel_hand = np.sum(wf[prof.segment_nodes] * dt) / 3600.0
-    e_hand = np.sum(pb[prof.segment_nodes] * dt) / 3600.0 / 0.944        # kWh drawn (loss counted)
+    e_hand = np.sum(pb[prof.segment_nodes] * dt) / 3600.0 / 0.944  # kWh drawn (loss counted)
     assert_near_equal(fuel, fuel_hand, 1e-10)
     assert_near_equal(p.get_val("battery_capacity", "kW*h")[0], e_hand, 1e-10)
     # energy accounting: segment energies sum to the stored battery energy (capacity x usable window)
@@ -85,7 +86,7 @@ def test_balance_partials():
 def _all_electric_range_by_hand(cfg, chain_eff, battery_lbm):
     """MODEL_NOTES sec. 2 arithmetic: battery energy x efficiencies -> cruise time -> one flight's range."""
     prof = build_profile(cfg)
-    e_batt = battery_lbm * KG_PER_LBM * 400.0 / 1000.0 * cfg.mission.battery_usable_fraction   # kWh usable
+    e_batt = battery_lbm * KG_PER_LBM * 400.0 / 1000.0 * cfg.mission.battery_usable_fraction  # kWh usable
     eta = chain_eff * battery_accounting_efficiency(cfg)
     e_shaft = e_batt * eta
     P = dict(zip(prof.node_names, prof.node_array("power_hp") * KW_PER_HP))
@@ -106,7 +107,7 @@ def test_all_electric_range_arithmetic(headwind):
     hand = _all_electric_range_by_hand(cfg, chain, 1954.0)
     assert_near_equal(p.get_val("range", "nmi"), hand, 1e-10)
     assert_near_equal(p.get_val("battery_mass", "lbm"), 1954.0, 1e-10)
-    expected = 30.5 if headwind else 34.0      # MODEL_NOTES sec. 2
+    expected = 30.5 if headwind else 34.0  # MODEL_NOTES sec. 2
     assert p.get_val("range", "nmi")[0] == pytest.approx(expected, abs=0.3)
 
 
@@ -114,8 +115,11 @@ def test_range_sensitivity_to_conventions():
     """Usable window and battery-loss convention move the all-electric range as expected."""
     chain = 0.96 * 0.95 * 0.995
     r = {}
-    for key, over in {"base": {}, "usable80": {"mission.battery_usable_fraction": 0.8},
-                      "heat_only": {"mission.battery_efficiency_in_energy": False}}.items():
+    for key, over in {
+        "base": {},
+        "usable80": {"mission.battery_usable_fraction": 0.8},
+        "heat_only": {"mission.battery_efficiency_in_energy": False},
+    }.items():
         cfg = Config().with_overrides(over)
         p, *_ = _balance_problem(cfg, chain_eff=chain, hardware=570.0, h=1.0)
         r[key] = p.get_val("range", "nmi")[0]

@@ -1,4 +1,5 @@
 """Full TMS costs (issue 17): component partials (complex step), the formulas, and the system wiring."""
+
 import json
 from pathlib import Path
 
@@ -38,8 +39,9 @@ def test_fan_mass():
 
 
 def test_air_duct_mass():
-    p = _prob(AirDuctMass(count=2.0), W_air=1.6, rho=0.054, wall_areal_density=0.5, length_ratio=4.0,
-              duct_velocity=100.0)
+    p = _prob(
+        AirDuctMass(count=2.0), W_air=1.6, rho=0.054, wall_areal_density=0.5, length_ratio=4.0, duct_velocity=100.0
+    )
     A = 1.6 / (0.054 * 100.0)
     assert_near_equal(p.get_val("area")[0], A, 1e-12)
     # wetted area pi D (4 D) = 16 A: 2 ducts * 0.5 lbm/ft**2 * 16 A
@@ -48,8 +50,15 @@ def test_air_duct_mass():
 
 
 def test_coolant_inventory_mass():
-    p = _prob(CoolantInventoryMass(count=1.0), V_hx=0.09, W_coolant=0.18, rho=66.0, volume_fraction=0.15,
-              line_length=15.0, line_velocity=6.0)
+    p = _prob(
+        CoolantInventoryMass(count=1.0),
+        V_hx=0.09,
+        W_coolant=0.18,
+        rho=66.0,
+        volume_fraction=0.15,
+        line_length=15.0,
+        line_velocity=6.0,
+    )
     assert_near_equal(p.get_val("mass")[0], 66.0 * 0.15 * 0.09 + 15.0 * 0.18 / 6.0, 1e-12)
     _check(p)
 
@@ -61,26 +70,41 @@ def test_cooling_air_drag():
     p = _prob(CoolingAirDrag(num_nodes=nn, count=4.0), W_air=np.array([1.4, 1.2, 0.9]), Pt=Pt, Tt=Tt, P_amb=P, V=V)
     g, cp = gas.gamma(Tt), gas.cp(Tt) * 25037.0
     Ve = np.sqrt(2 * cp * Tt * (1 - (P / Pt) ** ((g - 1) / g)))
-    assert_near_equal(p.get_val("V_exit"), Ve, 1e-4)                   # cp*J*g_c rounded in the test
+    assert_near_equal(p.get_val("V_exit"), Ve, 1e-4)  # cp*J*g_c rounded in the test
     assert_near_equal(p.get_val("drag", "lbf"), 4 * np.array([1.4, 1.2, 0.9]) * (V - Ve) / 32.174, 1e-4)
     _check(p)
 
 
 def test_power_on_demand():
-    p = _prob(PowerOnDemand(num_nodes=3), power_in=np.array([10.0, 10.0, 1.0]), load=np.array([0.0, 300.0, 43.0]),
-              threshold=1.0)
+    p = _prob(
+        PowerOnDemand(num_nodes=3),
+        power_in=np.array([10.0, 10.0, 1.0]),
+        load=np.array([0.0, 300.0, 43.0]),
+        threshold=1.0,
+    )
     on = p.get_val("on")
     assert on[0] == 0.0 and abs(on[1] - 1.0) < 1e-5 and abs(on[2] - 43.0 / np.hypot(43.0, 1.0)) < 1e-14
     _check(p)
 
 
 def test_drag_shaft_power_and_charge():
-    p = _prob(DragShaftPower(num_nodes=3, kind_index=(0, 1, 2)), drag=np.array([-5.0, 2.0, 3.0]),
-              V=np.array([0.0, 180.0, 150.0]), efficiency=np.array([0.66, 0.37, 0.17]))
-    assert_near_equal(p.get_val("power", "hp"), np.array([0.0, 2 * 180 / 0.37, 3 * 150 / 0.17]) / 550.0, 1e-6)   # OpenMDAO hp = 745.7 W
+    p = _prob(
+        DragShaftPower(num_nodes=3, kind_index=(0, 1, 2)),
+        drag=np.array([-5.0, 2.0, 3.0]),
+        V=np.array([0.0, 180.0, 150.0]),
+        efficiency=np.array([0.66, 0.37, 0.17]),
+    )
+    assert_near_equal(
+        p.get_val("power", "hp"), np.array([0.0, 2 * 180 / 0.37, 3 * 150 / 0.17]) / 550.0, 1e-6
+    )  # OpenMDAO hp = 745.7 W
     _check(p)
-    p = _prob(DragPowerCharge(num_nodes=2), fuel_flow=np.array([200.0, 150.0]), battery_power=np.array([10.0, 100.0]),
-              demand=np.array([600.0, 300.0]), drag_power=np.array([3.0, 6.0]))
+    p = _prob(
+        DragPowerCharge(num_nodes=2),
+        fuel_flow=np.array([200.0, 150.0]),
+        battery_power=np.array([10.0, 100.0]),
+        demand=np.array([600.0, 300.0]),
+        drag_power=np.array([3.0, 6.0]),
+    )
     assert_near_equal(p.get_val("fuel_flow_total"), np.array([201.0, 153.0]), 1e-12)
     assert_near_equal(p.get_val("drag_battery_power"), np.array([0.05, 2.0]), 1e-12)
     _check(p)
@@ -103,7 +127,7 @@ def test_full_accounting_system(full_problem):
     assert_near_equal(p.get_val("tms_full_mass.mass", "lbm")[0], 36.346, 1e-3)
     dp = p.get_val("drag_power.power", "hp")
     assert np.all(dp[:2] == 0.0) and np.all(dp[2:] > 0.2) and np.all(dp[2:] < 2.0)
-    assert 30.0 < p.get_val("range.range", "nmi")[0] < 31.5            # paper accounting: 32.05
+    assert 30.0 < p.get_val("range.range", "nmi")[0] < 31.5  # paper accounting: 32.05
     set_architecture(p, by_name("backup-electric", cfg))
     p.run_model()
     aux = p.get_val("aux.aux_power", "kW")
@@ -112,5 +136,5 @@ def test_full_accounting_system(full_problem):
     p.run_model()
     assert abs(p.get_val("tms_full_mass.mass", "lbm")[0]) < 1e-12
     frozen = json.loads((Path(__file__).parents[1] / "data" / "regression.json").read_text())
-    paper_accounting = frozen["designs"]["h=0.0"]["range_nmi"]     # the frozen default (paper) accounting
+    paper_accounting = frozen["designs"]["h=0.0"]["range_nmi"]  # the frozen default (paper) accounting
     assert_near_equal(p.get_val("range.range", "nmi")[0], paper_accounting, 1e-7)

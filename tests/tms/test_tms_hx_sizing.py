@@ -1,4 +1,5 @@
 """Paper Fig. 3: AU and weight linear in volume over 25-275 hp."""
+
 from pathlib import Path
 
 from quadrotor_eap.app.hx_sizing import hx_sizing_study
@@ -7,7 +8,7 @@ from quadrotor_eap.app.hx_sizing import hx_sizing_study
 def test_hx_sizing_study(tmp_path):
     res = hx_sizing_study(tmp_path)
     assert res["r2_AU"] > 0.999 and res["r2_weight"] > 0.999
-    assert abs(res["AUqV_deviation"]).max() < 5e-4           # paper: < 0.05 %
+    assert abs(res["AUqV_deviation"]).max() < 5e-4  # paper: < 0.05 %
     assert res["Q_hp"][0] == 25.0 and res["Q_hp"][-1] == 275.0
     for p in res["paths"]:
         assert Path(p).stat().st_size > 0

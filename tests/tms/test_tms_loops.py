@@ -1,5 +1,6 @@
 """Cooling loops and TMS assembly: energy and pressure closure, design/off-design consistency,
 the paper's all-electric TMS weight and cruise temperature, bad inputs."""
+
 import numpy as np
 import openmdao.api as om
 import pytest
@@ -17,8 +18,9 @@ def all_electric_heats(cfg=CFG, power_hp=None):
     """Per-rotor driver and motor loss and battery loss (kW) from the Table 3 chain: loss = (1 - eta)
     x input throughput; battery -> breaker -> driver -> motor -> shaft (cables neglected)."""
     e = cfg.electrical
-    shaft_kw = (cfg.value("power.climb_power", "kW") if power_hp is None else power_hp * 0.745699872) \
-        / cfg.value("power.n_rotors")
+    shaft_kw = (cfg.value("power.climb_power", "kW") if power_hp is None else power_hp * 0.745699872) / cfg.value(
+        "power.n_rotors"
+    )
     motor_in = shaft_kw / e.motor_efficiency
     driver_in = motor_in / e.driver_efficiency
     batt_out = cfg.value("power.n_rotors") * driver_in / e.breaker_efficiency
@@ -26,8 +28,14 @@ def all_electric_heats(cfg=CFG, power_hp=None):
 
 
 # nodes: 0 = TMS design conditions (ISA+49, fan on), 1 hover, 2 climb, 3 cruise (ISA+27)
-ALT = np.array([CFG.value("design.altitude"), CFG.value("mission.climb_start_altitude"),
-                CFG.value("design.altitude"), CFG.value("mission.cruise_altitude")])
+ALT = np.array(
+    [
+        CFG.value("design.altitude"),
+        CFG.value("mission.climb_start_altitude"),
+        CFG.value("design.altitude"),
+        CFG.value("mission.cruise_altitude"),
+    ]
+)
 DISA = np.array([CFG.value("design.tms_delta_isa")] + [CFG.value("mission.delta_isa")] * 3)
 SPEED = np.array([CFG.value("design.speed"), 0.0, CFG.value("power.climb_speed"), CFG.value("power.cruise_speed")])
 POWER = np.array([CFG.value(f"power.{k}_power") for k in ("climb", "hover", "climb", "cruise")])
@@ -63,8 +71,9 @@ def test_heat_loads_from_chain():
 def test_energy_and_pressure_close(tms, loop, loads, stage):
     """Heat from the loads + pump work = heat into the air, every loop and point (1e-8)."""
     g = f"{loop}_{stage}"
-    q_in = sum(tms.get_val(f"{g}.{ld}.heat_loss", units="kW") for ld in loads) + tms.get_val(f"{g}.pump.power_draw",
-                                                                                          units="kW")
+    q_in = sum(tms.get_val(f"{g}.{ld}.heat_loss", units="kW") for ld in loads) + tms.get_val(
+        f"{g}.pump.power_draw", units="kW"
+    )
     q_air = tms.get_val(f"{g}.Q_hx", units="kW")
     assert_near_equal(q_air, q_in, 1e-8)
     # the air takes exactly Q: W2 cp2 (T2_out - T2_in)
@@ -74,8 +83,10 @@ def test_energy_and_pressure_close(tms, loop, loads, stage):
     # Eq. 7 element by element: W (h(T_out) - h(T_in)) = heat in (pump work, each load) and = -Q
     # through the HX coolant side, to round-off
     W = tms.get_val(f"{g}.W_coolant", units="lbm/s")
-    h = lambda name: coolant_enthalpy(tms.get_val(name if name.startswith("tms.") else f"{g}.{name}",  # noqa: E731
-                                                  units="degR"))
+
+    def h(name):
+        return coolant_enthalpy(tms.get_val(name if name.startswith("tms.") else f"{g}.{name}", units="degR"))
+
     stations = [f"tms.{g}.loop.pump.T_in", "pump.T_out"] + [f"T_{ld}_out" for ld in loads]
     heats = ["pump.power_draw"] + [f"{ld}.heat_loss" for ld in loads]
     for (a, b), q in zip(zip(stations, stations[1:]), heats):
@@ -92,11 +103,24 @@ def test_energy_and_pressure_close(tms, loop, loads, stage):
 @pytest.mark.parametrize("loop", ["motor", "battery"])
 def test_off_design_at_design_conditions_reproduces_design(tms, loop):
     d, o = f"{loop}_design", f"{loop}_loop"
-    names = ["W_air", "pump.T_out", "T_air_out", "Q_hx", "power_draw", "hx.T1_in",
-             "hx.dP1", "hx.dP2", "hx.P2_out", "hx.P1_in", "nozzle.Pt", "hx.AU", "hx.effectiveness",
-             "sizing_margin" if loop == "motor" else "margin_battery_coolant"]
+    names = [
+        "W_air",
+        "pump.T_out",
+        "T_air_out",
+        "Q_hx",
+        "power_draw",
+        "hx.T1_in",
+        "hx.dP1",
+        "hx.dP2",
+        "hx.P2_out",
+        "hx.P1_in",
+        "nozzle.Pt",
+        "hx.AU",
+        "hx.effectiveness",
+        "sizing_margin" if loop == "motor" else "margin_battery_coolant",
+    ]
     for n in names:
-        assert_near_equal(tms.get_val(f"{o}.{n}")[0], tms.get_val(f"{d}.{n}")[0], 1e-12)   # was 1e-8
+        assert_near_equal(tms.get_val(f"{o}.{n}")[0], tms.get_val(f"{d}.{n}")[0], 1e-12)  # was 1e-8
     assert_near_equal(tms.get_val(f"{o}.W_coolant")[0], tms.get_val(f"{d}.W_coolant")[0], 1e-14)
 
 
@@ -108,8 +132,9 @@ def test_design_limits_driver_binds(tms):
     assert_near_equal(tms.get_val("battery_design.T_battery_out", units="degF"), 140.0, 1e-9)
     T, _P, _r, _a = isa(ALT[0], DISA[0])
     assert_near_equal(tms.get_val("motor_design.T_air_out"), T + 30.0, 1e-10)
-    assert_near_equal(tms.get_val("T_pump_in_motor_design", units="degF"),
-                      CFG.value("tms.motor_loop_pump_inlet_temperature"), 1e-12)
+    assert_near_equal(
+        tms.get_val("T_pump_in_motor_design", units="degF"), CFG.value("tms.motor_loop_pump_inlet_temperature"), 1e-12
+    )
 
 
 def test_all_electric_tms_weight_vs_paper(tms):
@@ -132,7 +157,7 @@ def test_mission_points_temperatures(tms):
         assert np.all(T[1:] <= T[0] + 1e-9)
     assert np.all(tms.get_val("motor_loop.sizing_margin")[1:] > 0.0)
     pw = tms.get_val("power_draw", units="kW")
-    assert pw[2] < 0.1 * pw[0]                       # fan off in climb: pumps only
+    assert pw[2] < 0.1 * pw[0]  # fan off in climb: pumps only
 
 
 def test_bad_design_inputs_raise():
@@ -140,10 +165,10 @@ def test_bad_design_inputs_raise():
     p.model.add_subsystem("d", CoolingLoopDesign(loads=MOTOR_LOOP, config=CFG), promotes=["*"])
     p.setup()
     p["driver_heat"], p["motor_heat"] = 6.2, 4.7
-    p.set_val("T_pump_in", 145.0, units="degF")      # above the 140 degF driver limit
+    p.set_val("T_pump_in", 145.0, units="degF")  # above the 140 degF driver limit
     with pytest.raises(om.AnalysisError, match="limit"):
         p.run_model()
-    p.set_val("T_pump_in", 70.0, units="degF")       # below the air inlet: HX cannot reject
+    p.set_val("T_pump_in", 70.0, units="degF")  # below the air inlet: HX cannot reject
     with pytest.raises(om.AnalysisError, match="effectiveness"):
         p.run_model()
     p.set_val("T_pump_in", 105.0, units="degF")
@@ -165,8 +190,15 @@ def test_tms_total_derivatives_complex_step():
     drv, mot, bat = all_electric_heats()
     p = om.Problem(reports=False)
     p.model.add_subsystem("tms", TMS(num_nodes=1, config=CFG), promotes=["*"])
-    for dv in ("T_pump_in_motor_design", "T_pump_in_battery_design", "driver_heat_design", "battery_heat_design",
-               "motor_heat", "V", "T_amb"):
+    for dv in (
+        "T_pump_in_motor_design",
+        "T_pump_in_battery_design",
+        "driver_heat_design",
+        "battery_heat_design",
+        "motor_heat",
+        "V",
+        "T_amb",
+    ):
         p.model.add_design_var(dv)
     p.model.add_objective("mass")
     for c in ("power_draw", "motor_loop.T_pump_in", "battery_loop.T_battery_out", "motor_loop.W_air"):
@@ -217,7 +249,9 @@ def test_pump_inlet_design_variable_optimum_near_default():
     p.run_model()
     m0 = p["mass"][0]
     p.run_driver()
-    for dv, path in (("T_pump_in_motor_design", "tms.motor_loop_pump_inlet_temperature"),
-                     ("T_pump_in_battery_design", "tms.battery_loop_pump_inlet_temperature")):
+    for dv, path in (
+        ("T_pump_in_motor_design", "tms.motor_loop_pump_inlet_temperature"),
+        ("T_pump_in_battery_design", "tms.battery_loop_pump_inlet_temperature"),
+    ):
         assert abs(p.get_val(dv, units="degF")[0] - CFG.value(path)) < 5.0
     assert m0 - 0.2 < p["mass"][0] <= m0 + 1e-9

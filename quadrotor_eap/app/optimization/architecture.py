@@ -53,6 +53,7 @@ The optimum of max-range / min-fuel is flown through the dynamic thermal mission
 Measured (2 shared cores): max-range 4 starts ~95 s, min-fuel ~50 s, min-tms-weight ~25 s, front
 (7 ranges) ~90 s wall; one model evaluation ~0.05-0.3 s, one total-derivative solve ~0.07 s.
 """
+
 from __future__ import annotations
 
 import json
@@ -69,29 +70,59 @@ from ...configurations import by_name, hybrid
 from ...electrical.size_scaling import ExtensiveScale
 from ...limits import CONTINUOUS_NODES
 from ...mission.profile import build_profile
-from .components import (LOOPS, ColdRestartRunOnce, DrivenQuadrotorSystem, MissionTemperatureMargins,
-                         TMSWeightCost, baseline_design)
+from .components import (
+    LOOPS,
+    ColdRestartRunOnce,
+    DrivenQuadrotorSystem,
+    MissionTemperatureMargins,
+    TMSWeightCost,
+    baseline_design,
+)
 from .problems import MARGINS, TMS_DESIGN_VARS
 
-__all__ = ["NodeShares", "RatingMargins", "TemperatureCross", "ArchitectureModel", "build_architecture_problem",
-           "solve", "multistart", "front", "run_architecture", "paper_points", "dynamic_check", "marginal_costs",
-           "set_architecture_design", "full_config", "ARCH_PROBLEMS", "SHARE_GROUPS", "ARCH_VARS", "STARTS"]
+__all__ = [
+    "NodeShares",
+    "RatingMargins",
+    "TemperatureCross",
+    "ArchitectureModel",
+    "build_architecture_problem",
+    "solve",
+    "multistart",
+    "front",
+    "run_architecture",
+    "paper_points",
+    "dynamic_check",
+    "marginal_costs",
+    "set_architecture_design",
+    "full_config",
+    "ARCH_PROBLEMS",
+    "SHARE_GROUPS",
+    "ARCH_VARS",
+    "STARTS",
+]
 
 ARCH_PROBLEMS = ("max-range", "min-fuel", "front", "min-tms-weight")
 #: node-type share variables and the nodes each drives
-SHARE_GROUPS = (("share_taxi", ("taxi",)), ("share_hover", ("hover",)), ("share_climb", ("climb",)),
-                ("share_cruise", ("cruise",)),
-                ("share_reserve", ("reserve",)))
+SHARE_GROUPS = (
+    ("share_taxi", ("taxi",)),
+    ("share_hover", ("hover",)),
+    ("share_climb", ("climb",)),
+    ("share_cruise", ("cruise",)),
+    ("share_reserve", ("reserve",)),
+)
 #: (name, lower, upper, units, ref0, ref)
-ARCH_VARS = (("engine_sizing_fraction", 0.0, 1.0, None, 0.0, 1.0),
-             ("electrical_sizing_fraction", 0.0, 1.0, None, 0.0, 1.0)) + tuple(
-    (g, 0.0, 1.0, None, 0.0, 1.0) for g, _n in SHARE_GROUPS)
+ARCH_VARS = (
+    ("engine_sizing_fraction", 0.0, 1.0, None, 0.0, 1.0),
+    ("electrical_sizing_fraction", 0.0, 1.0, None, 0.0, 1.0),
+) + tuple((g, 0.0, 1.0, None, 0.0, 1.0) for g, _n in SHARE_GROUPS)
 #: initial designs of the multistart: (label, esf, elsf, taxi, hover, climb, cruise, reserve); each
 #: feasible (every source within its rating)
-STARTS = (("h=0.5", 0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5),
-          ("engine-heavy", 0.8, 0.3, 0.2, 0.2, 0.2, 0.2, 0.2),
-          ("peaker-like", 0.6, 0.5, 0.3, 0.4, 0.45, 0.1, 0.1),
-          ("battery-heavy", 0.3, 0.8, 0.7, 0.8, 0.7, 0.7, 0.7))
+STARTS = (
+    ("h=0.5", 0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5),
+    ("engine-heavy", 0.8, 0.3, 0.2, 0.2, 0.2, 0.2, 0.2),
+    ("peaker-like", 0.6, 0.5, 0.3, 0.4, 0.45, 0.1, 0.1),
+    ("battery-heavy", 0.3, 0.8, 0.7, 0.8, 0.7, 0.7, 0.7),
+)
 PAPER_CONFIGS = ("all-engine", "all-electric", "peaker-electric", "peaker-engine", "backup-engine", "backup-electric")
 
 
@@ -122,8 +153,9 @@ class NodeShares(om.ExplicitComponent):
             rows = np.array([names.index(n) for n in nodes], dtype=int)
             seen.update(rows.tolist())
             self._map.append((g, rows))
-            self.declare_partials("battery_share", g, rows=rows, cols=np.zeros(rows.size, dtype=int),
-                                  val=np.ones(rows.size))
+            self.declare_partials(
+                "battery_share", g, rows=rows, cols=np.zeros(rows.size, dtype=int), val=np.ones(rows.size)
+            )
         if seen != set(range(nn)):
             raise ValueError(f"{self.msginfo}: the groups must cover every node {names}")
 
@@ -208,34 +240,48 @@ class ArchitectureModel(om.Group):
         nn = prof.num_nodes
         self.profile = prof
         dv = self.add_subsystem("design", om.IndepVarComp(), promotes=["*"])
-        start = dict(zip(("engine_sizing_fraction", "electrical_sizing_fraction") + tuple(g for g, _n in SHARE_GROUPS),
-                         STARTS[0][1:]))
+        start = dict(
+            zip(
+                ("engine_sizing_fraction", "electrical_sizing_fraction") + tuple(g for g, _n in SHARE_GROUPS),
+                STARTS[0][1:],
+            )
+        )
         start.update(self.options["start"] or {})
         for name, *_r in ARCH_VARS:
             dv.add_output(name, float(start[name]))
         for name, (val, units) in baseline_design(cfg, 0.5).items():
             if name != "h":
                 dv.add_output(name, val, units=units)
-        self.add_subsystem("shares", NodeShares(node_names=prof.node_names, groups=SHARE_GROUPS),
-                           promotes_inputs=[g for g, _n in SHARE_GROUPS], promotes_outputs=["battery_share"])
-        self.add_subsystem("system", DrivenQuadrotorSystem(config=cfg, profile=prof,
-                                                           storage_closure=self.options["closure"]),
-                           promotes=["*"])
+        self.add_subsystem(
+            "shares",
+            NodeShares(node_names=prof.node_names, groups=SHARE_GROUPS),
+            promotes_inputs=[g for g, _n in SHARE_GROUPS],
+            promotes_outputs=["battery_share"],
+        )
+        self.add_subsystem(
+            "system",
+            DrivenQuadrotorSystem(config=cfg, profile=prof, storage_closure=self.options["closure"]),
+            promotes=["*"],
+        )
         self.connect("battery_specific_energy", "electrical.battery_specific_energy")
         for lp in LOOPS:
             self.connect(f"exhaust_delta_t_{lp}", f"tms.{lp}_design.exhaust_delta_t")
             self.connect(f"fan_pressure_ratio_{lp}", f"tms.{lp}_design.fan_pressure_ratio")
-            self.connect(f"fan_pressure_ratio_{lp}", f"tms.{lp}_loop.fan_pressure_ratio",
-                         src_indices=np.zeros(nn, dtype=int))
+            self.connect(
+                f"fan_pressure_ratio_{lp}", f"tms.{lp}_loop.fan_pressure_ratio", src_indices=np.zeros(nn, dtype=int)
+            )
         cont = tuple(n in CONTINUOUS_NODES for n in prof.node_names)
         self.add_subsystem("margins", MissionTemperatureMargins(num_nodes=nn, continuous=cont))
         self.connect("tms.motor_loop.T_driver_out", "margins.T_driver")
         self.connect("tms.motor_loop.T_motor_out", "margins.T_motor")
         self.connect("tms.battery_loop.T_battery_out", "margins.T_battery")
-        for name, path in (("limit_driver", "limits.driver"), ("limit_motor", "limits.motor"),
-                           ("limit_battery_continuous", "limits.battery_continuous"),
-                           ("limit_battery_short_term", "limits.battery_short_term"),
-                           ("limit_coolant", "limits.coolant")):
+        for name, path in (
+            ("limit_driver", "limits.driver"),
+            ("limit_motor", "limits.motor"),
+            ("limit_battery_continuous", "limits.battery_continuous"),
+            ("limit_battery_short_term", "limits.battery_short_term"),
+            ("limit_coolant", "limits.coolant"),
+        ):
             self.set_input_defaults(f"margins.{name}", cfg.value(path, "degR"), units="degR")
         for lp in LOOPS:
             self.add_subsystem(f"cross_{lp}", TemperatureCross())
@@ -252,8 +298,7 @@ class ArchitectureModel(om.Group):
         self.add_subsystem("tms_mass_full", om.AddSubtractComp("mass", ["paper", "full"], units="lbm"))
         self.connect("tms_counted.mass", "tms_mass_full.paper")
         self.connect("tms_full_mass.mass", "tms_mass_full.full")
-        self.add_subsystem("tms_power_actual", om.AddSubtractComp("power", ["tms", "drag"], vec_size=nn,
-                                                                  units="kW"))
+        self.add_subsystem("tms_power_actual", om.AddSubtractComp("power", ["tms", "drag"], vec_size=nn, units="kW"))
         self.add_subsystem("tms_power_scale", ExtensiveScale(quantities=(("x", "kW", nn),)))
         self.connect("electric_share.size_fraction", "tms_power_scale.size_fraction")
         self.connect("tms_on_demand.power", "tms_power_scale.x_ref")
@@ -268,14 +313,20 @@ class ArchitectureModel(om.Group):
         self.nonlinear_solver = ColdRestartRunOnce()
 
 
-
 # ---- problems --------------------------------------------------------------------------------------
 
 #: extra design variable of the inequality closure: (name, lower, upper, units, ref0, ref)
 CRUISE_VAR = ("storage.cruise_time", 0.0, None, "min", 0.0, 100.0)
 #: all-electric variables of min-tms-weight (fixed)
-ALL_ELECTRIC = {"engine_sizing_fraction": 0.0, "electrical_sizing_fraction": 1.0, "share_taxi": 1.0, "share_hover": 1.0,
-                "share_climb": 1.0, "share_cruise": 1.0, "share_reserve": 1.0}
+ALL_ELECTRIC = {
+    "engine_sizing_fraction": 0.0,
+    "electrical_sizing_fraction": 1.0,
+    "share_taxi": 1.0,
+    "share_hover": 1.0,
+    "share_climb": 1.0,
+    "share_cruise": 1.0,
+    "share_reserve": 1.0,
+}
 
 
 def _val(p, name, units=None):
@@ -294,8 +345,14 @@ def _design_vars(problem):
     return dvs + ((CRUISE_VAR,) if problem in ("min-fuel", "front") else ())
 
 
-def build_architecture_problem(problem: str = "max-range", cfg: Config | None = None, start: dict | None = None,
-                               range_min: float | None = None, maxiter: int = 80, tol: float = 1e-6) -> om.Problem:
+def build_architecture_problem(
+    problem: str = "max-range",
+    cfg: Config | None = None,
+    start: dict | None = None,
+    range_min: float | None = None,
+    maxiter: int = 80,
+    tol: float = 1e-6,
+) -> om.Problem:
     """A set-up Problem (SLSQP) of one of ``max-range``, ``min-fuel`` (``front`` = min-fuel at
     ``range_min``), ``min-tms-weight`` (all-electric, TMS choices only, range >= ``range_min``,
     default: the range at the paper's TMS rules with the full accounting). See the module docstring."""
@@ -304,8 +361,7 @@ def build_architecture_problem(problem: str = "max-range", cfg: Config | None = 
     ineq = problem in ("min-fuel", "front")
     st = dict(ALL_ELECTRIC) if problem == "min-tms-weight" else {}
     st.update(start or {})
-    p = om.Problem(ArchitectureModel(config=cfg, closure="inequality" if ineq else "equality", start=st),
-                   reports=False)
+    p = om.Problem(ArchitectureModel(config=cfg, closure="inequality" if ineq else "equality", start=st), reports=False)
     p.driver = om.ScipyOptimizeDriver(optimizer="SLSQP", maxiter=maxiter, tol=tol, disp=False)
     for name, lo, hi, units, ref0, ref in _design_vars(problem):
         p.model.add_design_var(name, lower=lo, upper=hi, units=units, ref0=ref0, ref=ref)
@@ -319,8 +375,12 @@ def build_architecture_problem(problem: str = "max-range", cfg: Config | None = 
         p.model.add_constraint("ratings.engine_margin", lower=0.0, units="hp", ref=100.0, linear=True)
     if ineq:
         p.model.add_constraint("storage.closure_margin", lower=0.0, units="lbm", ref=100.0)
-        p.model.add_constraint("range.range", lower=float(range_min if range_min is not None else design_range(cfg)),
-                               units="nmi", ref=100.0)
+        p.model.add_constraint(
+            "range.range",
+            lower=float(range_min if range_min is not None else design_range(cfg)),
+            units="nmi",
+            ref=100.0,
+        )
         p.model.add_objective("storage.fuel_mass", units="lbm", ref=100.0)
     else:
         p.model.add_constraint("storage.cruise_time", lower=0.0, units="min", ref=10.0)
@@ -334,9 +394,12 @@ def build_architecture_problem(problem: str = "max-range", cfg: Config | None = 
     p.setup()
     smooth = full_config(cfg).value("mission.optimizer_battery_mass_smoothing", "kg")
     p.set_val("storage.battery_mass_smoothing", smooth, units="kg")
-    if ineq:      # a start that meets the range: cruise time from the range constraint
-        p.set_val("storage.cruise_time", _cruise_time_for(p, range_min if range_min is not None else design_range(cfg)),
-                  units="min")
+    if ineq:  # a start that meets the range: cruise time from the range constraint
+        p.set_val(
+            "storage.cruise_time",
+            _cruise_time_for(p, range_min if range_min is not None else design_range(cfg)),
+            units="min",
+        )
     return p
 
 
@@ -398,18 +461,22 @@ def paper_points(cfg: Config | None = None, range_nmi: float | None = None) -> d
             set_architecture_design(p, arch)
             _set_rules(p, cfg)
         eq.run_model()
-        row.update(range_nmi=float(_val(eq, "range.range", "nmi")[0]),
-                   fuel_at_max_range_lbm=float(_val(eq, "storage.fuel_mass", "lbm")[0]),
-                   battery_at_max_range_lbm=float(_val(eq, "storage.battery_mass", "lbm")[0]),
-                   hardware_mass_lbm=float(_val(eq, "hardware_mass", "lbm")[0]),
-                   tms_full_extra_mass_lbm=float(_val(eq, "tms_full_mass.mass", "lbm")[0]),
-                   min_temperature_margin_degR=float(min(_val(eq, f"margins.{m}", "degR").min() for m in MARGINS)))
+        row.update(
+            range_nmi=float(_val(eq, "range.range", "nmi")[0]),
+            fuel_at_max_range_lbm=float(_val(eq, "storage.fuel_mass", "lbm")[0]),
+            battery_at_max_range_lbm=float(_val(eq, "storage.battery_mass", "lbm")[0]),
+            hardware_mass_lbm=float(_val(eq, "hardware_mass", "lbm")[0]),
+            tms_full_extra_mass_lbm=float(_val(eq, "tms_full_mass.mass", "lbm")[0]),
+            min_temperature_margin_degR=float(min(_val(eq, f"margins.{m}", "degR").min() for m in MARGINS)),
+        )
         iq.set_val("storage.cruise_time", _cruise_time_for(iq, R), units="min")
         iq.run_model()
         fits = row["range_nmi"] >= R
-        row.update(design_mission_range_nmi=R,
-                   design_mission_fuel_lbm=float(_val(iq, "storage.fuel_mass", "lbm")[0]) if fits else None,
-                   design_mission_margin_lbm=float(_val(iq, "storage.closure_margin", "lbm")[0]) if fits else None)
+        row.update(
+            design_mission_range_nmi=R,
+            design_mission_fuel_lbm=float(_val(iq, "storage.fuel_mass", "lbm")[0]) if fits else None,
+            design_mission_margin_lbm=float(_val(iq, "storage.closure_margin", "lbm")[0]) if fits else None,
+        )
         out[name] = row
     return out
 
@@ -429,41 +496,53 @@ def _active(p, problem, tol=1e-3):
         lo = meta["lower"]
         for i, v in enumerate(vals):
             if v - lo <= tol * max(1.0, abs(lo)):
-                act.append({"constraint": name, "node": names[i] if vals.size == len(names) else None,
-                            "value": float(v), "units": units or "-", "bound": f"lower {lo:g}"})
+                act.append(
+                    {
+                        "constraint": name,
+                        "node": names[i] if vals.size == len(names) else None,
+                        "value": float(v),
+                        "units": units or "-",
+                        "bound": f"lower {lo:g}",
+                    }
+                )
     for name, lo, hi, units, _r0, _r in _design_vars(problem):
         v = float(_val(p, name, units)[0])
         span = (hi - lo) if hi is not None else 1.0
         for side, b in (("lower", lo), ("upper", hi)):
             if b is not None and abs(v - b) <= 1e-6 * span:
-                act.append({"constraint": name, "node": None, "value": v, "units": units or "-",
-                            "bound": f"{side} {b:g}"})
+                act.append(
+                    {"constraint": name, "node": None, "value": v, "units": units or "-", "bound": f"{side} {b:g}"}
+                )
     return act
 
 
 def _snapshot(p):
-    return {"range_nmi": float(_val(p, "range.range", "nmi")[0]),
-            "fuel_mass_lbm": float(_val(p, "storage.fuel_mass", "lbm")[0]),
-            "battery_mass_lbm": float(_val(p, "storage.battery_mass", "lbm")[0]),
-            "hardware_mass_lbm": float(_val(p, "hardware_mass", "lbm")[0]),
-            "engine_mass_lbm": float(_val(p, "engine_design.mass", "lbm")[0]),
-            "electrical_mass_lbm": float(_val(p, "electrical_actual.mass", "lbm")[0]),
-            "tms_paper_mass_lbm": float(_val(p, "tms_counted.mass", "lbm")[0]),
-            "tms_full_extra_mass_lbm": float(_val(p, "tms_full_mass.mass", "lbm")[0]),
-            "tms_weight_cost_lbm": float(_val(p, "tms_cost.total", "lbm")[0]),
-            "cooling_drag_power_hp": _val(p, "drag_power.power", "hp").tolist(),
-            "tms_power_kW": _val(p, "tms_power_actual.power", "kW").tolist(),
-            "storage_margin_lbm": float(_val(p, "storage.storage_mass_available", "lbm")[0]
-                                        - _val(p, "storage.storage_mass_needed", "lbm")[0]),
-            "battery_share": dict(zip(p.model.profile.node_names, _val(p, "battery_share").tolist())),
-            "engine_power_hp": _val(p, "split.engine_power", "hp").tolist(),
-            "electric_power_hp": _val(p, "split.electric_power", "hp").tolist(),
-            "min_margin_degR": {m: float(_val(p, f"margins.{m}", "degR").min()) for m in MARGINS}}
+    return {
+        "range_nmi": float(_val(p, "range.range", "nmi")[0]),
+        "fuel_mass_lbm": float(_val(p, "storage.fuel_mass", "lbm")[0]),
+        "battery_mass_lbm": float(_val(p, "storage.battery_mass", "lbm")[0]),
+        "hardware_mass_lbm": float(_val(p, "hardware_mass", "lbm")[0]),
+        "engine_mass_lbm": float(_val(p, "engine_design.mass", "lbm")[0]),
+        "electrical_mass_lbm": float(_val(p, "electrical_actual.mass", "lbm")[0]),
+        "tms_paper_mass_lbm": float(_val(p, "tms_counted.mass", "lbm")[0]),
+        "tms_full_extra_mass_lbm": float(_val(p, "tms_full_mass.mass", "lbm")[0]),
+        "tms_weight_cost_lbm": float(_val(p, "tms_cost.total", "lbm")[0]),
+        "cooling_drag_power_hp": _val(p, "drag_power.power", "hp").tolist(),
+        "tms_power_kW": _val(p, "tms_power_actual.power", "kW").tolist(),
+        "storage_margin_lbm": float(
+            _val(p, "storage.storage_mass_available", "lbm")[0] - _val(p, "storage.storage_mass_needed", "lbm")[0]
+        ),
+        "battery_share": dict(zip(p.model.profile.node_names, _val(p, "battery_share").tolist())),
+        "engine_power_hp": _val(p, "split.engine_power", "hp").tolist(),
+        "electric_power_hp": _val(p, "split.electric_power", "hp").tolist(),
+        "min_margin_degR": {m: float(_val(p, f"margins.{m}", "degR").min()) for m in MARGINS},
+    }
 
 
 def _objective(problem):
     return {"max-range": ("range.range", "nmi", "max"), "min-tms-weight": ("tms_cost.total", "lbm", "min")}.get(
-        problem, ("storage.fuel_mass", "lbm", "min"))
+        problem, ("storage.fuel_mass", "lbm", "min")
+    )
 
 
 def _best_feasible(rec, p, sense, tol=1e-4):
@@ -477,10 +556,12 @@ def _best_feasible(rec, p, sense, tol=1e-4):
         try:
             vals = c.get_constraints(scaled=False)
             obj = float(np.asarray(list(c.get_objectives(scaled=False).values())[0]).ravel()[0])
-        except Exception:   # noqa: BLE001 - an incomplete case (a failed evaluation)
+        except Exception:  # noqa: BLE001 - an incomplete case (a failed evaluation)
             continue
-        viol = max(float(np.max(meta["lower"] - np.asarray(vals[n]))) if meta["lower"] is not None else 0.0
-                   for n, meta in ((n, cons[n]) for n in vals))
+        viol = max(
+            float(np.max(meta["lower"] - np.asarray(vals[n]))) if meta["lower"] is not None else 0.0
+            for n, meta in ((n, cons[n]) for n in vals)
+        )
         if not np.isfinite(obj) or viol > tol:
             continue
         if best is None or sense * obj < sense * best[1]:
@@ -488,14 +569,22 @@ def _best_feasible(rec, p, sense, tol=1e-4):
     return best
 
 
-def solve(problem: str, cfg: Config | None = None, start: dict | None = None, range_min: float | None = None,
-          maxiter: int = 80, label: str = "", restarts: int = 2) -> tuple[om.Problem, dict]:
+def solve(
+    problem: str,
+    cfg: Config | None = None,
+    start: dict | None = None,
+    range_min: float | None = None,
+    maxiter: int = 80,
+    label: str = "",
+    restarts: int = 2,
+) -> tuple[om.Problem, dict]:
     """One SLSQP run from ``start``; returns the problem (left at the optimum) and a result dict.
 
     A run that fails (an ``AnalysisError`` at a trial point, or SLSQP stopping without convergence,
     e.g. on the battery's energy/power kink) is restarted, up to ``restarts`` times, from its best
     feasible iterate (read from the driver's recorder)."""
     import tempfile
+
     t0 = time.perf_counter()
     obj, units, sense = _objective(problem)
     sign = -1.0 if sense == "max" else 1.0
@@ -505,7 +594,7 @@ def solve(problem: str, cfg: Config | None = None, start: dict | None = None, ra
     restarts_cold = 0
     for attempt in range(restarts + 1):
         p = build_architecture_problem(problem, cfg, start=start, range_min=range_min, maxiter=maxiter)
-        if x is not None:                       # restart from the best feasible iterate
+        if x is not None:  # restart from the best feasible iterate
             for k, v in x.items():
                 p.set_val(k, v, units=dv_units[k])
         else:
@@ -521,7 +610,7 @@ def solve(problem: str, cfg: Config | None = None, start: dict | None = None, ra
             evals[0] += int(dres.model_evals)
             evals[1] += int(dres.deriv_evals)
             evals[2] += int(getattr(sres, "nit", 0))
-        except om.AnalysisError as err:       # a failed solve the cold restart could not recover
+        except om.AnalysisError as err:  # a failed solve the cold restart could not recover
             ok, msg = False, f"AnalysisError: {str(err).splitlines()[-1][:160]}"
         restarts_cold += int(p.model.nonlinear_solver.restarts)
         tries.append(msg)
@@ -531,26 +620,49 @@ def solve(problem: str, cfg: Config | None = None, start: dict | None = None, ra
         if best is None:
             break
         x = best[0]
-    if not ok and x is not None:     # leave the problem at the best feasible iterate
+    if not ok and x is not None:  # leave the problem at the best feasible iterate
         for k, v in x.items():
             p.set_val(k, v, units=dv_units[k])
     try:
         p.run_model()
     except om.AnalysisError:
-        for k, v in x0.items():          # leave the problem at its start
+        for k, v in x0.items():  # leave the problem at its start
             p.set_val(k, v, units=dv_units[k])
         p.run_model()
-    res = {"problem": problem, "start": label, "success": ok, "message": msg, "attempts": tries,
-           "objective": {"name": obj, "units": units, "sense": sense, "start": f0,
-                         "optimum": float(_val(p, obj, units)[0])},
-           "design_start": x0, "design_optimum": _design(p, problem), "active_constraints": _active(p, problem),
-           "optimum": _snapshot(p), "model_evaluations": evals[0], "gradient_evaluations": evals[1],
-           "iterations": evals[2], "cold_restarts": restarts_cold, "runtime_s": time.perf_counter() - t0}
+    res = {
+        "problem": problem,
+        "start": label,
+        "success": ok,
+        "message": msg,
+        "attempts": tries,
+        "objective": {
+            "name": obj,
+            "units": units,
+            "sense": sense,
+            "start": f0,
+            "optimum": float(_val(p, obj, units)[0]),
+        },
+        "design_start": x0,
+        "design_optimum": _design(p, problem),
+        "active_constraints": _active(p, problem),
+        "optimum": _snapshot(p),
+        "model_evaluations": evals[0],
+        "gradient_evaluations": evals[1],
+        "iterations": evals[2],
+        "cold_restarts": restarts_cold,
+        "runtime_s": time.perf_counter() - t0,
+    }
     return p, res
 
 
-def multistart(problem: str, cfg: Config | None = None, starts=STARTS, range_min: float | None = None,
-               maxiter: int = 80, verbose: bool = False):
+def multistart(
+    problem: str,
+    cfg: Config | None = None,
+    starts=STARTS,
+    range_min: float | None = None,
+    maxiter: int = 80,
+    verbose: bool = False,
+):
     """Solve from every start; returns (problem at the best optimum, summary dict with the spread)."""
     runs, best, best_p = [], None, None
     sign = -1.0 if _objective(problem)[2] == "max" else 1.0
@@ -559,29 +671,39 @@ def multistart(problem: str, cfg: Config | None = None, starts=STARTS, range_min
         p, r = solve(problem, cfg, start=vals, range_min=range_min, maxiter=maxiter, label=label)
         runs.append(r)
         if verbose:
-            print(f"  start {label:14s}: {'ok ' if r['success'] else 'FAIL'} {r['objective']['optimum']:.4f} "
-                  f"{r['objective']['units']} ({r['iterations']} it, {r['runtime_s']:.1f} s)")
+            print(
+                f"  start {label:14s}: {'ok ' if r['success'] else 'FAIL'} {r['objective']['optimum']:.4f} "
+                f"{r['objective']['units']} ({r['iterations']} it, {r['runtime_s']:.1f} s)"
+            )
         if r["success"] and (best is None or sign * r["objective"]["optimum"] < sign * best["objective"]["optimum"]):
             best, best_p = r, p
-    if best is None:                 # nobody converged: report the best anyway
+    if best is None:  # nobody converged: report the best anyway
         best = min(runs, key=lambda r: sign * r["objective"]["optimum"])
         best_p = None
     ok = [r for r in runs if r["success"]]
     f = np.array([r["objective"]["optimum"] for r in ok]) if ok else np.array([np.nan])
     xs = np.array([[r["design_optimum"][k] for k in best["design_optimum"]] for r in ok]) if ok else None
-    spread = {"converged": len(ok), "starts": len(runs), "objective_min": float(np.min(f)),
-              "objective_max": float(np.max(f)), "objective_range": float(np.max(f) - np.min(f)),
-              "design_max_abs_difference": ({k: float(np.ptp(xs[:, i])) for i, k in enumerate(best["design_optimum"])}
-                                            if xs is not None else None)}
+    spread = {
+        "converged": len(ok),
+        "starts": len(runs),
+        "objective_min": float(np.min(f)),
+        "objective_max": float(np.max(f)),
+        "objective_range": float(np.max(f) - np.min(f)),
+        "design_max_abs_difference": (
+            {k: float(np.ptp(xs[:, i])) for i, k in enumerate(best["design_optimum"])} if xs is not None else None
+        ),
+    }
     return best_p, {"best": best, "runs": runs, "spread": spread}
 
 
 # ---- reports ---------------------------------------------------------------------------------------
 
 #: cost parts of min-tms-weight whose marginal costs balance at its optimum: (label, variable)
-COST_PARTS = (("HX cores + pumps (paper)", "tms_counted.mass"),
-              ("fans + ducts + coolant (full)", "tms_full_mass.mass"),
-              ("battery for TMS power + cooling drag", "tms_cost.storage_mass"))
+COST_PARTS = (
+    ("HX cores + pumps (paper)", "tms_counted.mass"),
+    ("fans + ducts + coolant (full)", "tms_full_mass.mass"),
+    ("battery for TMS power + cooling drag", "tms_cost.storage_mass"),
+)
 
 
 def marginal_costs(p: om.Problem, problem: str = "min-tms-weight") -> dict[str, dict[str, float]]:
@@ -604,22 +726,40 @@ def _comparison(problem, best, paper):
     """The optimum beside the best paper configuration on the same objective."""
     if problem == "max-range":
         name = max(paper, key=lambda n: paper[n]["range_nmi"])
-        return {"best_paper_configuration": name, "paper_objective": paper[name]["range_nmi"],
-                "optimum_objective": best["objective"]["optimum"],
-                "gain": best["objective"]["optimum"] - paper[name]["range_nmi"], "units": "nmi"}
+        return {
+            "best_paper_configuration": name,
+            "paper_objective": paper[name]["range_nmi"],
+            "optimum_objective": best["objective"]["optimum"],
+            "gain": best["objective"]["optimum"] - paper[name]["range_nmi"],
+            "units": "nmi",
+        }
     fits = {n: r for n, r in paper.items() if r["design_mission_fuel_lbm"] is not None}
     name = min(fits, key=lambda n: fits[n]["design_mission_fuel_lbm"])
     ae = paper["all-engine"]["design_mission_fuel_lbm"]
     f = best["objective"]["optimum"]
-    return {"best_paper_configuration": name, "paper_objective": fits[name]["design_mission_fuel_lbm"],
-            "optimum_objective": f, "gain": f - fits[name]["design_mission_fuel_lbm"], "units": "lbm",
-            "all_engine_fuel_lbm": ae, "fuel_saved_vs_all_engine_lbm": ae - f,
-            "fuel_saved_vs_all_engine_fraction": (ae - f) / ae}
+    return {
+        "best_paper_configuration": name,
+        "paper_objective": fits[name]["design_mission_fuel_lbm"],
+        "optimum_objective": f,
+        "gain": f - fits[name]["design_mission_fuel_lbm"],
+        "units": "lbm",
+        "all_engine_fuel_lbm": ae,
+        "fuel_saved_vs_all_engine_lbm": ae - f,
+        "fuel_saved_vs_all_engine_fraction": (ae - f) / ae,
+    }
 
 
-def run_architecture(problem: str = "max-range", cfg: Config | None = None, json_path=None, out_dir=None,
-                     starts=STARTS, ranges=None, maxiter: int = 80, dynamic: bool = True,
-                     verbose: bool = True) -> dict[str, Any]:
+def run_architecture(
+    problem: str = "max-range",
+    cfg: Config | None = None,
+    json_path=None,
+    out_dir=None,
+    starts=STARTS,
+    ranges=None,
+    maxiter: int = 80,
+    dynamic: bool = True,
+    verbose: bool = True,
+) -> dict[str, Any]:
     """Solve one architecture problem (module docstring), multistart, compare with the paper's
     configurations, check the optimum in the dynamic thermal mission, write JSON and figures."""
     cfg = cfg or Config()
@@ -651,14 +791,17 @@ def run_architecture(problem: str = "max-range", cfg: Config | None = None, json
         res["marginal_costs"] = marginal_costs(p)
         rule = build_architecture_problem("min-tms-weight", cfg, range_min=0.0)
         rule.run_model()
-        res["rule"] = {"tms_weight_cost_lbm": float(_val(rule, "tms_cost.total", "lbm")[0]),
-                       "range_nmi": float(_val(rule, "range.range", "nmi")[0]),
-                       "design": _design(rule, "min-tms-weight")}
+        res["rule"] = {
+            "tms_weight_cost_lbm": float(_val(rule, "tms_cost.total", "lbm")[0]),
+            "range_nmi": float(_val(rule, "range.range", "nmi")[0]),
+            "design": _design(rule, "min-tms-weight"),
+        }
     else:
         raise ValueError(f"architecture problem must be one of {ARCH_PROBLEMS}, got {problem!r}")
     res["runtime_s"] = time.perf_counter() - t0
     if json_path is not None:
         from ..result import jsonable
+
         Path(json_path).write_text(json.dumps(jsonable(res), indent=1) + "\n")
     if verbose:
         print(summary(res))
@@ -679,66 +822,92 @@ def front(cfg: Config | None = None, ranges=None, maxiter: int = 80, verbose: bo
                 continue
             _p, r = solve("front", cfg, start=st, range_min=float(R), maxiter=maxiter, label=label)
             cands.append(r)
-            if r["success"]:          # the warm start converged: no second start needed
+            if r["success"]:  # the warm start converged: no second start needed
                 break
         ok = [c for c in cands if c["success"]] or cands
         best = min(ok, key=lambda c: c["objective"]["optimum"])
         warm = {k: best["design_optimum"][k] for k in [a[0] for a in ARCH_VARS]} if best["success"] else warm
-        pts.append({"range_min_nmi": float(R), "success": best["success"], "fuel_lbm": best["objective"]["optimum"],
-                    "range_nmi": best["optimum"]["range_nmi"], "margin_lbm": best["optimum"]["storage_margin_lbm"],
-                    "design": best["design_optimum"],
-                    "candidates": [(c["start"], c["success"], c["objective"]["optimum"]) for c in cands],
-                    "runtime_s": sum(c["runtime_s"] for c in cands)})
+        pts.append(
+            {
+                "range_min_nmi": float(R),
+                "success": best["success"],
+                "fuel_lbm": best["objective"]["optimum"],
+                "range_nmi": best["optimum"]["range_nmi"],
+                "margin_lbm": best["optimum"]["storage_margin_lbm"],
+                "design": best["design_optimum"],
+                "candidates": [(c["start"], c["success"], c["objective"]["optimum"]) for c in cands],
+                "runtime_s": sum(c["runtime_s"] for c in cands),
+            }
+        )
         if verbose:
-            print(f"  front R >= {R:6.1f} nmi: fuel {best['objective']['optimum']:8.2f} lbm "
-                  f"({'ok' if best['success'] else 'FAILED'}, {pts[-1]['runtime_s']:.1f} s)")
+            print(
+                f"  front R >= {R:6.1f} nmi: fuel {best['objective']['optimum']:8.2f} lbm "
+                f"({'ok' if best['success'] else 'FAILED'}, {pts[-1]['runtime_s']:.1f} s)"
+            )
     return {"front": pts}
 
 
 def dynamic_check(p: om.Problem, cfg: Config | None = None) -> dict:
     """Fly the optimum (left in ``p``) through the dynamic thermal mission (hot day) with its own TMS
     design and report every limit check in time."""
-    from ...dynamic.mission import DynamicMission, LoopSizing, SizedDesign, LOOP_LOADS
+    from ...dynamic.mission import LOOP_LOADS, DynamicMission, LoopSizing, SizedDesign
+
     cfg = full_config(cfg)
     size = float(_val(p, "electric_share.size_fraction")[0])
     if size <= 1e-9:
         return {"skipped": "no electrical system, hence no cooling loops"}
     import dataclasses
+
     loops = {}
     for name in LOOPS:
         ref = LoopSizing.from_problem(p, f"tms.{name}_design", LOOP_LOADS[name](cfg)[-1][0])
-        loops[name] = dataclasses.replace(ref, W_coolant=size * ref.W_coolant, V_hx=size * ref.V_hx,
-                                          A_nozzle=size * ref.A_nozzle, W_air=size * ref.W_air)
+        loops[name] = dataclasses.replace(
+            ref,
+            W_coolant=size * ref.W_coolant,
+            V_hx=size * ref.V_hx,
+            A_nozzle=size * ref.A_nozzle,
+            W_air=size * ref.W_air,
+        )
     names = p.model.profile.node_names
     n_rot = cfg.value("power.n_rotors")
     heat = {}
     for i, n in enumerate(names):
-        heat[n] = {"driver": float(_val(p, "electrical_actual.driver_heat", "kW")[i]) / n_rot,
-                   "motor": float(_val(p, "electrical_actual.motor_heat", "kW")[i]) / n_rot,
-                   "battery": float(_val(p, "battery_actual.battery_heat_total", "kW")[i])}
-    unit_mass = {k: size * float(_val(p, f"system.electrical.points.{k}.mass", "lbm")[0]) / n_rot
-                 for k in ("motor", "driver")}
-    design = SizedDesign(configuration="architecture optimum",
-                         cruise_time_s=float(_val(p, "storage.cruise_time", "s")[0]),
-                         heat_kW=heat, motor_mass_lbm=unit_mass["motor"], driver_mass_lbm=unit_mass["driver"],
-                         battery_mass_lbm=float(_val(p, "storage.battery_mass", "lbm")[0]), loops=loops, n_rotors=n_rot)
+        heat[n] = {
+            "driver": float(_val(p, "electrical_actual.driver_heat", "kW")[i]) / n_rot,
+            "motor": float(_val(p, "electrical_actual.motor_heat", "kW")[i]) / n_rot,
+            "battery": float(_val(p, "battery_actual.battery_heat_total", "kW")[i]),
+        }
+    unit_mass = {
+        k: size * float(_val(p, f"system.electrical.points.{k}.mass", "lbm")[0]) / n_rot for k in ("motor", "driver")
+    }
+    design = SizedDesign(
+        configuration="architecture optimum",
+        cruise_time_s=float(_val(p, "storage.cruise_time", "s")[0]),
+        heat_kW=heat,
+        motor_mass_lbm=unit_mass["motor"],
+        driver_mass_lbm=unit_mass["driver"],
+        battery_mass_lbm=float(_val(p, "storage.battery_mass", "lbm")[0]),
+        loops=loops,
+        n_rotors=n_rot,
+    )
     dm = DynamicMission(design, cfg, day="hot")
-    for name in LOOPS:   # the optimum's own fan pressure ratio
+    for name in LOOPS:  # the optimum's own fan pressure ratio
         pr = float(_val(p, f"fan_pressure_ratio_{name}")[0])
         try:
             dm.prob.set_val(f"{name}_loop.fan_pressure_ratio", pr)
         except KeyError:
             pass
     r = dm.run()
-    return {"limits": r.limits, "all_ok": bool(all(v.get("ok", True) for v in r.limits.values())),
-            "energy": r.energy}
+    return {"limits": r.limits, "all_ok": bool(all(v.get("ok", True) for v in r.limits.values())), "energy": r.energy}
 
 
 def plot_split(best: dict, path, problem: str):
     """Optimal power split per node: engine and battery shaft power (stacked bars) (PNG, Agg)."""
     import matplotlib
+
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+
     o = best["optimum"]
     names = list(o["battery_share"])
     x = np.arange(len(names))
@@ -746,13 +915,21 @@ def plot_split(best: dict, path, problem: str):
     ax.bar(x, o["engine_power_hp"], color="C1", label="engine")
     ax.bar(x, o["electric_power_hp"], bottom=o["engine_power_hp"], color="C0", label="battery / motors")
     for i, n in enumerate(names):
-        ax.text(i, o["engine_power_hp"][i] + o["electric_power_hp"][i] + 8, f"b={o['battery_share'][n]:.2f}",
-                ha="center", fontsize=8)
+        ax.text(
+            i,
+            o["engine_power_hp"][i] + o["electric_power_hp"][i] + 8,
+            f"b={o['battery_share'][n]:.2f}",
+            ha="center",
+            fontsize=8,
+        )
     d = best["design_optimum"]
     ax.set_xticks(x, names)
     ax.set_ylabel("shaft power (hp)")
-    ax.set_title(f"{problem} optimum: engine {d['engine_sizing_fraction']:.3f}, electrical "
-                 f"{d['electrical_sizing_fraction']:.3f} x design power", fontsize=9)
+    ax.set_title(
+        f"{problem} optimum: engine {d['engine_sizing_fraction']:.3f}, electrical "
+        f"{d['electrical_sizing_fraction']:.3f} x design power",
+        fontsize=9,
+    )
     ax.legend()
     ax.grid(True, axis="y", alpha=0.3)
     fig.tight_layout()
@@ -764,8 +941,10 @@ def plot_split(best: dict, path, problem: str):
 def plot_front(pts: list, paper: dict, path):
     """Fuel for the design mission vs range (the min-fuel front) with the paper's configurations (PNG)."""
     import matplotlib
+
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+
     fig, ax = plt.subplots(figsize=(6.4, 4.4))
     ok = [q for q in pts if q["success"]]
     ax.plot([q["range_nmi"] for q in ok], [q["fuel_lbm"] for q in ok], "o-", color="k", label="min-fuel front")
@@ -786,37 +965,55 @@ def plot_front(pts: list, paper: dict, path):
 
 def summary(res: dict) -> str:
     """A readable summary of :func:`run_architecture`'s result."""
-    L = [f"architecture {res['problem']} (full TMS costs): {'SUCCESS' if res.get('success') else 'FAILED'} "
-         f"({res['runtime_s']:.1f} s)"]
+    L = [
+        f"architecture {res['problem']} (full TMS costs): {'SUCCESS' if res.get('success') else 'FAILED'} "
+        f"({res['runtime_s']:.1f} s)"
+    ]
     if "best" in res:
         b = res["best"]
         o = b["objective"]
-        L.append(f"  {o['sense']} {o['name']}: {o['start']:.4f} -> {o['optimum']:.4f} {o['units']} "
-                 f"(start {b['start']}, {b['iterations']} SLSQP iterations, {b['runtime_s']:.1f} s)")
+        L.append(
+            f"  {o['sense']} {o['name']}: {o['start']:.4f} -> {o['optimum']:.4f} {o['units']} "
+            f"(start {b['start']}, {b['iterations']} SLSQP iterations, {b['runtime_s']:.1f} s)"
+        )
         for k, v in b["design_optimum"].items():
             L.append(f"    {k:28s} {v:10.4f}")
-        L.append("  active: " + "; ".join(f"{a['constraint']}{'[' + a['node'] + ']' if a['node'] else ''}"
-                                          for a in b["active_constraints"]))
+        L.append(
+            "  active: "
+            + "; ".join(
+                f"{a['constraint']}{'[' + a['node'] + ']' if a['node'] else ''}" for a in b["active_constraints"]
+            )
+        )
     if "spread" in res:
         s = res["spread"]
-        L.append(f"  multistart: {s['converged']}/{s['starts']} converged, objective {s['objective_min']:.4f} .. "
-                 f"{s['objective_max']:.4f}")
+        L.append(
+            f"  multistart: {s['converged']}/{s['starts']} converged, objective {s['objective_min']:.4f} .. "
+            f"{s['objective_max']:.4f}"
+        )
     if "comparison" in res:
         c = res["comparison"]
-        L.append(f"  best paper configuration {c['best_paper_configuration']}: {c['paper_objective']:.3f} {c['units']} "
-                 f"(optimum {c['optimum_objective']:.3f}, {c['gain']:+.3f})")
+        L.append(
+            f"  best paper configuration {c['best_paper_configuration']}: {c['paper_objective']:.3f} {c['units']} "
+            f"(optimum {c['optimum_objective']:.3f}, {c['gain']:+.3f})"
+        )
     if "dynamic_check" in res:
         d = res["dynamic_check"]
         L.append(f"  dynamic mission: {'all limits met' if d.get('all_ok') else d.get('skipped', 'LIMIT EXCEEDED')}")
     if "front" in res:
         for q in res["front"]:
-            L.append(f"  R >= {q['range_min_nmi']:6.1f} nmi: fuel {q['fuel_lbm']:8.2f} lbm, "
-                     f"margin {q['margin_lbm']:7.2f} lbm"
-                     f"{'' if q['success'] else '  FAILED'}")
+            L.append(
+                f"  R >= {q['range_min_nmi']:6.1f} nmi: fuel {q['fuel_lbm']:8.2f} lbm, "
+                f"margin {q['margin_lbm']:7.2f} lbm"
+                f"{'' if q['success'] else '  FAILED'}"
+            )
     if "marginal_costs" in res:
-        L.append("  marginal costs at the optimum (lbm per unit): HX+pumps | fans+ducts+coolant | "
-                 "battery for energy | total")
+        L.append(
+            "  marginal costs at the optimum (lbm per unit): HX+pumps | fans+ducts+coolant | battery for energy | total"
+        )
         for x, m in res["marginal_costs"].items():
-            L.append(f"    {x:28s} " + " | ".join(f"{m[v]:+9.4f}" for _l, v in COST_PARTS)
-                     + f" | {m['tms_cost.total']:+9.4f}")
+            L.append(
+                f"    {x:28s} "
+                + " | ".join(f"{m[v]:+9.4f}" for _l, v in COST_PARTS)
+                + f" | {m['tms_cost.total']:+9.4f}"
+            )
     return "\n".join(L)

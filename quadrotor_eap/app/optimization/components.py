@@ -43,6 +43,7 @@ Pump-inlet temperature 85-130 degF (between the 75 degF design air inlet and the
 A failed sub-solve from the warm start is retried once from the problem's initial state
 (:class:`ColdRestartRunOnce`), as :class:`~quadrotor_eap.model.QuadrotorModel` does.
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -54,8 +55,17 @@ from ...limits import continuous_flags
 from ...mission.profile import build_profile
 from ...system import QuadrotorSystem
 
-__all__ = ["HybridizationMap", "MissionTemperatureMargins", "TMSWeightCost", "DrivenQuadrotorSystem",
-           "ColdRestartRunOnce", "SizingModel", "baseline_design", "DRIVEN", "LOOPS"]
+__all__ = [
+    "HybridizationMap",
+    "MissionTemperatureMargins",
+    "TMSWeightCost",
+    "DrivenQuadrotorSystem",
+    "ColdRestartRunOnce",
+    "SizingModel",
+    "baseline_design",
+    "DRIVEN",
+    "LOOPS",
+]
 
 
 #: system inputs driven by HybridizationMap (removed from the system's own IndepVarComp)
@@ -85,8 +95,7 @@ class HybridizationMap(om.ExplicitComponent):
         self.add_output("battery_share", val=np.full(nn, 0.5))
         self.declare_partials("engine_sizing_fraction", "h", val=-1.0)
         self.declare_partials("electrical_sizing_fraction", "h", val=1.0)
-        self.declare_partials("battery_share", "h", rows=np.arange(nn), cols=np.zeros(nn, dtype=int),
-                              val=np.ones(nn))
+        self.declare_partials("battery_share", "h", rows=np.arange(nn), cols=np.zeros(nn, dtype=int), val=np.ones(nn))
 
     def compute(self, inputs, outputs):
         h = inputs["h"]
@@ -144,8 +153,10 @@ class MissionTemperatureMargins(om.ExplicitComponent):
     def compute(self, inputs, outputs):
         for ld in self.options["loads"]:
             if ld == "battery":
-                lim = (self._cont * inputs["limit_battery_continuous"]
-                       + (1.0 - self._cont) * inputs["limit_battery_short_term"])
+                lim = (
+                    self._cont * inputs["limit_battery_continuous"]
+                    + (1.0 - self._cont) * inputs["limit_battery_short_term"]
+                )
             else:
                 lim = inputs[f"limit_{ld}"]
             outputs[f"margin_{ld}"] = lim - inputs[f"T_{ld}"]
@@ -184,21 +195,39 @@ class TMSWeightCost(om.ExplicitComponent):
         self.add_output("storage_mass", val=0.0, units="lbm")
         self.add_output("total", val=1.0, units="lbm")
         self.declare_partials("energy", ["tms_power", "battery_op_efficiency", "segment_time"])
-        self.declare_partials("storage_mass", ["tms_power", "battery_op_efficiency", "segment_time",
-                                               "battery_specific_energy", "battery_usable_fraction"])
-        self.declare_partials("total", ["tms_mass", "tms_power", "battery_op_efficiency", "segment_time",
-                                        "battery_specific_energy", "battery_usable_fraction"])
+        self.declare_partials(
+            "storage_mass",
+            [
+                "tms_power",
+                "battery_op_efficiency",
+                "segment_time",
+                "battery_specific_energy",
+                "battery_usable_fraction",
+            ],
+        )
+        self.declare_partials(
+            "total",
+            [
+                "tms_mass",
+                "tms_power",
+                "battery_op_efficiency",
+                "segment_time",
+                "battery_specific_energy",
+                "battery_usable_fraction",
+            ],
+        )
         self.declare_partials("total", "tms_mass", val=1.0)
 
     _KG_PER_LBM = 0.45359237
 
     def _parts(self, inputs):
         sn = self.options["segment_nodes"]
-        rate = inputs["tms_power"] / inputs["battery_op_efficiency"]            # kW per node
+        rate = inputs["tms_power"] / inputs["battery_op_efficiency"]  # kW per node
         t_h = inputs["segment_time"] / 3600.0
-        E = np.sum(t_h * rate[sn])                                                 # kW*h
-        k = 1.0 / (inputs["battery_specific_energy"][0] * 1e-3 * inputs["battery_usable_fraction"][0]
-                   * self._KG_PER_LBM)                                           # lbm per kW*h
+        E = np.sum(t_h * rate[sn])  # kW*h
+        k = 1.0 / (
+            inputs["battery_specific_energy"][0] * 1e-3 * inputs["battery_usable_fraction"][0] * self._KG_PER_LBM
+        )  # lbm per kW*h
         return sn, rate, t_h, E, k
 
     def compute(self, inputs, outputs):
@@ -213,9 +242,11 @@ class TMSWeightCost(om.ExplicitComponent):
         t_node = np.bincount(sn, weights=np.real(t_h), minlength=nn).astype(t_h.dtype)
         if np.iscomplexobj(t_h):
             t_node = t_node + 1j * np.bincount(sn, weights=np.imag(t_h), minlength=nn)
-        dE = {"tms_power": t_node / inputs["battery_op_efficiency"],
-              "battery_op_efficiency": -t_node * rate / inputs["battery_op_efficiency"],
-              "segment_time": rate[sn] / 3600.0}
+        dE = {
+            "tms_power": t_node / inputs["battery_op_efficiency"],
+            "battery_op_efficiency": -t_node * rate / inputs["battery_op_efficiency"],
+            "segment_time": rate[sn] / 3600.0,
+        }
         e, u = inputs["battery_specific_energy"][0], inputs["battery_usable_fraction"][0]
         for name, d in dE.items():
             J["energy", name] = d
@@ -255,12 +286,16 @@ def baseline_design(cfg: Config, h: float) -> dict[str, tuple[float, str]]:
     """Paper-baseline values of the design variables: (value, units)."""
     dT = cfg.value("tms.exhaust_delta_t", "degR")
     pr = cfg.value("tms.fan_pressure_ratio")
-    return {"h": (float(h), None),
-            "exhaust_delta_t_motor": (dT, "degR"), "exhaust_delta_t_battery": (dT, "degR"),
-            "fan_pressure_ratio_motor": (pr, None), "fan_pressure_ratio_battery": (pr, None),
-            "T_pump_in_motor_design": (cfg.value("tms.motor_loop_pump_inlet_temperature", "degR"), "degR"),
-            "T_pump_in_battery_design": (cfg.value("tms.battery_loop_pump_inlet_temperature", "degR"), "degR"),
-            "battery_specific_energy": (cfg.value("electrical.battery_specific_energy", "W*h/kg"), "W*h/kg")}
+    return {
+        "h": (float(h), None),
+        "exhaust_delta_t_motor": (dT, "degR"),
+        "exhaust_delta_t_battery": (dT, "degR"),
+        "fan_pressure_ratio_motor": (pr, None),
+        "fan_pressure_ratio_battery": (pr, None),
+        "T_pump_in_motor_design": (cfg.value("tms.motor_loop_pump_inlet_temperature", "degR"), "degR"),
+        "T_pump_in_battery_design": (cfg.value("tms.battery_loop_pump_inlet_temperature", "degR"), "degR"),
+        "battery_specific_energy": (cfg.value("electrical.battery_specific_energy", "W*h/kg"), "W*h/kg"),
+    }
 
 
 class ColdRestartRunOnce(om.NonlinearRunOnce):
@@ -294,7 +329,7 @@ class ColdRestartRunOnce(om.NonlinearRunOnce):
         out.set_val(self._cold)
         for n, v in keep.items():
             out[n] = v
-        forget(system)   # the cold state has no recorded inputs
+        forget(system)  # the cold state has no recorded inputs
         self.restarts += 1
         super().solve()
 
@@ -319,23 +354,26 @@ class SizingModel(om.Group):
         for name, (val, units) in baseline_design(cfg, self.options["h"]).items():
             dv.add_output(name, val, units=units)
         self.add_subsystem("hmap", HybridizationMap(num_nodes=nn), promotes=["*"])
-        self.add_subsystem("system", DrivenQuadrotorSystem(config=cfg, profile=prof),
-                           promotes=["*"])
+        self.add_subsystem("system", DrivenQuadrotorSystem(config=cfg, profile=prof), promotes=["*"])
         self.connect("battery_specific_energy", "electrical.battery_specific_energy")
         for lp in LOOPS:
             self.connect(f"exhaust_delta_t_{lp}", f"tms.{lp}_design.exhaust_delta_t")
             self.connect(f"fan_pressure_ratio_{lp}", f"tms.{lp}_design.fan_pressure_ratio")
-            self.connect(f"fan_pressure_ratio_{lp}", f"tms.{lp}_loop.fan_pressure_ratio",
-                         src_indices=np.zeros(nn, dtype=int))
+            self.connect(
+                f"fan_pressure_ratio_{lp}", f"tms.{lp}_loop.fan_pressure_ratio", src_indices=np.zeros(nn, dtype=int)
+            )
         cont = continuous_flags(prof.node_names)
         self.add_subsystem("margins", MissionTemperatureMargins(num_nodes=nn, continuous=cont))
         self.connect("tms.motor_loop.T_driver_out", "margins.T_driver")
         self.connect("tms.motor_loop.T_motor_out", "margins.T_motor")
         self.connect("tms.battery_loop.T_battery_out", "margins.T_battery")
-        for name, path in (("limit_driver", "limits.driver"), ("limit_motor", "limits.motor"),
-                           ("limit_battery_continuous", "limits.battery_continuous"),
-                           ("limit_battery_short_term", "limits.battery_short_term"),
-                           ("limit_coolant", "limits.coolant")):
+        for name, path in (
+            ("limit_driver", "limits.driver"),
+            ("limit_motor", "limits.motor"),
+            ("limit_battery_continuous", "limits.battery_continuous"),
+            ("limit_battery_short_term", "limits.battery_short_term"),
+            ("limit_coolant", "limits.coolant"),
+        ):
             self.set_input_defaults(f"margins.{name}", cfg.value(path, "degR"), units="degR")
         self.add_subsystem("tms_cost", TMSWeightCost(num_nodes=nn, segment_nodes=prof.segment_nodes))
         self.connect("tms_counted.mass", "tms_cost.tms_mass")
@@ -346,5 +384,3 @@ class SizingModel(om.Group):
             self.connect("electrical.battery_op_efficiency", "tms_cost.battery_op_efficiency")
         self.set_input_defaults("tms_cost.battery_usable_fraction", cfg.value("mission.battery_usable_fraction"))
         self.nonlinear_solver = ColdRestartRunOnce()
-
-

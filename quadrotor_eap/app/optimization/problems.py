@@ -1,5 +1,6 @@
 """The two optimization problems of the sizing model (SLSQP with exact totals): building the
 Problem and running it (see :mod:`quadrotor_eap.app.optimization.components` for the model)."""
+
 from __future__ import annotations
 
 import json
@@ -16,8 +17,18 @@ from ..result import jsonable
 from .components import SizingModel, baseline_design
 from .reporting import history_of, plot_history, summary
 
-__all__ = ["build_problem", "run_optimization", "rule_range", "DESIGN_VARS", "TMS_DESIGN_VARS", "H_VAR",
-           "MARGINS", "PROBLEMS", "ALL_ELECTRIC_H", "MAX_RANGE_START_H"]
+__all__ = [
+    "build_problem",
+    "run_optimization",
+    "rule_range",
+    "DESIGN_VARS",
+    "TMS_DESIGN_VARS",
+    "H_VAR",
+    "MARGINS",
+    "PROBLEMS",
+    "ALL_ELECTRIC_H",
+    "MAX_RANGE_START_H",
+]
 
 PROBLEMS = ("max-range", "min-tms-weight")
 # ---- optimization problems ------------------------------------------------------------------------
@@ -34,8 +45,14 @@ TMS_DESIGN_VARS = (
 H_VAR = ("h", 0.05, 0.95, None, 0.0, 1.0)
 DESIGN_VARS = (H_VAR,) + TMS_DESIGN_VARS
 #: every temperature-margin output of MissionTemperatureMargins (degR, >= 0 at every node)
-MARGINS = ("margin_driver", "margin_motor", "margin_battery", "margin_coolant_driver", "margin_coolant_motor",
-           "margin_coolant_battery")
+MARGINS = (
+    "margin_driver",
+    "margin_motor",
+    "margin_battery",
+    "margin_coolant_driver",
+    "margin_coolant_motor",
+    "margin_coolant_battery",
+)
 #: h of the fixed configuration of the min-tms-weight problem (all-electric) and the start of max-range
 ALL_ELECTRIC_H = 1.0
 MAX_RANGE_START_H = 0.5
@@ -49,9 +66,15 @@ def rule_range(cfg: Config | None = None, h: float = ALL_ELECTRIC_H) -> float:
     return float(_val(p, "range.range", "nmi")[0])
 
 
-def build_problem(problem: str = "max-range", cfg: Config | None = None, h: float | None = None,
-                  maxiter: int = 100, tol: float = 1e-9, recorder: str | None = None,
-                  range_min: float | None = None) -> om.Problem:
+def build_problem(
+    problem: str = "max-range",
+    cfg: Config | None = None,
+    h: float | None = None,
+    maxiter: int = 100,
+    tol: float = 1e-9,
+    recorder: str | None = None,
+    range_min: float | None = None,
+) -> om.Problem:
     """A set-up Problem with the ScipyOptimizeDriver (SLSQP) of one of :data:`PROBLEMS`.
 
     ``max-range``: maximize ``range.range`` over h and the TMS choices. ``min-tms-weight``: h fixed
@@ -91,15 +114,17 @@ def _val(p, name, units=None):
 
 
 def _snapshot(p):
-    s = {"range_nmi": float(_val(p, "range.range", "nmi")[0]),
-         "tms_mass_lbm": float(_val(p, "tms_counted.mass", "lbm")[0]),
-         "tms_energy_kWh": float(_val(p, "tms_cost.energy", "kW*h")[0]),
-         "tms_weight_cost_lbm": float(_val(p, "tms_cost.total", "lbm")[0]),
-         "hardware_mass_lbm": float(_val(p, "hardware_mass", "lbm")[0]),
-         "battery_mass_lbm": float(_val(p, "storage.battery_mass", "lbm")[0]),
-         "fuel_mass_lbm": float(_val(p, "storage.fuel_mass", "lbm")[0]),
-         "min_margin_degR": {m: float(_val(p, f"margins.{m}", "degR").min()) for m in MARGINS},
-         "design_variables": {d[0]: float(_val(p, d[0], d[3])[0]) for d in DESIGN_VARS}}
+    s = {
+        "range_nmi": float(_val(p, "range.range", "nmi")[0]),
+        "tms_mass_lbm": float(_val(p, "tms_counted.mass", "lbm")[0]),
+        "tms_energy_kWh": float(_val(p, "tms_cost.energy", "kW*h")[0]),
+        "tms_weight_cost_lbm": float(_val(p, "tms_cost.total", "lbm")[0]),
+        "hardware_mass_lbm": float(_val(p, "hardware_mass", "lbm")[0]),
+        "battery_mass_lbm": float(_val(p, "storage.battery_mass", "lbm")[0]),
+        "fuel_mass_lbm": float(_val(p, "storage.fuel_mass", "lbm")[0]),
+        "min_margin_degR": {m: float(_val(p, f"margins.{m}", "degR").min()) for m in MARGINS},
+        "design_variables": {d[0]: float(_val(p, d[0], d[3])[0]) for d in DESIGN_VARS},
+    }
     return s
 
 
@@ -108,9 +133,15 @@ def _set_rules(p, cfg, h):
         p.set_val(name, val, units=units)
 
 
-def run_optimization(problem: str = "max-range", cfg: Config | None = None, json_path: str | Path | None = None,
-                     out_dir: str | Path | None = None, h: float | None = None, maxiter: int = 100,
-                     verbose: bool = True) -> dict[str, Any]:
+def run_optimization(
+    problem: str = "max-range",
+    cfg: Config | None = None,
+    json_path: str | Path | None = None,
+    out_dir: str | Path | None = None,
+    h: float | None = None,
+    maxiter: int = 100,
+    verbose: bool = True,
+) -> dict[str, Any]:
     """Solve one optimization problem from the paper's baseline rules and report it.
 
     Parameters
@@ -134,6 +165,7 @@ def run_optimization(problem: str = "max-range", cfg: Config | None = None, json
         rec = str(out_dir / f"optimize-{problem}.sql")
     else:
         import tempfile
+
         rec = str(Path(tempfile.mkdtemp(prefix="qe_opt_")) / "history.sql")
     p = build_problem(problem, cfg, h=h, maxiter=maxiter, recorder=rec)
     dvs = DESIGN_VARS if problem == "max-range" else TMS_DESIGN_VARS
@@ -141,10 +173,13 @@ def run_optimization(problem: str = "max-range", cfg: Config | None = None, json
     t0 = time.perf_counter()
     p.run_model()
     base = _snapshot(p)
-    obj_name, obj_units, obj_key = (("range.range", "nmi", "range_nmi") if problem == "max-range"
-                                    else ("tms_cost.total", "lbm", "tms_weight_cost_lbm"))
+    obj_name, obj_units, obj_key = (
+        ("range.range", "nmi", "range_nmi")
+        if problem == "max-range"
+        else ("tms_cost.total", "lbm", "tms_weight_cost_lbm")
+    )
     dres = p.run_driver()
-    sres = getattr(p.driver, "_scipy_optimize_result", None)      # scipy's OptimizeResult (nit, message)
+    sres = getattr(p.driver, "_scipy_optimize_result", None)  # scipy's OptimizeResult (nit, message)
     success = bool(dres.success) and (sres is None or bool(sres.success))
     opt = _snapshot(p)
     # design variables and their bounds
@@ -152,53 +187,101 @@ def run_optimization(problem: str = "max-range", cfg: Config | None = None, json
     for name, lo, hi, units, _r0, _r in dvs:
         v = opt["design_variables"][name]
         tol = 1e-6 * (hi - lo)
-        dv_out[name] = {"before": base["design_variables"][name], "after": v, "units": units or "-",
-                        "lower": lo, "upper": hi,
-                        "at_bound": "lower" if v <= lo + tol else ("upper" if v >= hi - tol else None)}
+        dv_out[name] = {
+            "before": base["design_variables"][name],
+            "after": v,
+            "units": units or "-",
+            "lower": lo,
+            "upper": hi,
+            "at_bound": "lower" if v <= lo + tol else ("upper" if v >= hi - tol else None),
+        }
     active = []
     names = build_profile(cfg).node_names
     for m in MARGINS:
         vals = _val(p, f"margins.{m}", "degR")
         for i, v in enumerate(vals):
             if v < 1e-3:
-                active.append({"constraint": f"margins.{m}", "node": names[i], "value": float(v), "units": "degR",
-                               "bound": "lower 0"})
+                active.append(
+                    {
+                        "constraint": f"margins.{m}",
+                        "node": names[i],
+                        "value": float(v),
+                        "units": "degR",
+                        "bound": "lower 0",
+                    }
+                )
     if problem == "min-tms-weight":
         r = opt["range_nmi"]
-        if r < base["range_nmi"] + 1e-4 * max(1.0, base["range_nmi"]):   # the start is the rule design
-            active.append({"constraint": "range.range", "node": None, "value": r, "units": "nmi",
-                           "bound": f"lower {base['range_nmi']:.6g}"})
+        if r < base["range_nmi"] + 1e-4 * max(1.0, base["range_nmi"]):  # the start is the rule design
+            active.append(
+                {
+                    "constraint": "range.range",
+                    "node": None,
+                    "value": r,
+                    "units": "nmi",
+                    "bound": f"lower {base['range_nmi']:.6g}",
+                }
+            )
     for name, d in dv_out.items():
         if d["at_bound"]:
-            active.append({"constraint": name, "node": None, "value": d["after"], "units": d["units"],
-                           "bound": f"{d['at_bound']} {d[d['at_bound']]:g}"})
+            active.append(
+                {
+                    "constraint": name,
+                    "node": None,
+                    "value": d["after"],
+                    "units": d["units"],
+                    "bound": f"{d['at_bound']} {d[d['at_bound']]:g}",
+                }
+            )
     # the paper's TMS rules at the optimum h (isolates the TMS-design gain from the h move)
     h_opt = opt["design_variables"]["h"]
     x_opt = {name: float(_val(p, name, units)[0]) for name, _lo, _hi, units, _a, _b in DESIGN_VARS}
     _set_rules(p, cfg, h_opt)
     p.run_model()
     rule = _snapshot(p)
-    for (name, _lo, _hi, units, _a, _b) in DESIGN_VARS:   # leave the problem at the optimum
+    for name, _lo, _hi, units, _a, _b in DESIGN_VARS:  # leave the problem at the optimum
         p.set_val(name, x_opt[name], units=units)
     p.run_model()
     runtime = time.perf_counter() - t0
     history = history_of(rec, obj_name, obj_units)
-    gain = {"objective_vs_start": opt[obj_key] - base[obj_key],
-            "range_nmi_vs_rule_at_optimum_h": opt["range_nmi"] - rule["range_nmi"],
-            "tms_weight_cost_lbm_vs_rule_at_optimum_h": opt["tms_weight_cost_lbm"] - rule["tms_weight_cost_lbm"],
-            "tms_mass_lbm_vs_rule_at_optimum_h": opt["tms_mass_lbm"] - rule["tms_mass_lbm"]}
-    res = {"problem": problem, "success": success,
-           "message": str(getattr(sres, "message", "")) or ("converged" if success else "failed"),
-           "configuration": (f"h={h0:g} start, h free in [{H_VAR[1]}, {H_VAR[2]}]" if problem == "max-range"
-                             else f"fixed h={h0:g} (all-electric)" if h0 == 1.0 else f"fixed h={h0:g}"),
-           "objective": {"name": obj_name, "units": obj_units, "sense": "max" if problem == "max-range" else "min",
-                         "before": base[obj_key], "after": opt[obj_key]},
-           "design_variables": dv_out, "active_constraints": active,
-           "iterations": int(getattr(sres, "nit", -1)),
-           "model_evaluations": int(dres.model_evals), "gradient_evaluations": int(dres.deriv_evals),
-           "cold_restarts": int(p.model.nonlinear_solver.restarts),
-           "baseline": base, "optimum": opt, "rule_at_optimum_h": rule, "gain": gain,
-           "history": history, "runtime_s": runtime, "plot": None}
+    gain = {
+        "objective_vs_start": opt[obj_key] - base[obj_key],
+        "range_nmi_vs_rule_at_optimum_h": opt["range_nmi"] - rule["range_nmi"],
+        "tms_weight_cost_lbm_vs_rule_at_optimum_h": opt["tms_weight_cost_lbm"] - rule["tms_weight_cost_lbm"],
+        "tms_mass_lbm_vs_rule_at_optimum_h": opt["tms_mass_lbm"] - rule["tms_mass_lbm"],
+    }
+    res = {
+        "problem": problem,
+        "success": success,
+        "message": str(getattr(sres, "message", "")) or ("converged" if success else "failed"),
+        "configuration": (
+            f"h={h0:g} start, h free in [{H_VAR[1]}, {H_VAR[2]}]"
+            if problem == "max-range"
+            else f"fixed h={h0:g} (all-electric)"
+            if h0 == 1.0
+            else f"fixed h={h0:g}"
+        ),
+        "objective": {
+            "name": obj_name,
+            "units": obj_units,
+            "sense": "max" if problem == "max-range" else "min",
+            "before": base[obj_key],
+            "after": opt[obj_key],
+        },
+        "design_variables": dv_out,
+        "active_constraints": active,
+        "iterations": int(getattr(sres, "nit", -1)),
+        "model_evaluations": int(dres.model_evals),
+        "gradient_evaluations": int(dres.deriv_evals),
+        "cold_restarts": int(p.model.nonlinear_solver.restarts),
+        "baseline": base,
+        "optimum": opt,
+        "rule_at_optimum_h": rule,
+        "gain": gain,
+        "history": history,
+        "runtime_s": runtime,
+        "plot": None,
+    }
     if out_dir is not None:
         res["plot"] = str(plot_history(history, out_dir / f"optimize-{problem}.png", problem, obj_name, obj_units))
     if json_path is not None:
@@ -206,5 +289,3 @@ def run_optimization(problem: str = "max-range", cfg: Config | None = None, json
     if verbose:
         print(summary(res))
     return res
-
-

@@ -1,5 +1,6 @@
 """Reporting of an optimization: the convergence history read from its recorder, its plot and the
 one-screen summary."""
+
 from __future__ import annotations
 
 import numpy as np
@@ -19,16 +20,23 @@ def history_of(rec, obj_name, obj_units):
         for k, v in cons.items():
             if k.startswith("margins.") or k == "storage.cruise_time":
                 viol = max(viol, float(np.max(-np.asarray(v))))
-        hist.append({"eval": len(hist) + 1, "objective": float(np.asarray(c.get_val(obj_name, units=obj_units))[0]),
-                     "max_margin_violation_degR": max(viol, 0.0)})
+        hist.append(
+            {
+                "eval": len(hist) + 1,
+                "objective": float(np.asarray(c.get_val(obj_name, units=obj_units))[0]),
+                "max_margin_violation_degR": max(viol, 0.0),
+            }
+        )
     return hist
 
 
 def plot_history(history, path, problem, obj_name, obj_units):
     """Objective and worst temperature-margin violation per model evaluation (PNG, Agg)."""
     import matplotlib
+
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+
     it = [h["eval"] for h in history]
     fig, (a1, a2) = plt.subplots(2, 1, sharex=True, figsize=(6.4, 5.6))
     a1.plot(it, [h["objective"] for h in history], "o-", ms=3)
@@ -47,23 +55,30 @@ def plot_history(history, path, problem, obj_name, obj_units):
 
 def summary(res: dict) -> str:
     o = res["objective"]
-    L = [f"optimize {res['problem']} ({res['configuration']}): "
-         f"{'SUCCESS' if res['success'] else 'FAILED'} - {res['message']}",
-         f"  {o['sense']} {o['name']}: {o['before']:.4f} -> {o['after']:.4f} {o['units']}  "
-         f"({res['iterations']} SLSQP iterations, {res['model_evaluations']} model evaluations, "
-         f"{res['gradient_evaluations']} gradients, {res['runtime_s']:.1f} s)",
-         "  design variables (start -> optimum):"]
+    L = [
+        f"optimize {res['problem']} ({res['configuration']}): "
+        f"{'SUCCESS' if res['success'] else 'FAILED'} - {res['message']}",
+        f"  {o['sense']} {o['name']}: {o['before']:.4f} -> {o['after']:.4f} {o['units']}  "
+        f"({res['iterations']} SLSQP iterations, {res['model_evaluations']} model evaluations, "
+        f"{res['gradient_evaluations']} gradients, {res['runtime_s']:.1f} s)",
+        "  design variables (start -> optimum):",
+    ]
     for k, d in res["design_variables"].items():
-        L.append(f"    {k:28s} {d['before']:10.4f} -> {d['after']:10.4f} {d['units']:5s}"
-                 f"{'  [' + d['at_bound'] + ' bound]' if d['at_bound'] else ''}")
+        L.append(
+            f"    {k:28s} {d['before']:10.4f} -> {d['after']:10.4f} {d['units']:5s}"
+            f"{'  [' + d['at_bound'] + ' bound]' if d['at_bound'] else ''}"
+        )
     L.append("  active constraints:")
     for a in res["active_constraints"]:
-        L.append(f"    {a['constraint']}{'[' + a['node'] + ']' if a['node'] else ''} = {a['value']:.4g} "
-                 f"{a['units']} ({a['bound']})")
+        L.append(
+            f"    {a['constraint']}{'[' + a['node'] + ']' if a['node'] else ''} = {a['value']:.4g} "
+            f"{a['units']} ({a['bound']})"
+        )
     r, g = res["rule_at_optimum_h"], res["gain"]
-    L.append(f"  vs the paper's rules (30 degF exhaust rise, config fan PR and pump-inlet T) at the optimum h: "
-             f"range {r['range_nmi']:.3f} -> {res['optimum']['range_nmi']:.3f} nmi "
-             f"({g['range_nmi_vs_rule_at_optimum_h']:+.3f}); TMS weight cost {r['tms_weight_cost_lbm']:.3f} -> "
-             f"{res['optimum']['tms_weight_cost_lbm']:.3f} lbm ({g['tms_weight_cost_lbm_vs_rule_at_optimum_h']:+.3f})")
+    L.append(
+        f"  vs the paper's rules (30 degF exhaust rise, config fan PR and pump-inlet T) at the optimum h: "
+        f"range {r['range_nmi']:.3f} -> {res['optimum']['range_nmi']:.3f} nmi "
+        f"({g['range_nmi_vs_rule_at_optimum_h']:+.3f}); TMS weight cost {r['tms_weight_cost_lbm']:.3f} -> "
+        f"{res['optimum']['tms_weight_cost_lbm']:.3f} lbm ({g['tms_weight_cost_lbm_vs_rule_at_optimum_h']:+.3f})"
+    )
     return "\n".join(L)
-

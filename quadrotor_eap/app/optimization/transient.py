@@ -57,6 +57,7 @@ same heat (+2.6 degF; climbs at the TOC ambient with the fan on: 139.5)), motor 
 fraction 1.21), battery loop -26 % (0.74); h = 0.5: 53.57 -> 45.93 lbm. SLSQP ~30 iterations,
 10-45 s; one model evaluation ~1.4 s, one totals solve ~0.2 s.
 """
+
 from __future__ import annotations
 
 import dataclasses
@@ -70,21 +71,45 @@ import openmdao.api as om
 
 from ...atmosphere import isa
 from ...config import Config
-from ...dynamic.mission import (LOOP_LOADS, DynamicMission, DynamicThermalMission, LoopSizing, SizedDesign,
-                              ThermalMissionHistory, build_history, simulate_with_thermostat, time_above)
-from .components import TMSWeightCost, baseline_design
-from .problems import TMS_DESIGN_VARS
+from ...dynamic.mission import (
+    LOOP_LOADS,
+    DynamicMission,
+    DynamicThermalMission,
+    LoopSizing,
+    SizedDesign,
+    ThermalMissionHistory,
+    build_history,
+    simulate_with_thermostat,
+    time_above,
+)
 from ...limits import MOTOR_LOOP, battery_loop_limits
 from ...tms.cooling_loop import CoolingLoopDesign
 from ...tms.full_cost import AirDuctMass, CoolantInventoryMass, CoolingAirDrag, FanMass
 from ...tms.tms import DESIGN_TO_OFF_DESIGN
 from ...vehicle.cooling_drag_power import DragShaftPower
 from ...vehicle.rotor_calibration import CALIBRATION_POINTS
+from .components import TMSWeightCost, baseline_design
+from .problems import TMS_DESIGN_VARS
 
-__all__ = ["DesignHeatScale", "ResidenceMass", "SmoothTimeAbove", "TMSBatteryPower", "TransientData",
-           "TransientTMSModel", "build_transient_problem", "evaluate", "optimize_transient", "run_transient",
-           "transient_sized_design", "design_config", "cold_day_check", "exhaust_delta_t_upper",
-           "TRANSIENT_VARS", "LOOPS", "KS_KEYS"]
+__all__ = [
+    "DesignHeatScale",
+    "ResidenceMass",
+    "SmoothTimeAbove",
+    "TMSBatteryPower",
+    "TransientData",
+    "TransientTMSModel",
+    "build_transient_problem",
+    "evaluate",
+    "optimize_transient",
+    "run_transient",
+    "transient_sized_design",
+    "design_config",
+    "cold_day_check",
+    "exhaust_delta_t_upper",
+    "TRANSIENT_VARS",
+    "LOOPS",
+    "KS_KEYS",
+]
 
 LOOPS = ("motor", "battery")
 _DEG_F = 459.67
@@ -93,13 +118,16 @@ HEAT_VARS = tuple((f"heat_fraction_{lp}", 0.2, 2.0, None, 0.0, 1.0) for lp in LO
 #: all design variables of the transient problem: the heat fractions and TMS_DESIGN_VARS, the fan
 #: pressure ratio's lower bound raised to 1.01 (below it the hover fan cannot push the sized nozzle's
 #: air through the HX at V = 0: no exhaust flow)
-TRANSIENT_VARS = HEAT_VARS + tuple((n, max(lo, 1.01) if n.startswith("fan_pressure_ratio") else lo, hi, u, r0, r)
-                                   for n, lo, hi, u, r0, r in TMS_DESIGN_VARS)
+TRANSIENT_VARS = HEAT_VARS + tuple(
+    (n, max(lo, 1.01) if n.startswith("fan_pressure_ratio") else lo, hi, u, r0, r)
+    for n, lo, hi, u, r0, r in TMS_DESIGN_VARS
+)
 #: the KS-aggregated limits (driver exit; motor exit = the motor loop's hottest coolant; battery exit)
 KS_KEYS = ("driver", "motor", "battery")
 
 
 # ---- components ------------------------------------------------------------------------------------
+
 
 class DesignHeatScale(om.ExplicitComponent):
     """Design heat loads of a loop: ``<load>_heat = fraction * <load>_heat_ref``.
@@ -182,7 +210,7 @@ class SmoothTimeAbove(om.ExplicitComponent):
         if np.real(w) <= 0.0:
             raise om.AnalysisError(f"{self.msginfo}: width must be > 0")
         x = (inputs["T"] - inputs["limit"][0] + 3.0 * w) / w
-        s = 0.5 * (1.0 + np.tanh(0.5 * x))          # the logistic, overflow-free
+        s = 0.5 * (1.0 + np.tanh(0.5 * x))  # the logistic, overflow-free
         return x, s, s * (1.0 - s), w
 
     def compute(self, inputs, outputs):
@@ -226,8 +254,10 @@ class TMSBatteryPower(om.ExplicitComponent):
         self.declare_partials("power", ["drag_power", "battery_share"], rows=ar, cols=ar)
 
     def compute(self, inputs, outputs):
-        outputs["power"] = sum(n * inputs[f"{lp}_power"] for lp, n in self.options["loops"]) \
+        outputs["power"] = (
+            sum(n * inputs[f"{lp}_power"] for lp, n in self.options["loops"])
             + inputs["battery_share"] * inputs["drag_power"] * self._KW_PER_HP
+        )
 
     def compute_partials(self, inputs, J):
         J["power", "drag_power"] = inputs["battery_share"] * self._KW_PER_HP
@@ -236,15 +266,17 @@ class TMSBatteryPower(om.ExplicitComponent):
 
 # ---- data of a steady design -----------------------------------------------------------------------
 
+
 @dataclass
 class TransientData:
     """What the transient sizing needs from a converged steady design (full TMS accounting)."""
+
     design: SizedDesign
-    design_heat_kW: dict                  # loop -> {load: kW at the actual electrical size}
-    rotor_efficiency: np.ndarray          # the rotor calibration's (hover, climb, cruise) factors
-    battery_share: dict                   # node -> battery share of the shaft power
-    steady_counted_mass_lbm: float        # the steady system's counted TMS mass (HX + pumps)
-    steady_full_mass_lbm: float           # ... its fans + ducts + coolant
+    design_heat_kW: dict  # loop -> {load: kW at the actual electrical size}
+    rotor_efficiency: np.ndarray  # the rotor calibration's (hover, climb, cruise) factors
+    battery_share: dict  # node -> battery share of the shaft power
+    steady_counted_mass_lbm: float  # the steady system's counted TMS mass (HX + pumps)
+    steady_full_mass_lbm: float  # ... its fans + ducts + coolant
     steady_range_nmi: float
     extras: dict = field(default_factory=dict)
 
@@ -254,17 +286,26 @@ class TransientData:
         p = model.problem()
         g = lambda n, u=None: np.asarray(p.get_val(n, units=u), float).ravel()  # noqa: E731
         size = float(g("electric_share.size_fraction")[0])
-        heat = {"motor": {ld: size * float(g(f"tms.{ld}_heat_design", "kW")[0]) for ld, _p in MOTOR_LOOP},
-                "battery": {"battery": size * float(g("tms.battery_heat_design", "kW")[0])}}
+        heat = {
+            "motor": {ld: size * float(g(f"tms.{ld}_heat_design", "kW")[0]) for ld, _p in MOTOR_LOOP},
+            "battery": {"battery": size * float(g("tms.battery_heat_design", "kW")[0])},
+        }
         names = p.model.profile.node_names
         share = dict(zip(names, g("battery_share")))
         full = float(g("tms_full_mass.mass", "lbm")[0]) if model.config.get("tms.cost_accounting") == "full" else 0.0
-        return cls(design=design, design_heat_kW=heat, rotor_efficiency=g("rotor.efficiency"),
-                   battery_share=share, steady_counted_mass_lbm=float(g("tms_counted.mass", "lbm")[0]),
-                   steady_full_mass_lbm=full, steady_range_nmi=float(g("range.range", "nmi")[0]))
+        return cls(
+            design=design,
+            design_heat_kW=heat,
+            rotor_efficiency=g("rotor.efficiency"),
+            battery_share=share,
+            steady_counted_mass_lbm=float(g("tms_counted.mass", "lbm")[0]),
+            steady_full_mass_lbm=full,
+            steady_range_nmi=float(g("range.range", "nmi")[0]),
+        )
 
 
 # ---- the model -------------------------------------------------------------------------------------
+
 
 class TransientTMSModel(om.Group):
     """The transient TMS sizing model (module docstring).
@@ -301,9 +342,14 @@ class TransientTMSModel(om.Group):
         cond.add_output("battery_share", np.array([data.battery_share[nd] for nd in h.node]))
 
         _T, P_d, rho_d, _a = isa(cfg.value("design.altitude", "ft"), cfg.value("design.tms_delta_isa", "degR"))
-        loads = {"motor": (MOTOR_LOOP, MOTOR_LOOP, "tms.motor_loop_pump_inlet_temperature"),
-                 "battery": (battery_loop_limits(cfg, True), battery_loop_limits(cfg, False),
-                             "tms.battery_loop_pump_inlet_temperature")}
+        loads = {
+            "motor": (MOTOR_LOOP, MOTOR_LOOP, "tms.motor_loop_pump_inlet_temperature"),
+            "battery": (
+                battery_loop_limits(cfg, True),
+                battery_loop_limits(cfg, False),
+                "tms.battery_loop_pump_inlet_temperature",
+            ),
+        }
         for lp in LOOPS:
             dloads, _ol, path = loads[lp]
             names = tuple(ld for ld, _p in dloads)
@@ -321,8 +367,9 @@ class TransientTMSModel(om.Group):
             self.connect(f"T_pump_in_{lp}_design", f"{lp}_design.T_pump_in")
             self.add_subsystem(f"{lp}_inventory", ResidenceMass(num_nodes=nn))
             self.connect(f"{lp}_design.W_coolant", f"{lp}_inventory.W_coolant")
-            self.set_input_defaults(f"{lp}_inventory.residence_time",
-                                    cfg.value("thermal_mass.coolant_residence_time", "s"), units="s")
+            self.set_input_defaults(
+                f"{lp}_inventory.residence_time", cfg.value("thermal_mass.coolant_residence_time", "s"), units="s"
+            )
 
         self.add_subsystem("mission", DynamicThermalMission(num_nodes=nn, loops=LOOPS, config=cfg))
         for k in ("dt", "T_amb", "P_amb", "V", "fan_on"):
@@ -350,13 +397,15 @@ class TransientTMSModel(om.Group):
             self.connect(f"{lp}_design.W_coolant", f"{lp}_coolant.W_coolant")
             self.connect(f"{lp}_design.coolant_props.rho", f"{lp}_coolant.rho")
             self.set_input_defaults(f"{lp}_duct.rho", float(rho_d), units="slug/ft**3")
-            for name, cpath in ((f"{lp}_fan.specific_power", "fan_specific_power"),
-                                (f"{lp}_duct.wall_areal_density", "air_duct_wall_areal_density"),
-                                (f"{lp}_duct.length_ratio", "air_duct_length_ratio"),
-                                (f"{lp}_duct.duct_velocity", "air_duct_velocity"),
-                                (f"{lp}_coolant.volume_fraction", "hx_coolant_volume_fraction"),
-                                (f"{lp}_coolant.line_length", "coolant_line_length"),
-                                (f"{lp}_coolant.line_velocity", "coolant_line_velocity")):
+            for name, cpath in (
+                (f"{lp}_fan.specific_power", "fan_specific_power"),
+                (f"{lp}_duct.wall_areal_density", "air_duct_wall_areal_density"),
+                (f"{lp}_duct.length_ratio", "air_duct_length_ratio"),
+                (f"{lp}_duct.duct_velocity", "air_duct_velocity"),
+                (f"{lp}_coolant.volume_fraction", "hx_coolant_volume_fraction"),
+                (f"{lp}_coolant.line_length", "coolant_line_length"),
+                (f"{lp}_coolant.line_velocity", "coolant_line_velocity"),
+            ):
                 self.set_input_defaults(name, cfg.value(t + cpath), units=cfg.units(t + cpath))
             self.add_subsystem(f"{lp}_drag", CoolingAirDrag(num_nodes=nn, count=n))
             self.connect(f"mission.{lp}_loop.W_air", f"{lp}_drag.W_air")
@@ -364,14 +413,21 @@ class TransientTMSModel(om.Group):
             self.connect(f"mission.{lp}_loop.fan.Tt_out", f"{lp}_drag.Tt")
             self.connect("conditions.P_amb", f"{lp}_drag.P_amb")
             self.connect("conditions.V", f"{lp}_drag.V")
-            parts += [(f"{lp}_hx_pump", f"{lp}_design.mass", n), (f"{lp}_fan", f"{lp}_fan.mass", 1.0),
-                      (f"{lp}_duct", f"{lp}_duct.mass", 1.0), (f"{lp}_coolant", f"{lp}_coolant.mass", 1.0)]
-        self.add_subsystem("hardware", om.AddSubtractComp("mass", [f"{k}_mass" for k, _s, _n in parts], units="lbm",
-                                                          scaling_factors=[c for _k, _s, c in parts]))
+            parts += [
+                (f"{lp}_hx_pump", f"{lp}_design.mass", n),
+                (f"{lp}_fan", f"{lp}_fan.mass", 1.0),
+                (f"{lp}_duct", f"{lp}_duct.mass", 1.0),
+                (f"{lp}_coolant", f"{lp}_coolant.mass", 1.0),
+            ]
+        self.add_subsystem(
+            "hardware",
+            om.AddSubtractComp(
+                "mass", [f"{k}_mass" for k, _s, _n in parts], units="lbm", scaling_factors=[c for _k, _s, c in parts]
+            ),
+        )
         for k, src, _n in parts:
             self.connect(src, f"hardware.{k}_mass")
-        self.add_subsystem("drag", om.AddSubtractComp("drag", [f"{lp}_drag" for lp in LOOPS], vec_size=nn,
-                                                      units="lbf"))
+        self.add_subsystem("drag", om.AddSubtractComp("drag", [f"{lp}_drag" for lp in LOOPS], vec_size=nn, units="lbf"))
         for lp in LOOPS:
             self.connect(f"{lp}_drag.drag", f"drag.{lp}_drag")
         hover = CALIBRATION_POINTS.index("hover")
@@ -388,17 +444,24 @@ class TransientTMSModel(om.Group):
         self.connect("hardware.mass", "tms_cost.tms_mass")
         self.connect("battery_power.power", "tms_cost.tms_power")
         self.connect("conditions.dt", "tms_cost.segment_time")
-        self.set_input_defaults("tms_cost.battery_specific_energy", cfg.value("electrical.battery_specific_energy",
-                                                                              "W*h/kg"), units="W*h/kg")
+        self.set_input_defaults(
+            "tms_cost.battery_specific_energy",
+            cfg.value("electrical.battery_specific_energy", "W*h/kg"),
+            units="W*h/kg",
+        )
         self.set_input_defaults("tms_cost.battery_usable_fraction", cfg.value("mission.battery_usable_fraction"))
 
         # limits in time (KS over the steps, degR)
-        lim = {k: cfg.value(f"limits.{k}", "degR") for k in ("driver", "motor", "coolant", "battery_short_term",
-                                                              "battery_continuous")}
+        lim = {
+            k: cfg.value(f"limits.{k}", "degR")
+            for k in ("driver", "motor", "coolant", "battery_short_term", "battery_continuous")
+        }
         rho = cfg.value("thermal_mass.ks_rho", "1/degR")
-        self._ks = (("driver", "mission.motor_loop.T_driver_out", lim["driver"]),
-                    ("motor", "mission.motor_loop.T_motor_out", min(lim["motor"], lim["coolant"])),
-                    ("battery", "mission.battery_loop.T_battery_out", min(lim["battery_short_term"], lim["coolant"])))
+        self._ks = (
+            ("driver", "mission.motor_loop.T_driver_out", lim["driver"]),
+            ("motor", "mission.motor_loop.T_motor_out", min(lim["motor"], lim["coolant"])),
+            ("battery", "mission.battery_loop.T_battery_out", min(lim["battery_short_term"], lim["coolant"])),
+        )
         for key, src, L in self._ks:
             self.add_subsystem(f"ks_{key}", om.KSComp(width=nn, upper=L, rho=rho, units="degR"))
             self.connect(src, f"ks_{key}.g")
@@ -406,16 +469,20 @@ class TransientTMSModel(om.Group):
         self.connect("mission.battery_loop.T_battery_out", "battery_time_above.T")
         self.connect("conditions.dt", "battery_time_above.dt")
         self.set_input_defaults("battery_time_above.limit", lim["battery_continuous"], units="degR")
-        self.set_input_defaults("battery_time_above.width", cfg.value("thermal_mass.time_above_width", "degR"),
-                                units="degR")
+        self.set_input_defaults(
+            "battery_time_above.width", cfg.value("thermal_mass.time_above_width", "degR"), units="degR"
+        )
 
 
 def _init_states(p: om.Problem, data: TransientData, h: ThermalMissionHistory, cfg: Config) -> None:
     """Thermal masses, cp, heat loads and initial states of the mission's loops (as DynamicMission)."""
     nn = h.num_nodes
     tm = "thermal_mass."
-    mass = {"driver": data.design.driver_mass_lbm, "motor": data.design.motor_mass_lbm,
-            "battery": data.design.battery_mass_lbm}
+    mass = {
+        "driver": data.design.driver_mass_lbm,
+        "motor": data.design.motor_mass_lbm,
+        "battery": data.design.battery_mass_lbm,
+    }
     T0 = h.T_ground + cfg.value(tm + "initial_temperature_offset", "degR")
     for lp in LOOPS:
         ml = f"mission.{lp}_loop."
@@ -423,8 +490,11 @@ def _init_states(p: om.Problem, data: TransientData, h: ThermalMissionHistory, c
         p.set_val(ml + "T_pump_in_init", T0, units="degR")
         for ld, _p in LOOP_LOADS[lp](cfg):
             p.set_val(ml + f"{ld}_thermal_mass", np.full(nn, mass[ld]), units="lbm")
-            p.set_val(ml + f"{ld}_cp", np.full(nn, cfg.value(tm + f"{ld}_specific_heat", "Btu/(lbm*degR)")),
-                      units="Btu/(lbm*degR)")
+            p.set_val(
+                ml + f"{ld}_cp",
+                np.full(nn, cfg.value(tm + f"{ld}_specific_heat", "Btu/(lbm*degR)")),
+                units="Btu/(lbm*degR)",
+            )
             p.set_val(ml + f"{ld}_loss", h.heat_kW[ld], units="kW")
             p.set_val(ml + f"T_{ld}_surface_init", T0, units="degR")
 
@@ -444,9 +514,15 @@ def exhaust_delta_t_upper(cfg: Config, loop: str) -> float:
     return EXHAUST_ROOM_SHARE * (hot - T_d)
 
 
-def build_transient_problem(data: TransientData, cfg: Config, delta_isa: float | None = None,
-                            time_step: float | None = None, driver: bool = False,
-                            maxiter: int = 60, force_alloc_complex: bool = False) -> om.Problem:
+def build_transient_problem(
+    data: TransientData,
+    cfg: Config,
+    delta_isa: float | None = None,
+    time_step: float | None = None,
+    driver: bool = False,
+    maxiter: int = 60,
+    force_alloc_complex: bool = False,
+) -> om.Problem:
     """The set-up transient sizing Problem on the day ISA + ``delta_isa`` (default the TMS sizing day
     ``design.tms_delta_isa``) with steps no longer than ``time_step`` (default
     ``thermal_mass.time_step``); ``driver``: with SLSQP, design variables, constraints, objective."""
@@ -457,13 +533,14 @@ def build_transient_problem(data: TransientData, cfg: Config, delta_isa: float |
         p.driver = om.ScipyOptimizeDriver(optimizer="SLSQP", maxiter=maxiter, tol=1e-6, disp=False)
         for name, lo, hi, units, ref0, ref in TRANSIENT_VARS:
             if name.startswith("exhaust_delta_t_"):
-                hi = min(hi, exhaust_delta_t_upper(cfg, name[len("exhaust_delta_t_"):]))
+                hi = min(hi, exhaust_delta_t_upper(cfg, name[len("exhaust_delta_t_") :]))
             p.model.add_design_var(name, lower=lo, upper=hi, units=units, ref0=ref0, ref=ref)
         p.model.add_objective("tms_cost.total", ref=50.0)
         for key in KS_KEYS:
             p.model.add_constraint(f"ks_{key}.KS", upper=0.0, ref=10.0)
-        p.model.add_constraint("battery_time_above.time", upper=cfg.value("thermal_mass.battery_short_term_duration",
-                                                                           "s"), ref=600.0)
+        p.model.add_constraint(
+            "battery_time_above.time", upper=cfg.value("thermal_mass.battery_short_term_duration", "s"), ref=600.0
+        )
     p.setup(mode="auto", force_alloc_complex=force_alloc_complex)
     _init_states(p, data, h, cfg)
     p._qe_history = h
@@ -472,8 +549,10 @@ def build_transient_problem(data: TransientData, cfg: Config, delta_isa: float |
 
 def design_values(p: om.Problem) -> dict:
     """The design variables' values (their driver units)."""
-    return {name: float(np.asarray(p.get_val(name, units=units)).ravel()[0])
-            for name, _lo, _hi, units, _r0, _r in TRANSIENT_VARS}
+    return {
+        name: float(np.asarray(p.get_val(name, units=units)).ravel()[0])
+        for name, _lo, _hi, units, _r0, _r in TRANSIENT_VARS
+    }
 
 
 def set_design(p: om.Problem, x: dict) -> None:
@@ -489,46 +568,71 @@ def evaluate(p: om.Problem, cfg: Config) -> dict:
     F = lambda n: g(n, "degR") - _DEG_F  # noqa: E731
     lim = cfg.limits
     dt = h.dt
-    cols = {"driver": (F("mission.motor_loop.T_driver_out"), lim.driver),
-            "motor": (F("mission.motor_loop.T_motor_out"), lim.motor),
-            "motor_coolant_max": (F("mission.motor_loop.T_motor_out"), lim.coolant),
-            "battery_continuous": (F("mission.battery_loop.T_battery_out"), lim.battery_continuous),
-            "battery_short_term": (F("mission.battery_loop.T_battery_out"), lim.battery_short_term),
-            "battery_coolant_max": (F("mission.battery_loop.T_battery_out"), lim.coolant)}
+    cols = {
+        "driver": (F("mission.motor_loop.T_driver_out"), lim.driver),
+        "motor": (F("mission.motor_loop.T_motor_out"), lim.motor),
+        "motor_coolant_max": (F("mission.motor_loop.T_motor_out"), lim.coolant),
+        "battery_continuous": (F("mission.battery_loop.T_battery_out"), lim.battery_continuous),
+        "battery_short_term": (F("mission.battery_loop.T_battery_out"), lim.battery_short_term),
+        "battery_coolant_max": (F("mission.battery_loop.T_battery_out"), lim.coolant),
+    }
     short = cfg.value("thermal_mass.battery_short_term_duration", "s")
     limits = {}
     for key, (col, L) in cols.items():
         tot, longest = time_above(col, L, dt)
         ok = longest < short if key == "battery_continuous" else tot == 0.0
         i = int(np.argmax(col))
-        limits[key] = {"limit_degF": L, "peak_degF": float(col[i]), "peak_at_s": float(h.t[i]),
-                       "peak_segment": h.label[i], "time_beyond_s": tot, "longest_beyond_s": longest, "ok": bool(ok)}
+        limits[key] = {
+            "limit_degF": L,
+            "peak_degF": float(col[i]),
+            "peak_at_s": float(h.t[i]),
+            "peak_segment": h.label[i],
+            "time_beyond_s": tot,
+            "longest_beyond_s": longest,
+            "ok": bool(ok),
+        }
     parts = {k: float(g(f"{k}.mass", "lbm")[0]) for lp in LOOPS for k in (f"{lp}_fan", f"{lp}_duct", f"{lp}_coolant")}
     n_rot = float(p.model.options["data"].design.n_rotors)
     parts["motor_hx_pump"] = n_rot * float(g("motor_design.mass", "lbm")[0])
     parts["battery_hx_pump"] = float(g("battery_design.mass", "lbm")[0])
-    sizing = {lp: {"W_coolant_lbm_s": float(g(f"{lp}_design.W_coolant", "lbm/s")[0]),
-                   "V_hx_ft3": float(g(f"{lp}_design.V_hx", "ft**3")[0]),
-                   "A_nozzle_in2": float(g(f"{lp}_design.A_nozzle", "inch**2")[0]),
-                   "W_air_design_lbm_s": float(g(f"{lp}_design.W_air", "lbm/s")[0])} for lp in LOOPS}
-    return {"design": design_values(p), "tms_mass_lbm": float(g("hardware.mass", "lbm")[0]),
-            "energy_kWh": float(g("tms_cost.energy", "kW*h")[0]),
-            "energy_battery_mass_lbm": float(g("tms_cost.storage_mass", "lbm")[0]),
-            "tms_cost_lbm": float(g("tms_cost.total", "lbm")[0]), "mass_parts_lbm": parts, "sizing": sizing,
-            "ks_margin_degR": {k: -float(g(f"ks_{k}.KS")[0]) for k in KS_KEYS},
-            "battery_smooth_time_above_s": float(g("battery_time_above.time", "s")[0]),
-            "limits": limits, "all_ok": all(v["ok"] for v in limits.values()),
-            "steps": h.num_nodes, "max_step_s": float(np.max(dt)), "delta_isa_degR": h.delta_isa_degR}
+    sizing = {
+        lp: {
+            "W_coolant_lbm_s": float(g(f"{lp}_design.W_coolant", "lbm/s")[0]),
+            "V_hx_ft3": float(g(f"{lp}_design.V_hx", "ft**3")[0]),
+            "A_nozzle_in2": float(g(f"{lp}_design.A_nozzle", "inch**2")[0]),
+            "W_air_design_lbm_s": float(g(f"{lp}_design.W_air", "lbm/s")[0]),
+        }
+        for lp in LOOPS
+    }
+    return {
+        "design": design_values(p),
+        "tms_mass_lbm": float(g("hardware.mass", "lbm")[0]),
+        "energy_kWh": float(g("tms_cost.energy", "kW*h")[0]),
+        "energy_battery_mass_lbm": float(g("tms_cost.storage_mass", "lbm")[0]),
+        "tms_cost_lbm": float(g("tms_cost.total", "lbm")[0]),
+        "mass_parts_lbm": parts,
+        "sizing": sizing,
+        "ks_margin_degR": {k: -float(g(f"ks_{k}.KS")[0]) for k in KS_KEYS},
+        "battery_smooth_time_above_s": float(g("battery_time_above.time", "s")[0]),
+        "limits": limits,
+        "all_ok": all(v["ok"] for v in limits.values()),
+        "steps": h.num_nodes,
+        "max_step_s": float(np.max(dt)),
+        "delta_isa_degR": h.delta_isa_degR,
+    }
 
 
 def series(p: om.Problem) -> dict:
     """Time histories (degF) of the solved ``p`` for plots."""
     h = p._qe_history
     g = lambda n: np.asarray(p.get_val(n, units="degR"), float).ravel() - _DEG_F  # noqa: E731
-    return {"t_min": h.t / 60.0, "driver_out": g("mission.motor_loop.T_driver_out"),
-            "motor_out": g("mission.motor_loop.T_motor_out"),
-            "battery_out": g("mission.battery_loop.T_battery_out"),
-            "T_amb": h.T_amb - _DEG_F}
+    return {
+        "t_min": h.t / 60.0,
+        "driver_out": g("mission.motor_loop.T_driver_out"),
+        "motor_out": g("mission.motor_loop.T_motor_out"),
+        "battery_out": g("mission.battery_loop.T_battery_out"),
+        "T_amb": h.T_amb - _DEG_F,
+    }
 
 
 def _best_feasible(rec: str, p: om.Problem, tol: float = 1e-6):
@@ -542,23 +646,32 @@ def _best_feasible(rec: str, p: om.Problem, tol: float = 1e-6):
         try:
             vals = c.get_constraints(scaled=True)
             obj = float(np.asarray(list(c.get_objectives(scaled=False).values())[0]).ravel()[0])
-        except Exception:   # noqa: BLE001 - an incomplete case (a failed evaluation)
+        except Exception:  # noqa: BLE001 - an incomplete case (a failed evaluation)
             continue
-        ok = all(float(np.max(np.asarray(v))) <= (cons[n]["upper"] if cons[n]["upper"] is not None else np.inf) + tol
-                 for n, v in vals.items())
+        ok = all(
+            float(np.max(np.asarray(v))) <= (cons[n]["upper"] if cons[n]["upper"] is not None else np.inf) + tol
+            for n, v in vals.items()
+        )
         if ok and np.isfinite(obj) and (best is None or obj < best[1]):
             best = ({k: float(np.asarray(v).ravel()[0]) for k, v in c.get_design_vars(scaled=False).items()}, obj)
     return best
 
 
-def optimize_transient(data: TransientData, cfg: Config, time_step: float | None = None, maxiter: int = 60,
-                       start: dict | None = None, restarts: int = 2) -> tuple[om.Problem, dict]:
+def optimize_transient(
+    data: TransientData,
+    cfg: Config,
+    time_step: float | None = None,
+    maxiter: int = 60,
+    start: dict | None = None,
+    restarts: int = 2,
+) -> tuple[om.Problem, dict]:
     """Solve the transient sizing problem (SLSQP) from ``start`` (default: the steady rules); returns
     the Problem (at the optimum) and a summary. A run that fails (an ``AnalysisError`` at a trial
     point, e.g. a design HX effectiveness >= 1) is restarted, up to ``restarts`` times, from its best
     feasible recorded iterate."""
     import os
     import tempfile
+
     tmp = tempfile.mkdtemp(prefix="qe_transient_")
     t0 = time.perf_counter()
     x, tries, nit = start, [], 0
@@ -627,8 +740,11 @@ def cold_day_check(p: om.Problem, cfg: Config) -> dict:
     plain = DynamicMission(design, c, dT, day="cold").run()
     bypassed, passes, ok = simulate_with_thermostat(design, c, dT, day="cold + bypass")
     for case, res in (("cold", plain), ("cold + bypass", bypassed)):
-        out[case] = {k: {"limit_degF": v["limit_degF"], "min_degF": v["min_degF"], "time_beyond_s": v["time_s"],
-                         "ok": v["ok"]} for k, v in res.limits.items() if "min_degF" in v}
+        out[case] = {
+            k: {"limit_degF": v["limit_degF"], "min_degF": v["min_degF"], "time_beyond_s": v["time_s"], "ok": v["ok"]}
+            for k, v in res.limits.items()
+            if "min_degF" in v
+        }
     out["cold + bypass"]["thermostat"] = {"passes": passes, "converged": ok}
     return out
 
@@ -641,13 +757,20 @@ def _with_design(data: TransientData, cfg: Config, x: dict, delta_isa: float | N
     return p
 
 
-def run_transient(configurations=("all-electric", "h=0.5"), cfg: Config | None = None, json_path=None,
-                  out_dir=None, time_steps=(), maxiter: int = 60, verbose: bool = False) -> dict:
+def run_transient(
+    configurations=("all-electric", "h=0.5"),
+    cfg: Config | None = None,
+    json_path=None,
+    out_dir=None,
+    time_steps=(),
+    maxiter: int = 60,
+    verbose: bool = False,
+) -> dict:
     """For each configuration: the steady-sized TMS (heat fraction 1 and the paper's design choices)
     and the transient-sized optimum, both flown on the sizing day (ISA + design.tms_delta_isa) and the
     mission day (mission.delta_isa); ``time_steps``: re-solve the optimum at these steps (s)."""
-    from .architecture import full_config
     from ..runner import QuadrotorModel
+    from .architecture import full_config
 
     cfg = full_config(cfg)
     model = QuadrotorModel(cfg)
@@ -663,22 +786,33 @@ def run_transient(configurations=("all-electric", "h=0.5"), cfg: Config | None =
         mday = cfg.value("mission.delta_isa", "degR")
         steady_m = evaluate(_with_design(data, cfg, steady["design"], mday), cfg)
         opt_m = evaluate(_with_design(data, cfg, x_opt, mday), cfg)
-        rec = {"steady_sized": {"sizing_day": steady, "mission_day": steady_m},
-               "transient_sized": {"sizing_day": opt, "mission_day": opt_m},
-               "steady_system_counted_mass_lbm": data.steady_counted_mass_lbm,
-               "steady_system_full_mass_lbm": data.steady_full_mass_lbm,
-               "steady_range_nmi": data.steady_range_nmi}
-        rec["range_gain"] = _range_gain(model, name, data.steady_counted_mass_lbm,
-                                        steady["tms_cost_lbm"] - opt["tms_cost_lbm"])
+        rec = {
+            "steady_sized": {"sizing_day": steady, "mission_day": steady_m},
+            "transient_sized": {"sizing_day": opt, "mission_day": opt_m},
+            "steady_system_counted_mass_lbm": data.steady_counted_mass_lbm,
+            "steady_system_full_mass_lbm": data.steady_full_mass_lbm,
+            "steady_range_nmi": data.steady_range_nmi,
+        }
+        rec["range_gain"] = _range_gain(
+            model, name, data.steady_counted_mass_lbm, steady["tms_cost_lbm"] - opt["tms_cost_lbm"]
+        )
         rec["cold_day"] = {"steady_sized": cold_day_check(p_st, cfg), "transient_sized": cold_day_check(p_opt, cfg)}
         conv = []
         for dt in time_steps:
             tc = time.perf_counter()
             _p, r = optimize_transient(data, cfg, time_step=dt, maxiter=maxiter, start=x_opt)
-            conv.append({"time_step_s": dt, "steps": r["steps"], "tms_mass_lbm": r["tms_mass_lbm"],
-                         "tms_cost_lbm": r["tms_cost_lbm"], "design": r["design"], "success": r["success"],
-                         "peaks_degF": {k: v["peak_degF"] for k, v in r["limits"].items()},
-                         "wall_s": time.perf_counter() - tc})
+            conv.append(
+                {
+                    "time_step_s": dt,
+                    "steps": r["steps"],
+                    "tms_mass_lbm": r["tms_mass_lbm"],
+                    "tms_cost_lbm": r["tms_cost_lbm"],
+                    "design": r["design"],
+                    "success": r["success"],
+                    "peaks_degF": {k: v["peak_degF"] for k, v in r["limits"].items()},
+                    "wall_s": time.perf_counter() - tc,
+                }
+            )
         rec["time_step_convergence"] = conv
         rec["wall_s"] = time.perf_counter() - t0
         rec["_series"] = {"steady": series(p_st), "transient": series(p_opt)}
@@ -691,8 +825,12 @@ def run_transient(configurations=("all-electric", "h=0.5"), cfg: Config | None =
         plot(out, out["figure"], cfg)
     for rec in out["configurations"].values():
         rec.pop("_series", None)
-    out["success"] = all(r["transient_sized"]["sizing_day"]["success"] and r["transient_sized"]["sizing_day"]["all_ok"]
-                         and r["transient_sized"]["mission_day"]["all_ok"] for r in out["configurations"].values())
+    out["success"] = all(
+        r["transient_sized"]["sizing_day"]["success"]
+        and r["transient_sized"]["sizing_day"]["all_ok"]
+        and r["transient_sized"]["mission_day"]["all_ok"]
+        for r in out["configurations"].values()
+    )
     if json_path is not None:
         Path(json_path).write_text(json.dumps(out, indent=1, default=float))
     return out
@@ -704,23 +842,34 @@ def _range_gain(model, arch, counted_mass_lbm: float, cost_saved_lbm: float) -> 
     there) times the weight saved."""
     r1 = model.run(arch, inputs={"tms_weight_factor": 1.0}).range_nmi
     r09 = model.run(arch, inputs={"tms_weight_factor": 0.9}).range_nmi
-    model.run(arch, inputs={"tms_weight_factor": 1.0})       # the set input persists in the Problem
+    model.run(arch, inputs={"tms_weight_factor": 1.0})  # the set input persists in the Problem
     dR_dm = (r1 - r09) / (0.1 * counted_mass_lbm)
-    return {"d_range_d_tms_mass_nmi_per_lbm": dR_dm, "cost_saved_lbm": cost_saved_lbm,
-            "range_gain_nmi": -dR_dm * cost_saved_lbm, "steady_range_nmi": r1,
-            "method": "first order: d(range)/d(TMS weight) of the steady system x the full TMS cost saved"}
+    return {
+        "d_range_d_tms_mass_nmi_per_lbm": dR_dm,
+        "cost_saved_lbm": cost_saved_lbm,
+        "range_gain_nmi": -dR_dm * cost_saved_lbm,
+        "steady_range_nmi": r1,
+        "method": "first order: d(range)/d(TMS weight) of the steady system x the full TMS cost saved",
+    }
 
 
 def summary_lines(name: str, rec: dict) -> str:
     L = [f"{name}:"]
     for lab, key in (("steady-sized", "steady_sized"), ("transient-sized", "transient_sized")):
         s = rec[key]["sizing_day"]
-        L.append(f"  {lab}: TMS {s['tms_mass_lbm']:.2f} lbm, cost {s['tms_cost_lbm']:.2f} lbm "
-                 f"(energy {s['energy_battery_mass_lbm']:.2f} lbm), all limits {'met' if s['all_ok'] else 'NOT met'}")
+        L.append(
+            f"  {lab}: TMS {s['tms_mass_lbm']:.2f} lbm, cost {s['tms_cost_lbm']:.2f} lbm "
+            f"(energy {s['energy_battery_mass_lbm']:.2f} lbm), all limits {'met' if s['all_ok'] else 'NOT met'}"
+        )
         for day in ("sizing_day", "mission_day"):
             lims = rec[key][day]["limits"]
-            L.append(f"    {day}: " + "; ".join(f"{k} {v['peak_degF']:.1f}/{v['limit_degF']:g} degF "
-                                                f"({v['time_beyond_s']:.0f} s)" for k, v in lims.items()))
+            L.append(
+                f"    {day}: "
+                + "; ".join(
+                    f"{k} {v['peak_degF']:.1f}/{v['limit_degF']:g} degF ({v['time_beyond_s']:.0f} s)"
+                    for k, v in lims.items()
+                )
+            )
     L.append(f"  range gain {rec['range_gain']['range_gain_nmi']:+.2f} nmi")
     return "\n".join(L)
 
@@ -728,13 +877,17 @@ def summary_lines(name: str, rec: dict) -> str:
 def plot(out: dict, path, cfg: Config) -> None:
     """Time histories of the transient optimum against the steady-sized TMS (sizing day)."""
     import matplotlib
+
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     confs = list(out["configurations"])
     lim = cfg.limits
-    panels = (("driver exit", "driver_out", [lim.driver]), ("motor exit", "motor_out", [lim.motor]),
-              ("battery exit", "battery_out", [lim.battery_continuous, lim.battery_short_term]))
+    panels = (
+        ("driver exit", "driver_out", [lim.driver]),
+        ("motor exit", "motor_out", [lim.motor]),
+        ("battery exit", "battery_out", [lim.battery_continuous, lim.battery_short_term]),
+    )
     fig, axes = plt.subplots(len(confs), 3, figsize=(14, 4 * len(confs)), squeeze=False)
     for r, name in enumerate(confs):
         s = out["configurations"][name]["_series"]
