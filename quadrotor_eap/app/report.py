@@ -886,6 +886,60 @@ def block_engine(o: Outputs) -> str:
     return "\n".join(lines)
 
 
+def block_transient(o: Outputs) -> str:
+    """Issue 20: the steady-sized TMS beside the transient-sized one (``transient-tms.json`` of
+    ``study readme``: :func:`quadrotor_eap.app.optimization.transient.run_transient`)."""
+    d = o.json("transient-tms")
+    if d is None:
+        raise KeyError("transient-tms.json: run `quadrotor-eap study readme`")
+    lines = []
+    for name, rec in d["configurations"].items():
+        st, tr = rec["steady_sized"], rec["transient_sized"]
+
+        def paper_scope(r):
+            m = r["sizing_day"]["mass_parts_lbm"]
+            return m["motor_hx_pump"] + m["battery_hx_pump"]
+
+        def lim(r, day, key):
+            v = r[day]["limits"][key]
+            return f"{_g(v['peak_degF'], 4)} degF ({_g(v['time_beyond_s'], 3)} s beyond {_g(v['limit_degF'], 3)})"
+
+        lines += [
+            f"{name}, time step {_g(d['time_step_s'], 3)} s, TMS sizing day ISA+49 degF:",
+            "",
+            "| | steady-sized (paper rule) | transient-sized |",
+            "| --- | ---: | ---: |",
+        ]
+        rows = [
+            ("HX cores + pumps (the paper's scope; paper's all-electric 55 lbm)", paper_scope(st), paper_scope(tr)),
+            ("TMS weight, full accounting (lbm)", st["sizing_day"]["tms_mass_lbm"], tr["sizing_day"]["tms_mass_lbm"]),
+            (
+                "battery mass of the TMS energy (lbm)",
+                st["sizing_day"]["energy_battery_mass_lbm"],
+                tr["sizing_day"]["energy_battery_mass_lbm"],
+            ),
+            ("full TMS cost (lbm)", st["sizing_day"]["tms_cost_lbm"], tr["sizing_day"]["tms_cost_lbm"]),
+        ]
+        lines += [f"| {lab} | {_g(a, 4)} | {_g(b, 4)} |" for lab, a, b in rows]
+        for day, dl in (("sizing_day", "sizing day"), ("mission_day", "mission day")):
+            for key, kl in (
+                ("driver", "driver exit"),
+                ("motor", "motor exit"),
+                ("battery_continuous", "battery exit (113 degF continuous; 140 degF allowed for 10 min)"),
+            ):
+                lines.append(f"| {kl}, {dl} | {lim(st, day, key)} | {lim(tr, day, key)} |")
+        ok = [tr[day]["all_ok"] for day in ("sizing_day", "mission_day")]
+        lines += [
+            "",
+            f"Every limit in time on both days with the transient-sized TMS: {'yes' if all(ok) else 'NO'}; "
+            f"with the steady-sized one: {'yes' if all(st[day]['all_ok'] for day in ('sizing_day', 'mission_day')) else 'no'}. "
+            f"Range gained (first order, {_g(rec['range_gain']['d_range_d_tms_mass_nmi_per_lbm'], 3)} nmi per lbm "
+            f"of TMS): {_g(rec['range_gain']['range_gain_nmi'], 3)} nmi.",
+            "",
+        ]
+    return "\n".join(lines).rstrip()
+
+
 #: README blocks: name -> renderer(Outputs) -> markdown
 BLOCKS: dict[str, Callable[[Outputs], str]] = {
     "comparison": block_comparison,
@@ -899,6 +953,7 @@ BLOCKS: dict[str, Callable[[Outputs], str]] = {
     "optimization": block_optimization,
     "solvers": block_solvers,
     "engine": block_engine,
+    "transient": block_transient,
 }
 
 

@@ -173,6 +173,11 @@ def study_all(out, cfg, progress=True, resume=False, session=None):
     return res
 
 
+#: the configurations whose TMS ``study readme`` sizes against the dynamic mission (README block
+#: ``transient``; the CLI ``optimize --problem transient-tms`` runs all-electric and h = 0.5)
+README_TRANSIENT = ("all-electric",)
+
+
 def study_readme(out, cfg, progress=True, resume=False, session=None):
     """Every study the README reports on, then ``designs.json`` (see :mod:`quadrotor_eap.app.report`)."""
     from .optimization.architecture import STARTS, run_architecture
@@ -198,6 +203,11 @@ def study_readme(out, cfg, progress=True, resume=False, session=None):
             starts=STARTS[:1],
             verbose=False,
         )
+    if progress:
+        sys.stderr.write("study readme: optimize transient-tms\n")
+    from .optimization.transient import run_transient
+
+    run_transient(configurations=README_TRANSIENT, cfg=cfg, json_path=Path(out) / "transient-tms.json", cold_day=False)
     write_designs(out, cfg)
     write_comparison(out)
     from .engine_part_power import write_architectures  # README block `engine` (issue 16)

@@ -543,7 +543,6 @@ def build_transient_problem(
         )
     p.setup(mode="auto", force_alloc_complex=force_alloc_complex)
     _init_states(p, data, h, cfg)
-    p._qe_history = h
     return p
 
 
@@ -563,7 +562,7 @@ def set_design(p: om.Problem, x: dict) -> None:
 
 def evaluate(p: om.Problem, cfg: Config) -> dict:
     """Weight, cost and every limit's peak and time beyond it (exact, per step) of the solved ``p``."""
-    h = p._qe_history
+    h = p.model.options["history"]
     g = lambda n, u=None: np.asarray(p.get_val(n, units=u), float).ravel()  # noqa: E731
     F = lambda n: g(n, "degR") - _DEG_F  # noqa: E731
     lim = cfg.limits
@@ -624,7 +623,7 @@ def evaluate(p: om.Problem, cfg: Config) -> dict:
 
 def series(p: om.Problem) -> dict:
     """Time histories (degF) of the solved ``p`` for plots."""
-    h = p._qe_history
+    h = p.model.options["history"]
     g = lambda n: np.asarray(p.get_val(n, units="degR"), float).ravel() - _DEG_F  # noqa: E731
     return {
         "t_min": h.t / 60.0,
@@ -765,10 +764,12 @@ def run_transient(
     time_steps=(),
     maxiter: int = 60,
     verbose: bool = False,
+    cold_day: bool = True,
 ) -> dict:
     """For each configuration: the steady-sized TMS (heat fraction 1 and the paper's design choices)
     and the transient-sized optimum, both flown on the sizing day (ISA + design.tms_delta_isa) and the
-    mission day (mission.delta_isa); ``time_steps``: re-solve the optimum at these steps (s)."""
+    mission day (mission.delta_isa); ``time_steps``: re-solve the optimum at these steps (s);
+    ``cold_day``: also fly both on the cold day with the bypass thermostat (:func:`cold_day_check`)."""
     from ..runner import QuadrotorModel
     from .architecture import full_config
 
@@ -796,7 +797,8 @@ def run_transient(
         rec["range_gain"] = _range_gain(
             model, name, data.steady_counted_mass_lbm, steady["tms_cost_lbm"] - opt["tms_cost_lbm"]
         )
-        rec["cold_day"] = {"steady_sized": cold_day_check(p_st, cfg), "transient_sized": cold_day_check(p_opt, cfg)}
+        if cold_day:
+            rec["cold_day"] = {"steady_sized": cold_day_check(p_st, cfg), "transient_sized": cold_day_check(p_opt, cfg)}
         conv = []
         for dt in time_steps:
             tc = time.perf_counter()
