@@ -117,7 +117,9 @@ def test_sized_design_flies_the_same_in_the_dynamic_mission(ae_data):
     p.set_val("exhaust_delta_t_motor", 35.0, units="degR")
     p.run_model()
     r = evaluate(p, cfg)
-    res = DynamicMission(transient_sized_design(p), design_config(p, cfg), 49.0, history=p._qe_history).run()
+    res = DynamicMission(
+        transient_sized_design(p), design_config(p, cfg), 49.0, history=p.model.options["history"]
+    ).run()
     for key in ("driver", "motor", "battery_continuous"):
         assert res.limits[key]["peak_degF"] == pytest.approx(r["limits"][key]["peak_degF"], abs=1e-6)
         assert res.limits[key]["time_s"] == pytest.approx(r["limits"][key]["time_beyond_s"], abs=1e-9)
