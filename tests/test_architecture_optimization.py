@@ -156,3 +156,15 @@ def test_cli_optimize_problems():
         a = build_parser().parse_args(["optimize", "--problem", prob])
         assert a.problem == prob and not a.legacy
     assert build_parser().parse_args(["optimize", "--legacy"]).legacy
+
+
+def test_optimizer_leaves_no_temporary_files(tmp_path, monkeypatch):
+    """The recorder of the restarts lives in a temporary folder that the run removes."""
+    import tempfile
+
+    from quadrotor_eap.app.optimization.architecture import solve
+
+    monkeypatch.setattr(tempfile, "tempdir", str(tmp_path))
+    _p, r = solve("min-tms-weight", maxiter=2, restarts=0)
+    assert r["objective"]["optimum"] > 0.0
+    assert list(tmp_path.iterdir()) == []

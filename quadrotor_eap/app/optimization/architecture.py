@@ -620,6 +620,10 @@ def solve(
         if best is None:
             break
         x = best[0]
+    import shutil
+
+    p.driver.cleanup()  # closes the recorder
+    shutil.rmtree(tmp, ignore_errors=True)  # the recorded iterates were only needed for the restarts
     if not ok and x is not None:  # leave the problem at the best feasible iterate
         for k, v in x.items():
             p.set_val(k, v, units=dv_units[k])

@@ -158,6 +158,8 @@ def run_optimization(
     ``baseline`` / ``optimum`` snapshots, ``rule_at_optimum_h`` (the paper's TMS rules at the optimum
     h, to isolate the TMS gain), ``gain``, ``history``, ``plot``, ``runtime_s``.
     """
+    if problem not in PROBLEMS:
+        raise ValueError(f"run_optimization: problem must be one of {PROBLEMS}, got {problem!r}")
     cfg = cfg or Config()
     out_dir = Path(out_dir) if out_dir is not None else None
     if out_dir is not None:
@@ -166,7 +168,8 @@ def run_optimization(
     else:
         import tempfile
 
-        rec = str(Path(tempfile.mkdtemp(prefix="qe_opt_")) / "history.sql")
+        tmp_dir = tempfile.mkdtemp(prefix="qe_opt_")  # removed below, once the history is read
+        rec = str(Path(tmp_dir) / "history.sql")
     p = build_problem(problem, cfg, h=h, maxiter=maxiter, recorder=rec)
     dvs = DESIGN_VARS if problem == "max-range" else TMS_DESIGN_VARS
     h0 = float(_val(p, "h")[0])
@@ -244,6 +247,11 @@ def run_optimization(
     p.run_model()
     runtime = time.perf_counter() - t0
     history = history_of(rec, obj_name, obj_units)
+    if out_dir is None:
+        import shutil
+
+        p.driver.cleanup()  # closes the recorder
+        shutil.rmtree(tmp_dir, ignore_errors=True)
     gain = {
         "objective_vs_start": opt[obj_key] - base[obj_key],
         "range_nmi_vs_rule_at_optimum_h": opt["range_nmi"] - rule["range_nmi"],

@@ -696,6 +696,10 @@ def optimize_transient(
         if best is None:
             break
         x = best[0]
+    import shutil
+
+    p.driver.cleanup()  # closes the recorder
+    shutil.rmtree(tmp, ignore_errors=True)  # the recorded iterates were only needed for the restarts
     if not ok and x:
         set_design(p, x)
     wall = time.perf_counter() - t0
