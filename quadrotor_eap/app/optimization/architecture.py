@@ -68,14 +68,13 @@ import openmdao.api as om
 from ...config import Config
 from ...configurations import by_name, hybrid
 from ...electrical.size_scaling import ExtensiveScale
-from ...limits import CONTINUOUS_NODES
 from ...mission.profile import build_profile
 from .components import (
     LOOPS,
     ColdRestartRunOnce,
     DrivenQuadrotorSystem,
-    MissionTemperatureMargins,
     TMSWeightCost,
+    add_temperature_margins,
     baseline_design,
 )
 from .problems import MARGINS, TMS_DESIGN_VARS
@@ -270,19 +269,7 @@ class ArchitectureModel(om.Group):
             self.connect(
                 f"fan_pressure_ratio_{lp}", f"tms.{lp}_loop.fan_pressure_ratio", src_indices=np.zeros(nn, dtype=int)
             )
-        cont = tuple(n in CONTINUOUS_NODES for n in prof.node_names)
-        self.add_subsystem("margins", MissionTemperatureMargins(num_nodes=nn, continuous=cont))
-        self.connect("tms.motor_loop.T_driver_out", "margins.T_driver")
-        self.connect("tms.motor_loop.T_motor_out", "margins.T_motor")
-        self.connect("tms.battery_loop.T_battery_out", "margins.T_battery")
-        for name, path in (
-            ("limit_driver", "limits.driver"),
-            ("limit_motor", "limits.motor"),
-            ("limit_battery_continuous", "limits.battery_continuous"),
-            ("limit_battery_short_term", "limits.battery_short_term"),
-            ("limit_coolant", "limits.coolant"),
-        ):
-            self.set_input_defaults(f"margins.{name}", cfg.value(path, "degR"), units="degR")
+        add_temperature_margins(self, cfg, prof.node_names, nn)
         for lp in LOOPS:
             self.add_subsystem(f"cross_{lp}", TemperatureCross())
             self.connect(f"T_pump_in_{lp}_design", f"cross_{lp}.T_pump_in")

@@ -334,6 +334,23 @@ class ColdRestartRunOnce(om.NonlinearRunOnce):
         super().solve()
 
 
+def add_temperature_margins(group: om.Group, cfg: Config, node_names, nn: int) -> None:
+    """Add ``margins`` (:class:`MissionTemperatureMargins`: every Table 4 margin at every node) to a
+    group that holds the integrated system (promoted), wired to the load exits and the limits."""
+    group.add_subsystem("margins", MissionTemperatureMargins(num_nodes=nn, continuous=continuous_flags(node_names)))
+    group.connect("tms.motor_loop.T_driver_out", "margins.T_driver")
+    group.connect("tms.motor_loop.T_motor_out", "margins.T_motor")
+    group.connect("tms.battery_loop.T_battery_out", "margins.T_battery")
+    for name, path in (
+        ("limit_driver", "limits.driver"),
+        ("limit_motor", "limits.motor"),
+        ("limit_battery_continuous", "limits.battery_continuous"),
+        ("limit_battery_short_term", "limits.battery_short_term"),
+        ("limit_coolant", "limits.coolant"),
+    ):
+        group.set_input_defaults(f"margins.{name}", cfg.value(path, "degR"), units="degR")
+
+
 class SizingModel(om.Group):
     """The integrated model with the optimization's design variables, margins and cost (module docstring).
 
@@ -362,19 +379,7 @@ class SizingModel(om.Group):
             self.connect(
                 f"fan_pressure_ratio_{lp}", f"tms.{lp}_loop.fan_pressure_ratio", src_indices=np.zeros(nn, dtype=int)
             )
-        cont = continuous_flags(prof.node_names)
-        self.add_subsystem("margins", MissionTemperatureMargins(num_nodes=nn, continuous=cont))
-        self.connect("tms.motor_loop.T_driver_out", "margins.T_driver")
-        self.connect("tms.motor_loop.T_motor_out", "margins.T_motor")
-        self.connect("tms.battery_loop.T_battery_out", "margins.T_battery")
-        for name, path in (
-            ("limit_driver", "limits.driver"),
-            ("limit_motor", "limits.motor"),
-            ("limit_battery_continuous", "limits.battery_continuous"),
-            ("limit_battery_short_term", "limits.battery_short_term"),
-            ("limit_coolant", "limits.coolant"),
-        ):
-            self.set_input_defaults(f"margins.{name}", cfg.value(path, "degR"), units="degR")
+        add_temperature_margins(self, cfg, prof.node_names, nn)
         self.add_subsystem("tms_cost", TMSWeightCost(num_nodes=nn, segment_nodes=prof.segment_nodes))
         self.connect("tms_counted.mass", "tms_cost.tms_mass")
         self.connect("tms_counted.power_draw", "tms_cost.tms_power")
