@@ -1,6 +1,8 @@
-"""Optimizer-driven sizing (issue 8): thin script over :func:`quadrotor_eap.app.optimization.run_optimization`.
+"""The h-only optimizer problems (issue 8; the CLI's ``optimize --legacy``): thin script over
+:func:`quadrotor_eap.app.optimization.run_optimization`. The architecture problems are
+``studies/optimize_architecture.py``.
 
-Usage:  /work/venv/bin/python studies/optimize_sizing.py [--problem max-range|min-tms-weight|both]
+Usage:  python studies/optimize_sizing.py [--problem max-range|min-tms-weight|both]
                                                         [--out DIR] [--json FILE]
 Writes ``optimize-<problem>.json`` and ``optimize-<problem>.png`` (convergence history) into DIR
 (default ``studies/out``) unless --json names the file (one problem only).
