@@ -168,3 +168,29 @@ def test_optimizer_leaves_no_temporary_files(tmp_path, monkeypatch):
     _p, r = solve("min-tms-weight", maxiter=2, restarts=0)
     assert r["objective"]["optimum"] > 0.0
     assert list(tmp_path.iterdir()) == []
+
+
+def test_best_feasible_iterate_reads_bounds_in_their_own_units(tmp_path):
+    """The restart point of a failed run: the best recorded iterate that meets every constraint, with
+    the bounds read in the constraint's units on every supported OpenMDAO (3.37 stores them scaled)."""
+    from quadrotor_eap.app.optimization.components import best_feasible_iterate, constraint_bounds
+
+    p = om.Problem(reports=False)
+    p.model.add_subsystem("c", om.ExecComp(["f = (x - 3.0)**2", "g = 2.0 * x"]), promotes=["*"])
+    p.model.add_design_var("x", lower=0.0, upper=10.0)
+    p.model.add_objective("f")
+    p.model.add_constraint("g", upper=4.0, ref=100.0)  # x <= 2: the optimum sits on it
+    p.driver = om.ScipyOptimizeDriver(optimizer="SLSQP", disp=False, tol=1e-10)
+    rec = str(tmp_path / "r.sql")
+    p.driver.add_recorder(om.SqliteRecorder(rec))
+    p.setup()
+    p.set_val("x", 9.0)
+    p.run_driver()
+    p.driver.cleanup()
+    lo, up = constraint_bounds(p.model.get_constraints()["g"])
+    assert lo is None and float(up) == pytest.approx(4.0)
+    x, f = best_feasible_iterate(rec, p, tol=1e-6)
+    assert float(x["x"][0]) == pytest.approx(2.0, abs=1e-5) and f == pytest.approx(1.0, abs=1e-4)
+    # the min-fuel range bound, in nmi on either OpenMDAO
+    meta = build_architecture_problem("min-fuel").model.get_constraints()["range.range"]
+    assert float(constraint_bounds(meta)[0]) == pytest.approx(37.5)

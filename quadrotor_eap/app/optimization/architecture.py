@@ -76,6 +76,8 @@ from .components import (
     TMSWeightCost,
     add_temperature_margins,
     baseline_design,
+    best_feasible_iterate,
+    constraint_bounds,
 )
 from .problems import MARGINS, TMS_DESIGN_VARS
 
@@ -480,7 +482,8 @@ def _active(p, problem, tol=1e-3):
     for name, meta in p.model.get_constraints().items():
         units = meta["units"]
         vals = _val(p, meta["source"] if "source" in meta else name, units)
-        lo = meta["lower"]
+        lo, _up = constraint_bounds(meta)  # every constraint of these problems is a lower bound
+        lo = float(np.max(lo))
         for i, v in enumerate(vals):
             if v - lo <= tol * max(1.0, abs(lo)):
                 act.append(
@@ -532,30 +535,6 @@ def _objective(problem):
     )
 
 
-def _best_feasible(rec, p, sense, tol=1e-4):
-    """The best recorded driver iterate whose every constraint holds to ``tol``:
-    (design variable values in driver units, objective) or None; tol in each constraint's units."""
-    cr = om.CaseReader(rec)
-    cons = p.model.get_constraints()
-    best = None
-    for cid in cr.list_cases("driver", recurse=False, out_stream=None):
-        c = cr.get_case(cid)
-        try:
-            vals = c.get_constraints(scaled=False)
-            obj = float(np.asarray(list(c.get_objectives(scaled=False).values())[0]).ravel()[0])
-        except Exception:  # noqa: BLE001 - an incomplete case (a failed evaluation)
-            continue
-        viol = max(
-            float(np.max(meta["lower"] - np.asarray(vals[n]))) if meta["lower"] is not None else 0.0
-            for n, meta in ((n, cons[n]) for n in vals)
-        )
-        if not np.isfinite(obj) or viol > tol:
-            continue
-        if best is None or sense * obj < sense * best[1]:
-            best = ({k: np.asarray(v).copy() for k, v in c.get_design_vars(scaled=False).items()}, obj)
-    return best
-
-
 def solve(
     problem: str,
     cfg: Config | None = None,
@@ -603,7 +582,7 @@ def solve(
         tries.append(msg)
         if ok:
             break
-        best = _best_feasible(rec, p, sign)
+        best = best_feasible_iterate(rec, p, sign)
         if best is None:
             break
         x = best[0]

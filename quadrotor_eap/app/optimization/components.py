@@ -334,6 +334,53 @@ class ColdRestartRunOnce(om.NonlinearRunOnce):
         super().solve()
 
 
+def constraint_bounds(meta: dict) -> tuple[float | None, float | None]:
+    """(lower, upper) of a constraint in its own units from ``get_constraints()`` metadata.
+
+    OpenMDAO 3.45 keeps the bounds as given; 3.37 stores them driver-scaled and then sets
+    ``scaler``/``adder`` to the totals (3.45 leaves them None when only ``ref`` is given, as every
+    constraint of this package is declared), so scaled bounds are unscaled here."""
+    sc, ad = meta.get("scaler"), meta.get("adder")
+    out = []
+    for b in (meta.get("lower"), meta.get("upper")):
+        if b is None or abs(float(np.max(np.abs(b)))) >= 1e29:  # OpenMDAO's "no bound" is +-1e30
+            out.append(None)
+        elif sc is not None or ad is not None:
+            out.append(np.asarray(b, dtype=float) / (1.0 if sc is None else sc) - (0.0 if ad is None else ad))
+        else:
+            out.append(np.asarray(b, dtype=float))
+    return out[0], out[1]
+
+
+def best_feasible_iterate(rec: str, p: om.Problem, sense: float = 1.0, tol: float = 1e-4):
+    """The best recorded driver iterate of ``p`` (SqliteRecorder file ``rec``) whose every constraint
+    holds to ``tol`` (in each constraint's units): ``(design variables in driver units, objective)``,
+    or None. ``sense`` -1 for a maximized objective. Used to restart a failed SLSQP run."""
+    cr = om.CaseReader(rec)
+    bounds = {n: constraint_bounds(m) for n, m in p.model.get_constraints().items()}
+    best = None
+    for cid in cr.list_cases("driver", recurse=False, out_stream=None):
+        c = cr.get_case(cid)
+        try:
+            vals = c.get_constraints(scaled=False)
+            obj = float(np.asarray(list(c.get_objectives(scaled=False).values())[0]).ravel()[0])
+        except Exception:  # noqa: BLE001 - an incomplete case (a failed evaluation)
+            continue
+        viol = 0.0
+        for n, v in vals.items():
+            lo, up = bounds[n]
+            v = np.asarray(v, dtype=float)
+            if lo is not None:
+                viol = max(viol, float(np.max(lo - v)))
+            if up is not None:
+                viol = max(viol, float(np.max(v - up)))
+        if not np.isfinite(obj) or viol > tol:
+            continue
+        if best is None or sense * obj < sense * best[1]:
+            best = ({k: np.asarray(v).copy() for k, v in c.get_design_vars(scaled=False).items()}, obj)
+    return best
+
+
 def add_temperature_margins(group: om.Group, cfg: Config, node_names, nn: int) -> None:
     """Add ``margins`` (:class:`MissionTemperatureMargins`: every Table 4 margin at every node) to a
     group that holds the integrated system (promoted), wired to the load exits and the limits."""

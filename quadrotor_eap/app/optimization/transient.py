@@ -88,7 +88,7 @@ from ...tms.full_cost import AirDuctMass, CoolantInventoryMass, CoolingAirDrag, 
 from ...tms.tms import DESIGN_TO_OFF_DESIGN
 from ...vehicle.cooling_drag_power import DragShaftPower
 from ...vehicle.rotor_calibration import CALIBRATION_POINTS
-from .components import TMSWeightCost, baseline_design
+from .components import TMSWeightCost, baseline_design, best_feasible_iterate
 from .problems import TMS_DESIGN_VARS
 
 __all__ = [
@@ -634,28 +634,6 @@ def series(p: om.Problem) -> dict:
     }
 
 
-def _best_feasible(rec: str, p: om.Problem, tol: float = 1e-6):
-    """Design variables (driver units) of the recorded driver iterate with the lowest objective whose
-    every constraint holds to ``tol`` (scaled), or None."""
-    cr = om.CaseReader(rec)
-    cons = p.model.get_constraints()
-    best = None
-    for cid in cr.list_cases("driver", recurse=False, out_stream=None):
-        c = cr.get_case(cid)
-        try:
-            vals = c.get_constraints(scaled=True)
-            obj = float(np.asarray(list(c.get_objectives(scaled=False).values())[0]).ravel()[0])
-        except Exception:  # noqa: BLE001 - an incomplete case (a failed evaluation)
-            continue
-        ok = all(
-            float(np.max(np.asarray(v))) <= (cons[n]["upper"] if cons[n]["upper"] is not None else np.inf) + tol
-            for n, v in vals.items()
-        )
-        if ok and np.isfinite(obj) and (best is None or obj < best[1]):
-            best = ({k: float(np.asarray(v).ravel()[0]) for k, v in c.get_design_vars(scaled=False).items()}, obj)
-    return best
-
-
 def optimize_transient(
     data: TransientData,
     cfg: Config,
@@ -692,7 +670,7 @@ def optimize_transient(
         if ok:
             break
         p.driver.cleanup()
-        best = _best_feasible(rec, p)
+        best = best_feasible_iterate(rec, p, tol=1e-5)
         if best is None:
             break
         x = best[0]
