@@ -122,10 +122,12 @@ class Architecture:
 
     @property
     def has_engine(self) -> bool:
+        """True when the architecture has an engine (sizing fraction > 0)."""
         return self.engine_sizing_fraction > 0.0
 
     @property
     def has_electrical(self) -> bool:
+        """True when the architecture has an electrical chain (sizing fraction > 0)."""
         return self.electrical_sizing_fraction > 0.0
 
     def describe(self) -> str:

@@ -38,6 +38,7 @@ class Bounds:
     doc: str
 
     def text(self) -> str:
+        """The range as text, e.g. ``in [0, 1]`` or ``>= 0 kW``."""
         u = f" {self.units}" if self.units else ""
         if self.lo is not None and self.hi is not None:
             return f"in [{self.lo:g}, {self.hi:g}]{u}"

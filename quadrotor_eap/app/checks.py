@@ -89,7 +89,7 @@ def check_solution(p: om.Problem) -> tuple[bool, str]:
 #: shortfall of battery power capability accepted as rounding (the mass is a smooth max, width ~0.1 kg)
 BATTERY_POWER_RTOL = 1e-3
 
-#: residual 2-norm accepted after a solve, relative to max(1, |outputs|)
+#: residual 2-norm accepted after a solve, relative to ``max(1, |outputs|)``
 RESIDUAL_RTOL = 1e-6
 
 #: phrases of a failure reason that mean "physically infeasible", not "the solver failed"

@@ -165,6 +165,7 @@ def _number(lo: float | None = None, hi: float | None = None, what: str = "a num
 
 
 def build_parser() -> argparse.ArgumentParser:
+    """The argument parser of the ``quadrotor-eap`` command line (every sub-command and its flags)."""
     from .. import __version__
     from ..inputs import HYBRIDIZATION_RANGE, POWER_SCALE_RANGE
 

@@ -63,6 +63,7 @@ class Case:
     extra: tuple = ()  # ((promoted input, value), ...) set on top of the configuration
 
     def inputs(self) -> dict[str, Any]:
+        """The model inputs this case sets (architecture, power scale, TMS factors, extra inputs)."""
         d = {
             "engine_sizing_fraction": self.arch.engine_sizing_fraction,
             "electrical_sizing_fraction": self.arch.electrical_sizing_fraction,
@@ -77,6 +78,7 @@ class Case:
         return d
 
     def labels(self) -> dict[str, Any]:
+        """The case's label columns of a sweep's CSV row (``label``, ``configuration``, ``case_*``)."""
         lab = {
             "label": self.label or self.arch.name,
             "configuration": self.arch.name,
@@ -243,6 +245,7 @@ class SweepSession:
         return None
 
     def keep(self, cfg: Config, runner: DesignRunner) -> None:
+        """Keep ``cfg`` and its runner for the next sweep of the session."""
         self.config, self.runner = cfg, runner
 
 

@@ -2,15 +2,15 @@
 
 The four inputs and their ranges (issue 10):
 
-=========================  ==============  ====================================================
-input                      range           model input
-=========================  ==============  ====================================================
-hybridization h            0 .. 1          the configuration ``hybrid(h)`` (sizing fractions,
-                                           battery share)
-power scale                0.7 .. 1.3      ``power_scale``
-ISA offset of the mission  -40 .. +60 degF ``node_delta_isa`` (every mission node)
-battery specific energy    250 .. 600      ``battery_specific_energy`` (W*h/kg)
-=========================  ==============  ====================================================
+=========================  ================  ====================================================
+input                      range             model input
+=========================  ================  ====================================================
+hybridization h            0 .. 1            the configuration ``hybrid(h)`` (sizing fractions,
+                                             battery share)
+power scale                0.7 .. 1.3        ``power_scale``
+ISA offset of the mission  -40 .. +60 degF   ``node_delta_isa`` (every mission node)
+battery specific energy    250 .. 600        ``battery_specific_energy`` (W*h/kg)
+=========================  ================  ====================================================
 
 **The design points do not move** (default ``design_follows=False``): the vehicle is sized as the
 paper sizes it (powertrain at top of climb ISA+27, TMS at top of climb ISA+49) and then flies the

@@ -27,6 +27,7 @@ E_SPEC = (300.0, 400.0, 500.0)
 
 
 def grid_cases(cfg: Config, h=H, scales=SCALES, isa=ISA, especs=E_SPEC):
+    """The grid's cases: every mission-day ISA offset x battery specific energy x power scale x h."""
     from ..mission.profile import build_profile
     from .designs import Case
 
@@ -44,6 +45,7 @@ def grid_cases(cfg: Config, h=H, scales=SCALES, isa=ISA, especs=E_SPEC):
 
 
 def grid_study(out_dir, cfg: Config | None = None, progress: bool = True, resume: bool = False, **kw):
+    """Run the grid sweep into ``out_dir`` (``grid.csv``, ``grid.db``) and draw its heat map; the rows (rank 0)."""
     from .designs import sweep_designs
 
     cfg = cfg or Config()
@@ -59,6 +61,7 @@ def grid_study(out_dir, cfg: Config | None = None, progress: bool = True, resume
 
 
 def plot_grid(rows, out_dir) -> Path:
+    """Draw the grid's range heat maps (h x power scale, one panel per ISA offset and specific energy)."""
     import matplotlib
 
     matplotlib.use("Agg")

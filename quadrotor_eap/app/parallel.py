@@ -44,11 +44,13 @@ def self_comm():
 
 
 def rank_size() -> tuple[int, int]:
+    """``(rank, size)`` of the MPI world, ``(0, 1)`` without MPI."""
     c = world()
     return (0, 1) if c is None else (c.rank, c.size)
 
 
 def is_root() -> bool:
+    """True on rank 0 (and without MPI)."""
     return rank_size()[0] == 0
 
 

@@ -81,12 +81,14 @@ class Outputs:
         self._cache: dict[str, Any] = {}
 
     def rows(self, name: str) -> list[dict]:
+        """The rows of ``<name>.csv`` of the folder (empty if absent), cached."""
         if name not in self._cache:
             p = self.dir / f"{name}.csv"
             self._cache[name] = read_csv(p) if p.is_file() else []
         return self._cache[name]
 
     def json(self, name: str) -> Any:
+        """The parsed ``<name>.json`` of the folder (None if absent), cached."""
         key = f"json:{name}"
         if key not in self._cache:
             p = self.dir / f"{name}.json"
@@ -94,6 +96,7 @@ class Outputs:
         return self._cache[key]
 
     def design(self, key: str) -> dict:
+        """One design of ``designs.json`` by its key (KeyError naming the study to run if absent)."""
         d = self.json("designs")
         if d is None or key not in d:
             raise KeyError(f"{self.dir}/designs.json has no design {key!r}: run `quadrotor-eap study readme`")

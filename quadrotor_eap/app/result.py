@@ -63,9 +63,11 @@ class DesignResult:
     tms: dict[str, float] = field(default_factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
+        """Every field as a plain dict (nested dataclasses included)."""
         return dataclasses.asdict(self)
 
     def to_json(self, path: str | Path | None = None) -> str:
+        """The result as JSON text, also written to ``path`` if given."""
         text = json.dumps(jsonable(self.to_dict()), indent=2)
         if path is not None:
             Path(path).write_text(text + "\n")
@@ -76,6 +78,7 @@ class DesignResult:
         return {k: v for k, v in self.to_dict().items() if not isinstance(v, dict)}
 
     def summary(self) -> str:
+        """A printable multi-line summary (range, PSFC, C-rate, weights, flags)."""
         L = [
             f"configuration {self.configuration}  (power scale {self.power_scale:g})  "
             f"{'converged' if self.converged else 'NOT CONVERGED: ' + self.reason}",

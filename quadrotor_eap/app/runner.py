@@ -124,6 +124,7 @@ class NewtonCounter(CaseRecorder):
         return c
 
     def reset(self) -> None:
+        """Set the count of Newton iterations back to zero."""
         self.count = 0
 
     # the recorder interface: nothing is stored. A Newton solver records its iterations under its

@@ -53,6 +53,7 @@ class Column:
     index: int | None = None
 
     def read(self, prob: om.Problem) -> float:
+        """This column's value in ``prob`` (an element, the only value, or the maximum over the nodes)."""
         v = np.asarray(prob.get_val(self.var, units=self.units)).ravel()
         return float(v[self.index] if self.index is not None else v[0] if v.size == 1 else v.max())
 
@@ -80,6 +81,7 @@ class Progress:
             self._bar = tqdm(total=total or None, desc=name, unit="case", file=self.stream, leave=True)
 
     def update(self, index: int, ok: bool, reason: str, n_failed: int) -> None:
+        """Report one finished case (a bar on a terminal, one plain line otherwise)."""
         self.done += 1
         if self._bar is not None:
             self._bar.set_postfix(failed=n_failed, refresh=False)
@@ -93,6 +95,7 @@ class Progress:
         self.stream.flush()
 
     def close(self) -> None:
+        """Close the progress bar (if any)."""
         if self._bar is not None:
             self._bar.close()
             self._bar = None
@@ -143,6 +146,7 @@ class SweepDriver(om.DOEDriver):
         self.options.declare("name", default="sweep", types=str)
 
     def run(self):
+        """Run the case list, counting failed cases and showing progress; returns the DOEDriver's result."""
         self.n_failed = 0
         self.n_done = 0
         self._progress = Progress(self.options["name"], self.options["n_cases"]) if self.options["progress"] else None

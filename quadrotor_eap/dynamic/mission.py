@@ -82,6 +82,7 @@ class LoopSizing:
 
     @classmethod
     def from_problem(cls, p: om.Problem, prefix: str, last_load: str) -> LoopSizing:
+        """The sizing of the loop designed at ``prefix`` in a solved Problem."""
         g = lambda n, u: float(np.atleast_1d(p.get_val(f"{prefix}.{n}", units=u))[0])  # noqa: E731
         kw = {k: g(k, u) for k, u in cls._UNITS.items() if k != "T1_des"}
         return cls(T1_des=g(f"T_{last_load}_out", "degR"), **kw)
@@ -167,6 +168,7 @@ class ThermalMissionHistory:
 
     @property
     def num_nodes(self) -> int:
+        """Number of time steps."""
         return len(self.t)
 
     def window(self, i0: int, i1: int) -> ThermalMissionHistory:
@@ -190,6 +192,7 @@ class ThermalMissionHistory:
 
     @staticmethod
     def concatenate(parts) -> ThermalMissionHistory:
+        """One history of the given histories one after the other."""
         parts = list(parts)
         cat = lambda a: np.concatenate([getattr(h, a) for h in parts])  # noqa: E731
         return ThermalMissionHistory(
@@ -321,6 +324,7 @@ class DynamicResult:
     bypass: dict  # loop -> bypass schedule used
 
     def csv_text(self) -> str:
+        """The history as CSV text: time, step, segment, node and every series."""
         cols = ["t_s", "dt_s", "segment", "node"] + list(self.series)
         rows = [",".join(cols)]
         h = self.history
@@ -399,6 +403,7 @@ class DynamicMission:
         return ("T_pump_in",) + tuple(f"T_{ld}_surface" for ld, _p in LOOP_LOADS[name](self.cfg))
 
     def set_history(self, h: ThermalMissionHistory) -> None:
+        """Write the history ``h`` (same number of steps) into the Problem's inputs."""
         if h.num_nodes != self.prob.model.options["num_nodes"]:
             raise ValueError(
                 f"DynamicMission.set_history: {h.num_nodes} steps, the problem has "
@@ -439,6 +444,7 @@ class DynamicMission:
         return raw
 
     def run(self, bypass: dict | None = None, init: dict | None = None) -> DynamicResult:
+        """Solve the time history (optional bypass and initial state) and return its :class:`DynamicResult`."""
         return self.result(self.solve(bypass, init), self.history)
 
     def result(self, raw: dict, h: ThermalMissionHistory) -> DynamicResult:

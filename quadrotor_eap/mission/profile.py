@@ -83,6 +83,7 @@ class Segment:
 
     @property
     def is_cruise(self) -> bool:
+        """True for the cruise segment (its time is an unknown of the mission)."""
         return self.time_s is None
 
 
@@ -99,19 +100,23 @@ class MissionProfile:
     # ---- nodes ----------------------------------------------------------------------------------
     @property
     def num_nodes(self) -> int:
+        """Number of mission nodes."""
         return len(self.nodes)
 
     @property
     def node_names(self) -> tuple[str, ...]:
+        """Names of the nodes, in order."""
         return tuple(n.name for n in self.nodes)
 
     def node_index(self, name: str) -> int:
+        """Index of the node called ``name`` (ValueError naming the nodes if unknown)."""
         try:
             return self.node_names.index(name)
         except ValueError:
             raise ValueError(f"MissionProfile: unknown node {name!r} (nodes: {', '.join(self.node_names)})") from None
 
     def node(self, name: str) -> MissionNode:
+        """The node called ``name``."""
         return self.nodes[self.node_index(name)]
 
     def node_array(self, attr: str) -> np.ndarray:
@@ -121,6 +126,7 @@ class MissionProfile:
     # ---- segments -------------------------------------------------------------------------------
     @property
     def num_segments(self) -> int:
+        """Number of mission segments."""
         return len(self.segments)
 
     @property

@@ -21,11 +21,11 @@ class EnergyStorageMass(om.ExplicitComponent):
         battery_mass     = smooth_max(m_energy, m_power)       (issue 4: the larger of the two)
         battery_capacity = battery_mass * battery_specific_energy   (full capacity carried)
         storage_mass_needed    = fuel_mass + battery_mass
+        storage_mass_available = fixed_powertrain_weight - hardware_mass
 
     ``smooth_max(a, b) = (a + b + r - d^2 / r) / 2``, ``r = sqrt((a - b)^2 + d^2)``, with ``d`` =
-    ``battery_mass_smoothing`` (default 1e-6 kg): exactly max(a, b) at a = b (so 0 at zero), within d^2 / (4 |a - b|) of it elsewhere; smooth for
+    ``battery_mass_smoothing`` (default 1e-6 kg): exactly max(a, b) at a = b (so 0 at zero), within ``d^2 / (4 |a - b|)`` of it elsewhere; smooth for
     Newton and the optimizer. A power-limited battery carries more energy than the mission draws.
-        storage_mass_available = fixed_powertrain_weight - hardware_mass
 
     Inputs
     ------

@@ -91,6 +91,7 @@ class CoolantTable:
             raise ValueError(f"coolant table {self.path}: cp must be positive")
 
     def out_of_range(self, T_degR) -> bool:
+        """True if any temperature (degR) lies outside the table."""
         tf = np.real(T_degR) - _DEGF_OFFSET
         tol = 1e-9 * (self.T_hi - self.T_lo)  # degR <-> degF round-off at the table ends
         return bool(np.any(tf < self.T_lo - tol) or np.any(tf > self.T_hi + tol))

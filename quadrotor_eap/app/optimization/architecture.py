@@ -20,7 +20,8 @@ Model (:class:`ArchitectureModel`)::
     tms_cost      full TMS weight cost (HX + pumps + fans + ducts + coolant + the battery mass of
                   the TMS's and the cooling drag's energy), for ``min-tms-weight``
 
-Design variables and their bounds (each bound has a physical meaning)
+Design variables and their bounds (each bound has a physical meaning)::
+
     ``engine_sizing_fraction``, ``electrical_sizing_fraction`` in [0, 1]: 0 = no such system; 1 = sized
         for the whole design (climb) power, the largest demand (a larger one only carries weight)
     ``share_taxi``, ``share_hover``, ``share_climb``, ``share_cruise``, ``share_reserve`` in [0, 1]: the
@@ -35,7 +36,8 @@ its share within its rating), ``cross_<loop>.cross`` >= 0 (no HX temperature cro
 the battery's power capability is built into the storage (battery mass = max(energy, power) need).
 The 2524 lbm closure is the balance (max-range) or ``storage.closure_margin`` >= 0 (min-fuel).
 
-Problems (:func:`run_architecture`)
+Problems (:func:`run_architecture`)::
+
     ``max-range``  maximize ``range.range`` at the fixed powertrain weight
     ``min-fuel``   minimize ``storage.fuel_mass`` (two flights + reserve) with ``range.range`` >= the
                    design flight distance (``mission.ndarc_flight_distance``, 37.5 nmi into the headwind)
@@ -43,6 +45,7 @@ Problems (:func:`run_architecture`)
                    configurations evaluated on the same axes
     ``min-tms-weight``  all-electric fixed: minimize the full TMS weight cost over the TMS choices (range
                    >= the range at the paper's TMS rules); reports the marginal cost of every part
+
 Each optimum is run from several starts (:data:`STARTS`) and the spread is reported; a run that fails
 (an ``AnalysisError`` at a trial point, or SLSQP stopping on a line-search failure) is restarted from
 its best feasible recorded iterate. The storage's energy/power battery-mass max is smoothed over
@@ -227,7 +230,7 @@ class ArchitectureModel(om.Group):
     """The integrated model over the continuous architecture space (module docstring).
 
     Options: ``config`` (Config; the full accounting is applied), ``closure`` ("equality" |
-    "inequality"), ``start`` (dict of initial design-variable values, defaults :data:`STARTS`[0]).
+    "inequality"), ``start`` (dict of initial design-variable values, defaults the first of :data:`STARTS`).
     """
 
     def initialize(self):

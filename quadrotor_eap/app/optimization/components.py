@@ -13,7 +13,8 @@ Model (:class:`SizingModel`, wraps :class:`~quadrotor_eap.system.QuadrotorSystem
     margins         MissionTemperatureMargins: every Table 4 margin at every mission node
     tms_cost        TMSWeightCost: TMS weight + the battery mass its pumps and fans drain
 
-Design variables (outputs of ``design``)
+Design variables (outputs of ``design``)::
+
     ``h`` (-)                             hybridization: engine fraction 1-h, electrical h, battery share h
     ``exhaust_delta_t_motor``, ``exhaust_delta_t_battery`` (degR)   design exhaust air temperature
                                           rise of the motor / battery loop (paper rule: 30 degF)
@@ -23,7 +24,8 @@ Design variables (outputs of ``design``)
     ``battery_specific_energy`` (W*h/kg)  feeds both the storage balance and the electrical system
     (``power_scale`` stays the system's own IndepVarComp output.)
 
-Problems (:func:`run_optimization`)
+Problems (:func:`run_optimization`)::
+
     ``max-range``       maximize ``range.range`` over h and the six TMS choices, every temperature
                         margin >= 0 at every mission node, h in [0.05, 0.95] (h = 0 has no electrical
                         load to size the loops for; near h = 1 the engine shrinks to zero size).
@@ -277,6 +279,7 @@ class DrivenQuadrotorSystem(QuadrotorSystem):
     them (here from :class:`HybridizationMap`). Everything else is the system unchanged."""
 
     def add_subsystem(self, name, subsys, **kwargs):
+        """Add a subsystem; the model's ``inputs`` IndepVarComp is replaced by one without the driven inputs."""
         if name == "inputs" and type(subsys) is om.IndepVarComp:
             subsys = _FilteredIndepVarComp(skip=DRIVEN)
         return super().add_subsystem(name, subsys, **kwargs)
@@ -314,6 +317,7 @@ class ColdRestartRunOnce(om.NonlinearRunOnce):
         self.restarts = 0
 
     def solve(self):
+        """Run once; after a failed solve, retry from the cold (first) state before giving up."""
         system = self._system()
         out = system.get_nonlinear_vectors()[1]
         if self._cold is None:

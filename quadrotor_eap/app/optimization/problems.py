@@ -30,6 +30,7 @@ __all__ = [
     "MAX_RANGE_START_H",
 ]
 
+#: the names of the legacy (h-only) problems, ``optimize --legacy --problem NAME``
 PROBLEMS = ("max-range", "min-tms-weight")
 # ---- optimization problems ------------------------------------------------------------------------
 

@@ -54,6 +54,7 @@ def plot_history(history, path, problem, obj_name, obj_units):
 
 
 def summary(res: dict) -> str:
+    """A printable summary of an optimization result ``res`` (objective, variables, active constraints)."""
     o = res["objective"]
     L = [
         f"optimize {res['problem']} ({res['configuration']}): "

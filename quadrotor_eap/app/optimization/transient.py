@@ -282,6 +282,7 @@ class TransientData:
 
     @classmethod
     def from_model(cls, model, arch) -> TransientData:
+        """The sized design's data for the transient problem, read from a solved ``QuadrotorModel``."""
         design = SizedDesign.from_model(model, arch)
         p = model.problem()
         g = lambda n, u=None: np.asarray(p.get_val(n, units=u), float).ravel()  # noqa: E731
