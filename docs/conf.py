@@ -37,6 +37,7 @@ release = getattr(quadrotor_eap, "__version__", "")
 extensions = [
     "sphinx.ext.autodoc",
     "sphinx.ext.mathjax",
+    "sphinx-mathjax-offline",  # MathJax 3 served from _static: the pages render without network
     "numpydoc",
     "myst_parser",
     "qeap_docs",

@@ -399,6 +399,71 @@ class ConfigKeys(SphinxDirective):
         return node.children
 
 
+#: what the scalars of an NPSS heat-exchanger map mean, and how this model uses them
+MAP_SCALARS = {
+    "W1MapDes": "design mass flow of surface 1 (coolant) in map coordinates, lbm/s",
+    "W2MapDes": "design mass flow of surface 2 (air) in map coordinates, lbm/s",
+    "T1MapDes": "design temperature of surface 1 in map coordinates (1: the map reads T/T_des)",
+    "T2MapDes": "design temperature of surface 2 in map coordinates",
+    "VolDes": "core volume of the exchanger the map was made from, ft**3 (reference only: the loop sizes V)",
+    "dP1Des": "design pressure drop of surface 1, psi (default of ``dP1_des``)",
+    "dP2Des": "design pressure drop of surface 2, psi (default of ``dP2_des``)",
+    "AUqVol1Des": "design AUqV of surface 1, Btu/(s*degR) per ft**3 (MODEL_NOTES sec. 1)",
+    "AUqVol2Des": "design AUqV of surface 2, Btu/(s*degR) per ft**3",
+    "sWeight": "core weight per volume, lbm/ft**3 (HX weight = sWeight V)",
+}
+
+
+class NpssMapSummary(SphinxDirective):
+    """``.. npss-map:: hx_air_pgw30.map``: the scalars and tables of an NPSS map in ``maps/``, read by
+    the model's own parser (:func:`quadrotor_eap.npss_map.read_map`)."""
+
+    required_arguments = 1
+
+    def run(self):
+        from quadrotor_eap.npss_map import read_map
+
+        try:
+            m = read_map(self.arguments[0])
+        except (OSError, ValueError) as err:
+            raise self.error(f"npss-map: {err}") from None
+        rows = [
+            f".. list-table:: Design scalars of ``{self.arguments[0]}`` (``Subelement {m.kind} {m.name}``)",
+            "   :header-rows: 1",
+            "   :widths: 20 15 65",
+            "   :class: qeap-keys",
+            "",
+            "   * - scalar",
+            "     - value",
+            "     - meaning",
+        ]
+        for k, v in m.scalars.items():
+            rows += [f"   * - ``{k}``", f"     - {v:g}", f"     - {MAP_SCALARS.get(k, '')}"]
+        rows += [
+            "",
+            f".. list-table:: Tables of ``{self.arguments[0]}``",
+            "   :header-rows: 1",
+            "   :widths: 20 50 30",
+            "   :class: qeap-keys",
+            "",
+            "   * - table",
+            "     - arguments: breakpoints (range)",
+            "     - values (range)",
+        ]
+        for name, t in m.tables.items():
+            args = "; ".join(
+                f"``{a}``: {len(g)} ({float(g.min()):g} to {float(g.max()):g})" for a, g in zip(t.args, t.grids)
+            )
+            rows += [
+                f"   * - ``{name}``",
+                f"     - {args}",
+                f"     - {float(t.values.min()):.4g} to {float(t.values.max()):.4g}",
+            ]
+        node = nodes.container()
+        self.state.nested_parse(StringList(rows, source=self.get_source_info()[0]), self.content_offset, node)
+        return node.children
+
+
 # --------------------------------------------------------------------------------------------------
 # docstrings: the components' own sections
 # --------------------------------------------------------------------------------------------------
@@ -556,6 +621,7 @@ def setup(app: Sphinx):
         doc_field_types=[],
     )
     app.add_directive("config-keys", ConfigKeys)
+    app.add_directive("npss-map", NpssMapSummary)
     app.connect("builder-inited", _generate)
     app.connect("missing-reference", _resolve_missing)
     # before numpydoc (priority 500), which drops the sections it does not know
