@@ -399,6 +399,57 @@ class ConfigKeys(SphinxDirective):
         return node.children
 
 
+class QeapCommand(SphinxDirective):
+    """``.. qeap-command:: quadrotor-eap design --hybridization 0.5``: run the command at build time
+    (in a fresh folder) and show it with its output, so every command on the site is one that runs.
+
+    Options: ``:file: NAME`` writes the directive's content to ``NAME`` in that folder first (a TOML
+    file, say); ``:lines: A-B`` shows only those output lines; ``:returncode: N`` is the exit status
+    the command must end with (default 0; anything else fails the build)."""
+
+    required_arguments = 1
+    final_argument_whitespace = True
+    has_content = True
+    option_spec = {"file": directives.unchanged, "lines": directives.unchanged, "returncode": int}
+
+    def run(self):
+        import os
+        import shlex
+        import subprocess
+        import sys
+        import tempfile
+
+        cmd = self.arguments[0]
+        args = shlex.split(cmd)
+        if args[0] == "quadrotor-eap":
+            args = [sys.executable, "-m", "quadrotor_eap", *args[1:]]
+        elif args[0] == "python":
+            args = [sys.executable, *args[1:]]
+        with tempfile.TemporaryDirectory(prefix="qeap-docs-") as tmp:
+            shown = []
+            if "file" in self.options:
+                text = "\n".join(self.content) + "\n"
+                Path(tmp, self.options["file"]).write_text(text)
+                shown += [f"$ cat {self.options['file']}", *text.rstrip("\n").split("\n")]
+            env = dict(os.environ, OPENMDAO_REPORTS="0", MPLBACKEND="Agg", COLUMNS="100")
+            proc = subprocess.run(args, cwd=tmp, env=env, capture_output=True, text=True, timeout=300)
+        want = self.options.get("returncode", 0)
+        if proc.returncode != want:
+            raise self.error(
+                f"qeap-command: {cmd!r} exited {proc.returncode} (expected {want}):\n{proc.stdout}\n{proc.stderr}"
+            )
+        out = (proc.stdout + proc.stderr).rstrip("\n").split("\n")
+        if "lines" in self.options:
+            a, _, b = self.options["lines"].partition("-")
+            total = len(out)
+            out = out[int(a) - 1 : int(b) if b else None]
+            if b and int(b) < total:
+                out.append(f"... ({total - int(b)} more lines)")
+        node = nodes.literal_block("", "\n".join([*shown, f"$ {cmd}", *out]))
+        node["language"] = "console"
+        return [node]
+
+
 #: what the scalars of an NPSS heat-exchanger map mean, and how this model uses them
 MAP_SCALARS = {
     "W1MapDes": "design mass flow of surface 1 (coolant) in map coordinates, lbm/s",
@@ -622,6 +673,7 @@ def setup(app: Sphinx):
     )
     app.add_directive("config-keys", ConfigKeys)
     app.add_directive("npss-map", NpssMapSummary)
+    app.add_directive("qeap-command", QeapCommand)
     app.connect("builder-inited", _generate)
     app.connect("missing-reference", _resolve_missing)
     # before numpydoc (priority 500), which drops the sections it does not know
