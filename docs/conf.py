@@ -126,3 +126,19 @@ def _study_dir() -> Path:
 
 
 STUDY_DIR = _study_dir()
+
+
+def _n2() -> None:
+    """The N2 diagram of the default model, at the root of the built site (``n2.html``)."""
+    out = DOCS / "_generated" / "n2"
+    out.mkdir(parents=True, exist_ok=True)
+    subprocess.run(
+        [sys.executable, "-m", "quadrotor_eap", "n2", "--out", str(out / "n2.html")],
+        check=True,
+        cwd=ROOT,
+        stdout=subprocess.DEVNULL,
+    )
+
+
+_n2()
+html_extra_path = ["_generated/n2"]
