@@ -9,7 +9,9 @@ class Motor(RatedConverter):
     Loss model (per motor, see ``_converter``): ``loss = P_r (1-eta)/eta (a0 + a1 lam + a2 lam^2)``,
     ``lam = P_shaft / P_r``. The rotors turn at constant speed (paper Sec. III.A), so iron, windage and
     bearing losses are a fixed share ``a0`` of the rated loss and copper loss goes with torque^2, i.e.
-    power^2 (``a2``); ``a1`` (linear) is 0 by default. Efficiency = shaft / electrical input power,
+    power^2 (``a2``). The configuration's default is ``a0 = 0``, ``a1 = 1`` (loss proportional to
+    power: the Table 3 efficiency at every load, the paper's library; ``electrical.motor_*_loss_fraction``
+    select the physical split). Efficiency = shaft / electrical input power,
     equal to the Table 3 value 0.96 at the rating. Mass = P_r / specific power (13 kW/kg), the rating
     being the design shaft power of the motor. The loss heat goes to the rotor's motor cooling loop.
 
