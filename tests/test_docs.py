@@ -89,6 +89,19 @@ def test_docs_extra_is_declared():
     assert all("<" in d for d in extras["docs"]), "docs dependencies are version-bound"
 
 
+def test_every_generated_readme_block_is_on_the_site():
+    """The results and user-guide pages include the README's generated blocks (not a copy): a block
+    added to the README must be included somewhere in docs/."""
+    import re
+
+    blocks = re.findall(r"<!-- gen:([a-z][a-z_-]*) -->", (ROOT / "README.md").read_text())
+    assert len(blocks) >= 10
+    pages = "\n".join(p.read_text() for p in (ROOT / "docs").rglob("*") if p.suffix in (".md", ".rst"))
+    for name in blocks:
+        assert f":start-after: <!-- gen:{name} -->" in pages, f"README block {name!r} is on no page"
+        assert f":end-before: <!-- /gen:{name} -->" in pages, name
+
+
 # ---- parts that need Sphinx -------------------------------------------------------------------------
 def _qeap_docs():
     pytest.importorskip("sphinx")

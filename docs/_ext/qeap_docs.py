@@ -159,7 +159,7 @@ def _options_text(opts: dict) -> str:
 def _io_block(path: str) -> list[str]:
     t = registry.io_table(path)
     lines = [
-        f".. rubric:: Variables of ``{path.rsplit('.', 1)[1]}`` ({t.kind}), as set up with {_options_text(t.options)}",
+        f".. rubric:: Variables ({t.kind}, set up with {_options_text(t.options)})",
         "",
     ]
     if t.kind == "Group":
