@@ -9,6 +9,12 @@ public name without a docstring (numpydoc's GL08 check), a component class missi
 registry of ``docs/_ext/component_registry.py``. The results page shows the figures of
 ``quadrotor-eap study all``, run during the build into ``docs/_build/study`` (about 35 s), or read
 from an existing study folder named by the environment variable ``QEAP_DOCS_STUDY_DIR``.
+
+Why Sphinx (not MkDocs + mkdocstrings): ``-W --keep-going`` with ``nitpicky`` turns every broken
+cross-reference into a failure, numpydoc's GL08 check fails on a public name without a docstring,
+and an extension can generate reST at build time (the variables of every component from a set-up
+instance, the configuration keys from the schema) and add the ``config-keys`` / ``qeap-command``
+directives the theory pages use; MyST includes the README's generated Markdown blocks unchanged.
 """
 
 from __future__ import annotations
