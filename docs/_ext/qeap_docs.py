@@ -354,9 +354,15 @@ def write_config_reference(path: Path) -> int:
         for f in dataclasses.fields(cls):
             p = f"{sec}.{f.name}"
             k = key_info(p)
-            lines += [f".. confkey:: {p}", "", f"   {_cell(k['doc'])}" if k["doc"] else "", ""]
-            lines += [f"   :default: ``{k['default']}``" + (f" ``{k['units']}``" if k["units"] else "")]
-            lines += [f"   :allowed: {k['allowed']}", f"   :source: {_cell(k['source'])}", ""]
+            units = f" {k['units']}" if k["units"] else ""
+            doc = _cell(k["doc"]).rstrip(".")
+            lines += [
+                f".. confkey:: {p}",
+                "",
+                f"   {doc}. **Default** ``{k['default']}``{units}; **allowed** {k['allowed']}; "
+                f"**source** *{_cell(k['source'])}*.",
+                "",
+            ]
             n += 1
     _write_if_changed(path, "\n".join(lines) + "\n")
     return n
