@@ -30,7 +30,7 @@ from typing import Any
 
 from openmdao.utils.units import convert_units, is_compatible, valid_units
 
-__all__ = ["Config", "ConfigError", "load_config", "q", "choice", "flag"]
+__all__ = ["Config", "ConfigError", "load_config", "q", "choice", "flag", "inherited", "tms_loop_config", "TMS_LOOPS"]
 
 
 class ConfigError(ValueError):
@@ -61,6 +61,23 @@ def q(
     if units is not None and not valid_units(units):
         raise ValueError(f"invalid units {units!r}")
     return field(default=float(default), metadata=dict(units=units, doc=doc, kind=kind, lo=lo, hi=hi, source=source))
+
+
+def inherited(
+    path: str,
+    units: str | None,
+    doc: str,
+    kind: str = "positive",
+    lo: float | None = None,
+    hi: float | None = None,
+    source: str = "",
+) -> Any:
+    """A quantity that, unset (``None``, the default), takes the value of the key ``path`` (same
+    units): a per-item refinement of a common value that keeps that common key meaningful."""
+    if kind not in _KINDS:
+        raise ValueError(f"unknown kind {kind!r}")
+    md = dict(units=units, doc=doc + f" (unset: = {path})", kind=kind, lo=lo, hi=hi, source=source, inherits=path)
+    return field(default=None, metadata=md)
 
 
 def choice(default: str, choices: tuple[str, ...], doc: str, source: str = "") -> Any:
@@ -351,6 +368,55 @@ class TMSConfig:
         kind="real",
         source=NOTES + " sec. 3 extra DOF; assumption: minimum-weight battery loop (21.8 lbm "
         "at 27.9 kW; 23.5 at 95 degF, 23.1 at 115 degF)",
+    )
+    # ---- per-loop TMS design (issue 20): the defaults are the paper's rule and the common keys ------
+    motor_loop_design_heat_scale: float = q(
+        1.0,
+        None,
+        "the motor + driver loops are sized at the TMS design point (TOC, ISA + design.tms_delta_isa) "
+        "for this multiple of the design-point heat loads (1: the paper's rule; < 1: an undersized "
+        "loop whose thermal masses carry the rest in the climb)",
+        lo=0.05,
+        hi=5.0,
+        source="paper Sec. III.B (1: sized steady at top of climb); other values: the transient "
+        "sizing of issue 20 (quadrotor-eap optimize --problem transient-tms writes them)",
+    )
+    battery_loop_design_heat_scale: float = q(
+        1.0,
+        None,
+        "the battery loop is sized at the TMS design point for this multiple of the design-point "
+        "battery heat load (1: the paper's rule)",
+        lo=0.05,
+        hi=5.0,
+        source="paper Sec. III.B (1); other values: issue 20 transient sizing",
+    )
+    motor_loop_exhaust_delta_t: float | None = inherited(
+        "tms.exhaust_delta_t",
+        "degR",
+        "design exhaust air temperature above ambient of a motor + driver loop",
+        source="paper Sec. III.B (one value for every loop); per loop: issue 20 transient sizing",
+    )
+    battery_loop_exhaust_delta_t: float | None = inherited(
+        "tms.exhaust_delta_t",
+        "degR",
+        "design exhaust air temperature above ambient of the battery loop",
+        source="paper Sec. III.B (one value for every loop); per loop: issue 20 transient sizing",
+    )
+    motor_loop_fan_pressure_ratio: float | None = inherited(
+        "tms.fan_pressure_ratio",
+        None,
+        "puller fan total-pressure ratio (when on) of a motor + driver loop",
+        lo=1.0,
+        hi=1.5,
+        source="assumption (tms.fan_pressure_ratio); per loop: issue 20 transient sizing",
+    )
+    battery_loop_fan_pressure_ratio: float | None = inherited(
+        "tms.fan_pressure_ratio",
+        None,
+        "puller fan total-pressure ratio (when on) of the battery loop",
+        lo=1.0,
+        hi=1.5,
+        source="assumption (tms.fan_pressure_ratio); per loop: issue 20 transient sizing",
     )
     coolant_loop_pressure: float = q(
         30.0,
@@ -874,6 +940,19 @@ class ThermalMassConfig:
         kind="real",
         source="assumption: 10 degF hysteresis",
     )
+    cold_day_preheat_temperature: float = q(
+        40.0,
+        "degF",
+        "cold day of the transient TMS sizing (issue 20): before engine start the coolant and every "
+        "thermal mass are preheated on the ground to at least this temperature (initial state = "
+        "max(soaked ambient + initial_temperature_offset, this)); the ISA-40 day soaks the vehicle "
+        "at -2.4 degF, below the PGW30 freezing point, which no sizing can help at t = 0 (the "
+        "issue 11 dynamic study keeps the soaked start to show it)",
+        kind="real",
+        source="assumption: ground preheat of glycol loops and batteries before a cold start, as "
+        "operators do (engine/battery heaters); 40 degF = the bypass opening point, so the thermostat "
+        "starts closed-loop; leverage reported by optimize --problem transient-tms (issue 20)",
+    )
     # transient TMS sizing (issue 20, quadrotor_eap.app.optimization.transient)
     battery_short_term_duration: float = q(
         10.0,
@@ -915,6 +994,8 @@ def _check_value(path: str, f: dataclasses.Field, value: Any) -> Any:
     """Validate (and convert) one value for field ``f``; ``path`` names it in errors."""
     md = f.metadata
     kind = md.get("kind", "real")
+    if value is None and md.get("inherits"):
+        return None  # unset: the inherited key's value
     if kind == "choice":
         if not isinstance(value, str) or value not in md["choices"]:
             raise ConfigError(f"{path}: {value!r} is not one of {', '.join(md['choices'])}")
@@ -1024,9 +1105,14 @@ class Config:
 
     # ---- access ----------------------------------------------------------------------------------
     def get(self, path: str) -> Any:
-        """Value of ``"section.key"`` in its own units."""
+        """Value of ``"section.key"`` in its own units (an unset :func:`inherited` key: its source's)."""
         sec, key = self._split(path)
-        return getattr(getattr(self, sec), key)
+        v = getattr(getattr(self, sec), key)
+        if v is None:
+            src = self._field(path).metadata.get("inherits")
+            if src:
+                return self.get(src)
+        return v
 
     def units(self, path: str) -> str | None:
         """Units of ``"section.key"``."""
@@ -1063,7 +1149,7 @@ class Config:
                 md = f.metadata
                 yield (
                     f"{sec}.{f.name}",
-                    getattr(obj, f.name),
+                    self.get(f"{sec}.{f.name}") if getattr(obj, f.name) is None else getattr(obj, f.name),
                     md.get("units"),
                     md.get("doc", ""),
                     md.get("source", ""),
@@ -1097,3 +1183,21 @@ def load_config(path: str | Path | None = None, base: Config | None = None) -> C
 
 
 _validate_defaults()
+
+
+#: loop types with per-loop TMS design keys (``tms.<loop>_loop_*``)
+TMS_LOOPS = ("motor", "battery")
+
+
+def tms_loop_config(cfg: Config, loop: str) -> Config:
+    """``cfg`` as one loop type sees it: ``tms.exhaust_delta_t`` and ``tms.fan_pressure_ratio`` set to
+    the loop's own ``tms.<loop>_loop_exhaust_delta_t`` / ``_fan_pressure_ratio`` (unset: unchanged,
+    so the default Config is returned as is)."""
+    if loop not in TMS_LOOPS:
+        raise ConfigError(f"tms_loop_config: unknown loop {loop!r} (known: {', '.join(TMS_LOOPS)})")
+    over = {
+        k: getattr(cfg.tms, f"{loop}_loop_{k}")
+        for k in ("exhaust_delta_t", "fan_pressure_ratio")
+        if getattr(cfg.tms, f"{loop}_loop_{k}") is not None
+    }
+    return cfg.with_overrides({"tms": over}) if over else cfg

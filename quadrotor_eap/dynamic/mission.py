@@ -31,7 +31,7 @@ from openmdao.utils.units import convert_units
 
 from quadrotor_eap import limits as limits_table
 from quadrotor_eap.atmosphere import isa
-from quadrotor_eap.config import Config
+from quadrotor_eap.config import Config, tms_loop_config
 from quadrotor_eap.mission.profile import build_profile
 from quadrotor_eap.system import FAN_ON_NODES
 from quadrotor_eap.tms.cooling_loop import MOTOR_LOOP, battery_loop_limits
@@ -51,6 +51,7 @@ __all__ = [
     "simulate_with_thermostat",
     "thermostat_schedule",
     "time_above",
+    "initial_temperature",
     "LOOP_LOADS",
 ]
 
@@ -285,7 +286,7 @@ class DynamicThermalMission(om.Group):
                 raise ValueError(f"{self.msginfo}: unknown loop {name!r} (known: {', '.join(LOOP_LOADS)})")
             self.add_subsystem(
                 f"{name}_loop",
-                TransientCoolingLoop(num_nodes=nn, loads=LOOP_LOADS[name](cfg), config=cfg),
+                TransientCoolingLoop(num_nodes=nn, loads=LOOP_LOADS[name](cfg), config=tms_loop_config(cfg, name)),
                 promotes_inputs=["dt", "T_amb", "P_amb", "V", "fan_on"],
             )
         T_d, P_d, _r, _a = isa(cfg.value("mission.cruise_altitude", "ft"), cfg.value("mission.delta_isa", "degR"))
@@ -294,6 +295,15 @@ class DynamicThermalMission(om.Group):
         self.set_input_defaults("V", np.zeros(nn), units="kn")
         self.set_input_defaults("fan_on", np.ones(nn))
         self.set_input_defaults("dt", np.ones(nn), units="s")
+
+
+def initial_temperature(cfg: Config, h: ThermalMissionHistory, preheat: float | None = None) -> float:
+    """Initial temperature (degR) of every thermal mass: the ground ambient of ``h`` +
+    ``thermal_mass.initial_temperature_offset``, or ``preheat`` (degR) if that is higher (a ground
+    preheat before engine start, ``thermal_mass.cold_day_preheat_temperature`` on the cold day of the
+    transient sizing; ``None``: none, the soaked start)."""
+    T0 = h.T_ground + cfg.value("thermal_mass.initial_temperature_offset", "degR")
+    return T0 if preheat is None else max(T0, float(preheat))
 
 
 def time_above(T, limit, dt):
@@ -351,7 +361,8 @@ class DynamicMission:
 
     ``run(bypass, init)`` solves all steps at once for a bypass schedule (per loop, 0/1 per step) and
     initial states (per loop and state, degR; default: every mass at the ground ambient +
-    ``thermal_mass.initial_temperature_offset``). Thermal masses and coolant inventory from
+    ``thermal_mass.initial_temperature_offset``, or at least ``preheat`` (degR) if given, see
+    :func:`initial_temperature`). Thermal masses and coolant inventory from
     ``thermal_mass``; a new history of the same length can be set with ``set_history``."""
 
     def __init__(
@@ -361,6 +372,7 @@ class DynamicMission:
         delta_isa: float | None = None,
         history: ThermalMissionHistory | None = None,
         day: str | None = None,
+        preheat: float | None = None,
     ):
         self.cfg = cfg if cfg is not None else Config()
         self.design = design
@@ -370,7 +382,7 @@ class DynamicMission:
         self.day = day or f"ISA{h.delta_isa_degR:+g}"
         cfg, nn = self.cfg, h.num_nodes
         self.loops = tuple(design.loops)
-        self.T_init = h.T_ground + cfg.value("thermal_mass.initial_temperature_offset", "degR")
+        self.T_init = initial_temperature(cfg, h, preheat)
         p = self.prob = om.Problem(DynamicThermalMission(num_nodes=nn, loops=self.loops, config=cfg), reports=False)
         p.setup()
         tm = "thermal_mass."
@@ -574,6 +586,7 @@ def simulate_with_thermostat(
     window: int = 30,
     max_passes: int = 100,
     day: str | None = None,
+    preheat: float | None = None,
 ) -> tuple[DynamicResult, int, bool]:
     """The dynamic mission with an on/off coolant bypass thermostat in every loop
     (``thermal_mass.bypass_open_temperature`` / ``bypass_close_temperature``).
@@ -582,6 +595,7 @@ def simulate_with_thermostat(
     from window to window). In a window the schedule is found by fixed-point iteration: solve with a
     schedule, recompute the causal thermostat decisions from the solved temperatures, repeat until it
     no longer changes (each pass settles at least the first step where the schedules differ).
+    ``preheat`` (degR): initial temperature at least this (:func:`initial_temperature`).
     Returns ``(result, total passes, every window converged)``."""
     cfg = cfg if cfg is not None else Config()
     lo = cfg.value("thermal_mass.bypass_open_temperature")
@@ -594,7 +608,7 @@ def simulate_with_thermostat(
         raise ValueError(f"simulate_with_thermostat: window must be >= 1 step, got {window}")
     full = build_history(design, cfg, delta_isa)
     missions: dict[int, DynamicMission] = {}
-    T0 = full.T_ground + cfg.value("thermal_mass.initial_temperature_offset", "degR")
+    T0 = initial_temperature(cfg, full, preheat)
     loops = tuple(design.loops)
     init = {n: None for n in loops}
     state = {n: None for n in loops}
@@ -603,7 +617,7 @@ def simulate_with_thermostat(
         h = full.window(i0, min(full.num_nodes, i0 + window))
         m = missions.get(h.num_nodes)
         if m is None:
-            m = missions[h.num_nodes] = DynamicMission(design, cfg, history=h, day=day)
+            m = missions[h.num_nodes] = DynamicMission(design, cfg, history=h, day=day, preheat=preheat)
         else:
             m.set_history(h)
         if init[loops[0]] is None:

@@ -7,9 +7,10 @@ import numpy as np
 import openmdao.api as om
 
 from quadrotor_eap.atmosphere import isa
-from quadrotor_eap.config import Config
+from quadrotor_eap.config import Config, tms_loop_config
 
 from .cooling_loop import MOTOR_LOOP, CoolingLoopDesign, CoolingLoopOffDesign, battery_loop_limits
+from .design_heat_scale import DesignHeatScale
 
 __all__ = ["TMS", "TMSTotals"]
 
@@ -66,7 +67,10 @@ class TMS(om.Group):
     ------
     Design point (scalars): ``T_amb_design`` (degR), ``P_amb_design`` (psi), ``V_design`` (kn),
     ``driver_heat_design``, ``motor_heat_design`` (kW, per rotor), ``battery_heat_design`` (kW),
-    ``T_pump_in_motor_design``, ``T_pump_in_battery_design`` (degR; design variables).
+    ``T_pump_in_motor_design``, ``T_pump_in_battery_design`` (degR; design variables);
+    ``<loop>_design_heat.fraction`` (-): the loop is sized for this multiple of the design heat
+    (default ``tms.<loop>_loop_design_heat_scale``, 1: the paper's rule). Each loop type reads its own
+    ``tms.<loop>_loop_exhaust_delta_t`` / ``_fan_pressure_ratio`` (unset: the common keys), issue 20.
     Per node: ``T_amb`` (degR), ``P_amb`` (psi), ``V`` (kn), ``fan_on`` (1/0), ``driver_heat``,
     ``motor_heat`` (kW, per rotor), ``battery_heat`` (kW).
 
@@ -109,14 +113,24 @@ class TMS(om.Group):
         amb = ["T_amb", "P_amb", "V"]
         for name, dloads, oloads, path, _n in loops:
             heats = [f"{ld}_heat" for ld, _p in dloads]
+            lcfg = tms_loop_config(cfg, name)  # the loop's own design choices (issue 20; default: common)
+            # design heat = tms.<loop>_loop_design_heat_scale x the design-point heat (1: the paper's rule)
+            self.add_subsystem(
+                f"{name}_design_heat",
+                DesignHeatScale(loads=tuple(ld for ld, _p in dloads)),
+                promotes_inputs=[(f"{h}_ref", f"{h}_design") for h in heats],
+            )
+            self.set_input_defaults(f"{name}_design_heat.fraction", cfg.value(f"tms.{name}_loop_design_heat_scale"))
             self.add_subsystem(
                 f"{name}_design",
-                CoolingLoopDesign(loads=dloads, config=cfg, pump_inlet_path=path),
-                promotes_inputs=[(a, f"{a}_design") for a in amb + heats] + [("T_pump_in", f"T_pump_in_{name}_design")],
+                CoolingLoopDesign(loads=dloads, config=lcfg, pump_inlet_path=path),
+                promotes_inputs=[(a, f"{a}_design") for a in amb] + [("T_pump_in", f"T_pump_in_{name}_design")],
             )
+            for h in heats:
+                self.connect(f"{name}_design_heat.{h}", f"{name}_design.{h}")
             self.add_subsystem(
                 f"{name}_loop",
-                CoolingLoopOffDesign(num_nodes=nn, loads=oloads, config=cfg),
+                CoolingLoopOffDesign(num_nodes=nn, loads=oloads, config=lcfg),
                 promotes_inputs=amb + heats + ["fan_on"],
             )
             z = np.zeros(nn, dtype=int)
