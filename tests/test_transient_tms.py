@@ -131,7 +131,7 @@ def test_optimum_is_lighter_and_keeps_every_limit(ae_data):
     from quadrotor_eap.app.optimization.transient import optimize_transient
 
     cfg, data = ae_data
-    p, r = optimize_transient(data, cfg, time_step=60.0)
+    p, r = optimize_transient(data, cfg, time_step=60.0, cold_day=False)
     assert r["success"] and r["all_ok"]
     st = build_transient_problem(data, cfg, time_step=60.0)
     st.run_model()
@@ -140,3 +140,93 @@ def test_optimum_is_lighter_and_keeps_every_limit(ae_data):
     assert r["limits"]["driver"]["peak_degF"] == pytest.approx(140.0, abs=0.5)
     assert r["battery_smooth_time_above_s"] <= 600.0 + 1e-3
     assert r["limits"]["battery_continuous"]["longest_beyond_s"] < 600.0
+
+
+# ---- per-loop TMS design keys (config), the steady system taking a transient design ---------------
+
+
+def test_per_loop_tms_keys_inherit_the_common_ones(tmp_path):
+    from quadrotor_eap.config import Config, ConfigError, load_config, tms_loop_config
+
+    c = Config()
+    assert c.tms.motor_loop_exhaust_delta_t is None and c.get("tms.motor_loop_exhaust_delta_t") == 30.0
+    assert c.value("tms.battery_loop_fan_pressure_ratio") == 1.02
+    assert c.tms.motor_loop_design_heat_scale == 1.0 == c.tms.battery_loop_design_heat_scale
+    assert tms_loop_config(c, "motor") is c  # nothing set: the loops see the Config unchanged
+    # the common keys keep working; a per-loop key refines one loop only
+    c2 = c.with_overrides({"tms": {"exhaust_delta_t": 40.0, "battery_loop_fan_pressure_ratio": 1.05}})
+    assert c2.get("tms.motor_loop_exhaust_delta_t") == 40.0 == c2.get("tms.battery_loop_exhaust_delta_t")
+    assert tms_loop_config(c2, "battery").tms.fan_pressure_ratio == 1.05
+    assert tms_loop_config(c2, "motor").tms.fan_pressure_ratio == 1.02
+    f = tmp_path / "t.toml"
+    f.write_text('[tms]\nmotor_loop_exhaust_delta_t = { value = 20, units = "degK" }\n')
+    assert load_config(f).get("tms.motor_loop_exhaust_delta_t") == pytest.approx(36.0, rel=1e-12)
+    with pytest.raises(ConfigError, match="tms.motor_loop_fan_pressure_ratio: must be <= 1.5"):
+        c.with_overrides({"tms": {"motor_loop_fan_pressure_ratio": 2.0}})
+    with pytest.raises(ConfigError, match="unknown loop"):
+        tms_loop_config(c, "engine")
+
+
+def test_design_override_file_reproduces_the_tms_in_the_steady_system(ae_data, tmp_path):
+    """A transient design written as a TOML override (write_design_toml) and loaded into the steady
+    system (full accounting): the steady system's TMS masses equal the transient problem's at that
+    design (per-loop heat scale, exhaust dT, fan PR and pump inlet all wired)."""
+    from quadrotor_eap.app.optimization.transient import design_values, set_design, write_design_toml
+    from quadrotor_eap.config import load_config
+
+    cfg, data = ae_data
+    x = {
+        "heat_fraction_motor": 1.2,
+        "heat_fraction_battery": 0.7,
+        "exhaust_delta_t_motor": 36.0,
+        "exhaust_delta_t_battery": 24.0,
+        "fan_pressure_ratio_motor": 1.03,
+        "fan_pressure_ratio_battery": 1.015,
+        "T_pump_in_motor_design": 100.0,
+        "T_pump_in_battery_design": 110.0,
+    }
+    p = build_transient_problem(data, cfg, time_step=60.0)
+    set_design(p, x)
+    p.run_model()
+    assert design_values(p) == pytest.approx(x, rel=1e-12)
+    r = evaluate(p, cfg)
+    f = write_design_toml(tmp_path / "d.toml", x, cfg, header="test")
+    c = load_config(f, base=cfg)
+    assert c.tms.cost_accounting == "full" and c.tms.battery_loop_design_heat_scale == 0.7
+    m = QuadrotorModel(c)
+    res = m.run("all-electric")
+    assert res.converged
+    g = lambda n: float(np.asarray(m.problem().get_val(n, units="lbm")).ravel()[0])  # noqa: E731
+    parts = r["mass_parts_lbm"]
+    counted = parts["motor_hx_pump"] + parts["battery_hx_pump"]
+    assert g("tms_counted.mass") == pytest.approx(counted, rel=1e-8)
+    assert g("tms_counted.mass") + g("tms_full_mass.mass") == pytest.approx(r["tms_mass_lbm"], rel=1e-8)
+    assert abs(counted - data.steady_counted_mass_lbm) > 1.0  # a different TMS from the paper rule's
+
+
+def test_two_day_totals_against_complex_step(ae_data):
+    """The two-day problem (sizing day + the preheated cold day with a fixed bypass schedule): the
+    totals of the cold-day KS lower limits too, against complex step."""
+    from quadrotor_eap.app.optimization.transient import COLD_KS_KEYS
+    from quadrotor_eap.dynamic.mission import build_history
+
+    cfg, data = ae_data
+    ch = build_history(data.design, cfg, cfg.value("thermal_mass.cold_day_delta_isa", "degR"), 60.0)
+    on = (np.arange(ch.num_nodes) % 3 != 0).astype(float)  # a bypass schedule: open 2 steps in 3
+    bypass = {"motor": on, "battery": np.ones(ch.num_nodes) - (np.arange(ch.num_nodes) > ch.num_nodes // 2)}
+    p = build_transient_problem(data, cfg, time_step=60.0, force_alloc_complex=True, driver=True, cold_bypass=bypass)
+    p.set_val("heat_fraction_motor", 1.1)
+    p.set_val("heat_fraction_battery", 0.8)
+    p.set_val("exhaust_delta_t_motor", 34.0, units="degR")
+    p.run_model()
+    r = evaluate(p, cfg)
+    assert r["cold_day"]["preheat_degF"] == 40.0
+    assert 0.3 < r["cold_day"]["bypass_fraction"]["battery"] < 0.7
+    assert r["cold_day"]["motor_coolant_min"]["min_degF"] < 40.0
+    of = ["tms_cost.total", "ks_driver.KS"] + [f"ks_cold_{k}.KS" for k in COLD_KS_KEYS]
+    wrt = [v[0] for v in TRANSIENT_VARS]
+    data_ = p.check_totals(of=of, wrt=wrt, method="cs", out_stream=None)
+    for key, d in data_.items():
+        J, Jcs = d["J_rev"] if "J_rev" in d else d["J_fwd"], d["J_fd"]
+        np.testing.assert_allclose(J, Jcs, rtol=2e-6, atol=1e-8 * max(1.0, np.abs(Jcs).max()), err_msg=str(key))
+    assert abs(data_[("ks_cold_motor_return.KS", "heat_fraction_motor")]["J_fd"][0, 0]) > 0.3

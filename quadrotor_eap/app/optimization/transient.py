@@ -22,6 +22,8 @@ Model (:class:`TransientTMSModel`, one Problem; exact totals through the time hi
     tms_cost           TMSWeightCost (optimize.py) over the steps: hardware + energy / (e u)
     ks_<limit>         KSComp over the steps (limit - KS >= 0 is the constraint)
     battery_time_above SmoothTimeAbove: time above the continuous battery limit
+    cold_conditions, cold, cold_<loop>_inventory   the cold day (option cold_history, below)
+    ks_cold_<key>      KSComp of the cold day's lower limits (COLD_KS_KEYS)
 
 Design variables per loop type (``motor``, ``battery``): ``heat_fraction_<loop>`` (the loop is sized
 steady at TOC for this fraction of the steady TOC heat: < 1 an undersized loop whose thermal masses
@@ -40,22 +42,34 @@ a step at the limit 0.95 of its length. The exact peaks and times above are repo
 
 Pumps and fans run at every step (both configurations here carry electrical load at every node, so
 ``PowerOnDemand`` is 1); the drag energy is charged to the battery in the node's battery share.
-The optimum is flown again on the mission day (``mission.delta_isa``) and on the cold day (with and
-without the on/off bypass thermostat) as checks; the range gain is first order (d range / d TMS
-weight of the steady system times the cost saved).
+
+**The cold day** (``optimize_transient(cold_day=True)``, the default): the same loops are flown
+through the cold day (``thermal_mass.cold_day_delta_isa``, ISA-40 degF), every thermal mass and the
+coolant preheated on the ground to ``thermal_mass.cold_day_preheat_temperature`` (a declared
+assumption: the vehicle soaks at -2.4 degF, below the PGW30 freezing point, which no sizing can help
+at t = 0), with the on/off bypass as an input schedule; constraints (KS of the lower bounds over the
+steps): each loop's inventory (pump inlet) and returning coolant (the HX exit where not bypassed)
+>= ``thermal_mass.coolant_min_temperature`` and the driver exit >= ``driver_min_temperature``. The
+thermostat is discrete, so its schedule is found for the start design
+(:func:`thermostat_bypass`), SLSQP solves with it fixed, the thermostat is re-run at the optimum and
+SLSQP solves again if the schedule moved (the last thermostat run is the optimum's check, with
+every coolant station).
+
+**The design as data**: the per-loop keys ``tms.<loop>_loop_design_heat_scale``,
+``_exhaust_delta_t``, ``_fan_pressure_ratio``, ``_pump_inlet_temperature`` (config.py; defaults: the
+paper's rule) carry a design into the steady system (``tms/tms.py``); :func:`write_design_toml`
+writes the optimum as such an override file (``optimize --problem transient-tms --out DIR`` writes
+``DIR/tms-transient-design-<configuration>.toml``) and the exact range gain is the steady system
+re-solved with it (:func:`exact_range_gain`).
 
 Bounds: the heat fractions in [0.2, 2]; the fan pressure ratio >= 1.01 (below it the hover fan
 cannot push the sized nozzle's air through the HX at V = 0); the exhaust temperature rise <=
 :data:`EXHAUST_ROOM_SHARE` of the loop's design room (a design HX effectiveness >= 1 has no sizing).
 A failed trial point (``AnalysisError``) restarts SLSQP from its best feasible recorded iterate.
 
-Measured (2 shared cores, 10 s step, hot sizing day ISA+49): all-electric full TMS cost 97.50 ->
-87.61 lbm (TMS 88.97 -> 81.87 lbm; the steady-sized TMS exceeds the 140 degF driver limit for 549 s
-in the climbs, peak 156.3 degF: the TOC design point has the puller fan on, the mission climbs
-with it off (+13.3 degF; fan on in the climbs: 143.0), and the climb below TOC is hotter at the
-same heat (+2.6 degF; climbs at the TOC ambient with the fan on: 139.5)), motor loops +21 % (heat
-fraction 1.21), battery loop -26 % (0.74); h = 0.5: 53.57 -> 45.93 lbm. SLSQP ~30 iterations,
-10-45 s; one model evaluation ~1.4 s, one totals solve ~0.2 s.
+Measured (2 shared cores, 10 s step): see the README block ``transient`` (all-electric and h = 0.5;
+the all-electric optimum: full TMS cost 97.50 -> 87.61 lbm, the cold-day limits inactive at the
+40 degF preheat).
 """
 
 from __future__ import annotations
@@ -73,22 +87,23 @@ from ...atmosphere import isa
 from ...config import Config
 from ...dynamic.mission import (
     LOOP_LOADS,
-    DynamicMission,
     DynamicThermalMission,
     LoopSizing,
     SizedDesign,
     ThermalMissionHistory,
     build_history,
+    initial_temperature,
     simulate_with_thermostat,
     time_above,
 )
 from ...limits import MOTOR_LOOP, battery_loop_limits
 from ...tms.cooling_loop import CoolingLoopDesign
+from ...tms.design_heat_scale import DesignHeatScale
 from ...tms.full_cost import AirDuctMass, CoolantInventoryMass, CoolingAirDrag, FanMass
 from ...tms.tms import DESIGN_TO_OFF_DESIGN
 from ...vehicle.cooling_drag_power import DragShaftPower
 from ...vehicle.rotor_calibration import CALIBRATION_POINTS
-from .components import TMSWeightCost, baseline_design, best_feasible_iterate
+from .components import TMSWeightCost, best_feasible_iterate
 from .problems import TMS_DESIGN_VARS
 
 __all__ = [
@@ -124,36 +139,38 @@ TRANSIENT_VARS = HEAT_VARS + tuple(
 )
 #: the KS-aggregated limits (driver exit; motor exit = the motor loop's hottest coolant; battery exit)
 KS_KEYS = ("driver", "motor", "battery")
+#: the cold day's KS-aggregated lower limits: each loop's inventory and returning coolant above the
+#: freezing point (thermal_mass.coolant_min_temperature), the driver exit above driver_min_temperature
+COLD_KS_KEYS = tuple(f"{lp}_{st}" for lp in LOOPS for st in ("inventory", "return")) + ("driver_min",)
+
+
+def config_design(cfg: Config) -> dict[str, tuple[float, str | None]]:
+    """The TMS design of ``cfg`` as the transient problem's design variables: (value, units) in the
+    units of :data:`TRANSIENT_VARS` (the per-loop keys ``tms.<loop>_loop_*``; the default Config: the paper's steady TOC rule)."""
+    out = {}
+    for lp in LOOPS:
+        out[f"heat_fraction_{lp}"] = (cfg.value(f"tms.{lp}_loop_design_heat_scale"), None)
+    for lp in LOOPS:
+        out[f"exhaust_delta_t_{lp}"] = (cfg.value(f"tms.{lp}_loop_exhaust_delta_t", "degR"), "degR")
+    for lp in LOOPS:
+        out[f"fan_pressure_ratio_{lp}"] = (cfg.value(f"tms.{lp}_loop_fan_pressure_ratio"), None)
+    for lp in LOOPS:
+        out[f"T_pump_in_{lp}_design"] = (cfg.value(f"tms.{lp}_loop_pump_inlet_temperature", "degF"), "degF")
+    return out
+
+
+def paper_rule(cfg: Config) -> dict:
+    """The paper's steady TOC rule as design-variable values: heat fractions 1, the common
+    ``tms.exhaust_delta_t`` and ``tms.fan_pressure_ratio`` for every loop, the per-loop pump inlets."""
+    x = {k: v for k, (v, _u) in config_design(cfg).items()}
+    for lp in LOOPS:
+        x[f"heat_fraction_{lp}"] = 1.0
+        x[f"exhaust_delta_t_{lp}"] = cfg.value("tms.exhaust_delta_t", "degR")
+        x[f"fan_pressure_ratio_{lp}"] = cfg.value("tms.fan_pressure_ratio")
+    return x
 
 
 # ---- components ------------------------------------------------------------------------------------
-
-
-class DesignHeatScale(om.ExplicitComponent):
-    """Design heat loads of a loop: ``<load>_heat = fraction * <load>_heat_ref``.
-
-    Inputs: ``fraction`` (-), ``<load>_heat_ref`` (kW).  Outputs: ``<load>_heat`` (kW).
-    Options: ``loads`` (tuple of load names).
-    """
-
-    def initialize(self):
-        self.options.declare("loads", types=tuple)
-
-    def setup(self):
-        self.add_input("fraction", val=1.0)
-        for ld in self.options["loads"]:
-            self.add_input(f"{ld}_heat_ref", val=1.0, units="kW")
-            self.add_output(f"{ld}_heat", val=1.0, units="kW")
-            self.declare_partials(f"{ld}_heat", ["fraction", f"{ld}_heat_ref"])
-
-    def compute(self, inputs, outputs):
-        for ld in self.options["loads"]:
-            outputs[f"{ld}_heat"] = inputs["fraction"] * inputs[f"{ld}_heat_ref"]
-
-    def compute_partials(self, inputs, J):
-        for ld in self.options["loads"]:
-            J[f"{ld}_heat", "fraction"] = inputs[f"{ld}_heat_ref"]
-            J[f"{ld}_heat", f"{ld}_heat_ref"] = inputs["fraction"]
 
 
 class ResidenceMass(om.ExplicitComponent):
@@ -311,13 +328,48 @@ class TransientTMSModel(om.Group):
     """The transient TMS sizing model (module docstring).
 
     Options: ``data`` (:class:`TransientData`), ``history`` (:class:`ThermalMissionHistory`, the
-    sizing day's), ``config`` (Config).
+    sizing day's), ``cold_history`` (the cold day's, or None: no cold-day constraints), ``config``
+    (Config).
     """
 
     def initialize(self):
         self.options.declare("data", types=TransientData)
         self.options.declare("history", types=ThermalMissionHistory)
+        self.options.declare("cold_history", default=None, types=(ThermalMissionHistory, type(None)))
         self.options.declare("config", default=None, types=(Config, type(None)))
+
+    def _fly(self, name: str, h: ThermalMissionHistory, cfg: Config, loads: dict, **extra) -> None:
+        """The sized loops flown through the history ``h``: ``<name>_conditions`` (dt, T_amb, P_amb,
+        V, fan_on per step), ``<name>`` (DynamicThermalMission), ``<name>_<loop>_inventory``."""
+        nn = h.num_nodes
+        z = np.zeros(nn, dtype=int)
+        cond = self.add_subsystem(f"{name}_conditions" if name != "mission" else "conditions", om.IndepVarComp())
+        cond.add_output("dt", h.dt, units="s")
+        cond.add_output("T_amb", h.T_amb, units="degR")
+        cond.add_output("P_amb", h.P_amb, units="psi")
+        cond.add_output("V", h.V_kn, units="kn")
+        cond.add_output("fan_on", h.fan_on)
+        for k, v in extra.items():
+            cond.add_output(k, v)
+        cname = cond.name
+        inv = {lp: f"{lp}_inventory" if name == "mission" else f"{name}_{lp}_inventory" for lp in LOOPS}
+        for lp in LOOPS:  # before the mission: the model runs once, in order
+            self.add_subsystem(inv[lp], ResidenceMass(num_nodes=nn))
+            self.connect(f"{lp}_design.W_coolant", f"{inv[lp]}.W_coolant")
+            self.set_input_defaults(
+                f"{inv[lp]}.residence_time", cfg.value("thermal_mass.coolant_residence_time", "s"), units="s"
+            )
+        self.add_subsystem(name, DynamicThermalMission(num_nodes=nn, loops=LOOPS, config=cfg))
+        for k in ("dt", "T_amb", "P_amb", "V", "fan_on"):
+            self.connect(f"{cname}.{k}", f"{name}.{k}")
+        for lp in LOOPS:
+            ml = f"{name}.{lp}_loop"
+            for tgt, src in DESIGN_TO_OFF_DESIGN:
+                self.connect(f"{lp}_design.{src}", f"{ml}.{tgt}", src_indices=z)
+            last = loads[lp][0][-1][0]
+            self.connect(f"{lp}_design.T_{last}_out", f"{ml}.T1_des", src_indices=z)
+            self.connect(f"fan_pressure_ratio_{lp}", f"{ml}.fan_pressure_ratio", src_indices=z)
+            self.connect(f"{inv[lp]}.mass", f"{ml}.coolant_mass")
 
     def setup(self):
         cfg = self.options["config"] or Config()
@@ -325,21 +377,10 @@ class TransientTMSModel(om.Group):
         nn = h.num_nodes
         n_rot = float(data.design.n_rotors)
         counts = {"motor": n_rot, "battery": 1.0}
-        z = np.zeros(nn, dtype=int)
 
         dv = self.add_subsystem("design", om.IndepVarComp(), promotes=["*"])
-        for name, *_r in HEAT_VARS:
-            dv.add_output(name, 1.0)
-        for name, (val, units) in baseline_design(cfg, 0.5).items():
-            if name != "h":
-                dv.add_output(name, val, units=units)
-        cond = self.add_subsystem("conditions", om.IndepVarComp())
-        cond.add_output("dt", h.dt, units="s")
-        cond.add_output("T_amb", h.T_amb, units="degR")
-        cond.add_output("P_amb", h.P_amb, units="psi")
-        cond.add_output("V", h.V_kn, units="kn")
-        cond.add_output("fan_on", h.fan_on)
-        cond.add_output("battery_share", np.array([data.battery_share[nd] for nd in h.node]))
+        for name, (val, units) in config_design(cfg).items():  # the config's TMS design (default: paper)
+            dv.add_output(name, val, units=units)
 
         _T, P_d, rho_d, _a = isa(cfg.value("design.altitude", "ft"), cfg.value("design.tms_delta_isa", "degR"))
         loads = {
@@ -365,23 +406,8 @@ class TransientTMSModel(om.Group):
             self.connect(f"exhaust_delta_t_{lp}", f"{lp}_design.exhaust_delta_t")
             self.connect(f"fan_pressure_ratio_{lp}", f"{lp}_design.fan_pressure_ratio")
             self.connect(f"T_pump_in_{lp}_design", f"{lp}_design.T_pump_in")
-            self.add_subsystem(f"{lp}_inventory", ResidenceMass(num_nodes=nn))
-            self.connect(f"{lp}_design.W_coolant", f"{lp}_inventory.W_coolant")
-            self.set_input_defaults(
-                f"{lp}_inventory.residence_time", cfg.value("thermal_mass.coolant_residence_time", "s"), units="s"
-            )
 
-        self.add_subsystem("mission", DynamicThermalMission(num_nodes=nn, loops=LOOPS, config=cfg))
-        for k in ("dt", "T_amb", "P_amb", "V", "fan_on"):
-            self.connect(f"conditions.{k}", f"mission.{k}")
-        for lp in LOOPS:
-            ml = f"mission.{lp}_loop"
-            for tgt, src in DESIGN_TO_OFF_DESIGN:
-                self.connect(f"{lp}_design.{src}", f"{ml}.{tgt}", src_indices=z)
-            last = loads[lp][0][-1][0]
-            self.connect(f"{lp}_design.T_{last}_out", f"{ml}.T1_des", src_indices=z)
-            self.connect(f"fan_pressure_ratio_{lp}", f"{ml}.fan_pressure_ratio", src_indices=z)
-            self.connect(f"{lp}_inventory.mass", f"{ml}.coolant_mass")
+        self._fly("mission", h, cfg, loads, battery_share=np.array([data.battery_share[nd] for nd in h.node]))
 
         # full TMS costs (tms/full_cost.py, the same correlations and config as tms/full_accounting.py)
         t = "tms."
@@ -473,9 +499,38 @@ class TransientTMSModel(om.Group):
             "battery_time_above.width", cfg.value("thermal_mass.time_above_width", "degR"), units="degR"
         )
 
+        # the cold day (thermal_mass.cold_day_delta_isa) with the bypass schedule as an input: the
+        # coolant above its freezing point and the driver exit above its minimum in time (KS of the
+        # lower bounds over the steps; the coldest coolant of a loop is its inventory = pump inlet or
+        # the coolant returning to it, the HX exit where the HX is not bypassed)
+        ch = self.options["cold_history"]
+        if ch is not None:
+            self._fly("cold", ch, cfg, loads)
+            lo_c = cfg.value("thermal_mass.coolant_min_temperature", "degR")
+            lo_d = cfg.value("thermal_mass.driver_min_temperature", "degR")
+            self._ks_cold = tuple(
+                (f"{lp}_{st}", f"cold.{lp}_loop.{src}", lo_c)
+                for lp in LOOPS
+                for st, src in (("inventory", "T_pump_in"), ("return", "reservoir.T_return"))
+            ) + (("driver_min", "cold.motor_loop.T_driver_out", lo_d),)
+            for key, src, L in self._ks_cold:
+                self.add_subsystem(
+                    f"ks_cold_{key}", om.KSComp(width=ch.num_nodes, upper=L, lower_flag=True, rho=rho, units="degR")
+                )
+                self.connect(src, f"ks_cold_{key}.g")
 
-def _init_states(p: om.Problem, data: TransientData, h: ThermalMissionHistory, cfg: Config) -> None:
-    """Thermal masses, cp, heat loads and initial states of the mission's loops (as DynamicMission)."""
+
+def _init_states(
+    p: om.Problem,
+    data: TransientData,
+    h: ThermalMissionHistory,
+    cfg: Config,
+    name: str = "mission",
+    preheat: float | None = None,
+    bypass: dict | None = None,
+) -> None:
+    """Thermal masses, cp, heat loads, bypass schedule (default none) and initial states (ground
+    ambient, or at least ``preheat`` degR) of the loops of the mission ``name`` (as DynamicMission)."""
     nn = h.num_nodes
     tm = "thermal_mass."
     mass = {
@@ -483,10 +538,10 @@ def _init_states(p: om.Problem, data: TransientData, h: ThermalMissionHistory, c
         "motor": data.design.motor_mass_lbm,
         "battery": data.design.battery_mass_lbm,
     }
-    T0 = h.T_ground + cfg.value(tm + "initial_temperature_offset", "degR")
+    T0 = initial_temperature(cfg, h, preheat)
     for lp in LOOPS:
-        ml = f"mission.{lp}_loop."
-        p.set_val(ml + "bypass", np.zeros(nn))
+        ml = f"{name}.{lp}_loop."
+        p.set_val(ml + "bypass", np.zeros(nn) if bypass is None else np.asarray(bypass[lp], float))
         p.set_val(ml + "T_pump_in_init", T0, units="degR")
         for ld, _p in LOOP_LOADS[lp](cfg):
             p.set_val(ml + f"{ld}_thermal_mass", np.full(nn, mass[ld]), units="lbm")
@@ -522,13 +577,24 @@ def build_transient_problem(
     driver: bool = False,
     maxiter: int = 60,
     force_alloc_complex: bool = False,
+    cold_bypass: dict | None = None,
 ) -> om.Problem:
     """The set-up transient sizing Problem on the day ISA + ``delta_isa`` (default the TMS sizing day
     ``design.tms_delta_isa``) with steps no longer than ``time_step`` (default
-    ``thermal_mass.time_step``); ``driver``: with SLSQP, design variables, constraints, objective."""
+    ``thermal_mass.time_step``); ``driver``: with SLSQP, design variables, constraints, objective.
+    ``cold_bypass`` (loop -> 0/1 per step of the cold day, e.g. :func:`thermostat_bypass`): also fly
+    the cold day (``thermal_mass.cold_day_delta_isa``, preheated to
+    ``thermal_mass.cold_day_preheat_temperature``) with that bypass schedule, its lower limits as
+    constraints."""
     dT = cfg.value("design.tms_delta_isa", "degR") if delta_isa is None else float(delta_isa)
     h = build_history(data.design, cfg, dT, time_step)
-    p = om.Problem(TransientTMSModel(data=data, history=h, config=cfg), reports=False)
+    ch = None
+    if cold_bypass is not None:
+        ch = build_history(data.design, cfg, cfg.value("thermal_mass.cold_day_delta_isa", "degR"), time_step)
+        for lp in LOOPS:
+            if len(cold_bypass[lp]) != ch.num_nodes:
+                raise ValueError(f"cold_bypass[{lp!r}]: {len(cold_bypass[lp])} steps, the cold day has {ch.num_nodes}")
+    p = om.Problem(TransientTMSModel(data=data, history=h, cold_history=ch, config=cfg), reports=False)
     if driver:
         p.driver = om.ScipyOptimizeDriver(optimizer="SLSQP", maxiter=maxiter, tol=1e-6, disp=False)
         for name, lo, hi, units, ref0, ref in TRANSIENT_VARS:
@@ -541,8 +607,14 @@ def build_transient_problem(
         p.model.add_constraint(
             "battery_time_above.time", upper=cfg.value("thermal_mass.battery_short_term_duration", "s"), ref=600.0
         )
+        if ch is not None:
+            for key in COLD_KS_KEYS:
+                p.model.add_constraint(f"ks_cold_{key}.KS", upper=0.0, ref=10.0)
     p.setup(mode="auto", force_alloc_complex=force_alloc_complex)
     _init_states(p, data, h, cfg)
+    if ch is not None:
+        pre = cfg.value("thermal_mass.cold_day_preheat_temperature", "degR")
+        _init_states(p, data, ch, cfg, name="cold", preheat=pre, bypass=cold_bypass)
     return p
 
 
@@ -603,7 +675,31 @@ def evaluate(p: om.Problem, cfg: Config) -> dict:
         }
         for lp in LOOPS
     }
+    ch = p.model.options["cold_history"]
+    cold = None
+    if ch is not None:
+        lo_c = cfg.value("thermal_mass.coolant_min_temperature")
+        cold = {}
+        for lp in LOOPS:
+            col = np.minimum(F(f"cold.{lp}_loop.T_pump_in"), F(f"cold.{lp}_loop.reservoir.T_return"))
+            cold[f"{lp}_coolant_min"] = _low(col, lo_c, ch)
+        cold["driver_min"] = _low(
+            F("cold.motor_loop.T_driver_out"), cfg.value("thermal_mass.driver_min_temperature"), ch
+        )
+        for v in cold.values():
+            v["ks_margin_degR"] = None
+        for key in COLD_KS_KEYS:
+            tgt = "driver_min" if key == "driver_min" else f"{key.rsplit('_', 1)[0]}_coolant_min"
+            m = -float(g(f"ks_cold_{key}.KS")[0])
+            old_m = cold[tgt]["ks_margin_degR"]
+            cold[tgt]["ks_margin_degR"] = m if old_m is None else min(old_m, m)
+        cold["preheat_degF"] = cfg.value("thermal_mass.cold_day_preheat_temperature")
+        cold["delta_isa_degR"] = ch.delta_isa_degR
+        cold["bypass_fraction"] = {
+            lp: float(np.sum(ch.dt * g(f"cold.{lp}_loop.bypass")) / np.sum(ch.dt)) for lp in LOOPS
+        }
     return {
+        "cold_day": cold,
         "design": design_values(p),
         "tms_mass_lbm": float(g("hardware.mass", "lbm")[0]),
         "energy_kWh": float(g("tms_cost.energy", "kW*h")[0]),
@@ -614,10 +710,26 @@ def evaluate(p: om.Problem, cfg: Config) -> dict:
         "ks_margin_degR": {k: -float(g(f"ks_{k}.KS")[0]) for k in KS_KEYS},
         "battery_smooth_time_above_s": float(g("battery_time_above.time", "s")[0]),
         "limits": limits,
-        "all_ok": all(v["ok"] for v in limits.values()),
+        "all_ok": all(v["ok"] for v in limits.values())
+        and (cold is None or all(v["ok"] for v in cold.values() if isinstance(v, dict) and "ok" in v)),
         "steps": h.num_nodes,
         "max_step_s": float(np.max(dt)),
         "delta_isa_degR": h.delta_isa_degR,
+    }
+
+
+def _low(col, L: float, h: ThermalMissionHistory) -> dict:
+    """A lower limit's exact minimum and time below it over the steps of ``h`` (degF)."""
+    tot, longest = time_above(-col, -L, h.dt)
+    i = int(np.argmin(col))
+    return {
+        "limit_degF": L,
+        "min_degF": float(col[i]),
+        "min_at_s": float(h.t[i]),
+        "min_segment": h.label[i],
+        "time_beyond_s": tot,
+        "longest_beyond_s": longest,
+        "ok": tot == 0.0,
     }
 
 
@@ -634,26 +746,19 @@ def series(p: om.Problem) -> dict:
     }
 
 
-def optimize_transient(
-    data: TransientData,
-    cfg: Config,
-    time_step: float | None = None,
-    maxiter: int = 60,
-    start: dict | None = None,
-    restarts: int = 2,
-) -> tuple[om.Problem, dict]:
-    """Solve the transient sizing problem (SLSQP) from ``start`` (default: the steady rules); returns
-    the Problem (at the optimum) and a summary. A run that fails (an ``AnalysisError`` at a trial
-    point, e.g. a design HX effectiveness >= 1) is restarted, up to ``restarts`` times, from its best
-    feasible recorded iterate."""
+def _slsqp(data, cfg, time_step, maxiter, start, restarts, cold_bypass):
+    """One SLSQP solve from ``start`` with restarts from the best feasible iterate (see
+    :func:`optimize_transient`): ``(problem, ok, message, attempts, iterations)``."""
     import os
+    import shutil
     import tempfile
 
     tmp = tempfile.mkdtemp(prefix="qe_transient_")
-    t0 = time.perf_counter()
     x, tries, nit = start, [], 0
     for attempt in range(restarts + 1):
-        p = build_transient_problem(data, cfg, time_step=time_step, driver=True, maxiter=maxiter)
+        p = build_transient_problem(
+            data, cfg, time_step=time_step, driver=True, maxiter=maxiter, cold_bypass=cold_bypass
+        )
         if x:
             set_design(p, x)
         rec = os.path.join(tmp, f"run{attempt}.sql")
@@ -674,60 +779,145 @@ def optimize_transient(
         if best is None:
             break
         x = best[0]
-    import shutil
-
     p.driver.cleanup()  # closes the recorder
     shutil.rmtree(tmp, ignore_errors=True)  # the recorded iterates were only needed for the restarts
     if not ok and x:
         set_design(p, x)
-    wall = time.perf_counter() - t0
     p.run_model()
+    return p, ok, msg, tries, nit
+
+
+def sized_at(data: TransientData, cfg: Config, x: dict | None, time_step=None) -> tuple[SizedDesign, Config]:
+    """The loops sized at the design ``x`` (default: ``cfg``'s) as a SizedDesign and its Config."""
+    p = build_transient_problem(data, cfg, time_step=time_step)
+    if x:
+        set_design(p, x)
+    p.run_model()
+    return transient_sized_design(p), design_config(p, cfg)
+
+
+def optimize_transient(
+    data: TransientData,
+    cfg: Config,
+    time_step: float | None = None,
+    maxiter: int = 60,
+    start: dict | None = None,
+    restarts: int = 2,
+    cold_day: bool = True,
+    schedule_passes: int = 2,
+) -> tuple[om.Problem, dict]:
+    """Solve the transient sizing problem (SLSQP) from ``start`` (default: ``cfg``'s TMS design, the
+    paper's rule by default); returns the Problem (at the optimum) and a summary. A run that fails (an
+    ``AnalysisError`` at a trial point, e.g. a design HX effectiveness >= 1) is restarted, up to
+    ``restarts`` times, from its best feasible recorded iterate.
+
+    ``cold_day``: the problem flies the cold day too (preheated), with the on/off bypass schedule
+    the thermostat gives the current design (:func:`thermostat_bypass`) as a fixed input: the
+    schedule is found at the start, SLSQP solves with it, the thermostat is re-run at the optimum
+    and, if its schedule differs, SLSQP solves again from there (at most ``schedule_passes``
+    solves); the last thermostat run is the optimum's cold-day check (``cold_day_thermostat``)."""
+    t0 = time.perf_counter()
+    x, sched, log, t_thermo = start, None, [], 0.0
+    tries, nit, ok, msg, p = [], 0, False, "", None
+    for k in range(schedule_passes + 1):
+        if cold_day:
+            tc = time.perf_counter()
+            new, checks = thermostat_bypass(*sized_at(data, cfg, x, time_step), time_step=time_step)
+            t_thermo += time.perf_counter() - tc
+            same = sched is not None and all(np.array_equal(new[lp], sched[lp]) for lp in LOOPS)
+            log.append({"pass": k, "schedule_unchanged": same, "checks": checks})
+            if same or k == schedule_passes:
+                break
+            sched = new
+        elif k == 1:
+            break
+        p, ok, msg, t, n = _slsqp(data, cfg, time_step, maxiter, x, restarts, sched)
+        tries += t
+        nit += n
+        x = design_values(p)
+    wall = time.perf_counter() - t0
     res = evaluate(p, cfg)
     res.update({"success": ok, "message": msg, "attempts": tries, "optimizer_wall_s": wall, "iterations": nit})
+    if cold_day:
+        res["cold_day_thermostat"] = log[-1]["checks"]
+        res["schedule_passes"] = log
+        res["schedule_converged"] = log[-1]["schedule_unchanged"]
+        res["thermostat_wall_s"] = t_thermo
     return p, res
 
 
 def transient_sized_design(p: om.Problem) -> SizedDesign:
     """The design of the solved transient problem ``p`` as a :class:`SizedDesign` (the same steady
     design, its loops re-sized): fly it with :class:`~quadrotor_eap.dynamic.mission.DynamicMission`
-    or :func:`~quadrotor_eap.dynamic.mission.simulate_with_thermostat` (with a Config whose
-    ``tms.fan_pressure_ratio`` is the optimum's, see :func:`design_config`)."""
+    or :func:`~quadrotor_eap.dynamic.mission.simulate_with_thermostat` (with the Config of
+    :func:`design_config`, whose per-loop fan pressure ratios are the optimum's)."""
     data = p.model.options["data"]
     cfg = p.model.options["config"] or Config()
     loops = {lp: LoopSizing.from_problem(p, f"{lp}_design", LOOP_LOADS[lp](cfg)[-1][0]) for lp in LOOPS}
     return dataclasses.replace(data.design, loops=loops)
 
 
+def design_overrides(x: dict) -> dict:
+    """The design ``x`` (design-variable values, :data:`TRANSIENT_VARS` units) as Config overrides of
+    the per-loop TMS design keys (``{"tms": {...}}``, each key in its own units)."""
+    tms = {}
+    for lp in LOOPS:
+        tms[f"{lp}_loop_design_heat_scale"] = float(x[f"heat_fraction_{lp}"])
+        tms[f"{lp}_loop_exhaust_delta_t"] = float(x[f"exhaust_delta_t_{lp}"])  # degR, the key's units
+        tms[f"{lp}_loop_fan_pressure_ratio"] = float(x[f"fan_pressure_ratio_{lp}"])
+        tms[f"{lp}_loop_pump_inlet_temperature"] = {"value": float(x[f"T_pump_in_{lp}_design"]), "units": "degF"}
+    return {"tms": tms}
+
+
 def design_config(p: om.Problem, cfg: Config) -> Config:
-    """``cfg`` with the optimum's fan pressure ratio (``tms.fan_pressure_ratio``, one value for every
-    loop: raises if the loops' differ)."""
-    pr = {lp: float(np.asarray(p.get_val(f"fan_pressure_ratio_{lp}")).ravel()[0]) for lp in LOOPS}
-    if abs(pr["motor"] - pr["battery"]) > 1e-9:
-        raise ValueError(f"design_config: the loops' fan pressure ratios differ ({pr}); tms.fan_pressure_ratio is one")
-    return cfg.with_overrides({"tms": {"fan_pressure_ratio": pr["motor"]}})
+    """``cfg`` with the TMS design of the solved ``p`` (the per-loop keys, :func:`design_overrides`)."""
+    return cfg.with_overrides(design_overrides(design_values(p)))
 
 
-def cold_day_check(p: om.Problem, cfg: Config) -> dict:
-    """The solved design of ``p`` on the cold day (``thermal_mass.cold_day_delta_isa``), without and
-    with the on/off coolant bypass thermostat: the lowest coolant and driver-exit temperatures against
-    the freezing point and the driver minimum (a check: the thermostat schedule is discrete)."""
-    design = transient_sized_design(p)
-    try:
-        c = design_config(p, cfg)
-    except ValueError as err:
-        return {"skipped": str(err)}
+def write_design_toml(path, x: dict, cfg: Config, header: str = "") -> Path:
+    """Write the design ``x`` as a TOML override file that ``quadrotor-eap design --toml FILE`` and
+    every study accept: the per-loop TMS design keys, ``tms.cost_accounting = "full"`` (the design was
+    chosen at the full TMS cost, so it is flown with it) and the cold-day preheat it assumed."""
+    lines = [f"# {ln}" if ln else "#" for ln in header.splitlines()]
+    lines += ["[tms]", 'cost_accounting = "full"']
+    for k, v in design_overrides(x)["tms"].items():
+        if isinstance(v, dict):
+            lines.append(f'{k} = {{ value = {v["value"]!r}, units = "{v["units"]}" }}')
+        else:
+            lines.append(f"{k} = {v!r}")
+    lines += [
+        "",
+        "[thermal_mass]",
+        f"cold_day_preheat_temperature = {cfg.value('thermal_mass.cold_day_preheat_temperature')!r}",
+    ]
+    path = Path(path)
+    path.write_text("\n".join(lines) + "\n")
+    return path
+
+
+def thermostat_bypass(design: SizedDesign, cfg: Config, time_step: float | None = None) -> tuple[dict, dict]:
+    """The on/off bypass thermostat of ``design`` on the cold day (preheated,
+    :func:`~quadrotor_eap.dynamic.mission.simulate_with_thermostat`, steps no longer than
+    ``time_step``): ``(schedule per loop (0/1 per step), the DynamicResult's lower-limit checks)``."""
+    c = cfg if time_step is None else cfg.with_overrides({"thermal_mass": {"time_step": float(time_step)}})
     dT = c.value("thermal_mass.cold_day_delta_isa", "degR")
-    out = {}
-    plain = DynamicMission(design, c, dT, day="cold").run()
-    bypassed, passes, ok = simulate_with_thermostat(design, c, dT, day="cold + bypass")
-    for case, res in (("cold", plain), ("cold + bypass", bypassed)):
-        out[case] = {
-            k: {"limit_degF": v["limit_degF"], "min_degF": v["min_degF"], "time_beyond_s": v["time_s"], "ok": v["ok"]}
-            for k, v in res.limits.items()
-            if "min_degF" in v
-        }
-    out["cold + bypass"]["thermostat"] = {"passes": passes, "converged": ok}
-    return out
+    pre = c.value("thermal_mass.cold_day_preheat_temperature", "degR")
+    res, passes, ok = simulate_with_thermostat(design, c, dT, day="cold + bypass", preheat=pre)
+    checks = {
+        k: {"limit_degF": v["limit_degF"], "min_degF": v["min_degF"], "time_beyond_s": v["time_s"], "ok": v["ok"]}
+        for k, v in res.limits.items()
+        if "min_degF" in v
+    }
+    checks["thermostat"] = {"passes": passes, "converged": ok}
+    return {lp: np.asarray(res.bypass[lp], float) for lp in LOOPS}, checks
+
+
+def cold_day_check(p: om.Problem, cfg: Config, time_step: float | None = None) -> dict:
+    """The solved design of ``p`` on the cold day (``thermal_mass.cold_day_delta_isa``, preheated to
+    ``thermal_mass.cold_day_preheat_temperature``) with the on/off coolant bypass thermostat, by
+    :class:`~quadrotor_eap.dynamic.mission.DynamicMission` (every coolant station, the HX exit
+    included even where bypassed: conservative): the lowest coolant and driver-exit temperatures."""
+    return thermostat_bypass(transient_sized_design(p), design_config(p, cfg), time_step)[1]
 
 
 def _with_design(data: TransientData, cfg: Config, x: dict, delta_isa: float | None, time_step=None) -> om.Problem:
@@ -736,6 +926,16 @@ def _with_design(data: TransientData, cfg: Config, x: dict, delta_isa: float | N
     set_design(p, x)
     p.run_model()
     return p
+
+
+def config_slug(name: str) -> str:
+    """A file-name form of a configuration name (``h=0.5`` -> ``h0.5``)."""
+    return name.replace("=", "").replace(" ", "_")
+
+
+def design_toml_name(name: str) -> str:
+    """File name of the transient-sized design override of configuration ``name``."""
+    return f"tms-transient-design-{config_slug(name)}.toml"
 
 
 def run_transient(
@@ -747,27 +947,49 @@ def run_transient(
     maxiter: int = 60,
     verbose: bool = False,
     cold_day: bool = True,
+    preheat_leverage=(),
+    starts: dict | None = None,
 ) -> dict:
-    """For each configuration: the steady-sized TMS (heat fraction 1 and the paper's design choices)
-    and the transient-sized optimum, both flown on the sizing day (ISA + design.tms_delta_isa) and the
-    mission day (mission.delta_isa); ``time_steps``: re-solve the optimum at these steps (s);
-    ``cold_day``: also fly both on the cold day with the bypass thermostat (:func:`cold_day_check`)."""
+    """For each configuration: the steady-sized TMS (the paper's rule, :func:`paper_rule`) and the
+    transient-sized optimum (:func:`optimize_transient`), both flown on the sizing day
+    (ISA + design.tms_delta_isa), the mission day (mission.delta_isa) and (``cold_day``) the preheated
+    cold day with the bypass thermostat; the exact range gain (the steady system re-solved with the
+    optimum's design, full TMS accounting, :func:`exact_range_gain`); ``time_steps``: re-solve the
+    optimum at these steps (s; the sizing day, warm-started from the optimum); ``preheat_leverage``: re-solve at these cold-day preheat temperatures
+    (degF); ``starts``: configuration -> design to start SLSQP from (default: the paper's rule).
+    ``out_dir``: the figure and one TOML override file per configuration (:func:`write_design_toml`)."""
     from ..runner import QuadrotorModel
     from .architecture import full_config
 
     cfg = full_config(cfg)
     model = QuadrotorModel(cfg)
-    out = {"configurations": {}, "time_step_s": cfg.value("thermal_mass.time_step", "s")}
+    out = {"configurations": {}, "time_step_s": cfg.value("thermal_mass.time_step", "s"), "cold_day": cold_day}
+    out["preheat_degF"] = cfg.value("thermal_mass.cold_day_preheat_temperature") if cold_day else None
+    tmp_dir = None
+    if out_dir is None:
+        import tempfile
+
+        tmp_dir = tempfile.mkdtemp(prefix="qe_transient_toml_")
+    toml_dir = Path(out_dir if out_dir is not None else tmp_dir)
+    toml_dir.mkdir(parents=True, exist_ok=True)
     for name in configurations:
         t0 = time.perf_counter()
         data = TransientData.from_model(model, name)
-        p_opt, opt = optimize_transient(data, cfg, maxiter=maxiter)
+        x_st = paper_rule(cfg)
+        start = (starts or {}).get(name) or x_st
+        p_opt, opt = optimize_transient(data, cfg, maxiter=maxiter, start=start, cold_day=cold_day)
         x_opt = opt["design"]
-        p_st = build_transient_problem(data, cfg)
+        bypass_st, checks_st = (None, None)
+        if cold_day:
+            bypass_st, checks_st = thermostat_bypass(*sized_at(data, cfg, x_st))
+        p_st = build_transient_problem(data, cfg, cold_bypass=bypass_st)
+        set_design(p_st, x_st)
         p_st.run_model()
         steady = evaluate(p_st, cfg)
+        if cold_day:
+            steady["cold_day_thermostat"] = checks_st
         mday = cfg.value("mission.delta_isa", "degR")
-        steady_m = evaluate(_with_design(data, cfg, steady["design"], mday), cfg)
+        steady_m = evaluate(_with_design(data, cfg, x_st, mday), cfg)
         opt_m = evaluate(_with_design(data, cfg, x_opt, mday), cfg)
         rec = {
             "steady_sized": {"sizing_day": steady, "mission_day": steady_m},
@@ -776,15 +998,22 @@ def run_transient(
             "steady_system_full_mass_lbm": data.steady_full_mass_lbm,
             "steady_range_nmi": data.steady_range_nmi,
         }
-        rec["range_gain"] = _range_gain(
-            model, name, data.steady_counted_mass_lbm, steady["tms_cost_lbm"] - opt["tms_cost_lbm"]
+        toml = toml_dir / design_toml_name(name)
+        write_design_toml(
+            toml,
+            x_opt,
+            cfg,
+            header=f"transient-sized TMS of {name} (issue 20): quadrotor-eap optimize --problem transient-tms\n"
+            f"full TMS cost {opt['tms_cost_lbm']:.3f} lbm (steady-sized {steady['tms_cost_lbm']:.3f}); "
+            f"use: quadrotor-eap design {name} --toml {toml.name}",
         )
-        if cold_day:
-            rec["cold_day"] = {"steady_sized": cold_day_check(p_st, cfg), "transient_sized": cold_day_check(p_opt, cfg)}
+        rec["design_toml"] = str(toml) if out_dir is not None else None
+        rec["range_gain"] = exact_range_gain(model, name, toml, cfg, opt, data)
         conv = []
         for dt in time_steps:
             tc = time.perf_counter()
-            _p, r = optimize_transient(data, cfg, time_step=dt, maxiter=maxiter, start=x_opt)
+            # the sizing day only (the cold-day lower limits are checked at the optimum's step)
+            _p, r = optimize_transient(data, cfg, time_step=dt, maxiter=maxiter, start=x_opt, cold_day=False)
             conv.append(
                 {
                     "time_step_s": dt,
@@ -794,19 +1023,44 @@ def run_transient(
                     "design": r["design"],
                     "success": r["success"],
                     "peaks_degF": {k: v["peak_degF"] for k, v in r["limits"].items()},
+                    "cold_min_degF": {
+                        k: v["min_degF"] for k, v in (r["cold_day"] or {}).items() if isinstance(v, dict)
+                    },
                     "wall_s": time.perf_counter() - tc,
                 }
             )
         rec["time_step_convergence"] = conv
+        lev = []
+        for T in preheat_leverage:
+            tc = time.perf_counter()
+            c2 = cfg.with_overrides({"thermal_mass": {"cold_day_preheat_temperature": float(T)}})
+            _p, r = optimize_transient(data, c2, maxiter=maxiter, start=x_opt, cold_day=True)
+            lev.append(
+                {
+                    "preheat_degF": float(T),
+                    "tms_mass_lbm": r["tms_mass_lbm"],
+                    "tms_cost_lbm": r["tms_cost_lbm"],
+                    "success": r["success"],
+                    "all_ok": r["all_ok"],
+                    "design": r["design"],
+                    "cold_day": r["cold_day"],
+                    "cold_day_thermostat": r.get("cold_day_thermostat"),
+                    "wall_s": time.perf_counter() - tc,
+                }
+            )
+        rec["preheat_leverage"] = lev
         rec["wall_s"] = time.perf_counter() - t0
         rec["_series"] = {"steady": series(p_st), "transient": series(p_opt)}
         out["configurations"][name] = rec
         if verbose:
-            print(summary_lines(name, rec))
+            print(summary_lines(name, rec), flush=True)
     if out_dir is not None:
-        Path(out_dir).mkdir(parents=True, exist_ok=True)
         out["figure"] = str(Path(out_dir) / "transient_tms.png")
         plot(out, out["figure"], cfg)
+    else:
+        import shutil
+
+        shutil.rmtree(tmp_dir, ignore_errors=True)
     for rec in out["configurations"].values():
         rec.pop("_series", None)
     out["success"] = all(
@@ -820,20 +1074,62 @@ def run_transient(
     return out
 
 
-def _range_gain(model, arch, counted_mass_lbm: float, cost_saved_lbm: float) -> dict:
-    """First-order range gain of a TMS ``cost_saved_lbm`` lighter: d(range)/d(TMS weight) of the steady
-    system (``tms_weight_factor`` 0.9 vs 1, it may not exceed 1; the closure is linear in the weight
-    there) times the weight saved."""
-    r1 = model.run(arch, inputs={"tms_weight_factor": 1.0}).range_nmi
-    r09 = model.run(arch, inputs={"tms_weight_factor": 0.9}).range_nmi
-    model.run(arch, inputs={"tms_weight_factor": 1.0})  # the set input persists in the Problem
-    dR_dm = (r1 - r09) / (0.1 * counted_mass_lbm)
+#: the committed output of ``quadrotor-eap optimize --problem transient-tms --out studies/transient_tms
+#: --json studies/transient_tms/transient-tms.json --time-steps 20,10,5,2.5 --preheat-leverage 25,32``
+#: (the two-day optimum, its design override files, the step convergence, the preheat leverage)
+COMMITTED_DIR = Path(__file__).resolve().parents[3] / "studies" / "transient_tms"
+
+
+def committed_starts(configurations, folder=None) -> dict:
+    """Configuration -> the design of its committed override file (``COMMITTED_DIR``), to warm-start
+    SLSQP from; configurations without a file are left out (they start from the paper's rule)."""
+    from ...config import load_config
+
+    folder = Path(folder) if folder is not None else COMMITTED_DIR
+    out = {}
+    for name in configurations:
+        f = folder / design_toml_name(name)
+        if f.is_file():
+            out[name] = {k: v for k, (v, _u) in config_design(load_config(f)).items()}
+    return out
+
+
+def committed_run(out_dir, folder=None) -> Path | None:
+    """Copy the committed CLI run (``COMMITTED_DIR/transient-tms.json``) to
+    ``out_dir/transient-tms-committed.json`` for the README block; None if there is none."""
+    import shutil
+
+    src = (Path(folder) if folder is not None else COMMITTED_DIR) / "transient-tms.json"
+    if not src.is_file():
+        return None
+    dst = Path(out_dir) / "transient-tms-committed.json"
+    shutil.copyfile(src, dst)
+    return dst
+
+
+def exact_range_gain(model, arch: str, toml, cfg: Config, opt: dict, data: TransientData) -> dict:
+    """The steady system (full TMS accounting) re-solved with the transient design of the override
+    file ``toml``: its range against the steady-sized one, and its TMS mass against the optimum's."""
+    from ...config import load_config
+    from ..runner import QuadrotorModel
+
+    c = load_config(toml, base=cfg)
+    m = QuadrotorModel(c)
+    r = m.run(arch)
+    p = m.problem()
+    g = lambda n: float(np.asarray(p.get_val(n, units="lbm")).ravel()[0])  # noqa: E731
+    counted, full = g("tms_counted.mass"), g("tms_full_mass.mass")
+    parts = opt["mass_parts_lbm"]
     return {
-        "d_range_d_tms_mass_nmi_per_lbm": dR_dm,
-        "cost_saved_lbm": cost_saved_lbm,
-        "range_gain_nmi": -dR_dm * cost_saved_lbm,
-        "steady_range_nmi": r1,
-        "method": "first order: d(range)/d(TMS weight) of the steady system x the full TMS cost saved",
+        "steady_range_nmi": data.steady_range_nmi,
+        "transient_range_nmi": r.range_nmi,
+        "range_gain_nmi": r.range_nmi - data.steady_range_nmi,
+        "converged": bool(r.converged),
+        "steady_system_tms_mass_lbm": counted + full,
+        "steady_system_counted_mass_lbm": counted,
+        "optimum_tms_mass_lbm": opt["tms_mass_lbm"],
+        "optimum_counted_mass_lbm": parts["motor_hx_pump"] + parts["battery_hx_pump"],
+        "method": "exact: the steady system (tms.cost_accounting = full) re-solved with the design TOML",
     }
 
 
