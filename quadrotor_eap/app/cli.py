@@ -68,7 +68,15 @@ def _cmd_optimize(args) -> int:
     if args.problem == "transient-tms":  # issue 20: the TMS sized against the dynamic mission
         from .optimization.transient import run_transient
 
-        res = run_transient(cfg=cfg, json_path=args.json, out_dir=out, verbose=True)
+        res = run_transient(
+            cfg=cfg,
+            json_path=args.json,
+            out_dir=out,
+            verbose=True,
+            time_steps=_floats(args.time_steps),
+            preheat_leverage=_floats(args.preheat_leverage),
+        )
+        print(f"wrote {out}/transient_tms.png and the design override files {out}/tms-transient-design-*.toml")
         if args.json:
             print(f"wrote {args.json}")
         return 0 if res.get("success") else 1
@@ -83,6 +91,11 @@ def _cmd_optimize(args) -> int:
     if args.json:
         print(f"wrote {args.json}")
     return 0 if res.get("success") else 1
+
+
+def _floats(text: str | None) -> tuple[float, ...]:
+    """``"20,10,5"`` -> (20.0, 10.0, 5.0); None or "" -> ()."""
+    return tuple(float(v) for v in text.split(",") if v.strip()) if text else ()
 
 
 def _cmd_n2(args) -> int:
@@ -191,7 +204,7 @@ def build_parser() -> argparse.ArgumentParser:
         metavar="S",
         help=f"multiplies every power demand ({POWER_SCALE_RANGE[0]:g} to {POWER_SCALE_RANGE[1]:g})",
     )
-    d.add_argument("--config-file", metavar="FILE.toml", help="TOML overrides of the assumptions")
+    d.add_argument("--config-file", "--toml", metavar="FILE.toml", help="TOML overrides of the assumptions")
     d.add_argument("--json", metavar="FILE", help="write the result as JSON")
     d.set_defaults(func=_cmd_design)
 
@@ -217,17 +230,34 @@ def build_parser() -> argparse.ArgumentParser:
         help="start h (max-range, default 0.5) or the fixed h (min-tms-weight, default 1)",
     )
     o.add_argument("--json", metavar="FILE", help="write the result as JSON")
-    o.add_argument("--out", default="optimize_out", metavar="DIR", help="folder of the convergence plot")
-    o.add_argument("--config-file", metavar="FILE.toml", help="TOML overrides of the assumptions")
+    o.add_argument(
+        "--out",
+        default="optimize_out",
+        metavar="DIR",
+        help="folder of the plots (transient-tms: also the design override files tms-transient-design-<conf>.toml)",
+    )
+    o.add_argument(
+        "--time-steps",
+        metavar="S,S,...",
+        default=None,
+        help="transient-tms: re-solve the optimum at these time steps (s), e.g. 20,10,5,2.5",
+    )
+    o.add_argument(
+        "--preheat-leverage",
+        metavar="F,F,...",
+        default=None,
+        help="transient-tms: re-solve at these cold-day preheat temperatures (degF), e.g. 32,50",
+    )
+    o.add_argument("--config-file", "--toml", metavar="FILE.toml", help="TOML overrides of the assumptions")
     o.set_defaults(func=_cmd_optimize)
 
     n = sub.add_parser("n2", help="write the N2 diagram of the integrated model")
     n.add_argument("--out", default="n2.html", metavar="FILE.html")
-    n.add_argument("--config-file", metavar="FILE.toml", help="TOML overrides of the assumptions")
+    n.add_argument("--config-file", "--toml", metavar="FILE.toml", help="TOML overrides of the assumptions")
     n.set_defaults(func=_cmd_n2)
 
     c = sub.add_parser("config", help="print every assumption with units and source")
-    c.add_argument("--config-file", metavar="FILE.toml", help="TOML overrides of the assumptions")
+    c.add_argument("--config-file", "--toml", metavar="FILE.toml", help="TOML overrides of the assumptions")
     c.set_defaults(func=_cmd_config)
 
     from .studies import STUDIES
@@ -240,7 +270,7 @@ def build_parser() -> argparse.ArgumentParser:
     )
     s.add_argument("name", choices=list(STUDIES), metavar="NAME", help=", ".join(STUDIES))
     s.add_argument("--out", default="study_out", metavar="DIR", help="output folder (default: study_out)")
-    s.add_argument("--config-file", metavar="FILE.toml", help="TOML overrides of the assumptions")
+    s.add_argument("--config-file", "--toml", metavar="FILE.toml", help="TOML overrides of the assumptions")
     s.add_argument("--resume", action="store_true", help="keep finished cases in DIR and run only the missing")
     s.add_argument("--quiet", action="store_true", help="no progress display")
     s.set_defaults(func=_cmd_study)

@@ -174,8 +174,8 @@ def study_all(out, cfg, progress=True, resume=False, session=None):
 
 
 #: the configurations whose TMS ``study readme`` sizes against the dynamic mission (README block
-#: ``transient``; the CLI ``optimize --problem transient-tms`` runs all-electric and h = 0.5)
-README_TRANSIENT = ("all-electric",)
+#: ``transient``; the CLI ``optimize --problem transient-tms`` runs the same two)
+README_TRANSIENT = ("all-electric", "h=0.5")
 
 
 def study_readme(out, cfg, progress=True, resume=False, session=None):
@@ -205,9 +205,18 @@ def study_readme(out, cfg, progress=True, resume=False, session=None):
         )
     if progress:
         sys.stderr.write("study readme: optimize transient-tms\n")
-    from .optimization.transient import run_transient
+    from .optimization.transient import committed_run, committed_starts, run_transient
 
-    run_transient(configurations=README_TRANSIENT, cfg=cfg, json_path=Path(out) / "transient-tms.json", cold_day=False)
+    # the sizing and mission days, warm-started from the committed optimum designs (the cold day,
+    # the step convergence and the preheat leverage: the committed run of the CLI, copied along)
+    run_transient(
+        configurations=README_TRANSIENT,
+        cfg=cfg,
+        json_path=Path(out) / "transient-tms.json",
+        cold_day=False,
+        starts=committed_starts(README_TRANSIENT),
+    )
+    committed_run(out)
     write_designs(out, cfg)
     write_comparison(out)
     from .engine_part_power import write_architectures  # README block `engine` (issue 16)
