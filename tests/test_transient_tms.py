@@ -202,6 +202,16 @@ def test_design_override_file_reproduces_the_tms_in_the_steady_system(ae_data, t
     assert g("tms_counted.mass") == pytest.approx(counted, rel=1e-8)
     assert g("tms_counted.mass") + g("tms_full_mass.mass") == pytest.approx(r["tms_mass_lbm"], rel=1e-8)
     assert abs(counted - data.steady_counted_mass_lbm) > 1.0  # a different TMS from the paper rule's
+    # the CLI takes the file as it is (design --toml)
+    import json
+
+    from quadrotor_eap.app.cli import main
+
+    out = tmp_path / "d.json"
+    assert main(["design", "--config", "all-electric", "--toml", str(f), "--json", str(out)]) == 0
+    cli = json.loads(out.read_text())
+    assert cli["range_nmi"] == pytest.approx(res.range_nmi, rel=1e-9)
+    assert cli["weight_tms_lbm"] == pytest.approx(counted, rel=1e-8)  # the HX cores + pumps
 
 
 def test_two_day_totals_against_complex_step(ae_data):
@@ -230,3 +240,25 @@ def test_two_day_totals_against_complex_step(ae_data):
         J, Jcs = d["J_rev"] if "J_rev" in d else d["J_fwd"], d["J_fd"]
         np.testing.assert_allclose(J, Jcs, rtol=2e-6, atol=1e-8 * max(1.0, np.abs(Jcs).max()), err_msg=str(key))
     assert abs(data_[("ks_cold_motor_return.KS", "heat_fraction_motor")]["J_fd"][0, 0]) > 0.3
+
+
+def test_committed_run_and_its_design_files_agree():
+    """The committed CLI run (studies/transient_tms, the README block's source): each configuration's
+    design override file holds exactly the optimum the JSON reports, which met every limit on both
+    hot days and the preheated cold day and is lighter (full TMS cost) than the steady-sized TMS."""
+    import json
+
+    from quadrotor_eap.app.optimization.transient import COMMITTED_DIR, committed_starts
+
+    d = json.loads((COMMITTED_DIR / "transient-tms.json").read_text())
+    starts = committed_starts(tuple(d["configurations"]))
+    assert set(starts) == {"all-electric", "h=0.5"}
+    for name, rec in d["configurations"].items():
+        opt = rec["transient_sized"]["sizing_day"]
+        assert starts[name] == pytest.approx(opt["design"], rel=1e-12)
+        assert opt["all_ok"] and rec["transient_sized"]["mission_day"]["all_ok"]
+        assert all(v["ok"] for k, v in opt["cold_day_thermostat"].items() if k != "thermostat")
+        assert opt["tms_cost_lbm"] < rec["steady_sized"]["sizing_day"]["tms_cost_lbm"] - 1.0
+        g = rec["range_gain"]
+        assert g["steady_system_tms_mass_lbm"] == pytest.approx(g["optimum_tms_mass_lbm"], rel=1e-8)
+        assert g["range_gain_nmi"] > 0.0

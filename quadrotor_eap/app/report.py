@@ -1006,13 +1006,26 @@ def block_transient(o: Outputs) -> str:
     lev = [(n, c["configurations"][n].get("preheat_leverage") or []) for n in cc]
     if any(v for _n, v in lev):
         parts = []
+        names = {"motor_coolant_min": "motor loop coolant", "battery_coolant_min": "battery loop coolant"}
+        names["driver_min"] = "driver exit"
         for n, v in lev:
             for e in v:
                 cd = e["cold_day"] or {}
-                mn = min(cd[k]["min_degF"] for k in ("motor_coolant_min", "battery_coolant_min") if k in cd)
+                low = [(k, cd[k]) for k in names if k in cd]
+                worst = min(low, key=lambda kv: kv[1]["ks_margin_degR"])
+                bad = [
+                    f"{names[k]} {_g(x['min_degF'], 3)} degF, {_g(x['time_beyond_s'], 3)} s below {_g(x['limit_degF'], 3)}"
+                    for k, x in low
+                    if not x["ok"]
+                ]
                 parts.append(
                     f"{n} preheat {_g(e['preheat_degF'], 3)} degF: full TMS cost {_g(e['tms_cost_lbm'], 4)} lbm, "
-                    f"lowest coolant {_g(mn, 3)} degF{'' if e['all_ok'] else ' (a limit NOT met)'}"
+                    + (
+                        "NOT met: " + ", ".join(bad)
+                        if bad
+                        else f"every cold-day limit met, least margin {names[worst[0]]} "
+                        f"{_g(worst[1]['ks_margin_degR'], 2)} degR"
+                    )
                 )
         lines += ["", "Leverage of the preheat assumption: " + "; ".join(parts) + "."]
     conv = [(n, c["configurations"][n].get("time_step_convergence") or []) for n in cc]
@@ -1021,15 +1034,17 @@ def block_transient(o: Outputs) -> str:
             "",
             "Time-step convergence of the optimum (sizing day, re-solved at each step):",
             "",
-            "| configuration | step, s | steps | TMS weight, lbm | full TMS cost, lbm | driver peak, degF | battery peak, degF |",
-            "| --- | ---: | ---: | ---: | ---: | ---: | ---: |",
+            "| configuration | step, s | steps | TMS weight, lbm | full TMS cost, lbm | driver peak, degF "
+            "| battery peak, degF | SLSQP success |",
+            "| --- | ---: | ---: | ---: | ---: | ---: | ---: | --- |",
         ]
         for n, v in conv:
             for e in v:
                 pk = e["peaks_degF"]
                 lines.append(
                     f"| {n} | {_g(e['time_step_s'], 3)} | {e['steps']} | {_g(e['tms_mass_lbm'], 5)} | "
-                    f"{_g(e['tms_cost_lbm'], 5)} | {_g(pk['driver'], 5)} | {_g(pk['battery_continuous'], 5)} |"
+                    f"{_g(e['tms_cost_lbm'], 5)} | {_g(pk['driver'], 5)} | {_g(pk['battery_continuous'], 5)} | "
+                    f"{'yes' if e['success'] else 'no'} |"
                 )
     lines += ["", "![transient-sized vs steady-sized TMS](studies/transient_tms/transient_tms.png)"]
     return "\n".join(lines).rstrip()

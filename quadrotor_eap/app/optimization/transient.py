@@ -1005,7 +1005,7 @@ def run_transient(
             cfg,
             header=f"transient-sized TMS of {name} (issue 20): quadrotor-eap optimize --problem transient-tms\n"
             f"full TMS cost {opt['tms_cost_lbm']:.3f} lbm (steady-sized {steady['tms_cost_lbm']:.3f}); "
-            f"use: quadrotor-eap design {name} --toml {toml.name}",
+            f"use: quadrotor-eap design --config {name} --toml {toml.name}",
         )
         rec["design_toml"] = str(toml) if out_dir is not None else None
         rec["range_gain"] = exact_range_gain(model, name, toml, cfg, opt, data)
@@ -1022,6 +1022,8 @@ def run_transient(
                     "tms_cost_lbm": r["tms_cost_lbm"],
                     "design": r["design"],
                     "success": r["success"],
+                    "message": r["message"],
+                    "iterations": r["iterations"],
                     "peaks_degF": {k: v["peak_degF"] for k, v in r["limits"].items()},
                     "cold_min_degF": {
                         k: v["min_degF"] for k, v in (r["cold_day"] or {}).items() if isinstance(v, dict)
@@ -1041,6 +1043,7 @@ def run_transient(
                     "tms_mass_lbm": r["tms_mass_lbm"],
                     "tms_cost_lbm": r["tms_cost_lbm"],
                     "success": r["success"],
+                    "message": r["message"],
                     "all_ok": r["all_ok"],
                     "design": r["design"],
                     "cold_day": r["cold_day"],
