@@ -112,6 +112,7 @@ REGISTRY: dict[str, Callable[[], dict]] = {
     "quadrotor_eap.tms.cooling_loop.CoolingLoopOffDesign": lambda: dict(num_nodes=3, loads=_motor_loads()),
     # the common base of the three loop groups: builds no variables of its own
     "quadrotor_eap.tms.cooling_loop.LoopGroup": _none,
+    "quadrotor_eap.tms.design_heat_scale.DesignHeatScale": lambda: dict(loads=("driver", "motor")),
     "quadrotor_eap.tms.duct.Duct": _none,
     "quadrotor_eap.tms.exhaust_nozzle.ExhaustNozzle": _none,
     "quadrotor_eap.tms.full_cost.AirDuctMass": _none,

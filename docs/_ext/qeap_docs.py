@@ -319,8 +319,9 @@ def key_info(path: str) -> dict:
             if hi is not None:
                 parts.append(f"<= {hi:g}")
         allowed = ", ".join(parts)
+    default = f"unset (= {md['inherits']})" if md.get("inherits") else _fmt(f.default)
     return dict(
-        default=_fmt(f.default),
+        default=default,
         units=md.get("units") or "",
         allowed=allowed,
         doc=md.get("doc", ""),
