@@ -110,9 +110,11 @@ class CompressorMap(th.CachedState, om.ExplicitComponent):
         x = self._nc0 * Nc
         R = i["Rline"]
         self._t.check_range(x, R)
+        Rs, Rc = self._rs + 0.0 * R, self._rc + 0.0 * R
+        self._t.prefetch((x, R), (x, Rs), (x, Rc))  # all tables at the three R-lines in one evaluation
         tab = {n: self._t(n, x, R) for n in ("WcMap", "PRmap", "effMap")}
-        stall = {n: self._t(n, x, self._rs + 0.0 * R) for n in ("WcMap", "PRmap")}
-        choke = self._t("WcMap", x, self._rc + 0.0 * R)
+        stall = {n: self._t(n, x, Rs) for n in ("WcMap", "PRmap")}
+        choke = self._t("WcMap", x, Rc)
         eff = i["eff_des"] * tab["effMap"][0] / self._des["effMap"]
         Wc = tab["WcMap"][0] / self._des["WcMap"]
         if (
