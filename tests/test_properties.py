@@ -313,3 +313,21 @@ def test_cp_held_constant_rise_differs_from_enthalpy_rise(T_in_degF, rise):
     assert 0.00036 < dcp0 / cp0 < 0.00041  # the table's cp slope, 1/degR
     assert excess == pytest.approx(0.5 * dcp0 / cp0 * rise, rel=3e-2)
     assert {40.0: 0.0070 < excess < 0.0080, 62.0: 0.0110 < excess < 0.0125, 100.0: 0.0180 < excess < 0.0200}[rise]
+
+
+def test_fused_pairs_equal_their_functions():
+    """h_and_cp and phi_and_dphi_dT (one range check for the Newton inverses) return exactly what the
+    separate functions return, for real and complex-step fuel-air ratios, and check the range."""
+    rng = np.random.default_rng(3)
+    for n in (1, 7, 40):
+        T = rng.uniform(400.0, 3900.0, n)
+        f = rng.uniform(0.0, 0.06, n)
+        for far in (f, 0.0, f + 1e-30j):
+            hh, cc = gas.h_and_cp(T, far)
+            assert np.array_equal(hh, gas.h(T, far)) and np.array_equal(cc, gas.cp(T, far))
+            pp, dp = gas.phi_and_dphi_dT(T, far)
+            assert np.array_equal(pp, gas.phi(T, far)) and np.array_equal(dp, gas.dphi_dT(T, far))
+    with pytest.raises(gas.PropertyRangeError, match="temperature"):
+        gas.h_and_cp(np.array([300.0]), 0.0)
+    with pytest.raises(gas.PropertyRangeError, match="fuel-air"):
+        gas.phi_and_dphi_dT(np.array([1000.0]), np.array([0.1]))

@@ -38,14 +38,16 @@ def guard(name, func, *args):
         raise om.AnalysisError(f"{name}: {exc}") from None
 
 
-def _invert(f, df, target, far, T0, name, what):
+def _invert(fdf, target, far, T0, name, what):
     """Real Newton inverse of a gas-property function, started from ``T0`` (a caller's estimate,
-    typically within a few percent, so 2-4 iterations suffice)."""
+    typically within a few percent, so 2-4 iterations suffice); ``fdf(T, far)`` returns the function
+    and its derivative."""
     T = np.array(np.broadcast_to(T0, np.broadcast(target, far, T0).shape), dtype=float)
     for _ in range(40):
         Tc = np.clip(T, gas.T_MIN, gas.T_MAX)
-        dT = guard(name, f, Tc, far) - target
-        dT = dT / df(Tc, far)
+        fv, dfv = guard(name, fdf, Tc, far)
+        dT = fv - target
+        dT = dT / dfv
         T = Tc - dT
         if np.all(np.abs(dT) <= 1e-12 * Tc):
             break
@@ -66,8 +68,9 @@ def T_from_h(hv, far, name="engine", T0=None):
     hr, fr = real(hv), real(far)
     if T0 is None:
         T0 = gas.T_REF + hr / 0.26
-    Tr = _invert(gas.h, gas.cp, hr, fr, real(T0), name, "T(h)")
-    return Tr + (hv - gas.h(Tr, far)) / gas.cp(Tr, far)
+    Tr = _invert(gas.h_and_cp, hr, fr, real(T0), name, "T(h)")
+    hh, cc = gas.h_and_cp(Tr, far)
+    return Tr + (hv - hh) / cc
 
 
 def T_from_phi(pv, far, name="engine", T0=None):
@@ -77,7 +80,7 @@ def T_from_phi(pv, far, name="engine", T0=None):
     pr, fr = real(pv), real(far)
     if T0 is None:
         T0 = gas.T_REF * np.exp(np.clip(pr / 0.26, -0.3, 2.0))
-    Tr = _invert(gas.phi, gas.dphi_dT, pr, fr, real(T0), name, "T(phi)")
+    Tr = _invert(gas.phi_and_dphi_dT, pr, fr, real(T0), name, "T(phi)")
     return Tr + (pv - gas.phi(Tr, far)) * Tr / gas.cp(Tr, far)
 
 

@@ -56,6 +56,8 @@ __all__ = [
     "phi",
     "dphi_dT",
     "dphi_dfar",
+    "h_and_cp",
+    "phi_and_dphi_dT",
     "R_gas",
     "dR_dfar",
     "gamma",
@@ -105,6 +107,11 @@ def _out_of_range(x, lo, hi) -> bool:
             return False
         if x.dtype.kind != "f":
             x = x.astype(float)
+        if x.size <= _SMALL:  # Python comparisons: a tenth of numpy's per-call cost on small arrays
+            for v in x.ravel().tolist():
+                if not (lo <= v <= hi):  # NaN fails the comparison
+                    return True
+            return False
         return not (lo <= x.min() and x.max() <= hi)
     if np.iscomplexobj(x):
         return False
@@ -321,6 +328,25 @@ def dphi_dfar(T, far=0.0):
     """d phi / d far, Btu/(lbm*degR)."""
     check_range(T, far)
     return _ff(far)[1] * _phi_parts(T)[1]
+
+
+# --- fused pairs (one range check; each value bit-identical to its own function) --------------
+def h_and_cp(T, far=0.0):
+    """``(h(T, far), cp(T, far))`` with one range check (the Newton inverse T(h) needs both)."""
+    check_range(T, far)
+    ha, hb = _h_parts(T)
+    pa, pb = _poly_pair(_P_CP, _tz(T))
+    f = _ff(far)[0]
+    return ha + f * hb, (pa + f * pb) / _KJKGK_PER_BTULBMR
+
+
+def phi_and_dphi_dT(T, far=0.0):
+    """``(phi(T, far), dphi_dT(T, far))`` with one range check (the Newton inverse T(phi))."""
+    check_range(T, far)
+    qa, qb = _phi_parts(T)
+    pa, pb = _poly_pair(_P_CP, _tz(T))
+    f = _ff(far)[0]
+    return qa + f * qb, (pa + f * pb) / _KJKGK_PER_BTULBMR / T
 
 
 # --- gas constant and gamma ------------------------------------------------------------------------
