@@ -49,11 +49,11 @@ def _invert(fdf, target, far, T0, name, what):
         dT = fv - target
         dT = dT / dfv
         T = Tc - dT
-        if np.all(np.abs(dT) <= 1e-12 * Tc):
+        if (np.abs(dT) <= 1e-12 * Tc).all():
             break
     else:
         raise om.AnalysisError(f"{name}: {what} inverse of the gas properties did not converge")
-    if np.any(T < gas.T_MIN) or np.any(T > gas.T_MAX):
+    if (T < gas.T_MIN).any() or (T > gas.T_MAX).any():
         raise om.AnalysisError(
             f"{name}: temperature {T} degR outside the gas-property range {gas.T_MIN}-{gas.T_MAX} degR"
         )

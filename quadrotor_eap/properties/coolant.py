@@ -111,7 +111,7 @@ class CoolantTable:
         cp = ((c0 * dx + c1) * dx + c2) * dx + c3
         dcp = (3.0 * c0 * dx + 2.0 * c1) * dx + c2
         inside = (tr >= x[0]) & (tr <= x[-1])
-        if not np.all(inside):
+        if not inside.all():
             # integral of the linear extrapolation of cp from the end value and slope
             hi = tr > x[-1]
             (y0, yn), (s0, sn) = self._cp_end
@@ -145,11 +145,11 @@ class CoolantTable:
             Tr = np.real(np.asarray(T_guess)).astype(float) + 0.0 * hr
         for _k in range(maxiter):
             hv, cp, _d = self.enthalpy(Tr)
-            if not (np.all(np.isfinite(hv)) and np.all(cp > 0.0)):
+            if not (np.isfinite(hv).all() and (cp > 0.0).all()):
                 raise ValueError(f"coolant table {self.path}: T(h) failed (h = {hr}; cp <= 0 far off the table)")
             step = (hr - hv) / cp
             Tr = Tr + step
-            if np.all(np.abs(step) <= tol):
+            if (np.abs(step) <= tol).all():
                 break
         else:
             raise ValueError(f"coolant table {self.path}: T(h) did not converge (h = {hr})")
@@ -171,7 +171,7 @@ class CoolantTable:
             inside = (tr >= x[0]) & (tr <= x[-1])
             val = ((c[0, i] * dx + c[1, i]) * dx + c[2, i]) * dx + c[3, i]
             der = (3.0 * c[0, i] * dx + 2.0 * c[1, i]) * dx + c[2, i]
-            if not np.all(inside):
+            if not inside.all():
                 # linear extrapolation from the end value and slope
                 lo = tr < x[0]
                 end = np.where(lo, 0, len(x) - 1)
@@ -277,7 +277,7 @@ class CoolantProperties(om.ExplicitComponent):
 
     def _props(self, T):
         tr = np.real(T)
-        if np.any(~np.isfinite(tr)) or np.any(tr <= 0.0):
+        if (~np.isfinite(tr)).any() or (tr <= 0.0).any():
             raise om.AnalysisError(f"{self.msginfo}: input 'T' = {tr} degR must be finite and > 0 degR")
         if not self._warned and self._table.out_of_range(T):
             self._warned = True
