@@ -4,11 +4,14 @@ speed-up and the target.
 
     python benchmarks/run_all.py [--before DIR] [--grid] [--skip-before] [--out DIR]
 
-``--before DIR``: a checkout of the baseline commit (default /tmp/speed-before, made with
-``git worktree add /tmp/speed-before 7ef8325``); measured with ``PYTHONPATH=DIR`` so it needs no venv
-of its own. Each measure runs in a fresh process, the baseline first, then this tree. ``--grid``
-also times ``study grid`` (495 designs; minutes). The profile of warm solves is printed by
-``benchmarks/profile_solve.py``; the frozen-output comparison is ``benchmarks/compare_outputs.py``.
+``--before DIR``: a checkout of the baseline commit (default /tmp/speed2-before, made with
+``mkdir /tmp/speed2-before && git archive 084599d | tar -x -C /tmp/speed2-before``;
+``--before-label`` names it in the table); measured with ``PYTHONPATH=DIR`` so it needs no venv of
+its own. Each measure runs in a fresh process, the baseline first, then this tree. ``--grid`` also
+times ``study grid`` (495 designs; minutes). The profiles (warm solves, switches, cold solves,
+engine points, a short sweep) are printed by ``benchmarks/profile_solve.py --what ...``; many
+designs at once are measured by ``benchmarks/many_designs.py``; the frozen-output comparison is
+``benchmarks/compare_outputs.py``.
 """
 
 from __future__ import annotations
@@ -63,7 +66,8 @@ def _fmt(v, ms=False):
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--before", default="/tmp/speed-before")
+    ap.add_argument("--before", default="/tmp/speed2-before")
+    ap.add_argument("--before-label", default="084599d", help="the baseline's name in the table")
     ap.add_argument("--skip-before", action="store_true")
     ap.add_argument("--grid", action="store_true", help="also time `study grid` (this tree)")
     ap.add_argument("--grid-before", action="store_true", help="and on the baseline too (minutes)")
@@ -72,7 +76,9 @@ def main(argv=None) -> int:
     a = ap.parse_args(argv)
     before = None if a.skip_before else Path(a.before)
     if before is not None and not (before / "quadrotor_eap").is_dir():
-        sys.exit(f"no baseline checkout in {before} (git worktree add {before} 7ef8325), or --skip-before")
+        sys.exit(
+            f"no baseline checkout in {before} (git archive {a.before_label} | tar -x -C {before}), or --skip-before"
+        )
     work = Path(a.out).resolve() if a.out else Path(tempfile.mkdtemp(prefix="qe_bench_"))
     jobs = [["warm"], ["switching"], ["engine_point"], ["design"], ["study", "all"], ["study", "power-sensitivity"]] + (
         [["study", "grid"]] if a.grid else []
@@ -90,7 +96,7 @@ def main(argv=None) -> int:
             sys.stderr.flush()
             res[tag].update(_run(tree, args))
     rows = [
-        "| measure | issue: today | before (7ef8325, this machine) | after | speed-up | target | met |",
+        f"| measure | issue: today | before ({a.before_label}, this machine) | after | speed-up | target | met |",
         "| --- | ---: | ---: | ---: | ---: | ---: | :---: |",
     ]
     for key, label, today, target in MEASURES:
