@@ -116,6 +116,30 @@ def test_sweeps_with_one_config_reuse_one_problem_and_give_a_fresh_problems_numb
         assert r["newton_iterations"] == f["newton_iterations"]
 
 
+def test_a_case_the_session_solved_is_not_solved_again(tmp_path):
+    """study all's power-sensitivity repeats the hybridization designs at power scale 1: a serial cold
+    sweep with a session reuses the row of a case it already solved (same Config and inputs), with
+    its own labels; the other cases are solved."""
+    from quadrotor_eap.app.studies import Case, SweepSession, sweep_designs
+    from quadrotor_eap.config import Config
+    from quadrotor_eap.configurations import by_name, hybrid
+
+    cfg = Config()
+    session = SweepSession()
+    (a,) = sweep_designs([Case(hybrid(0.3, cfg))], tmp_path / "a", "a", cfg, progress=False, session=session)
+    cases = [Case(hybrid(0.3, cfg), label="again"), Case(by_name("all-electric", cfg))]
+    b = sweep_designs(cases, tmp_path / "b", "b", cfg, progress=False, record=False, session=session)
+    assert a["converged"] and b[0]["converged"] and b[1]["converged"]
+    assert b[0]["label"] == "again" and b[0]["case"] == 0 and b[1]["case"] == 1
+    for k, v in a.items():
+        if k not in ("label", "case"):
+            assert b[0][k] == v or (v != v and b[0][k] != b[0][k]), k  # the same row (solve_time_s too)
+    assert b[1]["solve_time_s"] != a["solve_time_s"] and b[1]["range_nmi"] != a["range_nmi"]
+    # a sweep without the session solves the case itself, to the same numbers
+    (c,) = sweep_designs([Case(hybrid(0.3, cfg))], tmp_path / "c", "c", cfg, progress=False, record=False)
+    assert c["range_nmi"] == a["range_nmi"] and c["solve_time_s"] != a["solve_time_s"]
+
+
 def test_a_sweep_with_other_inputs_gets_its_own_problem(tmp_path):
     from quadrotor_eap.app.studies import Case, SweepSession, sweep_designs
     from quadrotor_eap.config import Config

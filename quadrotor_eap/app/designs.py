@@ -167,7 +167,21 @@ def sweep_designs(
 
 
 def _run_cases(idx, cases, rows, cfg, out, name, tag, rank, size, progress, resume, cold, record, session):
-    """Run this rank's cases on one Problem (see :func:`sweep_designs`)."""
+    """Run this rank's cases on one Problem (see :func:`sweep_designs`). In a serial cold sweep with a
+    session, a case the session has already solved (same Config, same inputs) is not solved again:
+    its row is reused with this sweep's labels (a cold case's numbers do not depend on what ran
+    before, see :class:`SweepSession`), and the case file records the cases solved."""
+    memo = session is not None and size == 1 and cold and not resume
+    if memo:
+        reused = [i for i in idx if session.solved_row(cfg, cases[i]) is not None]
+        for i in reused:
+            row = dict(session.solved_row(cfg, cases[i]))
+            row.update(cases[i].labels())
+            row["case"] = i
+            rows[i] = row
+        idx = [i for i in idx if i not in set(reused)]
+        if not idx:
+            return
     sub = [cases[i] for i in idx]
     names = {k for c in sub for k in c.inputs()}
     runner = session.runner_for(cfg, names) if (session is not None and size == 1) else None
@@ -221,6 +235,8 @@ def _run_cases(idx, cases, rows, cfg, out, name, tag, rank, size, progress, resu
         row = dict(row)
         row["case"] = k
         rows[k] = row
+        if memo and session.runner is runner:
+            session.remember(cfg, cases[k], row)
 
 
 class SweepSession:
@@ -233,6 +249,7 @@ class SweepSession:
     def __init__(self):
         self.config: Config | None = None
         self.runner: DesignRunner | None = None
+        self._rows: dict[tuple, dict[str, Any]] = {}  # rows of the cold cases solved on ``runner``
 
     def runner_for(self, cfg: Config, names: set[str]) -> DesignRunner | None:
         """The kept runner when it fits ``cfg`` and the case inputs ``names``, else None."""
@@ -244,6 +261,22 @@ class SweepSession:
 
     def keep(self, cfg: Config, runner: DesignRunner) -> None:
         self.config, self.runner = cfg, runner
+        self._rows = {}
+
+    @staticmethod
+    def _key(case: Case) -> tuple:
+        return tuple(
+            (k, tuple(np.ravel(np.asarray(v, dtype=float)).tolist())) for k, v in sorted(case.inputs().items())
+        )
+
+    def solved_row(self, cfg: Config, case: Case) -> dict[str, Any] | None:
+        """The row of ``case`` if it was solved cold on the kept Problem of ``cfg``, else None."""
+        return self._rows.get(self._key(case)) if cfg is self.config else None
+
+    def remember(self, cfg: Config, case: Case, row: dict[str, Any]) -> None:
+        """Keep the row of a case just solved cold on the kept Problem of ``cfg``."""
+        if cfg is self.config:
+            self._rows[self._key(case)] = dict(row)
 
 
 def _truthy(v) -> bool:
