@@ -63,6 +63,7 @@ from ._common import (
 from .coolant_load import CoolantLoad
 from .coolant_pump import CoolantPump
 from .duct import Duct
+from .elementwise_sum import ElementwiseSum
 from .exhaust_nozzle import ExhaustNozzle
 from .heat_exchanger import HeatExchanger, hx_design_auqv, load_hx_map
 from .inlet import Inlet
@@ -196,17 +197,17 @@ class CoolingLoop(om.Group):
         dps = [f"{ld}_dP" for ld in names] + ["coolant_duct_dP", "hx_dP1"]
         self.add_subsystem(
             "dp_sum",
-            om.AddSubtractComp("dP_pump", dps, vec_size=nn, units="psi"),
+            ElementwiseSum(output="dP_pump", inputs=dps, vec_size=nn, units="psi"),
             promotes_inputs=[n for n in dps if n != "hx_dP1"],
         )
         self.add_subsystem(
             "power",
-            om.AddSubtractComp("power_draw", ["pump", "fan"], vec_size=nn, units="kW"),
+            ElementwiseSum(output="power_draw", inputs=["pump", "fan"], vec_size=nn, units="kW"),
             promotes_outputs=["power_draw"],
         )
         parts = ["hx", "pump", "fan", "piping", "air_duct"]
         self.add_subsystem(
-            "weight", om.AddSubtractComp("mass", parts, vec_size=nn, units="lbm"), promotes_outputs=["mass"]
+            "weight", ElementwiseSum(output="mass", inputs=parts, vec_size=nn, units="lbm"), promotes_outputs=["mass"]
         )
 
         # coolant chain (cp and enthalpy: each element from the coolant table at its own inlet)
@@ -397,7 +398,7 @@ class CoolingLoopDesign(LoopGroup):
         self.add_subsystem("loop", CoolingLoop(num_nodes=1, loads=self.options["loads"], config=cfg), promotes=["*"])
         self.add_subsystem(
             "exhaust_target",
-            om.AddSubtractComp("T_target", ["T_amb", "dT"], units="degR"),
+            ElementwiseSum(output="T_target", inputs=["T_amb", "dT"], units="degR"),
             promotes_inputs=["T_amb", ("dT", "exhaust_delta_t")],
         )
         bal = self.add_subsystem("balance", om.BalanceComp(), promotes_outputs=["*"])
