@@ -162,21 +162,28 @@ def test_a_sweep_with_other_inputs_gets_its_own_problem(tmp_path):
 
 
 def test_design_command_imports_neither_mpi4py_nor_the_optimizers():
-    """`quadrotor-eap design` (one serial solve) leaves mpi4py and the package's optimization layer
-    unimported, and leaves OPENMDAO_USE_MPI as it found it (unset)."""
+    """`quadrotor-eap design` (one serial solve) leaves the package's optimization layer unimported,
+    and mpi4py too where OpenMDAO's own import does not bring it in (OpenMDAO 3.45; 3.37 imports it
+    with openmdao.api), and leaves OPENMDAO_USE_MPI as it found it (unset)."""
     import os
     import subprocess
     import sys
 
     code = (
         "import os, sys, io, contextlib\n"
+        "import openmdao.api\n"
+        "print('mpi4py' in sys.modules)\n"
         "from quadrotor_eap.app.cli import main\n"
         "with contextlib.redirect_stdout(io.StringIO()):\n"
         "    assert main(['design']) == 0\n"
-        "print(sorted(m for m in sys.modules if m.startswith(('mpi4py', 'quadrotor_eap.app.optimization'))))\n"
+        "print(sorted(m for m in sys.modules if m.startswith('mpi4py')))\n"
+        "print(sorted(m for m in sys.modules if m.startswith('quadrotor_eap.app.optimization')))\n"
         "print(os.environ.get('OPENMDAO_USE_MPI'))\n"
     )
     env = {k: v for k, v in os.environ.items() if k != "OPENMDAO_USE_MPI"}
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env, timeout=300)
     assert r.returncode == 0, r.stderr
-    assert r.stdout.split("\n")[:2] == ["[]", "None"]
+    by_openmdao, mpi, optim, use_mpi = r.stdout.split("\n")[:4]
+    if by_openmdao == "False":
+        assert mpi == "[]"
+    assert optim == "[]" and use_mpi == "None"
