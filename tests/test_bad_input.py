@@ -157,6 +157,17 @@ def test_a_failed_solve_is_a_result_not_a_crash(model):
     assert r.residual_norm < 1e-6  # the solve itself converged: the case is infeasible
 
 
+def test_run_inputs_apply_to_that_run_only(model):
+    """An input set by one run's ``inputs`` is back to its earlier value in the next run without it."""
+    base = model.run("h=0.5")
+    other = model.run("h=0.5", inputs={"battery_specific_energy": 320.0, "node_delta_isa": 10.0})
+    again = model.run("h=0.5")
+    assert base.converged and other.converged and again.converged
+    assert abs(other.range_nmi - base.range_nmi) > 1.0
+    assert again.range_nmi == pytest.approx(base.range_nmi, rel=1e-9)
+    assert again.weight_battery_lbm == pytest.approx(base.weight_battery_lbm, rel=1e-9)
+
+
 # ---- every command: bad arguments and bad TOML, one line on stderr, exit 2 ------------------------
 BAD_TOML = {
     "nan": "[electrical]\nbattery_specific_energy = nan\n",

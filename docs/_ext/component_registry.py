@@ -114,6 +114,9 @@ REGISTRY: dict[str, Callable[[], dict]] = {
     "quadrotor_eap.tms.cooling_loop.LoopGroup": _none,
     "quadrotor_eap.tms.design_heat_scale.DesignHeatScale": lambda: dict(loads=("driver", "motor")),
     "quadrotor_eap.tms.duct.Duct": _none,
+    "quadrotor_eap.tms.elementwise_sum.ElementwiseSum": lambda: dict(
+        output="total", inputs=("a", "b"), vec_size=3, units="kW"
+    ),
     "quadrotor_eap.tms.exhaust_nozzle.ExhaustNozzle": _none,
     "quadrotor_eap.tms.full_cost.AirDuctMass": _none,
     "quadrotor_eap.tms.full_cost.CoolantInventoryMass": _none,

@@ -324,6 +324,9 @@ class QuadrotorModel:
             )
         self.config = config if config is not None else Config()
         self._runner: DesignRunner | None = None
+        # model inputs a run's ``inputs`` changed, with the values they had before: restored at the
+        # next run that does not set them, so one run's overrides never leak into the next
+        self._overridden: dict[str, np.ndarray] = {}
 
     # ---- problems ----------------------------------------------------------------------------
     @property
@@ -351,6 +354,7 @@ class QuadrotorModel:
             raise ConfigError("QuadrotorModel.adopt: needs a DesignRunner of QuadrotorSystem with this model's Config")
         runner.last_ok = False
         self._runner = runner
+        self._overridden = {}
 
     # ---- running -----------------------------------------------------------------------------
     def run(
@@ -362,7 +366,9 @@ class QuadrotorModel:
     ) -> DesignResult:
         """Solve one configuration; never raises for a failed solve (the result says why).
 
-        ``cold`` starts from the default initial state instead of the last converged solution."""
+        ``inputs`` ({promoted input name: value}) apply to this run only: an input set here and not
+        in a later run's ``inputs`` gets its earlier value back there. ``cold`` starts from the
+        default initial state instead of the last converged solution."""
         arch = resolve_architecture(arch, self.config)
         scale = check_number("power_scale", self.config.power.power_scale if power_scale is None else power_scale)
         if inputs is not None and not isinstance(inputs, dict):
@@ -382,9 +388,16 @@ class QuadrotorModel:
             n_attempts += 1
             if cold_start:
                 r.reset()
+            for k in [k for k in self._overridden if k not in (inputs or {})]:
+                p.set_val(k, self._overridden.pop(k))
             set_architecture(p, arch)
             p.set_val("power_scale", scale)
             for k, v in (inputs or {}).items():
+                if k not in self._overridden:
+                    try:
+                        self._overridden[k] = np.array(p.get_val(k), copy=True)
+                    except KeyError:
+                        pass  # unknown name: _set_input raises the one-line error
                 _set_input(p, k, v)
             ok, reason = r.solve()
             if ok:
