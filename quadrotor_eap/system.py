@@ -85,7 +85,7 @@ class QuadrotorSystem(om.Group):
     (:mod:`quadrotor_eap.tms.full_accounting`).
 
     Main promoted inputs (set from an Architecture by :func:`set_architecture`)
-    ------------------------------------------------------------------------
+    ---------------------------------------------------------------------------
     power_scale (-), engine_sizing_fraction (-), electrical_sizing_fraction (-),
     battery_share (num_nodes, -), T_pump_in_motor_design, T_pump_in_battery_design (degR),
     battery_specific_energy (W*h/kg)

@@ -52,7 +52,7 @@ def conventions_study(out_dir: str | Path, cfg: Config | None = None, progress: 
         m = QuadrotorModel(c)
         row = {"convention": label}
         for name in CONFIGURATIONS:
-            extra = {"tms_weight_factor": wf, "tms_power_factor": pf} if name == "all-electric" else {}
+            extra = {"tms_weight_factor": wf, "tms_power_factor": pf}
             r = m.run(name, inputs=extra)
             row[f"range_{name.replace('-', '_')}_nmi"] = r.range_nmi if r.converged else float("nan")
             row[f"c_rate_{name.replace('-', '_')}"] = r.c_rate_max if r.converged else float("nan")

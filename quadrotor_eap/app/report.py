@@ -110,6 +110,12 @@ def _find(rows, **kw):
     return None
 
 
+def _share(x: float) -> str:
+    """A battery share in [0, 1]: within SLSQP's tolerance (1e-6) of a bound it prints as the bound,
+    so round-off at an active bound (1e-10 on one machine, 0 on another) does not change the README."""
+    return "0" if abs(x) < 1e-6 else "1" if abs(1.0 - x) < 1e-6 else _g(x, 3)
+
+
 def _g(x: float, digits: int = 3) -> str:
     """A number as the README prints it: ``digits`` significant digits, no exponent for ordinary sizes."""
     if x is None or (isinstance(x, float) and not math.isfinite(x)):
@@ -745,7 +751,7 @@ def block_optimization(o: Outputs) -> str:
             raise KeyError(f"architecture-{prob}.json: run `quadrotor-eap study readme`")
         b, c = d["best"], d["comparison"]
         x = b["design_optimum"]
-        shares = ", ".join(f"{k[6:]} {_g(v, 3)}" for k, v in x.items() if k.startswith("share_"))
+        shares = ", ".join(f"{k[6:]} {_share(v)}" for k, v in x.items() if k.startswith("share_"))
         dyn = d.get("dynamic_check", {})
         lim = dyn.get("limits", {})
         peaks = "; ".join(

@@ -42,7 +42,7 @@ class EnergyStorageBalance(om.Group):
     leaves too little mass to fly the fixed segments (an infeasible design; reported, not bounded).
 
     Inputs (promoted; defaults from the config)
-    ------
+    -------------------------------------------
     fuel_flow : (num_nodes,)  [lbm/h]        engine fuel flow at each mission node
     battery_power : (num_nodes,)  [kW]       power at the battery terminals at each node
     hardware_mass : [lbm]                    gearboxes + electrical + TMS + engine

@@ -70,7 +70,7 @@ class RotorCalibration(om.Group):
     power_scale = 1 (the NDARC baseline); the sensitivity study scales the demands, not the rotor.
 
     Inputs (promoted; defaults from the config)
-    ------
+    -------------------------------------------
     thrust, airspeed, climb_rate, rho : (3,)  [lbf, kn, ft/min, slug/ft**3]  calibration conditions
     disk_area : [ft**2]
     target_power : (3,)  [hp]     Table 2 hover, climb, cruise powers
