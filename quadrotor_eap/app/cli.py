@@ -54,6 +54,15 @@ def _cmd_design(args) -> int:
         if prev is None:
             os.environ.pop("OPENMDAO_USE_MPI", None)
     print(res.summary())
+    scales = {loop: getattr(cfg.tms, f"{loop}_loop_design_heat_scale") for loop in ("motor", "battery")}
+    if any(v != 1.0 for v in scales.values()) and not res.temperature_limits_ok:
+        print(
+            "  note: this TMS is sized to the dynamic mission (design heat scale "
+            + ", ".join(f"{k} loop {v:.3g}" for k, v in scales.items())
+            + "), not by the steady top-of-climb rule: the node temperatures above are steady states the "
+            "thermal masses do not reach in a 4-minute climb. Its limits in time: `quadrotor-eap study dynamic "
+            "--toml FILE` (README, 'The TMS sized against the mission it flies')."
+        )
     if args.json:
         res.to_json(args.json)
         print(f"wrote {args.json}")
