@@ -60,7 +60,7 @@ def _cmd_design(args) -> int:
             "  note: this TMS is sized to the dynamic mission (design heat scale "
             + ", ".join(f"{k} loop {v:.3g}" for k, v in scales.items())
             + "), not by the steady top-of-climb rule: the node temperatures above are steady states the "
-            "thermal masses do not reach in a 4-minute climb. Its limits in time: `quadrotor-eap study dynamic "
+            "thermal masses do not reach in the climb. Its limits in time: `quadrotor-eap study dynamic "
             "--toml FILE` (README, 'The TMS sized against the mission it flies')."
         )
     if args.json:
