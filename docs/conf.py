@@ -113,7 +113,14 @@ def _study_dir() -> Path:
     given = os.environ.get("QEAP_DOCS_STUDY_DIR")
     out = DOCS / "_generated" / "study"
     if given:
-        src = Path(given).resolve()
+        # relative to the repository root (Sphinx runs this file from docs/), else to the shell's
+        # working directory
+        src = Path(given)
+        if not src.is_absolute():
+            src = next(
+                (c for c in (ROOT / given, Path(os.environ.get("PWD", ROOT)) / given) if c.is_dir()), ROOT / given
+            )
+        src = src.resolve()
         if not (src / "comparison.md").exists():
             raise RuntimeError(f"QEAP_DOCS_STUDY_DIR={given}: no comparison.md there (a `study all` folder?)")
         if out.exists():
