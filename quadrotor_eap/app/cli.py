@@ -44,15 +44,7 @@ def _cmd_design(args) -> int:
     from .runner import QuadrotorModel
 
     cfg = load_config(args.config_file)
-    # one serial solve: OpenMDAO's Problem need not import mpi4py (~0.17 s) to learn it is not under
-    # MPI (OPENMDAO_USE_MPI=0 while the Problem is made, unless the user set it; restored after)
-    prev = os.environ.get("OPENMDAO_USE_MPI")
-    os.environ["OPENMDAO_USE_MPI"] = "0" if prev is None else prev
-    try:
-        res = QuadrotorModel(cfg).run(_arch_arg(args), power_scale=args.power_scale)
-    finally:
-        if prev is None:
-            os.environ.pop("OPENMDAO_USE_MPI", None)
+    res = QuadrotorModel(cfg).run(_arch_arg(args), power_scale=args.power_scale)
     print(res.summary())
     scales = {loop: getattr(cfg.tms, f"{loop}_loop_design_heat_scale") for loop in ("motor", "battery")}
     if any(v != 1.0 for v in scales.values()) and not res.temperature_limits_ok:

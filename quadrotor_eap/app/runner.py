@@ -333,7 +333,7 @@ class QuadrotorModel:
     def runner(self) -> DesignRunner:
         """The runner of the model's Problem (built on first use)."""
         if self._runner is None:
-            p = om.Problem(QuadrotorSystem(config=self.config), reports=False)
+            p = om.Problem(QuadrotorSystem(config=self.config), comm=serial_comm(), reports=False)
             p.setup()
             self._runner = DesignRunner(p, self.config)
         return self._runner
@@ -405,6 +405,15 @@ class QuadrotorModel:
         r.last_ok = ok
         r.attempts = n_attempts
         return r.result(arch, scale, ok, reason, time.perf_counter() - t0)
+
+
+def serial_comm():
+    """The communicator for a Problem of one serial design: OpenMDAO's ``FakeComm`` when OpenMDAO
+    found no MPI at import (``openmdao.utils.mpi.MPI is None``), else ``None`` (OpenMDAO's default).
+    ``om.Problem`` otherwise imports mpi4py (~0.17 s) just to learn that its world has one process."""
+    from openmdao.utils.mpi import MPI, FakeComm
+
+    return FakeComm() if MPI is None else None
 
 
 def _getter(p: om.Problem):
