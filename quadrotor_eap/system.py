@@ -253,7 +253,11 @@ class QuadrotorSystem(om.Group):
         newton = thermal.nonlinear_solver = om.NewtonSolver(
             solve_subsystems=True, maxiter=20, atol=1e-10, rtol=1e-12, iprint=-1, err_on_non_converge=True
         )
-        newton.linesearch = om.BoundsEnforceLS()
+        # no line search at this level: every bounded unknown of the thermal group belongs to a loop or
+        # a loop design whose own Newton enforces its bounds (and backs off an AnalysisError) in the
+        # sub-solve that follows each outer step; BoundsEnforceLS here only cost two evaluations of the
+        # whole thermal group per iteration (14 % of all component evaluations of a warm solve)
+        newton.linesearch = None
         thermal.linear_solver = om.DirectSolver()
         ivc.add_output("battery_accounting_efficiency", 1.0)
         self.connect("battery_accounting_efficiency", "storage.battery_accounting_efficiency")

@@ -17,17 +17,32 @@ from ..properties import gas
 SUB_SOLVES = 100
 
 
+#: Contraction factor of the engine line search. OpenMDAO's ArmijoGoldsteinLS measures its first
+#: trial (the full Newton step) with one residual evaluation before the forward pass through the
+#: elements, and every later trial after it (``solve_subsystems``). At the full step the explicit
+#: outputs' residuals are then their linearization errors (fuel flow in lbm/h, temperatures in degR),
+#: so far from the solution the full step is rejected whatever the cycle balances do, and the next
+#: trial is ``LS_RHO`` times the Newton step, this time judged on the true balance residuals. At 0.5
+#: (the original value) that made Newton converge linearly at rate 1/2 on every change of load (11
+#: iterations for a switch from h = 0.5 to h = 0.2 where 4 do); at 0.9 the second trial removes 90 % of
+#: the residual. Measured (benchmarks/run_all.py; the engine-part-power study's 600 cold starts all
+#: converge at either value, outputs equal to 2e-8): engine Newton iterations over the switching
+#: sequence 65 -> 27, the 600-point envelope study 72 -> 39 s.
+LS_RHO = 0.9
+
+
 def line_search():
     """Line search of the engine Newton solvers: the unknowns kept within their bounds (scalar
     enforcement), and a step that makes an element reject its state (an AnalysisError: e.g. turbine
-    work below compressor work, an efficiency past 1 on a map extrapolation) is halved and retried
-    (``retry_on_analysis_error``). Armijo constant 0 (any step that does not raise is accepted), so a
-    full Newton step is taken whenever the elements accept it."""
+    work below compressor work, an efficiency past 1 on a map extrapolation) is shortened by
+    :data:`LS_RHO` and retried (``retry_on_analysis_error``, at most 12 times: down to 0.28 of the
+    step). Armijo constant 0: a trial is accepted when the residual norm does not grow, so a full
+    Newton step is taken whenever the elements accept it and its linearization error is small."""
     return om.ArmijoGoldsteinLS(
         bound_enforcement="scalar",
         retry_on_analysis_error=True,
         c=0.0,
-        rho=0.5,
+        rho=LS_RHO,
         maxiter=12,
         iprint=-1,
         err_on_non_converge=False,
