@@ -17,6 +17,7 @@ from ..configurations import by_name, hybrid
 from . import parallel
 from .designs import HYBRIDIZATION_GRID, POWER_SCALES, Case, SweepSession, read_csv, sweep_designs, write_csv
 from .runner import QuadrotorModel
+from .study_index import STUDY_HELP
 
 __all__ = ["STUDIES", "RESUMABLE", "run_study", "sweep_designs", "Case", "SweepSession", "read_csv", "write_csv"]
 
@@ -227,42 +228,30 @@ def study_readme(out, cfg, progress=True, resume=False, session=None):
     return None
 
 
+#: {name: (function, one-line description)}; the names and descriptions are
+#: :data:`quadrotor_eap.app.study_index.STUDY_HELP` (the command line's parser reads them there)
 STUDIES: dict[str, tuple[Callable, str]] = {
-    "hybridization": (study_hybridization, "h = 0, 0.1, ..., 1 (Figs. 10-12)"),
-    "peaker": (study_peaker, "peaker electrical and peaker engine"),
-    "backup": (study_backup, "electrical backup and engine backup"),
-    "power-sensitivity": (study_power_sensitivity, "power scale 0.9, 1.0, 1.1 x the hybridization grid (Figs. 13-14)"),
-    "tms-points": (study_tms_points, "all-electric motor loop at design, hover, climb, cruise (Fig. 9)"),
-    "hx-sizing": (study_hx_sizing, "HX volume, AU, weight vs rejected heat 25-275 hp (Fig. 3)"),
-    "tms-effect": (study_tms_effect, "all-electric range with the TMS, without its weight, without it"),
-    "envelope": (
-        study_envelope,
-        "robustness: h 0-1, power scale 0.7-1.3, ISA -40..+60 degF, battery "
-        "250-600 Wh/kg, 144 cold-started cases (convergence summary)",
-    ),
-    "grid": (
-        study_grid,
-        "495 designs: h x power scale (0.9-1.1) x mission ISA offset (0, 27, 49 degF) x "
-        "battery 300-500 Wh/kg, heat map of range (made for mpiexec)",
-    ),
-    "dynamic": (study_dynamic, "time-domain thermal mission, hot and cold day, thermal masses (Eq. 8)"),
-    "conventions": (study_conventions, "headline ranges under the paper's open conventions"),
-    "assumptions": (
-        study_assumptions,
-        "leverage of our assumptions: battery specific power, engine calibration, fuel heating value",
-    ),
-    "engine-part-power": (
-        study_engine_part_power,
-        "engine PSFC vs power (maps, fixed exhaust throat), single "
-        "spool and free turbine; headline designs with each; envelope",
-    ),
-    "all": (study_all, "the paper's studies (hybridization ... tms-effect), all figures, the comparison table"),
-    "readme": (
-        study_readme,
-        "every study the README reports on (all, conventions, assumptions, dynamic, envelope, "
-        "optimization) and designs.json; then `quadrotor-eap report --readme README.md`",
-    ),
+    name: (fn, STUDY_HELP[name])
+    for name, fn in (
+        ("hybridization", study_hybridization),
+        ("peaker", study_peaker),
+        ("backup", study_backup),
+        ("power-sensitivity", study_power_sensitivity),
+        ("tms-points", study_tms_points),
+        ("hx-sizing", study_hx_sizing),
+        ("tms-effect", study_tms_effect),
+        ("envelope", study_envelope),
+        ("grid", study_grid),
+        ("dynamic", study_dynamic),
+        ("conventions", study_conventions),
+        ("assumptions", study_assumptions),
+        ("engine-part-power", study_engine_part_power),
+        ("all", study_all),
+        ("readme", study_readme),
+    )
 }
+if list(STUDIES) != list(STUDY_HELP):  # pragma: no cover - a study added to one table only
+    raise ImportError(f"studies: STUDIES and study_index.STUDY_HELP differ: {sorted(set(STUDY_HELP) ^ set(STUDIES))}")
 
 
 #: studies that honour ``resume`` (their sweeps keep finished cases; ``all`` and ``readme`` resume
