@@ -35,8 +35,11 @@ def output_names(p: om.Problem) -> set[str]:
     """Promoted and absolute names of every output of the set-up Problem ``p`` (computed once per Problem)."""
     names = _OUTPUT_NAMES.get(p)
     if names is None:
-        names = {meta["prom_name"] for _, meta in p.model.list_outputs(out_stream=None, prom_name=True)}
-        names |= {n for n, _ in p.model.list_outputs(out_stream=None)}
+        # the metadata alone (list_outputs would also gather every value and order the variables by
+        # execution, twice: ~30 ms of the `design` command)
+        meta = p.model.get_io_metadata(iotypes="output", metadata_keys=("units",), return_rel_names=False)
+        meta = {n: m for n, m in meta.items() if not n.startswith("_auto_ivc.")}  # as list_outputs
+        names = {m["prom_name"] for m in meta.values()} | set(meta)
         _OUTPUT_NAMES[p] = names
     return names
 
