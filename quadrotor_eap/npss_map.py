@@ -29,6 +29,7 @@ Every syntax error raises :class:`MapSyntaxError` (a ``ValueError``) with ``line
 
 from __future__ import annotations
 
+import math
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -109,38 +110,25 @@ class NpssMap:
 _TOKEN_RE = re.compile(r'\s+|"[^"\n]*"|[{}();=,*]|[^\s{}();=,*"]+|"')
 
 
+#: what _strip_comments looks at: a string literal (copied through, to its closing quote or the end of
+#: the text), a // comment, a closed /* comment, or an unclosed /*
+_COMMENT_RE = re.compile(r'"[^"]*"?|//[^\n]*|/\*.*?\*/|/\*', re.S)
+_NOT_NEWLINE_RE = re.compile(r"[^\n]")
+_IDENT_RE = re.compile(r"[A-Za-z_][A-Za-z0-9_.]*")
+
+
 def _strip_comments(text: str, source: str) -> str:
     """Replace comments by blanks, keeping newlines (so line numbers stay right)."""
-    out = []
-    i, n = 0, len(text)
-    line = 1
-    while i < n:
-        c = text[i]
-        if c == '"':  # string literal: copy through
-            j = text.find('"', i + 1)
-            j = n - 1 if j < 0 else j
-            out.append(text[i : j + 1])
-            line += text.count("\n", i, j + 1)
-            i = j + 1
-        elif text.startswith("//", i):
-            j = text.find("\n", i)
-            j = n if j < 0 else j
-            out.append(" " * (j - i))
-            i = j
-        elif text.startswith("/*", i):
-            j = text.find("*/", i + 2)
-            if j < 0:
-                raise MapSyntaxError(source, line, "unterminated /* comment")
-            seg = text[i : j + 2]
-            out.append(re.sub(r"[^\n]", " ", seg))
-            line += seg.count("\n")
-            i = j + 2
-        else:
-            if c == "\n":
-                line += 1
-            out.append(c)
-            i += 1
-    return "".join(out)
+
+    def blank(m: re.Match) -> str:
+        seg = m.group(0)
+        if seg[0] == '"':
+            return seg
+        if seg == "/*":  # an unclosed comment (the closed form is tried first)
+            raise MapSyntaxError(source, text.count("\n", 0, m.start()) + 1, "unterminated /* comment")
+        return _NOT_NEWLINE_RE.sub(" ", seg)
+
+    return _COMMENT_RE.sub(blank, text)
 
 
 class _Tokens:
@@ -194,7 +182,7 @@ class _Tokens:
 
     def ident(self, what: str) -> tuple[str, int]:
         tok, ln = self.next(what)
-        if not re.fullmatch(r"[A-Za-z_][A-Za-z0-9_.]*", tok):
+        if not _IDENT_RE.fullmatch(tok):
             raise MapSyntaxError(self.source, ln, f"expected {what}, found {tok!r}")
         return tok, ln
 
@@ -208,7 +196,7 @@ def _to_float(tok: str, ln: int, source: str, what: str = "a number") -> float:
         x = float(tok)
     except ValueError:
         raise MapSyntaxError(source, ln, f"{tok!r} is not a number (expected {what})") from None
-    if not np.isfinite(x) or tok.lower().strip("+-") in ("inf", "infinity", "nan"):
+    if not math.isfinite(x) or tok.lower().strip("+-") in ("inf", "infinity", "nan"):
         raise MapSyntaxError(source, ln, f"{tok!r} is not a finite number (expected {what})")
     return x
 
@@ -229,9 +217,7 @@ def _parse_list(tk: _Tokens, what: str) -> tuple[np.ndarray, int]:
         if tok == ",":
             tk.next()
             continue
-        if tok in ("{", "=", ";", "(", ")", "*") or (
-            re.fullmatch(r"[A-Za-z_][A-Za-z0-9_.]*", tok) and tk.peek(1) == "="
-        ):
+        if tok in ("{", "=", ";", "(", ")", "*") or (_IDENT_RE.fullmatch(tok) and tk.peek(1) == "="):
             raise tk.error(
                 f"unexpected {tok!r} inside the list of {what} opened on line {ln} (unbalanced braces: missing '}}'?)"
             )

@@ -1,0 +1,57 @@
+"""The `quadrotor-eap design` start-up (issue 18): what the command imports, and the map reader's
+comment stripping (a regular expression since issue 18; the same text, blanks and errors as before)."""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+
+import pytest
+
+from quadrotor_eap.npss_map import MapSyntaxError, parse_map
+
+
+def test_design_command_imports_no_study_sweep_or_figure_machinery():
+    """`design` builds the parser from app/study_index (names and help only): the studies, the
+    sweep and design-table machinery, the figures and the progress bar stay unimported."""
+    code = (
+        "import sys, io, contextlib\n"
+        "from quadrotor_eap.app.cli import main\n"
+        "with contextlib.redirect_stdout(io.StringIO()):\n"
+        "    assert main(['design']) == 0\n"
+        "mods = ('quadrotor_eap.app.studies', 'quadrotor_eap.app.designs', 'quadrotor_eap.app.sweep',\n"
+        "        'quadrotor_eap.app.figures', 'quadrotor_eap.app.report', 'tqdm')\n"
+        "print(sorted(m for m in mods if m in sys.modules))\n"
+    )
+    env = {k: v for k, v in os.environ.items() if k not in ("MPLBACKEND", "OPENMDAO_REPORTS")}
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env, timeout=300)
+    assert r.returncode == 0, r.stderr
+    assert r.stdout.strip().splitlines()[-1] == "[]"
+
+
+def test_study_help_lists_every_study_with_its_function():
+    from quadrotor_eap.app.studies import STUDIES
+    from quadrotor_eap.app.study_index import STUDY_HELP
+
+    assert list(STUDIES) == list(STUDY_HELP)
+    assert all(callable(f) and text == STUDY_HELP[k] for k, (f, text) in STUDIES.items())
+
+
+def test_comments_are_skipped_and_line_numbers_kept():
+    text = (
+        "// a line comment\n"
+        "Subelement Kind nm { /* a block\n"
+        "comment over two lines */ a = 1.5; // trailing\n"
+        "b = 2 /**/ ; c/* inside */= 3;\n"
+        "}\n"
+    )
+    m = parse_map(text, "s")
+    assert (m.kind, m.name, m.scalars) == ("Kind", "nm", {"a": 1.5, "b": 2.0, "c": 3.0})
+    with pytest.raises(MapSyntaxError, match=r"^s:4: "):  # the line count survives the comments
+        parse_map(text.replace("c/* inside */= 3", "c = ="), "s")
+
+
+def test_an_unclosed_block_comment_names_its_line():
+    with pytest.raises(MapSyntaxError, match=r"^s:3: unterminated /\* comment"):
+        parse_map("Subelement K n {\n a = 1;\n /* b\n }", "s")
