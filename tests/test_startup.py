@@ -55,3 +55,48 @@ def test_comments_are_skipped_and_line_numbers_kept():
 def test_an_unclosed_block_comment_names_its_line():
     with pytest.raises(MapSyntaxError, match=r"^s:3: unterminated /\* comment"):
         parse_map("Subelement K n {\n a = 1;\n /* b\n }", "s")
+
+
+def test_main_gives_the_caller_its_garbage_collector_setting_back(capsys):
+    """main() pauses the cyclic collector for `design` only, and restores the caller's setting."""
+    import gc
+
+    from quadrotor_eap.app.cli import main
+
+    assert gc.isenabled()
+    assert main(["config"]) == 0 and gc.isenabled()
+    assert main(["design", "--hybridization", "7"]) == 2 and gc.isenabled()  # bad input
+    gc.disable()
+    try:
+        assert main(["config"]) == 0 and not gc.isenabled()
+    finally:
+        gc.enable()
+    capsys.readouterr()
+
+
+def test_the_process_entry_point_exits_with_the_code_and_writes_the_json(tmp_path):
+    """``python -m quadrotor_eap`` (cli.run): the design's exit code, its complete JSON file (the
+    objects frozen before exit lose nothing), and a bad flag's code 2."""
+    import json
+
+    env = {k: v for k, v in os.environ.items() if k not in ("MPLBACKEND", "OPENMDAO_REPORTS")}
+    out = tmp_path / "r.json"
+    r = subprocess.run(
+        [sys.executable, "-m", "quadrotor_eap", "design", "--json", str(out)],
+        capture_output=True,
+        text=True,
+        env=env,
+        timeout=300,
+    )
+    assert r.returncode == 0, r.stderr
+    data = json.loads(out.read_text())
+    assert data["converged"] is True and data["range_nmi"] > 0.0
+    assert f"wrote {out}" in r.stdout
+    bad = subprocess.run(
+        [sys.executable, "-m", "quadrotor_eap", "design", "--power-scale", "x"],
+        capture_output=True,
+        text=True,
+        env=env,
+        timeout=120,
+    )
+    assert bad.returncode == 2 and "power scale" in bad.stderr

@@ -13,16 +13,20 @@ config   print every assumption (value, units, source), after optional TOML over
 from __future__ import annotations
 
 import argparse
+import gc
 import math
 import os
 import sys
 import time
 from pathlib import Path
 
-from ..config import ConfigError, load_config
+# quadrotor_eap.config (OpenMDAO's units, SciPy) is imported by the commands, after main() paused the
+# garbage collector
 
 
 def _cmd_config(args) -> int:
+    from ..config import load_config
+
     cfg = load_config(args.config_file)
     w = max(len(r[0]) for r in cfg.rows())
     for path, value, units, doc, source in cfg.rows():
@@ -32,6 +36,8 @@ def _cmd_config(args) -> int:
 
 
 def _arch_arg(args) -> str:
+    from ..config import ConfigError
+
     if args.hybridization is not None and args.config is not None:
         raise ConfigError("design: give --hybridization or --config, not both")
     if args.config is not None:
@@ -41,6 +47,7 @@ def _arch_arg(args) -> str:
 
 
 def _cmd_design(args) -> int:
+    from ..config import load_config
     from .runner import QuadrotorModel
 
     cfg = load_config(args.config_file)
@@ -62,6 +69,7 @@ def _cmd_design(args) -> int:
 
 
 def _cmd_optimize(args) -> int:
+    from ..config import ConfigError, load_config
     from .optimization.problems import run_optimization
 
     cfg = load_config(args.config_file)
@@ -110,6 +118,7 @@ def _floats(text: str | None) -> tuple[float, ...]:
 def _cmd_n2(args) -> int:
     import openmdao.api as om
 
+    from ..config import load_config
     from .runner import QuadrotorModel
 
     cfg = load_config(args.config_file)
@@ -121,6 +130,7 @@ def _cmd_n2(args) -> int:
 
 
 def _cmd_study(args) -> int:
+    from ..config import load_config
     from .studies import run_study
 
     cfg = load_config(args.config_file)
@@ -139,6 +149,7 @@ def _cmd_study(args) -> int:
 
 
 def _cmd_report(args) -> int:
+    from ..config import ConfigError
     from .report import StaleReadme, update_readme, write_comparison
 
     if not Path(args.out).is_dir():
@@ -302,10 +313,30 @@ def main(argv: list[str] | None = None) -> int:
     # ~1 s; the CLI only writes PNG files). A user's own MPLBACKEND / OPENMDAO_REPORTS is kept.
     os.environ.setdefault("MPLBACKEND", "Agg")
     os.environ.setdefault("OPENMDAO_REPORTS", "0")
+    # Python's cyclic garbage collector pauses while the parser is built and, for `design`, for the
+    # whole command: its start-up creates ~200,000 long-lived objects (~1,500 modules, the model's
+    # 143 components and their metadata) that every full collection traverses again, ~0.2 s of the
+    # command, while one design leaves ~2 MB of cyclic garbage. Any other command (sweeps that may
+    # run for hours) gets the collector back as soon as its arguments are parsed; a caller's own
+    # setting is restored on return.
+    collecting = gc.isenabled()
+    gc.disable()
+    try:
+        return _main(argv, collecting)
+    finally:
+        if collecting:
+            gc.enable()
+
+
+def _main(argv: list[str] | None, collecting: bool) -> int:
+    from ..config import ConfigError
+
     try:
         args = build_parser().parse_args(argv)
     except SystemExit as exc:  # argparse: bad flag (2) or --help (0)
         return int(exc.code or 0) if not isinstance(exc.code, str) else 2
+    if collecting and args.command != "design":
+        gc.enable()
     try:
         return args.func(args)
     except (ConfigError, FileNotFoundError) as exc:
@@ -325,5 +356,17 @@ def main(argv: list[str] | None = None) -> int:
         return 130
 
 
+def run() -> None:
+    """The process entry point (the ``quadrotor-eap`` console script, ``python -m quadrotor_eap``):
+    :func:`main` on ``sys.argv``, then exit with its code. After ``design`` (which leaves no file
+    open: its JSON is written and closed) the process's objects are frozen (``gc.freeze``) before it
+    exits, so the interpreter's last full collection at exit skips them (~0.2 s)."""
+    argv = sys.argv[1:]
+    code = main(argv)
+    if argv[:1] == ["design"]:
+        gc.freeze()
+    sys.exit(code)
+
+
 if __name__ == "__main__":  # pragma: no cover
-    sys.exit(main())
+    run()
