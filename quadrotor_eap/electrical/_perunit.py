@@ -82,8 +82,8 @@ def add_scalar_partials(comp, of, wrt_list, nn):
     """Declare a dense column partial of a per-node output ``of`` w.r.t. each scalar input."""
     ar = np.arange(nn)
     zero = np.zeros(nn, dtype=int)
-    for wrt in wrt_list:
-        comp.declare_partials(of, wrt, rows=ar, cols=zero)
+    if wrt_list:  # one declaration for every name (OpenMDAO resolves the list; one call each cost setup time)
+        comp.declare_partials(of, list(wrt_list), rows=ar, cols=zero)
 
 
 def series_element(u, v_in, dv_r, i_r, n):

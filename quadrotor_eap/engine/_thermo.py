@@ -106,8 +106,8 @@ def isentropic_T(T_in, far, ln_pr, name="engine"):
 def declare_diag(comp, of, wrt, nn):
     """Declare diagonal (node-by-node) partials of ``of`` with respect to each name in ``wrt``."""
     ar = np.arange(nn)
-    for w in wrt:
-        comp.declare_partials(of, w, rows=ar, cols=ar)
+    if wrt:  # one declaration for every name (OpenMDAO resolves the list; one call each cost setup time)
+        comp.declare_partials(of, list(wrt), rows=ar, cols=ar)
 
 
 class CachedState:
