@@ -6,9 +6,10 @@ import numpy as np
 import openmdao.api as om
 
 from . import gas
+from .memo import MemoizedCompute
 
 
-class AirProperties(om.ExplicitComponent):
+class AirProperties(MemoizedCompute, om.ExplicitComponent):
     """Ideal-gas properties of dry air (``far = 0``) or of its Jet-A combustion products, from the
     Walsh & Fletcher polynomials in :mod:`quadrotor_eap.properties.gas` (no paper equation; the
     paper's NPSS model uses its own thermodynamic package). Enthalpy is zero at 518.67 degR.
@@ -58,11 +59,14 @@ class AirProperties(om.ExplicitComponent):
             raise om.AnalysisError(f"{self.msginfo}: inputs 'T' / 'far': {err}") from None
 
     def compute(self, inputs, outputs):
+        if self._memo_restore(inputs, outputs):
+            return
         self._guard(inputs)
         T, far = inputs["T"], inputs["far"]
         outputs["cp"] = gas.cp(T, far)
         outputs["gamma"] = gas.gamma(T, far)
         outputs["h"] = gas.h(T, far)
+        self._memo_save(inputs, outputs)
 
     def compute_partials(self, inputs, J):
         self._guard(inputs)

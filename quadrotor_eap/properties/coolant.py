@@ -30,6 +30,8 @@ import numpy as np
 import openmdao.api as om
 from scipy.interpolate import CubicSpline
 
+from .memo import MemoizedCompute
+
 __all__ = [
     "CoolantProperties",
     "coolant_props",
@@ -226,7 +228,7 @@ def coolant_temperature(h, table: str = "pgw30_properties.csv"):
     return load_table(table).temperature(h)[0]
 
 
-class CoolantProperties(om.ExplicitComponent):
+class CoolantProperties(MemoizedCompute, om.ExplicitComponent):
     """Liquid coolant properties versus temperature from a table in ``maps/`` (default PGW30, the
     paper's propylene glycol / water 30 % coolant, Table 4). No paper equation: the paper's NPSS
     thermodynamic package supplies these.
@@ -292,10 +294,16 @@ class CoolantProperties(om.ExplicitComponent):
             )
         return self._table.evaluate(T)
 
+    def _props_of(self, inputs):
+        return self._props(inputs["T"])
+
     def compute(self, inputs, outputs):
-        for out, (val, _der) in self._props(inputs["T"]).items():
+        if self._memo_restore(inputs, outputs):
+            return
+        for out, (val, _der) in self._memo_state(inputs, self._props_of).items():
             outputs[out] = val
+        self._memo_save(inputs, outputs)
 
     def compute_partials(self, inputs, J):
-        for out, (_val, der) in self._props(inputs["T"]).items():
+        for out, (_val, der) in self._memo_state(inputs, self._props_of).items():
             J[out, "T"] = der

@@ -6,11 +6,12 @@ import numpy as np
 import openmdao.api as om
 
 from quadrotor_eap.properties.coolant import load_table
+from quadrotor_eap.properties.memo import MemoizedCompute
 
 from ._common import BTU_S_PER_KW, add_coolant_inlet, coolant_outlet, declare_coolant_table, real
 
 
-class CoolantLoad(om.ExplicitComponent):
+class CoolantLoad(MemoizedCompute, om.ExplicitComponent):
     """Heat load cooled by the liquid loop, constant effectiveness and pressure drop (paper Eqs. 4-8).
 
     Steady state (used by the loop groups): the coolant takes the whole electrical loss,
@@ -100,7 +101,9 @@ class CoolantLoad(om.ExplicitComponent):
         return q, T_out, cp_in, dcp_in, cp_out
 
     def compute(self, inputs, outputs):
-        q, T_out, cp, _d, _c = self._state(inputs)
+        if self._memo_restore(inputs, outputs):
+            return
+        q, T_out, cp, _d, _c = self._memo_state(inputs, self._state)
         W, eps = inputs["W"], inputs["effectiveness"]
         C = W * cp  # Eq. 4: cp at the coolant inlet
         outputs["T_out"] = T_out
@@ -110,9 +113,10 @@ class CoolantLoad(om.ExplicitComponent):
         outputs["Q_coolant"] = qc / BTU_S_PER_KW
         outputs["dT_dt"] = (q - qc) / (inputs["thermal_mass"] * inputs["cp_thermal"])
         outputs["heat_loss"] = inputs["Q_load"]
+        self._memo_save(inputs, outputs)
 
     def compute_partials(self, inputs, J):
-        q, _T, cp, dcp, cp_out = self._state(inputs)
+        q, _T, cp, dcp, cp_out = self._memo_state(inputs, self._state)
         W, eps = inputs["W"], inputs["effectiveness"]
         K = BTU_S_PER_KW
         C = W * cp

@@ -6,6 +6,7 @@ import numpy as np
 import openmdao.api as om
 
 from quadrotor_eap.properties.coolant import load_table
+from quadrotor_eap.properties.memo import MemoizedCompute
 
 from ._common import (
     BTU_S_PER_KW,
@@ -25,7 +26,7 @@ WEIGHT_SLOPE = 8.5942
 WEIGHT_OFFSET = 2.4229
 
 
-class CoolantPump(om.ExplicitComponent):
+class CoolantPump(MemoizedCompute, om.ExplicitComponent):
     """Coolant pump (paper Eqs. 1-3).
 
     ``power_draw = W dP / (rho eta)`` (Eq. 1; eta = 1 is the paper's ideal pump). All shaft power
@@ -98,8 +99,10 @@ class CoolantPump(om.ExplicitComponent):
         return T_out, cp_in, cp_out, work
 
     def compute(self, inputs, outputs):
+        if self._memo_restore(inputs, outputs):
+            return
         W, rho, eta = inputs["W"], inputs["rho"], inputs["efficiency"]
-        T_out, _ci, _co, _w = self._outlet(inputs)
+        T_out, _ci, _co, _w = self._memo_state(inputs, self._outlet)
         power = W * inputs["dP"] / (rho * eta) * KW_PER_PSI_FT3_S
         outputs["power_draw"] = power
         outputs["heat_loss"] = power
@@ -108,11 +111,12 @@ class CoolantPump(om.ExplicitComponent):
         disp = DISP_COEF * (W / rho * IN3_PER_FT3) ** DISP_EXP
         outputs["displacement"] = disp
         outputs["mass"] = WEIGHT_SLOPE * disp + WEIGHT_OFFSET
+        self._memo_save(inputs, outputs)
 
     def compute_partials(self, inputs, J):
         W, rho, eta, dP = inputs["W"], inputs["rho"], inputs["efficiency"], inputs["dP"]
         K = KW_PER_PSI_FT3_S
-        _T, cp_in, cp_out, work = self._outlet(inputs)
+        _T, cp_in, cp_out, work = self._memo_state(inputs, self._outlet)
         J["T_out", "T_in"] = cp_in / cp_out
         J["T_out", "dP"] = K * BTU_S_PER_KW / (rho * eta * cp_out)
         J["T_out", "rho"] = -work / (rho * cp_out)

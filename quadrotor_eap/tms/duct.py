@@ -5,8 +5,10 @@ from __future__ import annotations
 import numpy as np
 import openmdao.api as om
 
+from quadrotor_eap.properties.memo import MemoizedCompute
 
-class Duct(om.ExplicitComponent):
+
+class Duct(MemoizedCompute, om.ExplicitComponent):
     """Duct with a stated total-pressure drop, adiabatic (temperature passes unchanged, so it is not
     an output). Used on both sides of the TMS: coolant piping and air ducting. Its weight (piping or
     ducting, and for the coolant side the coolant inventory) scales with the design flow:
@@ -47,8 +49,11 @@ class Duct(om.ExplicitComponent):
         self.declare_partials("mass", ["W_rated", "mass_per_flow"], rows=ar, cols=ar)
 
     def compute(self, inputs, outputs):
+        if self._memo_restore(inputs, outputs):
+            return
         outputs["P_out"] = inputs["P_in"] - inputs["dP"]
         outputs["mass"] = inputs["mass_per_flow"] * inputs["W_rated"]
+        self._memo_save(inputs, outputs)
 
     def compute_partials(self, inputs, J):
         J["mass", "W_rated"] = inputs["mass_per_flow"]

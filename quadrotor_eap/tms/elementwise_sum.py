@@ -13,8 +13,10 @@ from __future__ import annotations
 import numpy as np
 import openmdao.api as om
 
+from quadrotor_eap.properties.memo import MemoizedCompute
 
-class ElementwiseSum(om.ExplicitComponent):
+
+class ElementwiseSum(MemoizedCompute, om.ExplicitComponent):
     """``out = in_1 + in_2 + ...`` elementwise (no paper equation: bookkeeping of Eqs. 1-2 and the
     loop totals).
 
@@ -50,8 +52,11 @@ class ElementwiseSum(om.ExplicitComponent):
             self.declare_partials(out, name, rows=ar, cols=ar, val=1.0)
 
     def compute(self, inputs, outputs):
+        if self._memo_restore(inputs, outputs):
+            return
         names = self.options["inputs"]
         temp = np.zeros(self.options["vec_size"], dtype=np.result_type(*(inputs[k] for k in names)))
         for k in names:  # AddSubtractComp's operations: temp = temp + x * 1.0
             temp = temp + inputs[k] * 1.0
         outputs[self.options["output"]] = temp
+        self._memo_save(inputs, outputs)

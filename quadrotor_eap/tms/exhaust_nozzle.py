@@ -6,11 +6,12 @@ import numpy as np
 import openmdao.api as om
 
 from quadrotor_eap.properties import gas
+from quadrotor_eap.properties.memo import MemoizedCompute
 
 from ._common import CP_FT2_PER_BTU, FT2_PER_IN2, P_MASS_PER_PSI, critical_pressure_ratio, nozzle_flow_function, real
 
 
-class ExhaustNozzle(om.ExplicitComponent):
+class ExhaustNozzle(MemoizedCompute, om.ExplicitComponent):
     """Convergent exhaust nozzle discharging to ambient: the mass flow its throat passes,
     ``W = Cd A Pt f(Ps/Pt, g) / sqrt(R Tt)`` with the subsonic isentropic flow function ``f``
     (``_common.nozzle_flow_function``), dry-air R and gamma at ``Tt``.
@@ -78,12 +79,15 @@ class ExhaustNozzle(om.ExplicitComponent):
         return Pt, Tt, Ps, pr, f, df_dpr, df_dg, dg, k, k0
 
     def compute(self, inputs, outputs):
-        Pt, Tt, Ps, pr, f, *_, k, _k0 = self._parts(inputs)
+        if self._memo_restore(inputs, outputs):
+            return
+        Pt, Tt, Ps, pr, f, *_, k, _k0 = self._memo_state(inputs, self._parts)
         outputs["W"] = k * Pt * f
         outputs["pressure_ratio"] = Pt / Ps
+        self._memo_save(inputs, outputs)
 
     def compute_partials(self, inputs, J):
-        Pt, Tt, Ps, pr, f, df_dpr, df_dg, dg, k, k0 = self._parts(inputs)
+        Pt, Tt, Ps, pr, f, df_dpr, df_dg, dg, k, k0 = self._memo_state(inputs, self._parts)
         W = k * Pt * f
         J["W", "Pt"] = k * f + k * Pt * df_dpr * (-Ps / Pt**2)
         J["W", "P_amb"] = k * Pt * df_dpr / Pt

@@ -27,6 +27,7 @@ from openmdao.components.interp_util.interp import InterpND
 
 from quadrotor_eap.npss_map import NpssMap, read_map
 from quadrotor_eap.properties.coolant import load_table
+from quadrotor_eap.properties.memo import MemoizedCompute
 
 from ._common import coolant_outlet, crossflow_effectiveness, declare_coolant_table, real
 
@@ -42,7 +43,7 @@ def hx_design_auqv(hx_map: NpssMap) -> float:
     return 1.0 / (1.0 / s["AUqVol1Des"] + 1.0 / s["AUqVol2Des"])
 
 
-class HeatExchangerSurface(om.ExplicitComponent):
+class HeatExchangerSurface(MemoizedCompute, om.ExplicitComponent):
     """One heat-exchanger surface (paper Eq. 12 AUqV term and the map pressure drop).
 
     Reads ``TB_AUqVol<side>(W, T)`` and ``TB_dP<side>(W<side>)`` of an NPSS heat-exchanger map with
@@ -143,14 +144,17 @@ class HeatExchangerSurface(om.ExplicitComponent):
         return wm, tm, auqv, dpv, dau[:, 0] * sa, dau[:, 1] * sa, ddp[:, 0] * sd, dp
 
     def compute(self, inputs, outputs):
-        wm, tm, auqv, dpv, *_ = self._lookup(inputs)
+        if self._memo_restore(inputs, outputs):
+            return
+        wm, tm, auqv, dpv, *_ = self._memo_state(inputs, self._lookup)
         outputs["AUqV"] = auqv
         outputs["dP"] = dpv
         outputs["W_map"] = wm
         outputs["T_map"] = tm
+        self._memo_save(inputs, outputs)
 
     def compute_partials(self, inputs, J):
-        wm, tm, _a, _d, dau_dtm, dau_dwm, ddp_dwm, dp_raw = self._lookup(inputs)
+        wm, tm, _a, _d, dau_dtm, dau_dwm, ddp_dwm, dp_raw = self._memo_state(inputs, self._lookup)
         Wd, Td = inputs["W_des"], inputs["T_des"]
         dwm_dW, dwm_dWd = self._wmd / Wd, -wm / Wd
         dtm_dT, dtm_dTd = self._tmd / Td, -tm / Td
@@ -170,7 +174,7 @@ class HeatExchangerSurface(om.ExplicitComponent):
 _CORE_IN = ("V", "W1", "T1_in", "W2", "cp2", "T2_in", "AUqV1", "AUqV2")
 
 
-class HeatExchangerCore(om.ExplicitComponent):
+class HeatExchangerCore(MemoizedCompute, om.ExplicitComponent):
     """Effectiveness-NTU core of the heat exchanger (paper Eqs. 12-15, 5, 7).
 
     ``AU = V/(1/AUqV1 + 1/AUqV2)`` (Eq. 12), ``C1 = W1 cp1`` with the coolant's cp at its **inlet**
@@ -301,7 +305,9 @@ class HeatExchangerCore(om.ExplicitComponent):
         )
 
     def compute(self, inputs, outputs):
-        s = self._solve(inputs)
+        if self._memo_restore(inputs, outputs):
+            return
+        s = self._memo_state(inputs, self._solve)
         outputs["AU"] = s["au"]
         outputs["NTU"] = s["ntu"]
         outputs["CR"] = s["cr"]
@@ -313,9 +319,10 @@ class HeatExchangerCore(om.ExplicitComponent):
         outputs["P1_out"] = inputs["P1_in"] - inputs["dP1"]
         outputs["P2_out"] = inputs["P2_in"] - inputs["dP2"]
         outputs["mass"] = inputs["s_weight"] * inputs["V"]
+        self._memo_save(inputs, outputs)
 
     def compute_partials(self, inputs, J):
-        s = self._solve(inputs)
+        s = self._memo_state(inputs, self._solve)
         a1, a2, V, sel = s["a1"], s["a2"], s["V"], s["sel"]
         cmin, cmax, au, ntu, cr, eps, dT, Q = (s[k] for k in ("cmin", "cmax", "au", "ntu", "cr", "eps", "dT", "Q"))
         C2 = s["C2"]

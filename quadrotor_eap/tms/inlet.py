@@ -6,11 +6,12 @@ import numpy as np
 import openmdao.api as om
 
 from quadrotor_eap.properties import gas
+from quadrotor_eap.properties.memo import MemoizedCompute
 
 from ._common import CP_FT2_PER_BTU, real
 
 
-class Inlet(om.ExplicitComponent):
+class Inlet(MemoizedCompute, om.ExplicitComponent):
     """Air inlet of a cooling loop (paper Fig. 1, NPSS default inlet). Adiabatic:
     ``Tt = T_amb + V^2/(2 cp)``; free-stream total pressure ``Pt0 = P_amb (Tt/T_amb)^(g/(g-1))``;
     the inlet recovers a fraction ``eta`` of the dynamic pressure: ``Pt = P_amb + eta (Pt0 - P_amb)``
@@ -67,12 +68,15 @@ class Inlet(om.ExplicitComponent):
         return T, P, V, eta, c, dc, k, dk, s, r, rk
 
     def compute(self, inputs, outputs):
-        T, P, V, eta, c, dc, k, dk, s, r, rk = self._parts(inputs)
+        if self._memo_restore(inputs, outputs):
+            return
+        T, P, V, eta, c, dc, k, dk, s, r, rk = self._memo_state(inputs, self._parts)
         outputs["Tt"] = T + V**2 / (2.0 * c)
         outputs["Pt"] = P + eta * (P * rk - P)
+        self._memo_save(inputs, outputs)
 
     def compute_partials(self, inputs, J):
-        T, P, V, eta, c, dc, k, dk, s, r, rk = self._parts(inputs)
+        T, P, V, eta, c, dc, k, dk, s, r, rk = self._memo_state(inputs, self._parts)
         J["Tt", "T_amb"] = 1.0 - V**2 * dc / (2.0 * c**2)
         J["Tt", "V"] = V / c
         ds_dT = -s * (1.0 / T + dc / c)

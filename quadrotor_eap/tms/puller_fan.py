@@ -6,11 +6,12 @@ import numpy as np
 import openmdao.api as om
 
 from quadrotor_eap.properties import gas
+from quadrotor_eap.properties.memo import MemoizedCompute
 
 from ._common import BTU_S_PER_KW, real
 
 
-class PullerFan(om.ExplicitComponent):
+class PullerFan(MemoizedCompute, om.ExplicitComponent):
     """Puller fan downstream of the heat exchanger, switched on or off at each point.
 
     Effective pressure ratio ``PRe = 1 + fan_on (PR - 1)`` (fan_on = 1 on, 0 off: a windmilling fan
@@ -83,15 +84,18 @@ class PullerFan(om.ExplicitComponent):
         return T, PR, on, eta, cp, dcp, pre, x, dx_dpre, dx_dT
 
     def compute(self, inputs, outputs):
-        T, PR, on, eta, cp, dcp, pre, x, _a, _b = self._parts(inputs)
+        if self._memo_restore(inputs, outputs):
+            return
+        T, PR, on, eta, cp, dcp, pre, x, _a, _b = self._memo_state(inputs, self._parts)
         dTt = T * x / eta
         outputs["Pt_out"] = inputs["Pt_in"] * pre
         outputs["Tt_out"] = T + dTt
         outputs["power_draw"] = inputs["W"] * cp * dTt / BTU_S_PER_KW
         outputs["mass"] = inputs["specific_weight"] * inputs["W_rated"]
+        self._memo_save(inputs, outputs)
 
     def compute_partials(self, inputs, J):
-        T, PR, on, eta, cp, dcp, pre, x, dx_dpre, dx_dT = self._parts(inputs)
+        T, PR, on, eta, cp, dcp, pre, x, dx_dpre, dx_dT = self._memo_state(inputs, self._parts)
         W = inputs["W"]
         dTt = T * x / eta
         J["Pt_out", "Pt_in"] = pre

@@ -5,10 +5,12 @@ from __future__ import annotations
 import numpy as np
 import openmdao.api as om
 
+from quadrotor_eap.properties.memo import MemoizedCompute
+
 from ._common import real
 
 
-class TemperatureLimits(om.ExplicitComponent):
+class TemperatureLimits(MemoizedCompute, om.ExplicitComponent):
     """Margins of the coolant leaving each load to that load's limit and to the coolant limit
     (paper Table 4: limits apply to the coolant leaving the load; the coolant never exceeds its own).
 
@@ -65,14 +67,17 @@ class TemperatureLimits(om.ExplicitComponent):
         return np.array([inputs[lim] - inputs[t] for _m, lim, t in self._margins])
 
     def compute(self, inputs, outputs):
-        M = self._stack(inputs)
+        if self._memo_restore(inputs, outputs):
+            return
+        M = self._memo_state(inputs, self._stack)
         for (m, _l, _t), row in zip(self._margins, M):
             outputs[m] = row
         idx = np.argmin(real(M), axis=0)
         outputs["sizing_margin"] = M[idx, np.arange(M.shape[1])]
+        self._memo_save(inputs, outputs)
 
     def compute_partials(self, inputs, J):
-        M = self._stack(inputs)
+        M = self._memo_state(inputs, self._stack)
         idx = np.argmin(real(M), axis=0)
         acc = {}
         for j, (_m, lim, t) in enumerate(self._margins):
