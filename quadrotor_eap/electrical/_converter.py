@@ -16,6 +16,8 @@ the throughput equally; inputs and outputs are totals over the units except ``ra
 import numpy as np
 import openmdao.api as om
 
+from quadrotor_eap.properties.memo import MemoizedCompute
+
 from ._perunit import (
     LBM_PER_KG,
     add_scalar_partials,
@@ -27,7 +29,7 @@ from ._perunit import (
 )
 
 
-class RatedConverter(om.ExplicitComponent):
+class RatedConverter(MemoizedCompute, om.ExplicitComponent):
     """Base class; subclasses set the port names ``OUT`` (delivered power) and ``IN`` (drawn power)."""
 
     OUT = "output_power"
@@ -98,8 +100,10 @@ class RatedConverter(om.ExplicitComponent):
         check_load(self, self.OUT, inputs[self.OUT], "rated_power", rating, "kW")
 
     def compute(self, inputs, outputs):
+        if self._memo_restore(inputs, outputs):
+            return
         self._check(inputs)
-        n, pr, eta, k, lam, *_, g, _dg, _a0, _a1 = self._terms(inputs)
+        n, pr, eta, k, lam, *_, g, _dg, _a0, _a1 = self._memo_state(inputs, self._terms)
         loss1 = k * pr * g
         outputs["heat_per_unit"] = loss1
         outputs["heat_loss"] = n * loss1
@@ -107,9 +111,10 @@ class RatedConverter(om.ExplicitComponent):
         outputs["load_fraction"] = lam
         outputs["sizing_margin"] = 1.0 - lam
         outputs["mass"] = n * pr / inputs["specific_power"] * LBM_PER_KG
+        self._memo_save(inputs, outputs)
 
     def compute_partials(self, inputs, J):
-        n, pr, eta, k, lam, dl_dp, dl_dpr, g, dg_dl, dg_da0, dg_da1 = self._terms(inputs)
+        n, pr, eta, k, lam, dl_dp, dl_dpr, g, dg_dl, dg_da0, dg_da1 = self._memo_state(inputs, self._terms)
         d_p = k * pr * dg_dl * dl_dp
         d_pr = k * g + k * pr * dg_dl * dl_dpr
         d_eta = -pr * g / eta**2

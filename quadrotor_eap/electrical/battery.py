@@ -3,6 +3,8 @@
 import numpy as np
 import openmdao.api as om
 
+from quadrotor_eap.properties.memo import MemoizedCompute
+
 from ._perunit import (
     KW_PER_W,
     LBM_PER_KG,
@@ -16,7 +18,7 @@ from ._perunit import (
 )
 
 
-class Battery(om.ExplicitComponent):
+class Battery(MemoizedCompute, om.ExplicitComponent):
     """Battery pack: open-circuit voltage ``V0`` behind an internal resistance (Thevenin model).
 
     The resistance is sized so that the efficiency, defined as terminal power / chemical power
@@ -152,6 +154,8 @@ class Battery(om.ExplicitComponent):
             )
 
     def compute(self, inputs, outputs):
+        if self._memo_restore(inputs, outputs):
+            return
         self._check(inputs)
         u = inputs["current_fraction"]
         pr, v0, eta = inputs["rated_power"], inputs["open_circuit_voltage"], inputs["design_efficiency"]
@@ -170,6 +174,7 @@ class Battery(om.ExplicitComponent):
         outputs["energy_capacity"] = cap
         outputs["mass"] = m * LBM_PER_KG
         outputs["c_rate"] = safe_ratio(chem, cap, self.options["rating_floor"])[0]
+        self._memo_save(inputs, outputs)
 
     def compute_partials(self, inputs, J):
         u = inputs["current_fraction"]

@@ -3,10 +3,12 @@
 import numpy as np
 import openmdao.api as om
 
+from quadrotor_eap.properties.memo import MemoizedCompute
+
 from ._perunit import LBM_PER_KG, check_current_fraction, check_nonnegative, series_element
 
 
-class Breaker(om.ExplicitComponent):
+class Breaker(MemoizedCompute, om.ExplicitComponent):
     """DC breaker(s) modeled as a series resistance sized (in ``ElectricalRatings``) so that the design
     efficiency is the Table 3 value: rated drop ``dV_r = (1 - eta) V_in,design`` at the rated current,
     as in the NPSS Power System Library's Breaker (on design it picks R for the design efficiency).
@@ -69,18 +71,21 @@ class Breaker(om.ExplicitComponent):
         )
 
     def compute(self, inputs, outputs):
+        if self._memo_restore(inputs, outputs):
+            return
         check_current_fraction(self, inputs["current_fraction"])
         for name, units in (("rated_current", "A"), ("rated_voltage_drop", "V"), ("rated_power", "kW")):
             check_nonnegative(self, name, inputs[name], units)
-        v_out, cur, loss, _ = self._run(inputs)
+        v_out, cur, loss, _ = self._memo_state(inputs, self._run)
         outputs["voltage_out"] = v_out
         outputs["current"] = cur
         outputs["sizing_margin"] = 1.0 - inputs["current_fraction"]
         outputs["heat_loss"] = loss
         outputs["mass"] = self.options["num_units"] * inputs["rated_power"] / inputs["specific_power"] * LBM_PER_KG
+        self._memo_save(inputs, outputs)
 
     def compute_partials(self, inputs, J):
-        *_, d = self._run(inputs)
+        *_, d = self._memo_state(inputs, self._run)
         names = {
             "u": "current_fraction",
             "v_in": "voltage_in",

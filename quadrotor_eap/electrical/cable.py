@@ -4,6 +4,8 @@ import numpy as np
 import openmdao.api as om
 from openmdao.utils.units import convert_units
 
+from quadrotor_eap.properties.memo import MemoizedCompute
+
 from ._perunit import LBM_PER_KG, check_current_fraction, check_nonnegative, check_positive, series_element
 
 MM2_PER_M2 = convert_units(1.0, "m**2", "mm**2")
@@ -26,7 +28,7 @@ def cable_rated_drop(resistivity, conductors, length, current_density):
     )
 
 
-class Cable(om.ExplicitComponent):
+class Cable(MemoizedCompute, om.ExplicitComponent):
     """Copper DC cable(s) from the bus to a motor driver, one per rotor branch.
 
     Conductor model: area from the rated (design) current and a current density (ampacity
@@ -100,11 +102,13 @@ class Cable(om.ExplicitComponent):
         return drop, ddrop, out
 
     def compute(self, inputs, outputs):
+        if self._memo_restore(inputs, outputs):
+            return
         check_current_fraction(self, inputs["current_fraction"])
         check_nonnegative(self, "rated_current", inputs["rated_current"], "A")
         for name in ("length", "resistivity", "current_density", "density", "insulation_factor", "conductors"):
             check_positive(self, name, inputs[name])
-        drop, _, (v_out, cur, loss, _) = self._run(inputs)
+        drop, _, (v_out, cur, loss, _) = self._memo_state(inputs, self._run)
         n = self.options["num_units"]
         area = inputs["rated_current"] / inputs["current_density"]
         outputs["voltage_out"] = v_out
@@ -122,9 +126,10 @@ class Cable(om.ExplicitComponent):
             * inputs["insulation_factor"]
             * LBM_PER_KG
         )
+        self._memo_save(inputs, outputs)
 
     def compute_partials(self, inputs, J):
-        drop, ddrop, (_, _, _, d) = self._run(inputs)
+        drop, ddrop, (_, _, _, d) = self._memo_state(inputs, self._run)
         geo = ("resistivity", "conductors", "length", "current_density")
         J["voltage_out", "current_fraction"] = d["v_out", "u"]
         J["voltage_out", "voltage_in"] = d["v_out", "v_in"]
