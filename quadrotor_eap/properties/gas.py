@@ -252,6 +252,9 @@ _P_PHI = _pair_coef(_DERIVED[id(_A)][2], _DERIVED[id(_B)][2])
 # --- cp --------------------------------------------------------------------------------------
 def cp(T, far=0.0):
     """Specific heat at constant pressure, Btu/(lbm*degR)."""
+    sm = _small(T, far)
+    if sm is not None:
+        return np.array(_cp_small(*sm))
     check_range(T, far)
     pa, pb = _poly_pair(_P_CP, _tz(T))
     return (pa + _ff(far)[0] * pb) / _KJKGK_PER_BTULBMR
@@ -283,6 +286,9 @@ def _h_parts(T):
 
 def h(T, far=0.0):
     """Specific enthalpy, Btu/lbm, zero at T_REF = 518.67 degR for every far."""
+    sm = _small(T, far)
+    if sm is not None:
+        return np.array(_h_small(*sm))
     check_range(T, far)
     ha, hb = _h_parts(T)
     return ha + _ff(far)[0] * hb
@@ -314,6 +320,9 @@ def _phi_parts(T):
 
 def phi(T, far=0.0):
     """Entropy function phi = integral_{T_REF}^{T} cp/T dT, Btu/(lbm*degR); ln(P2/P1) = dphi/R."""
+    sm = _small(T, far)
+    if sm is not None:
+        return np.array(_phi_small(T, *sm, False)[0])
     check_range(T, far)
     pa, pb = _phi_parts(T)
     return pa + _ff(far)[0] * pb
@@ -333,6 +342,10 @@ def dphi_dfar(T, far=0.0):
 # --- fused pairs (one range check; each value bit-identical to its own function) --------------
 def h_and_cp(T, far=0.0):
     """``(h(T, far), cp(T, far))`` with one range check (the Newton inverse T(h) needs both)."""
+    sm = _small(T, far)
+    if sm is not None:
+        hs, cps = _h_cp_small(*sm)
+        return np.array(hs), np.array(cps)
     check_range(T, far)
     ha, hb = _h_parts(T)
     pa, pb = _poly_pair(_P_CP, _tz(T))
@@ -342,11 +355,114 @@ def h_and_cp(T, far=0.0):
 
 def phi_and_dphi_dT(T, far=0.0):
     """``(phi(T, far), dphi_dT(T, far))`` with one range check (the Newton inverse T(phi))."""
+    sm = _small(T, far)
+    if sm is not None:
+        p, d = _phi_small(T, *sm, True)
+        return np.array(p), np.array(d)
     check_range(T, far)
     qa, qb = _phi_parts(T)
     pa, pb = _poly_pair(_P_CP, _tz(T))
     f = _ff(far)[0]
     return qa + f * qb, (pa + f * pb) / _KJKGK_PER_BTULBMR / T
+
+
+# --- small real arrays: one fused pass in Python floats ------------------------------------------
+# The model calls these functions ~50,000 times per sweep on arrays of 1-5 points, where each numpy
+# call costs more than the arithmetic. For a real float64 vector T of at most _SMALL points with far
+# a float or a float64 vector of T's shape, the functions below evaluate the range check, the Horner
+# passes and the far mixing element by element in Python floats: the same IEEE double operations in
+# the same order as the array code above (bit-identical results; the logarithm stays numpy's).
+# Anything else (complex, other shapes, a value out of range: the array code raises) returns None
+# and the caller takes the array path.
+_TZF = _K_PER_R / 1000.0
+_KR = float(_KJKGK_PER_BTULBMR)
+_KH = float(_KJKG_PER_BTULBM)
+_C_CP = tuple(tuple(float(v) for v in _P_CP[::-1, j]) for j in (0, 1))
+_C_DCP = tuple(tuple(float(v) for v in _P_DCP[::-1, j]) for j in (0, 1))
+_C_H = tuple(tuple(float(v) for v in _P_H[::-1, j]) for j in (0, 1))
+_C_PHI = tuple(tuple(float(v) for v in _P_PHI[::-1, j]) for j in (0, 1))
+_H_REF = (float(_IA_REF), float(_IB_REF))
+_PHI_REF = (float(_IOA_REF), float(_IOB_REF))
+_A0, _B0 = float(_A[0]), float(_B[0])
+
+
+def _small(T, far):
+    """``(T values, far values)`` as lists of floats (far broadcast to T's length) when the fused
+    path applies and every value is in range; None otherwise."""
+    if type(T) is not np.ndarray or T.ndim != 1 or T.dtype.char != "d" or T.size > _SMALL:
+        return None
+    ts = T.tolist()
+    for v in ts:
+        if not (T_MIN <= v <= T_MAX):  # NaN fails too
+            return None
+    if isinstance(far, float):
+        if not (0.0 <= far <= FAR_MAX):
+            return None
+        return ts, [far] * len(ts)
+    if type(far) is not np.ndarray or far.shape != T.shape or far.dtype.char != "d":
+        return None
+    fs = far.tolist()
+    for f in fs:
+        if not (0.0 <= f <= FAR_MAX):
+            return None
+    return ts, fs
+
+
+def _horner2(C, x):
+    ca, cb = C
+    a = ca[0] * x + ca[1]
+    for c in ca[2:]:
+        a = a * x + c
+    b = cb[0] * x + cb[1]
+    for c in cb[2:]:
+        b = b * x + c
+    return a, b
+
+
+def _cp_small(ts, fs):
+    out = []
+    for v, f in zip(ts, fs):
+        a, b = _horner2(_C_CP, v * _TZF)
+        out.append((a + f / (1.0 + f) * b) / _KR)
+    return out
+
+
+def _h_small(ts, fs):
+    out = []
+    for v, f in zip(ts, fs):
+        a, b = _horner2(_C_H, v * _TZF)
+        ha = (a - _H_REF[0]) * 1000.0 / _KH
+        hb = (b - _H_REF[1]) * 1000.0 / _KH
+        out.append(ha + f / (1.0 + f) * hb)
+    return out
+
+
+def _h_cp_small(ts, fs):
+    """h values and cp values (h_and_cp) of the fused path."""
+    hs, cps = [], []
+    for v, f in zip(ts, fs):
+        x = v * _TZF
+        g = f / (1.0 + f)
+        a, b = _horner2(_C_H, x)
+        hs.append((a - _H_REF[0]) * 1000.0 / _KH + g * ((b - _H_REF[1]) * 1000.0 / _KH))
+        a, b = _horner2(_C_CP, x)
+        cps.append((a + g * b) / _KR)
+    return hs, cps
+
+
+def _phi_small(T, ts, fs, with_d):
+    """phi values, and with ``with_d`` the cp/T values (phi_and_dphi_dT), of the fused path."""
+    lx = np.log(T * _TZF).tolist()
+    phis, dphis = [], []
+    for v, f, lv in zip(ts, fs, lx):
+        x = v * _TZF
+        qa, qb = _horner2(_C_PHI, x)
+        g = f / (1.0 + f)
+        phis.append((_A0 * lv + qa - _PHI_REF[0]) / _KR + g * ((_B0 * lv + qb - _PHI_REF[1]) / _KR))
+        if with_d:
+            a, b = _horner2(_C_CP, x)
+            dphis.append((a + g * b) / _KR / v)
+    return phis, dphis
 
 
 # --- gas constant and gamma ------------------------------------------------------------------------

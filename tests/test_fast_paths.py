@@ -1,0 +1,48 @@
+"""The small-array fast paths of the property functions give bit-identical results to the array
+code (they must not move any number of the frozen regression), and the same errors."""
+
+import numpy as np
+import pytest
+
+from quadrotor_eap.properties import PropertyRangeError, gas
+
+RNG = np.random.default_rng(18)
+
+
+def _big(x, n=gas._SMALL + 3):
+    """x repeated to more than _SMALL points (the array path), as a float64 vector."""
+    return np.resize(np.asarray(x, dtype=float), n)
+
+
+@pytest.mark.parametrize("fn", ["cp", "h", "phi", "h_and_cp", "phi_and_dphi_dT"])
+@pytest.mark.parametrize("far_kind", ["zero", "scalar", "vector"])
+def test_gas_small_arrays_bit_identical_to_the_array_path(fn, far_kind):
+    f = getattr(gas, fn)
+    for n in (1, 2, 5, gas._SMALL):
+        T = RNG.uniform(gas.T_MIN, gas.T_MAX, n)
+        far = {"zero": 0.0, "scalar": float(RNG.uniform(0.0, gas.FAR_MAX)), "vector": RNG.uniform(0.0, 0.05, n)}[
+            far_kind
+        ]
+        small = f(T, far)
+        big = f(_big(T), _big(far) if far_kind == "vector" else far)
+        for s, b in zip(small if isinstance(small, tuple) else (small,), big if isinstance(big, tuple) else (big,)):
+            assert s.shape == (n,) and s.dtype == np.float64
+            np.testing.assert_array_equal(s, b[:n])
+        # a complex-step perturbation takes the array path and carries the derivative
+        if fn in ("cp", "h", "phi"):
+            d = {"cp": gas.dcp_dT, "h": gas.cp, "phi": gas.dphi_dT}[fn]
+            cs = np.imag(f(T + 1e-30j, far)) / 1e-30
+            np.testing.assert_allclose(cs, d(T, far), rtol=1e-10, atol=1e-15)
+
+
+@pytest.mark.parametrize("fn", ["cp", "h", "phi", "h_and_cp", "phi_and_dphi_dT"])
+def test_gas_small_arrays_out_of_range_raise_as_before(fn):
+    f = getattr(gas, fn)
+    with pytest.raises(PropertyRangeError, match=r"temperature \[300.\] degR outside the valid range"):
+        f(np.array([300.0, 500.0]))
+    with pytest.raises(PropertyRangeError, match="temperature"):
+        f(np.array([500.0, np.nan]))
+    with pytest.raises(PropertyRangeError, match=r"fuel-air ratio \[0.1\] outside"):
+        f(np.array([500.0]), 0.1)
+    with pytest.raises(PropertyRangeError, match=r"fuel-air ratio \[-0.01\] outside"):
+        f(np.array([500.0, 600.0]), np.array([0.0, -0.01]))
