@@ -46,3 +46,27 @@ def test_gas_small_arrays_out_of_range_raise_as_before(fn):
         f(np.array([500.0]), 0.1)
     with pytest.raises(PropertyRangeError, match=r"fuel-air ratio \[-0.01\] outside"):
         f(np.array([500.0, 600.0]), np.array([0.0, -0.01]))
+
+
+def test_coolant_small_vectors_bit_identical_to_the_array_path():
+    from quadrotor_eap.properties.coolant import _SMALL, load_table
+
+    tab = load_table()
+    for n in (1, 3, 5, _SMALL):
+        T = RNG.uniform(tab.T_lo + 459.67, tab.T_hi + 459.67, n)
+        T[0] = tab.T_hi + 459.67 if n > 2 else T[0]  # the last knot
+        big = np.resize(T, _SMALL + 4)
+        for s, b in zip(tab.enthalpy(T), tab.enthalpy(big)):
+            assert s.shape == (n,)
+            np.testing.assert_array_equal(s, b[:n])
+        h = tab.enthalpy(T)[0] + RNG.uniform(-15.0, 15.0, n)
+        guess = T + 3.0
+        for s, b in zip(
+            tab.temperature(h, T_guess=guess), tab.temperature(np.resize(h, big.size), np.resize(guess, big.size))
+        ):
+            np.testing.assert_array_equal(s, b[:n])
+    # a point off the table is extrapolated by the array code, in the small path too
+    T = np.array([450.0, 600.0])
+    np.testing.assert_array_equal(tab.enthalpy(T)[0], tab.enthalpy(np.resize(T, _SMALL + 2))[0][:2])
+    with pytest.raises(ValueError, match=r"T\(h\) failed \(h = \[nan 10.\]"):
+        tab.temperature(np.array([np.nan, 10.0]), T_guess=np.array([600.0, 600.0]))

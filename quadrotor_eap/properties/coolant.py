@@ -23,7 +23,9 @@ on pressure (the flow work of the pressure drop is neglected, as in Eqs. 6-7).
 
 from __future__ import annotations
 
+import bisect
 import functools
+import math
 import warnings
 
 import numpy as np
@@ -42,6 +44,8 @@ __all__ = [
 ]
 
 _DEGF_OFFSET = 459.67  # T[degF] = T[degR] - 459.67
+#: vectors up to this size take the Python-float path of enthalpy/temperature (bit-identical)
+_SMALL = 16
 
 # output name -> (CSV column, OpenMDAO units, interpolate the log?)
 _COLUMNS = {
@@ -91,6 +95,55 @@ class CoolantTable:
         self._cp_end = (spl(spl.x[[0, -1]]), spl(spl.x[[0, -1]], 1))  # (values, slopes) at both ends
         if np.any(self._cp_end[0] <= 0.0):
             raise ValueError(f"coolant table {self.path}: cp must be positive")
+        # the same numbers as Python floats, for the small-vector path of enthalpy/temperature
+        self._xl = self._x.tolist()
+        self._hcl = [tuple(r) for r in self._hcoef.tolist()]
+
+    def _h_small(self, ts):
+        """``enthalpy`` of a list of real temperatures (degR) all inside the table, element by element
+        in Python floats: the same IEEE double operations in the same order as the array code
+        (bit-identical), without numpy's per-call cost on 1-5 points; None if one lies outside."""
+        x, hc, n = self._xl, self._hcl, len(self._xl) - 2
+        x0, xn = x[0], x[-1]
+        hs, cps, dcps = [], [], []
+        for t in ts:
+            tf = t - _DEGF_OFFSET
+            if not (x0 <= tf <= xn):  # outside (or NaN): the array code extrapolates
+                return None
+            i = min(max(bisect.bisect_right(x, tf) - 1, 0), n)
+            c0, c1, c2, c3, h0 = hc[i]
+            dx = tf - x[i]
+            hs.append((((0.25 * c0 * dx + c1 / 3.0) * dx + 0.5 * c2) * dx + c3) * dx + h0)
+            cps.append(((c0 * dx + c1) * dx + c2) * dx + c3)
+            dcps.append((3.0 * c0 * dx + 2.0 * c1) * dx + c2)
+        return hs, cps, dcps
+
+    def _h_list(self, ts):
+        """``(h, cp)`` lists at a list of real temperatures (the small path, else the array code)."""
+        r = self._h_small(ts)
+        if r is None:
+            hv, cp, _d = self.enthalpy(np.array(ts))
+            return hv.tolist(), cp.tolist()
+        return r[0], r[1]
+
+    def _temperature_small(self, hs, gs, tol, maxiter):
+        """:meth:`temperature` for real lists ``hs`` and guesses ``gs``: the same Newton iterates
+        (every point stepped until all have converged, as the array code does), bit-identical."""
+        Tr = [g + 0.0 * a for g, a in zip(gs, hs)]
+        for _k in range(maxiter):
+            hv, cp = self._h_list(Tr)
+            for a, c in zip(hv, cp):
+                if not (math.isfinite(a) and c > 0.0):
+                    raise ValueError(
+                        f"coolant table {self.path}: T(h) failed (h = {np.array(hs)}; cp <= 0 far off the table)"
+                    )
+            step = [(a - b) / c for a, b, c in zip(hs, hv, cp)]
+            Tr = [t + d for t, d in zip(Tr, step)]
+            if all(abs(d) <= tol for d in step):
+                break
+        else:
+            raise ValueError(f"coolant table {self.path}: T(h) did not converge (h = {np.array(hs)})")
+        return np.array(Tr), np.array(cp)
 
     def out_of_range(self, T_degR) -> bool:
         """True if any temperature (degR) lies outside the table."""
@@ -103,6 +156,10 @@ class CoolantTable:
         cp = dh/dT (Btu/(lbm*degR)) and its derivative (Btu/(lbm*degR**2)), arrays like ``T_degR``.
         Exact integral of the cp interpolant (cubic spline inside, linear extrapolation outside);
         complex-step safe (the interval is picked from the real part)."""
+        if type(T_degR) is np.ndarray and T_degR.ndim == 1 and T_degR.dtype.char == "d" and T_degR.size <= _SMALL:
+            r = self._h_small(T_degR.tolist())
+            if r is not None:
+                return np.array(r[0]), np.array(r[1]), np.array(r[2])
         tf = np.asarray(T_degR) - _DEGF_OFFSET
         tr = np.real(tf)
         x, H = self._x, self._h_knots
@@ -135,6 +192,16 @@ class CoolantTable:
         complex ``h`` one more Newton step carries its imaginary part exactly (complex-step safe).
         Raises ``ValueError`` if it does not converge."""
         h = np.asarray(h)
+        if (
+            T_guess is not None
+            and h.ndim == 1
+            and h.dtype.char == "d"
+            and h.size <= _SMALL
+            and type(T_guess) is np.ndarray
+            and T_guess.shape == h.shape
+            and T_guess.dtype.char == "d"
+        ):
+            return self._temperature_small(h.tolist(), T_guess.tolist(), tol, maxiter)
         hr = np.real(h).astype(float)
         if T_guess is None:
             (y0, yn), _s = self._cp_end
