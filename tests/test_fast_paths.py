@@ -70,3 +70,28 @@ def test_coolant_small_vectors_bit_identical_to_the_array_path():
     np.testing.assert_array_equal(tab.enthalpy(T)[0], tab.enthalpy(np.resize(T, _SMALL + 2))[0][:2])
     with pytest.raises(ValueError, match=r"T\(h\) failed \(h = \[nan 10.\]"):
         tab.temperature(np.array([np.nan, 10.0]), T_guess=np.array([600.0, 600.0]))
+
+
+def test_tms_range_check_helpers_match_numpy():
+    from quadrotor_eap.tms import _common as c
+
+    cases = [
+        np.array([1.0, 2.0]),
+        np.array([0.0, 2.0]),
+        np.array([-1.0]),
+        np.array([np.nan, 1.0]),
+        np.array([np.inf]),
+        np.array([-np.inf, 3.0]),
+        np.array([1.0 + 1e-30j, -2.0 - 5j]),
+        np.array([0.5, 1.0, 1.5]),
+        np.linspace(-1.0, 2.0, c._SMALL + 5),  # the numpy branch
+        np.linspace(0.1, 2.0, c._SMALL + 5),
+    ]
+    for x in cases:
+        r = np.real(x)
+        for b in (0.0, 1.0):
+            assert c.any_le(x, b) == bool(np.any(r <= b))
+            assert c.any_lt(x, b) == bool(np.any(r < b))
+            assert c.any_gt(x, b) == bool(np.any(r > b))
+            assert c.any_ge(x, b) == bool(np.any(r >= b))
+        assert c.any_not_positive_finite(x) == bool(np.any(r <= 0.0) or not np.all(np.isfinite(r)))

@@ -7,6 +7,8 @@ so components and group initial guesses use the same code.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import openmdao.api as om
 from openmdao.utils.units import convert_units
@@ -80,6 +82,59 @@ def real(x):
     return np.real(x)
 
 
+#: vectors up to this size are range-checked by Python comparisons (a numpy call per check costs
+#: more than the comparisons on the 1-5 points of a TMS vector)
+_SMALL = 16
+
+
+def _reals(x):
+    """The real parts of a small array as a list of Python floats; None for anything else."""
+    if type(x) is np.ndarray and x.size <= _SMALL:
+        return (x.real if x.dtype.kind == "c" else x).ravel().tolist()
+    return None
+
+
+def any_le(x, bound) -> bool:
+    """``np.any(real(x) <= bound)`` (a NaN compares False, as in numpy)."""
+    v = _reals(x)
+    if v is None:
+        return bool(np.any(np.real(x) <= bound))
+    return any(e <= bound for e in v)
+
+
+def any_lt(x, bound) -> bool:
+    """``np.any(real(x) < bound)``."""
+    v = _reals(x)
+    if v is None:
+        return bool(np.any(np.real(x) < bound))
+    return any(e < bound for e in v)
+
+
+def any_gt(x, bound) -> bool:
+    """``np.any(real(x) > bound)``."""
+    v = _reals(x)
+    if v is None:
+        return bool(np.any(np.real(x) > bound))
+    return any(e > bound for e in v)
+
+
+def any_ge(x, bound) -> bool:
+    """``np.any(real(x) >= bound)``."""
+    v = _reals(x)
+    if v is None:
+        return bool(np.any(np.real(x) >= bound))
+    return any(e >= bound for e in v)
+
+
+def any_not_positive_finite(x) -> bool:
+    """``np.any(real(x) <= 0) or not np.all(np.isfinite(real(x)))``: a value at or below 0, NaN or inf."""
+    v = _reals(x)
+    if v is None:
+        r = np.real(x)
+        return bool(np.any(r <= 0.0) or not np.all(np.isfinite(r)))
+    return not all(0.0 < e < math.inf for e in v)
+
+
 def add_coolant_inlet(comp, nn):
     """Declare the coolant stream entering an element (shared by every coolant-side element):
     ``W`` (lbm/s), ``T_in`` (degR), ``P_in`` (psi), vectors of ``nn``. The coolant's properties at
@@ -108,7 +163,7 @@ def coolant_outlet(comp, tab, T_in, dh):
     Btu/lbm) and ``T_out = T(h_out)`` on the coolant table ``tab``. Returns ``(T_out, cp_in,
     dcp_in/dT, cp_out, h_in)``; ``dT_out/dT_in = cp_in/cp_out`` and ``dT_out/d(dh) = 1/cp_out``.
     A failed inversion or an outlet at or below 0 degR raises ``om.AnalysisError``."""
-    if not np.all(np.isfinite(real(T_in))) or np.any(real(T_in) <= 0.0):
+    if any_not_positive_finite(T_in):
         raise om.AnalysisError(f"{comp.msginfo}: coolant inlet temperature {real(T_in)} degR must be finite, > 0")
     h_in, cp_in, dcp_in = tab.enthalpy(T_in)
     try:
@@ -116,7 +171,7 @@ def coolant_outlet(comp, tab, T_in, dh):
         T_out, cp_out = tab.temperature(h_in + dh, T_guess=real(T_in) + x - real(dcp_in / (2.0 * cp_in)) * x * x)
     except ValueError as err:
         raise om.AnalysisError(f"{comp.msginfo}: {err}") from None
-    if np.any(real(T_out) <= 0.0) or np.any(real(cp_out) <= 0.0):
+    if any_le(T_out, 0.0) or any_le(cp_out, 0.0):
         raise om.AnalysisError(
             f"{comp.msginfo}: coolant outlet temperature {real(T_out)} degR is not physical (heat {real(dh)} Btu/lbm)"
         )

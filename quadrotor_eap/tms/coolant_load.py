@@ -8,7 +8,7 @@ import openmdao.api as om
 from quadrotor_eap.properties.coolant import load_table
 from quadrotor_eap.properties.memo import MemoizedCompute
 
-from ._common import BTU_S_PER_KW, add_coolant_inlet, coolant_outlet, declare_coolant_table, real
+from ._common import BTU_S_PER_KW, add_coolant_inlet, any_gt, any_le, coolant_outlet, declare_coolant_table, real
 
 
 class CoolantLoad(MemoizedCompute, om.ExplicitComponent):
@@ -89,9 +89,9 @@ class CoolantLoad(MemoizedCompute, om.ExplicitComponent):
 
     def _check(self, inputs):
         for name in ("W", "effectiveness", "thermal_mass", "cp_thermal"):
-            if np.any(real(inputs[name]) <= 0.0):
+            if any_le(inputs[name], 0.0):
                 raise om.AnalysisError(f"{self.msginfo}: input '{name}' = {real(inputs[name])} must be > 0")
-        if np.any(real(inputs["effectiveness"]) > 1.0):
+        if any_gt(inputs["effectiveness"], 1.0):
             raise om.AnalysisError(f"{self.msginfo}: input 'effectiveness' must be in (0, 1]")
 
     def _state(self, inputs):

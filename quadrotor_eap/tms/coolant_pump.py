@@ -13,6 +13,8 @@ from ._common import (
     IN3_PER_FT3,
     KW_PER_PSI_FT3_S,
     add_coolant_inlet,
+    any_le,
+    any_lt,
     coolant_outlet,
     declare_coolant_table,
     real,
@@ -89,10 +91,10 @@ class CoolantPump(MemoizedCompute, om.ExplicitComponent):
     def _outlet(self, inputs):
         """``(T_out, cp_in, cp_out, specific work)``; work = dP/(rho eta) in Btu/lbm."""
         W, rho, eta = inputs["W"], inputs["rho"], inputs["efficiency"]
-        if np.any(real(W) < 0.0):  # zero flow is a pump that does not exist (no electrical system)
+        if any_lt(W, 0.0):  # zero flow is a pump that does not exist (no electrical system)
             raise om.AnalysisError(f"{self.msginfo}: input 'W' = {real(W)} must be >= 0")
         for name in ("rho", "efficiency"):
-            if np.any(real(inputs[name]) <= 0.0):
+            if any_le(inputs[name], 0.0):
                 raise om.AnalysisError(f"{self.msginfo}: input '{name}' = {real(inputs[name])} must be > 0")
         work = inputs["dP"] * KW_PER_PSI_FT3_S * BTU_S_PER_KW / (rho * eta)
         T_out, cp_in, _d, cp_out, _h = coolant_outlet(self, self._tab, inputs["T_in"], work)

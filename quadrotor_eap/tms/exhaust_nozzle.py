@@ -8,7 +8,16 @@ import openmdao.api as om
 from quadrotor_eap.properties import gas
 from quadrotor_eap.properties.memo import MemoizedCompute
 
-from ._common import CP_FT2_PER_BTU, FT2_PER_IN2, P_MASS_PER_PSI, critical_pressure_ratio, nozzle_flow_function, real
+from ._common import (
+    CP_FT2_PER_BTU,
+    FT2_PER_IN2,
+    P_MASS_PER_PSI,
+    any_ge,
+    any_le,
+    critical_pressure_ratio,
+    nozzle_flow_function,
+    real,
+)
 
 
 class ExhaustNozzle(MemoizedCompute, om.ExplicitComponent):
@@ -64,7 +73,7 @@ class ExhaustNozzle(MemoizedCompute, om.ExplicitComponent):
         except gas.PropertyRangeError as err:
             raise om.AnalysisError(f"{self.msginfo}: input 'Tt': {err}") from None
         pr = Ps / Pt
-        if np.any(real(pr) >= 1.0) or np.any(real(Ps) <= 0.0):
+        if any_ge(pr, 1.0) or any_le(Ps, 0.0):
             raise om.AnalysisError(
                 f"{self.msginfo}: nozzle total pressure {real(Pt)} psi not above ambient "
                 f"{real(Ps)} psi: no exhaust flow (fan off at low speed?)"

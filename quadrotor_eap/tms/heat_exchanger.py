@@ -29,7 +29,15 @@ from quadrotor_eap.npss_map import NpssMap, read_map
 from quadrotor_eap.properties.coolant import load_table
 from quadrotor_eap.properties.memo import MemoizedCompute
 
-from ._common import coolant_outlet, crossflow_effectiveness, declare_coolant_table, real
+from ._common import (
+    any_le,
+    any_lt,
+    any_not_positive_finite,
+    coolant_outlet,
+    crossflow_effectiveness,
+    declare_coolant_table,
+    real,
+)
 
 
 def load_hx_map(map_or_name) -> NpssMap:
@@ -115,7 +123,7 @@ class HeatExchangerSurface(MemoizedCompute, om.ExplicitComponent):
 
     def _lookup(self, inputs):
         for name in ("W", "T", "W_des", "T_des"):
-            if np.any(real(inputs[name]) <= 0.0) or not np.all(np.isfinite(real(inputs[name]))):
+            if any_not_positive_finite(inputs[name]):
                 raise om.AnalysisError(f"{self.msginfo}: input '{name}' = {real(inputs[name])} must be finite, > 0")
         wm = inputs["W"] * (self._wmd / inputs["W_des"])
         tm = inputs["T"] * (self._tmd / inputs["T_des"])
@@ -136,7 +144,7 @@ class HeatExchangerSurface(MemoizedCompute, om.ExplicitComponent):
         sa = self._audes / self._au_ref
         sd = inputs["dP_des"] / self._dp_ref
         auqv, dpv = au * sa, dp * sd
-        if np.any(real(auqv) <= 0.0) or np.any(real(dpv) < 0.0):
+        if any_le(auqv, 0.0) or any_lt(dpv, 0.0):
             raise om.AnalysisError(
                 f"{self.msginfo}: map extrapolation gives AUqV {real(auqv)} / dP "
                 f"{real(dpv)} at W_map {real(wm)}, T_map {real(tm)}: flow far off the map"
@@ -267,7 +275,7 @@ class HeatExchangerCore(MemoizedCompute, om.ExplicitComponent):
 
     def _solve(self, i):
         for n in ("V", "W1", "W2", "cp2", "AUqV1", "AUqV2"):
-            if np.any(real(i[n]) <= 0.0):
+            if any_le(i[n], 0.0):
                 raise om.AnalysisError(f"{self.msginfo}: input '{n}' = {real(i[n])} must be > 0")
         a1, a2, V = i["AUqV1"], i["AUqV2"], i["V"]
         au = V * a1 * a2 / (a1 + a2)

@@ -8,7 +8,7 @@ import openmdao.api as om
 from quadrotor_eap.properties import gas
 from quadrotor_eap.properties.memo import MemoizedCompute
 
-from ._common import CP_FT2_PER_BTU, real
+from ._common import CP_FT2_PER_BTU, any_le, real
 
 
 class Inlet(MemoizedCompute, om.ExplicitComponent):
@@ -56,7 +56,7 @@ class Inlet(MemoizedCompute, om.ExplicitComponent):
             c = gas.cp(T) * CP_FT2_PER_BTU
         except gas.PropertyRangeError as err:
             raise om.AnalysisError(f"{self.msginfo}: input 'T_amb': {err}") from None
-        if np.any(real(P) <= 0.0):
+        if any_le(P, 0.0):
             raise om.AnalysisError(f"{self.msginfo}: input 'P_amb' = {real(P)} must be > 0")
         dc = gas.dcp_dT(T) * CP_FT2_PER_BTU
         g, dg = gas.gamma(T), gas.dgamma_dT(T)

@@ -8,7 +8,7 @@ import openmdao.api as om
 from quadrotor_eap.properties import gas
 from quadrotor_eap.properties.memo import MemoizedCompute
 
-from ._common import BTU_S_PER_KW, real
+from ._common import BTU_S_PER_KW, any_gt, any_le, any_lt, real
 
 
 class PullerFan(MemoizedCompute, om.ExplicitComponent):
@@ -65,11 +65,11 @@ class PullerFan(MemoizedCompute, om.ExplicitComponent):
 
     def _parts(self, i):
         T, PR, on, eta = i["Tt_in"], i["PR"], i["fan_on"], i["efficiency"]
-        if np.any(real(PR) < 1.0) or np.any(real(eta) <= 0.0) or np.any(real(eta) > 1.0):
+        if any_lt(PR, 1.0) or any_le(eta, 0.0) or any_gt(eta, 1.0):
             raise om.AnalysisError(
                 f"{self.msginfo}: inputs 'PR' ({real(PR)}) must be >= 1 and 'efficiency' ({real(eta)}) in (0, 1]"
             )
-        if np.any(real(on) < 0.0) or np.any(real(on) > 1.0):
+        if any_lt(on, 0.0) or any_gt(on, 1.0):
             raise om.AnalysisError(f"{self.msginfo}: input 'fan_on' = {real(on)} must be in [0, 1]")
         try:
             g, dg = gas.gamma(T), gas.dgamma_dT(T)
