@@ -254,7 +254,7 @@ def cp(T, far=0.0):
     """Specific heat at constant pressure, Btu/(lbm*degR)."""
     sm = _small(T, far)
     if sm is not None:
-        return np.array(_cp_small(*sm))
+        return np.array(_cp_small(sm[0], sm[1]))
     check_range(T, far)
     pa, pb = _poly_pair(_P_CP, _tz(T))
     return (pa + _ff(far)[0] * pb) / _KJKGK_PER_BTULBMR
@@ -288,7 +288,7 @@ def h(T, far=0.0):
     """Specific enthalpy, Btu/lbm, zero at T_REF = 518.67 degR for every far."""
     sm = _small(T, far)
     if sm is not None:
-        return np.array(_h_small(*sm))
+        return np.array(_h_small(sm[0], sm[1]))
     check_range(T, far)
     ha, hb = _h_parts(T)
     return ha + _ff(far)[0] * hb
@@ -322,7 +322,7 @@ def phi(T, far=0.0):
     """Entropy function phi = integral_{T_REF}^{T} cp/T dT, Btu/(lbm*degR); ln(P2/P1) = dphi/R."""
     sm = _small(T, far)
     if sm is not None:
-        return np.array(_phi_small(T, *sm, False)[0])
+        return np.array(_phi_small(T, sm[0], sm[1]))
     check_range(T, far)
     pa, pb = _phi_parts(T)
     return pa + _ff(far)[0] * pb
@@ -344,8 +344,7 @@ def h_and_cp(T, far=0.0):
     """``(h(T, far), cp(T, far))`` with one range check (the Newton inverse T(h) needs both)."""
     sm = _small(T, far)
     if sm is not None:
-        hs, cps = _h_cp_small(*sm)
-        return np.array(hs), np.array(cps)
+        return np.array(_h_small(sm[0], sm[1])), np.array(_cp_small(sm[0], sm[1]))
     check_range(T, far)
     ha, hb = _h_parts(T)
     pa, pb = _poly_pair(_P_CP, _tz(T))
@@ -357,8 +356,7 @@ def phi_and_dphi_dT(T, far=0.0):
     """``(phi(T, far), dphi_dT(T, far))`` with one range check (the Newton inverse T(phi))."""
     sm = _small(T, far)
     if sm is not None:
-        p, d = _phi_small(T, *sm, True)
-        return np.array(p), np.array(d)
+        return np.array(_phi_small(T, sm[0], sm[1])), np.array([c / v for c, v in zip(_cp_small(sm[0], sm[1]), sm[2])])
     check_range(T, far)
     qa, qb = _phi_parts(T)
     pa, pb = _poly_pair(_P_CP, _tz(T))
@@ -387,8 +385,8 @@ _A0, _B0 = float(_A[0]), float(_B[0])
 
 
 def _small(T, far):
-    """``(T values, far values)`` as lists of floats (far broadcast to T's length) when the fused
-    path applies and every value is in range; None otherwise."""
+    """``(TZ values, far/(1+far) values, T values)`` as lists of floats (far broadcast to T's
+    length) when the fused path applies and every value is in range; None otherwise."""
     if type(T) is not np.ndarray or T.ndim != 1 or T.dtype.char != "d" or T.size > _SMALL:
         return None
     ts = T.tolist()
@@ -398,71 +396,51 @@ def _small(T, far):
     if isinstance(far, float):
         if not (0.0 <= far <= FAR_MAX):
             return None
-        return ts, [far] * len(ts)
-    if type(far) is not np.ndarray or far.shape != T.shape or far.dtype.char != "d":
+        gs = [far / (1.0 + far)] * len(ts)
+    elif type(far) is np.ndarray and far.shape == T.shape and far.dtype.char == "d":
+        fs = far.tolist()
+        for f in fs:
+            if not (0.0 <= f <= FAR_MAX):
+                return None
+        gs = [f / (1.0 + f) for f in fs]
+    else:
         return None
-    fs = far.tolist()
-    for f in fs:
-        if not (0.0 <= f <= FAR_MAX):
-            return None
-    return ts, fs
+    return [v * _TZF for v in ts], gs, ts
 
 
-def _horner2(C, x):
-    ca, cb = C
-    a = ca[0] * x + ca[1]
-    for c in ca[2:]:
-        a = a * x + c
-    b = cb[0] * x + cb[1]
-    for c in cb[2:]:
-        b = b * x + c
-    return a, b
-
-
-def _cp_small(ts, fs):
+def _horner(c, xs):
+    """``[sum c_i x^i for x in xs]`` for the reversed coefficient tuple ``c`` (highest degree
+    first), the operations of :func:`_poly_pair_small`."""
+    c0, c1, rest = c[0], c[1], c[2:]
     out = []
-    for v, f in zip(ts, fs):
-        a, b = _horner2(_C_CP, v * _TZF)
-        out.append((a + f / (1.0 + f) * b) / _KR)
+    for x in xs:
+        a = c0 * x + c1
+        for ci in rest:
+            a = a * x + ci
+        out.append(a)
     return out
 
 
-def _h_small(ts, fs):
-    out = []
-    for v, f in zip(ts, fs):
-        a, b = _horner2(_C_H, v * _TZF)
-        ha = (a - _H_REF[0]) * 1000.0 / _KH
-        hb = (b - _H_REF[1]) * 1000.0 / _KH
-        out.append(ha + f / (1.0 + f) * hb)
-    return out
+def _cp_small(xs, gs):
+    """cp at the reduced temperatures ``xs`` (TZ) with the fuel fractions ``gs`` = far/(1+far)."""
+    return [(a + g * b) / _KR for a, b, g in zip(_horner(_C_CP[0], xs), _horner(_C_CP[1], xs), gs)]
 
 
-def _h_cp_small(ts, fs):
-    """h values and cp values (h_and_cp) of the fused path."""
-    hs, cps = [], []
-    for v, f in zip(ts, fs):
-        x = v * _TZF
-        g = f / (1.0 + f)
-        a, b = _horner2(_C_H, x)
-        hs.append((a - _H_REF[0]) * 1000.0 / _KH + g * ((b - _H_REF[1]) * 1000.0 / _KH))
-        a, b = _horner2(_C_CP, x)
-        cps.append((a + g * b) / _KR)
-    return hs, cps
+def _h_small(xs, gs):
+    ra, rb = _H_REF
+    return [
+        (a - ra) * 1000.0 / _KH + g * ((b - rb) * 1000.0 / _KH)
+        for a, b, g in zip(_horner(_C_H[0], xs), _horner(_C_H[1], xs), gs)
+    ]
 
 
-def _phi_small(T, ts, fs, with_d):
-    """phi values, and with ``with_d`` the cp/T values (phi_and_dphi_dT), of the fused path."""
+def _phi_small(T, xs, gs):
     lx = np.log(T * _TZF).tolist()
-    phis, dphis = [], []
-    for v, f, lv in zip(ts, fs, lx):
-        x = v * _TZF
-        qa, qb = _horner2(_C_PHI, x)
-        g = f / (1.0 + f)
-        phis.append((_A0 * lv + qa - _PHI_REF[0]) / _KR + g * ((_B0 * lv + qb - _PHI_REF[1]) / _KR))
-        if with_d:
-            a, b = _horner2(_C_CP, x)
-            dphis.append((a + g * b) / _KR / v)
-    return phis, dphis
+    ra, rb = _PHI_REF
+    return [
+        (_A0 * lv + a - ra) / _KR + g * ((_B0 * lv + b - rb) / _KR)
+        for a, b, g, lv in zip(_horner(_C_PHI[0], xs), _horner(_C_PHI[1], xs), gs, lx)
+    ]
 
 
 # --- gas constant and gamma ------------------------------------------------------------------------
