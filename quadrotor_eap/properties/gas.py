@@ -62,6 +62,7 @@ __all__ = [
     "dR_dfar",
     "gamma",
     "dgamma_dT",
+    "cp_gamma",
     "dgamma_dfar",
     "T_from_h",
     "T_from_phi",
@@ -262,6 +263,12 @@ def cp(T, far=0.0):
 
 def dcp_dT(T, far=0.0):
     """d cp / d T, Btu/(lbm*degR^2)."""
+    sm = _small(T, far)
+    if sm is not None:
+        xs, gs, _ts = sm
+        return np.array(
+            [(a + g * b) * _TZF / _KR for a, b, g in zip(_horner(_C_DCP[0], xs), _horner(_C_DCP[1], xs), gs)]
+        )
     check_range(T, far)
     da, db = _poly_pair(_P_DCP, _tz(T))
     return (da + _ff(far)[0] * db) * (_K_PER_R / 1000.0) / _KJKGK_PER_BTULBMR
@@ -469,6 +476,13 @@ def dgamma_dT(T, far=0.0):
     """d gamma / d T, 1/degR."""
     c, r = cp(T, far), R_gas(far)
     return -r * dcp_dT(T, far) / (c - r) ** 2
+
+
+def cp_gamma(T, far=0.0):
+    """``(cp, dcp_dT, gamma, dgamma_dT)`` at ``(T, far)``, each bit-identical to its own function,
+    with one evaluation of cp, dcp_dT and R (the TMS air-side elements need all four)."""
+    c, dc, r = cp(T, far), dcp_dT(T, far), R_gas(far)
+    return c, dc, c / (c - r), -r * dc / (c - r) ** 2
 
 
 def dgamma_dfar(T, far=0.0):

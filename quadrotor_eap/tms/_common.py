@@ -158,14 +158,15 @@ def declare_coolant_table(comp, name="table"):
     )
 
 
-def coolant_outlet(comp, tab, T_in, dh):
+def coolant_outlet(comp, tab, T_in, dh, inlet=None):
     """Paper Eq. 7 as NPSS's ``setTotal_hP`` does it: ``h_out = h(T_in) + dh`` (``dh = Q/W``,
     Btu/lbm) and ``T_out = T(h_out)`` on the coolant table ``tab``. Returns ``(T_out, cp_in,
     dcp_in/dT, cp_out, h_in)``; ``dT_out/dT_in = cp_in/cp_out`` and ``dT_out/d(dh) = 1/cp_out``.
-    A failed inversion or an outlet at or below 0 degR raises ``om.AnalysisError``."""
+    A failed inversion or an outlet at or below 0 degR raises ``om.AnalysisError``. ``inlet``: the
+    caller's ``tab.enthalpy(T_in)`` (``(h_in, cp_in, dcp_in)``), when it has it already."""
     if any_not_positive_finite(T_in):
         raise om.AnalysisError(f"{comp.msginfo}: coolant inlet temperature {real(T_in)} degR must be finite, > 0")
-    h_in, cp_in, dcp_in = tab.enthalpy(T_in)
+    h_in, cp_in, dcp_in = tab.enthalpy(T_in) if inlet is None else inlet
     try:
         x = real(dh / cp_in)  # second-order guess: h(T_in + d) ~ h_in + cp d + cp' d^2/2
         T_out, cp_out = tab.temperature(h_in + dh, T_guess=real(T_in) + x - real(dcp_in / (2.0 * cp_in)) * x * x)

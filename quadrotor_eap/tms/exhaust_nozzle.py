@@ -69,7 +69,7 @@ class ExhaustNozzle(MemoizedCompute, om.ExplicitComponent):
     def _parts(self, i):
         Pt, Tt, Ps = i["Pt"], i["Tt"], i["P_amb"]
         try:
-            g, dg = gas.gamma(Tt), gas.dgamma_dT(Tt)
+            _c, _dc, g, dg = gas.cp_gamma(Tt)
         except gas.PropertyRangeError as err:
             raise om.AnalysisError(f"{self.msginfo}: input 'Tt': {err}") from None
         pr = Ps / Pt

@@ -188,8 +188,8 @@ class CoolingAirDrag(om.ExplicitComponent):
     def _parts(self, inputs):
         Pt, T, P = inputs["Pt"], inputs["Tt"], inputs["P_amb"]
         try:
-            g, dg = gas.gamma(T), gas.dgamma_dT(T)
-            cp, dcp = gas.cp(T) * CP_FT2_PER_BTU, gas.dcp_dT(T) * CP_FT2_PER_BTU
+            cp, dcp, g, dg = gas.cp_gamma(T)
+            cp, dcp = cp * CP_FT2_PER_BTU, dcp * CP_FT2_PER_BTU
         except gas.PropertyRangeError as err:
             raise om.AnalysisError(f"{self.msginfo}: input 'Tt': {err}") from None
         x = P / Pt

@@ -279,7 +279,7 @@ class HeatExchangerCore(MemoizedCompute, om.ExplicitComponent):
                 raise om.AnalysisError(f"{self.msginfo}: input '{n}' = {real(i[n])} must be > 0")
         a1, a2, V = i["AUqV1"], i["AUqV2"], i["V"]
         au = V * a1 * a2 / (a1 + a2)
-        _h1, cp1, dcp1 = self._tab.enthalpy(i["T1_in"])
+        h1, cp1, dcp1 = self._tab.enthalpy(i["T1_in"])
         C1, C2 = i["W1"] * cp1, i["W2"] * i["cp2"]
         sel = real(C1) <= real(C2)  # coolant is Cmin
         cmin, cmax = np.where(sel, C1, C2), np.where(sel, C2, C1)
@@ -288,7 +288,7 @@ class HeatExchangerCore(MemoizedCompute, om.ExplicitComponent):
         dT = i["T1_in"] - i["T2_in"]
         Q = eps * cmin * dT
         # Eq. 7 on the coolant side: h1_out = h1_in - Q/W1, T1_out = T(h1_out)
-        T1o, _c, _d, cp1o, _h = coolant_outlet(self, self._tab, i["T1_in"], -Q / i["W1"])
+        T1o, _c, _d, cp1o, _h = coolant_outlet(self, self._tab, i["T1_in"], -Q / i["W1"], inlet=(h1, cp1, dcp1))
         return dict(
             a1=a1,
             a2=a2,

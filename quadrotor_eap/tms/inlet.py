@@ -53,13 +53,13 @@ class Inlet(MemoizedCompute, om.ExplicitComponent):
     def _parts(self, i):
         T, P, V, eta = i["T_amb"], i["P_amb"], i["V"], i["ram_recovery"]
         try:
-            c = gas.cp(T) * CP_FT2_PER_BTU
+            cp, dcp, g, dg = gas.cp_gamma(T)
         except gas.PropertyRangeError as err:
             raise om.AnalysisError(f"{self.msginfo}: input 'T_amb': {err}") from None
         if any_le(P, 0.0):
             raise om.AnalysisError(f"{self.msginfo}: input 'P_amb' = {real(P)} must be > 0")
-        dc = gas.dcp_dT(T) * CP_FT2_PER_BTU
-        g, dg = gas.gamma(T), gas.dgamma_dT(T)
+        c = cp * CP_FT2_PER_BTU
+        dc = dcp * CP_FT2_PER_BTU
         k = g / (g - 1.0)
         dk = -dg / (g - 1.0) ** 2
         s = V**2 / (2.0 * c * T)  # Tt/T - 1

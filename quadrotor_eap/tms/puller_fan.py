@@ -72,8 +72,7 @@ class PullerFan(MemoizedCompute, om.ExplicitComponent):
         if any_lt(on, 0.0) or any_gt(on, 1.0):
             raise om.AnalysisError(f"{self.msginfo}: input 'fan_on' = {real(on)} must be in [0, 1]")
         try:
-            g, dg = gas.gamma(T), gas.dgamma_dT(T)
-            cp, dcp = gas.cp(T), gas.dcp_dT(T)
+            cp, dcp, g, dg = gas.cp_gamma(T)
         except gas.PropertyRangeError as err:
             raise om.AnalysisError(f"{self.msginfo}: input 'Tt_in': {err}") from None
         pre = 1.0 + on * (PR - 1.0)
