@@ -14,7 +14,7 @@ def _big(x, n=gas._SMALL + 3):
     return np.resize(np.asarray(x, dtype=float), n)
 
 
-@pytest.mark.parametrize("fn", ["cp", "h", "phi", "h_and_cp", "phi_and_dphi_dT"])
+@pytest.mark.parametrize("fn", ["cp", "dcp_dT", "h", "phi", "h_and_cp", "phi_and_dphi_dT", "dh_dfar", "dphi_dfar"])
 @pytest.mark.parametrize("far_kind", ["zero", "scalar", "vector"])
 def test_gas_small_arrays_bit_identical_to_the_array_path(fn, far_kind):
     f = getattr(gas, fn)
@@ -95,3 +95,10 @@ def test_tms_range_check_helpers_match_numpy():
             assert c.any_gt(x, b) == bool(np.any(r > b))
             assert c.any_ge(x, b) == bool(np.any(r >= b))
         assert c.any_not_positive_finite(x) == bool(np.any(r <= 0.0) or not np.all(np.isfinite(r)))
+
+
+def test_gas_constant_small_vectors_bit_identical():
+    far = RNG.uniform(0.0, gas.FAR_MAX, 5)
+    np.testing.assert_array_equal(gas.R_gas(far), gas.R_gas(_big(far))[:5])
+    with pytest.raises(PropertyRangeError, match="fuel-air ratio"):
+        gas.R_gas(np.array([0.01, 0.2]))

@@ -308,6 +308,12 @@ def dh_dT(T, far=0.0):
 
 def dh_dfar(T, far=0.0):
     """d h / d far, Btu/lbm."""
+    sm = _small(T, far)
+    if sm is not None:
+        rb = _H_REF[1]
+        return np.array(
+            [k * ((b - rb) * 1000.0 / _KH) for k, b in zip(_dff_small(far, len(sm[0])), _horner(_C_H[1], sm[0]))]
+        )
     check_range(T, far)
     return _ff(far)[1] * _h_parts(T)[1]
 
@@ -342,6 +348,15 @@ def dphi_dT(T, far=0.0):
 
 def dphi_dfar(T, far=0.0):
     """d phi / d far, Btu/(lbm*degR)."""
+    sm = _small(T, far)
+    if sm is not None:
+        rb, lx = _PHI_REF[1], np.log(T * _TZF).tolist()
+        return np.array(
+            [
+                k * ((_B0 * lv + b - rb) / _KR)
+                for k, b, lv in zip(_dff_small(far, len(sm[0])), _horner(_C_PHI[1], sm[0]), lx)
+            ]
+        )
     check_range(T, far)
     return _ff(far)[1] * _phi_parts(T)[1]
 
@@ -415,6 +430,14 @@ def _small(T, far):
     return [v * _TZF for v in ts], gs, ts
 
 
+def _dff_small(far, n):
+    """d(far/(1+far))/dfar = 1/(1+far)^2 for the fused path, as :func:`_ff` computes it: a Python
+    power for a scalar far, numpy's square (t*t) for a vector (n values either way)."""
+    if isinstance(far, float):
+        return [1.0 / (1.0 + far) ** 2] * n
+    return [1.0 / (t * t) for t in (1.0 + f for f in far.tolist())]
+
+
 def _horner(c, xs):
     """``[sum c_i x^i for x in xs]`` for the reversed coefficient tuple ``c`` (highest degree
     first), the operations of :func:`_poly_pair_small`."""
@@ -456,6 +479,10 @@ _RU_BTU = 8.314462618 / _KJKGK_PER_BTULBMR  # Btu/(lbm R) * (g/mol): R = _RU_BTU
 
 def R_gas(far=0.0):
     """Specific gas constant of air (far = 0) or its Jet-A combustion products, Btu/(lbm*degR)."""
+    if type(far) is np.ndarray and far.ndim == 1 and far.dtype.char == "d" and far.size <= _SMALL:
+        fs = far.tolist()
+        if all(0.0 <= f <= FAR_MAX for f in fs):  # else the array code raises
+            return np.array([_RU_BTU * (_N_AIR + f * _DN_FAR) / (1.0 + f) for f in fs])
     check_range(None, far)
     return _RU_BTU * (_N_AIR + far * _DN_FAR) / (1.0 + far)
 
