@@ -62,6 +62,7 @@ __all__ = [
     "dR_dfar",
     "gamma",
     "dgamma_dT",
+    "cp_gamma",
     "dgamma_dfar",
     "T_from_h",
     "T_from_phi",
@@ -252,6 +253,9 @@ _P_PHI = _pair_coef(_DERIVED[id(_A)][2], _DERIVED[id(_B)][2])
 # --- cp --------------------------------------------------------------------------------------
 def cp(T, far=0.0):
     """Specific heat at constant pressure, Btu/(lbm*degR)."""
+    sm = _small(T, far)
+    if sm is not None:
+        return np.array(_cp_small(sm[0], sm[1]))
     check_range(T, far)
     pa, pb = _poly_pair(_P_CP, _tz(T))
     return (pa + _ff(far)[0] * pb) / _KJKGK_PER_BTULBMR
@@ -259,6 +263,12 @@ def cp(T, far=0.0):
 
 def dcp_dT(T, far=0.0):
     """d cp / d T, Btu/(lbm*degR^2)."""
+    sm = _small(T, far)
+    if sm is not None:
+        xs, gs, _ts = sm
+        return np.array(
+            [(a + g * b) * _TZF / _KR for a, b, g in zip(_horner(_C_DCP[0], xs), _horner(_C_DCP[1], xs), gs)]
+        )
     check_range(T, far)
     da, db = _poly_pair(_P_DCP, _tz(T))
     return (da + _ff(far)[0] * db) * (_K_PER_R / 1000.0) / _KJKGK_PER_BTULBMR
@@ -283,6 +293,9 @@ def _h_parts(T):
 
 def h(T, far=0.0):
     """Specific enthalpy, Btu/lbm, zero at T_REF = 518.67 degR for every far."""
+    sm = _small(T, far)
+    if sm is not None:
+        return np.array(_h_small(sm[0], sm[1]))
     check_range(T, far)
     ha, hb = _h_parts(T)
     return ha + _ff(far)[0] * hb
@@ -295,6 +308,12 @@ def dh_dT(T, far=0.0):
 
 def dh_dfar(T, far=0.0):
     """d h / d far, Btu/lbm."""
+    sm = _small(T, far)
+    if sm is not None:
+        rb = _H_REF[1]
+        return np.array(
+            [k * ((b - rb) * 1000.0 / _KH) for k, b in zip(_dff_small(far, len(sm[0])), _horner(_C_H[1], sm[0]))]
+        )
     check_range(T, far)
     return _ff(far)[1] * _h_parts(T)[1]
 
@@ -314,6 +333,9 @@ def _phi_parts(T):
 
 def phi(T, far=0.0):
     """Entropy function phi = integral_{T_REF}^{T} cp/T dT, Btu/(lbm*degR); ln(P2/P1) = dphi/R."""
+    sm = _small(T, far)
+    if sm is not None:
+        return np.array(_phi_small(T, sm[0], sm[1]))
     check_range(T, far)
     pa, pb = _phi_parts(T)
     return pa + _ff(far)[0] * pb
@@ -326,6 +348,15 @@ def dphi_dT(T, far=0.0):
 
 def dphi_dfar(T, far=0.0):
     """d phi / d far, Btu/(lbm*degR)."""
+    sm = _small(T, far)
+    if sm is not None:
+        rb, lx = _PHI_REF[1], np.log(T * _TZF).tolist()
+        return np.array(
+            [
+                k * ((_B0 * lv + b - rb) / _KR)
+                for k, b, lv in zip(_dff_small(far, len(sm[0])), _horner(_C_PHI[1], sm[0]), lx)
+            ]
+        )
     check_range(T, far)
     return _ff(far)[1] * _phi_parts(T)[1]
 
@@ -333,6 +364,9 @@ def dphi_dfar(T, far=0.0):
 # --- fused pairs (one range check; each value bit-identical to its own function) --------------
 def h_and_cp(T, far=0.0):
     """``(h(T, far), cp(T, far))`` with one range check (the Newton inverse T(h) needs both)."""
+    sm = _small(T, far)
+    if sm is not None:
+        return np.array(_h_small(sm[0], sm[1])), np.array(_cp_small(sm[0], sm[1]))
     check_range(T, far)
     ha, hb = _h_parts(T)
     pa, pb = _poly_pair(_P_CP, _tz(T))
@@ -342,11 +376,101 @@ def h_and_cp(T, far=0.0):
 
 def phi_and_dphi_dT(T, far=0.0):
     """``(phi(T, far), dphi_dT(T, far))`` with one range check (the Newton inverse T(phi))."""
+    sm = _small(T, far)
+    if sm is not None:
+        return np.array(_phi_small(T, sm[0], sm[1])), np.array([c / v for c, v in zip(_cp_small(sm[0], sm[1]), sm[2])])
     check_range(T, far)
     qa, qb = _phi_parts(T)
     pa, pb = _poly_pair(_P_CP, _tz(T))
     f = _ff(far)[0]
     return qa + f * qb, (pa + f * pb) / _KJKGK_PER_BTULBMR / T
+
+
+# --- small real arrays: one fused pass in Python floats ------------------------------------------
+# The model calls these functions ~50,000 times per sweep on arrays of 1-5 points, where each numpy
+# call costs more than the arithmetic. For a real float64 vector T of at most _SMALL points with far
+# a float or a float64 vector of T's shape, the functions below evaluate the range check, the Horner
+# passes and the far mixing element by element in Python floats: the same IEEE double operations in
+# the same order as the array code above (bit-identical results; the logarithm stays numpy's).
+# Anything else (complex, other shapes, a value out of range: the array code raises) returns None
+# and the caller takes the array path.
+_TZF = _K_PER_R / 1000.0
+_KR = float(_KJKGK_PER_BTULBMR)
+_KH = float(_KJKG_PER_BTULBM)
+_C_CP = tuple(tuple(float(v) for v in _P_CP[::-1, j]) for j in (0, 1))
+_C_DCP = tuple(tuple(float(v) for v in _P_DCP[::-1, j]) for j in (0, 1))
+_C_H = tuple(tuple(float(v) for v in _P_H[::-1, j]) for j in (0, 1))
+_C_PHI = tuple(tuple(float(v) for v in _P_PHI[::-1, j]) for j in (0, 1))
+_H_REF = (float(_IA_REF), float(_IB_REF))
+_PHI_REF = (float(_IOA_REF), float(_IOB_REF))
+_A0, _B0 = float(_A[0]), float(_B[0])
+
+
+def _small(T, far):
+    """``(TZ values, far/(1+far) values, T values)`` as lists of floats (far broadcast to T's
+    length) when the fused path applies and every value is in range; None otherwise."""
+    if type(T) is not np.ndarray or T.ndim != 1 or T.dtype.char != "d" or T.size > _SMALL:
+        return None
+    ts = T.tolist()
+    for v in ts:
+        if not (T_MIN <= v <= T_MAX):  # NaN fails too
+            return None
+    if isinstance(far, float):
+        if not (0.0 <= far <= FAR_MAX):
+            return None
+        gs = [far / (1.0 + far)] * len(ts)
+    elif type(far) is np.ndarray and far.shape == T.shape and far.dtype.char == "d":
+        fs = far.tolist()
+        for f in fs:
+            if not (0.0 <= f <= FAR_MAX):
+                return None
+        gs = [f / (1.0 + f) for f in fs]
+    else:
+        return None
+    return [v * _TZF for v in ts], gs, ts
+
+
+def _dff_small(far, n):
+    """d(far/(1+far))/dfar = 1/(1+far)^2 for the fused path, as :func:`_ff` computes it: a Python
+    power for a scalar far, numpy's square (t*t) for a vector (n values either way)."""
+    if isinstance(far, float):
+        return [1.0 / (1.0 + far) ** 2] * n
+    return [1.0 / (t * t) for t in (1.0 + f for f in far.tolist())]
+
+
+def _horner(c, xs):
+    """``[sum c_i x^i for x in xs]`` for the reversed coefficient tuple ``c`` (highest degree
+    first), the operations of :func:`_poly_pair_small`."""
+    c0, c1, rest = c[0], c[1], c[2:]
+    out = []
+    for x in xs:
+        a = c0 * x + c1
+        for ci in rest:
+            a = a * x + ci
+        out.append(a)
+    return out
+
+
+def _cp_small(xs, gs):
+    """cp at the reduced temperatures ``xs`` (TZ) with the fuel fractions ``gs`` = far/(1+far)."""
+    return [(a + g * b) / _KR for a, b, g in zip(_horner(_C_CP[0], xs), _horner(_C_CP[1], xs), gs)]
+
+
+def _h_small(xs, gs):
+    ra, rb = _H_REF
+    return [
+        (a - ra) * 1000.0 / _KH + g * ((b - rb) * 1000.0 / _KH)
+        for a, b, g in zip(_horner(_C_H[0], xs), _horner(_C_H[1], xs), gs)
+    ]
+
+
+def _phi_small(T, xs, gs):
+    lx = np.log(T * _TZF).tolist()
+    ra, rb = _PHI_REF
+    return [
+        (_A0 * lv + a - ra) / _KR + g * ((_B0 * lv + b - rb) / _KR)
+        for a, b, g, lv in zip(_horner(_C_PHI[0], xs), _horner(_C_PHI[1], xs), gs, lx)
+    ]
 
 
 # --- gas constant and gamma ------------------------------------------------------------------------
@@ -355,6 +479,10 @@ _RU_BTU = 8.314462618 / _KJKGK_PER_BTULBMR  # Btu/(lbm R) * (g/mol): R = _RU_BTU
 
 def R_gas(far=0.0):
     """Specific gas constant of air (far = 0) or its Jet-A combustion products, Btu/(lbm*degR)."""
+    if type(far) is np.ndarray and far.ndim == 1 and far.dtype.char == "d" and far.size <= _SMALL:
+        fs = far.tolist()
+        if all(0.0 <= f <= FAR_MAX for f in fs):  # else the array code raises
+            return np.array([_RU_BTU * (_N_AIR + f * _DN_FAR) / (1.0 + f) for f in fs])
     check_range(None, far)
     return _RU_BTU * (_N_AIR + far * _DN_FAR) / (1.0 + far)
 
@@ -375,6 +503,13 @@ def dgamma_dT(T, far=0.0):
     """d gamma / d T, 1/degR."""
     c, r = cp(T, far), R_gas(far)
     return -r * dcp_dT(T, far) / (c - r) ** 2
+
+
+def cp_gamma(T, far=0.0):
+    """``(cp, dcp_dT, gamma, dgamma_dT)`` at ``(T, far)``, each bit-identical to its own function,
+    with one evaluation of cp, dcp_dT and R (the TMS air-side elements need all four)."""
+    c, dc, r = cp(T, far), dcp_dT(T, far), R_gas(far)
+    return c, dc, c / (c - r), -r * dc / (c - r) ** 2
 
 
 def dgamma_dfar(T, far=0.0):

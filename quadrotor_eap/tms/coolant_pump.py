@@ -6,12 +6,15 @@ import numpy as np
 import openmdao.api as om
 
 from quadrotor_eap.properties.coolant import load_table
+from quadrotor_eap.properties.memo import MemoizedCompute
 
 from ._common import (
     BTU_S_PER_KW,
     IN3_PER_FT3,
     KW_PER_PSI_FT3_S,
     add_coolant_inlet,
+    any_le,
+    any_lt,
     coolant_outlet,
     declare_coolant_table,
     real,
@@ -25,7 +28,7 @@ WEIGHT_SLOPE = 8.5942
 WEIGHT_OFFSET = 2.4229
 
 
-class CoolantPump(om.ExplicitComponent):
+class CoolantPump(MemoizedCompute, om.ExplicitComponent):
     """Coolant pump (paper Eqs. 1-3).
 
     ``power_draw = W dP / (rho eta)`` (Eq. 1; eta = 1 is the paper's ideal pump). All shaft power
@@ -88,18 +91,20 @@ class CoolantPump(om.ExplicitComponent):
     def _outlet(self, inputs):
         """``(T_out, cp_in, cp_out, specific work)``; work = dP/(rho eta) in Btu/lbm."""
         W, rho, eta = inputs["W"], inputs["rho"], inputs["efficiency"]
-        if np.any(real(W) < 0.0):  # zero flow is a pump that does not exist (no electrical system)
+        if any_lt(W, 0.0):  # zero flow is a pump that does not exist (no electrical system)
             raise om.AnalysisError(f"{self.msginfo}: input 'W' = {real(W)} must be >= 0")
         for name in ("rho", "efficiency"):
-            if np.any(real(inputs[name]) <= 0.0):
+            if any_le(inputs[name], 0.0):
                 raise om.AnalysisError(f"{self.msginfo}: input '{name}' = {real(inputs[name])} must be > 0")
         work = inputs["dP"] * KW_PER_PSI_FT3_S * BTU_S_PER_KW / (rho * eta)
         T_out, cp_in, _d, cp_out, _h = coolant_outlet(self, self._tab, inputs["T_in"], work)
         return T_out, cp_in, cp_out, work
 
     def compute(self, inputs, outputs):
+        if self._memo_restore(inputs, outputs):
+            return
         W, rho, eta = inputs["W"], inputs["rho"], inputs["efficiency"]
-        T_out, _ci, _co, _w = self._outlet(inputs)
+        T_out, _ci, _co, _w = self._memo_state(inputs, self._outlet)
         power = W * inputs["dP"] / (rho * eta) * KW_PER_PSI_FT3_S
         outputs["power_draw"] = power
         outputs["heat_loss"] = power
@@ -108,11 +113,12 @@ class CoolantPump(om.ExplicitComponent):
         disp = DISP_COEF * (W / rho * IN3_PER_FT3) ** DISP_EXP
         outputs["displacement"] = disp
         outputs["mass"] = WEIGHT_SLOPE * disp + WEIGHT_OFFSET
+        self._memo_save(inputs, outputs)
 
     def compute_partials(self, inputs, J):
         W, rho, eta, dP = inputs["W"], inputs["rho"], inputs["efficiency"], inputs["dP"]
         K = KW_PER_PSI_FT3_S
-        _T, cp_in, cp_out, work = self._outlet(inputs)
+        _T, cp_in, cp_out, work = self._memo_state(inputs, self._outlet)
         J["T_out", "T_in"] = cp_in / cp_out
         J["T_out", "dP"] = K * BTU_S_PER_KW / (rho * eta * cp_out)
         J["T_out", "rho"] = -work / (rho * cp_out)

@@ -27,8 +27,17 @@ from openmdao.components.interp_util.interp import InterpND
 
 from quadrotor_eap.npss_map import NpssMap, read_map
 from quadrotor_eap.properties.coolant import load_table
+from quadrotor_eap.properties.memo import MemoizedCompute
 
-from ._common import coolant_outlet, crossflow_effectiveness, declare_coolant_table, real
+from ._common import (
+    any_le,
+    any_lt,
+    any_not_positive_finite,
+    coolant_outlet,
+    crossflow_effectiveness,
+    declare_coolant_table,
+    real,
+)
 
 
 def load_hx_map(map_or_name) -> NpssMap:
@@ -42,7 +51,7 @@ def hx_design_auqv(hx_map: NpssMap) -> float:
     return 1.0 / (1.0 / s["AUqVol1Des"] + 1.0 / s["AUqVol2Des"])
 
 
-class HeatExchangerSurface(om.ExplicitComponent):
+class HeatExchangerSurface(MemoizedCompute, om.ExplicitComponent):
     """One heat-exchanger surface (paper Eq. 12 AUqV term and the map pressure drop).
 
     Reads ``TB_AUqVol<side>(W, T)`` and ``TB_dP<side>(W<side>)`` of an NPSS heat-exchanger map with
@@ -114,7 +123,7 @@ class HeatExchangerSurface(om.ExplicitComponent):
 
     def _lookup(self, inputs):
         for name in ("W", "T", "W_des", "T_des"):
-            if np.any(real(inputs[name]) <= 0.0) or not np.all(np.isfinite(real(inputs[name]))):
+            if any_not_positive_finite(inputs[name]):
                 raise om.AnalysisError(f"{self.msginfo}: input '{name}' = {real(inputs[name])} must be finite, > 0")
         wm = inputs["W"] * (self._wmd / inputs["W_des"])
         tm = inputs["T"] * (self._tmd / inputs["T_des"])
@@ -135,7 +144,7 @@ class HeatExchangerSurface(om.ExplicitComponent):
         sa = self._audes / self._au_ref
         sd = inputs["dP_des"] / self._dp_ref
         auqv, dpv = au * sa, dp * sd
-        if np.any(real(auqv) <= 0.0) or np.any(real(dpv) < 0.0):
+        if any_le(auqv, 0.0) or any_lt(dpv, 0.0):
             raise om.AnalysisError(
                 f"{self.msginfo}: map extrapolation gives AUqV {real(auqv)} / dP "
                 f"{real(dpv)} at W_map {real(wm)}, T_map {real(tm)}: flow far off the map"
@@ -143,14 +152,17 @@ class HeatExchangerSurface(om.ExplicitComponent):
         return wm, tm, auqv, dpv, dau[:, 0] * sa, dau[:, 1] * sa, ddp[:, 0] * sd, dp
 
     def compute(self, inputs, outputs):
-        wm, tm, auqv, dpv, *_ = self._lookup(inputs)
+        if self._memo_restore(inputs, outputs):
+            return
+        wm, tm, auqv, dpv, *_ = self._memo_state(inputs, self._lookup)
         outputs["AUqV"] = auqv
         outputs["dP"] = dpv
         outputs["W_map"] = wm
         outputs["T_map"] = tm
+        self._memo_save(inputs, outputs)
 
     def compute_partials(self, inputs, J):
-        wm, tm, _a, _d, dau_dtm, dau_dwm, ddp_dwm, dp_raw = self._lookup(inputs)
+        wm, tm, _a, _d, dau_dtm, dau_dwm, ddp_dwm, dp_raw = self._memo_state(inputs, self._lookup)
         Wd, Td = inputs["W_des"], inputs["T_des"]
         dwm_dW, dwm_dWd = self._wmd / Wd, -wm / Wd
         dtm_dT, dtm_dTd = self._tmd / Td, -tm / Td
@@ -170,7 +182,7 @@ class HeatExchangerSurface(om.ExplicitComponent):
 _CORE_IN = ("V", "W1", "T1_in", "W2", "cp2", "T2_in", "AUqV1", "AUqV2")
 
 
-class HeatExchangerCore(om.ExplicitComponent):
+class HeatExchangerCore(MemoizedCompute, om.ExplicitComponent):
     """Effectiveness-NTU core of the heat exchanger (paper Eqs. 12-15, 5, 7).
 
     ``AU = V/(1/AUqV1 + 1/AUqV2)`` (Eq. 12), ``C1 = W1 cp1`` with the coolant's cp at its **inlet**
@@ -263,11 +275,11 @@ class HeatExchangerCore(om.ExplicitComponent):
 
     def _solve(self, i):
         for n in ("V", "W1", "W2", "cp2", "AUqV1", "AUqV2"):
-            if np.any(real(i[n]) <= 0.0):
+            if any_le(i[n], 0.0):
                 raise om.AnalysisError(f"{self.msginfo}: input '{n}' = {real(i[n])} must be > 0")
         a1, a2, V = i["AUqV1"], i["AUqV2"], i["V"]
         au = V * a1 * a2 / (a1 + a2)
-        _h1, cp1, dcp1 = self._tab.enthalpy(i["T1_in"])
+        h1, cp1, dcp1 = self._tab.enthalpy(i["T1_in"])
         C1, C2 = i["W1"] * cp1, i["W2"] * i["cp2"]
         sel = real(C1) <= real(C2)  # coolant is Cmin
         cmin, cmax = np.where(sel, C1, C2), np.where(sel, C2, C1)
@@ -276,7 +288,7 @@ class HeatExchangerCore(om.ExplicitComponent):
         dT = i["T1_in"] - i["T2_in"]
         Q = eps * cmin * dT
         # Eq. 7 on the coolant side: h1_out = h1_in - Q/W1, T1_out = T(h1_out)
-        T1o, _c, _d, cp1o, _h = coolant_outlet(self, self._tab, i["T1_in"], -Q / i["W1"])
+        T1o, _c, _d, cp1o, _h = coolant_outlet(self, self._tab, i["T1_in"], -Q / i["W1"], inlet=(h1, cp1, dcp1))
         return dict(
             a1=a1,
             a2=a2,
@@ -301,7 +313,9 @@ class HeatExchangerCore(om.ExplicitComponent):
         )
 
     def compute(self, inputs, outputs):
-        s = self._solve(inputs)
+        if self._memo_restore(inputs, outputs):
+            return
+        s = self._memo_state(inputs, self._solve)
         outputs["AU"] = s["au"]
         outputs["NTU"] = s["ntu"]
         outputs["CR"] = s["cr"]
@@ -313,9 +327,10 @@ class HeatExchangerCore(om.ExplicitComponent):
         outputs["P1_out"] = inputs["P1_in"] - inputs["dP1"]
         outputs["P2_out"] = inputs["P2_in"] - inputs["dP2"]
         outputs["mass"] = inputs["s_weight"] * inputs["V"]
+        self._memo_save(inputs, outputs)
 
     def compute_partials(self, inputs, J):
-        s = self._solve(inputs)
+        s = self._memo_state(inputs, self._solve)
         a1, a2, V, sel = s["a1"], s["a2"], s["V"], s["sel"]
         cmin, cmax, au, ntu, cr, eps, dT, Q = (s[k] for k in ("cmin", "cmax", "au", "ntu", "cr", "eps", "dT", "Q"))
         C2 = s["C2"]

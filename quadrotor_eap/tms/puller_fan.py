@@ -6,11 +6,12 @@ import numpy as np
 import openmdao.api as om
 
 from quadrotor_eap.properties import gas
+from quadrotor_eap.properties.memo import MemoizedCompute
 
-from ._common import BTU_S_PER_KW, real
+from ._common import BTU_S_PER_KW, any_gt, any_le, any_lt, real
 
 
-class PullerFan(om.ExplicitComponent):
+class PullerFan(MemoizedCompute, om.ExplicitComponent):
     """Puller fan downstream of the heat exchanger, switched on or off at each point.
 
     Effective pressure ratio ``PRe = 1 + fan_on (PR - 1)`` (fan_on = 1 on, 0 off: a windmilling fan
@@ -64,15 +65,14 @@ class PullerFan(om.ExplicitComponent):
 
     def _parts(self, i):
         T, PR, on, eta = i["Tt_in"], i["PR"], i["fan_on"], i["efficiency"]
-        if np.any(real(PR) < 1.0) or np.any(real(eta) <= 0.0) or np.any(real(eta) > 1.0):
+        if any_lt(PR, 1.0) or any_le(eta, 0.0) or any_gt(eta, 1.0):
             raise om.AnalysisError(
                 f"{self.msginfo}: inputs 'PR' ({real(PR)}) must be >= 1 and 'efficiency' ({real(eta)}) in (0, 1]"
             )
-        if np.any(real(on) < 0.0) or np.any(real(on) > 1.0):
+        if any_lt(on, 0.0) or any_gt(on, 1.0):
             raise om.AnalysisError(f"{self.msginfo}: input 'fan_on' = {real(on)} must be in [0, 1]")
         try:
-            g, dg = gas.gamma(T), gas.dgamma_dT(T)
-            cp, dcp = gas.cp(T), gas.dcp_dT(T)
+            cp, dcp, g, dg = gas.cp_gamma(T)
         except gas.PropertyRangeError as err:
             raise om.AnalysisError(f"{self.msginfo}: input 'Tt_in': {err}") from None
         pre = 1.0 + on * (PR - 1.0)
@@ -83,15 +83,18 @@ class PullerFan(om.ExplicitComponent):
         return T, PR, on, eta, cp, dcp, pre, x, dx_dpre, dx_dT
 
     def compute(self, inputs, outputs):
-        T, PR, on, eta, cp, dcp, pre, x, _a, _b = self._parts(inputs)
+        if self._memo_restore(inputs, outputs):
+            return
+        T, PR, on, eta, cp, dcp, pre, x, _a, _b = self._memo_state(inputs, self._parts)
         dTt = T * x / eta
         outputs["Pt_out"] = inputs["Pt_in"] * pre
         outputs["Tt_out"] = T + dTt
         outputs["power_draw"] = inputs["W"] * cp * dTt / BTU_S_PER_KW
         outputs["mass"] = inputs["specific_weight"] * inputs["W_rated"]
+        self._memo_save(inputs, outputs)
 
     def compute_partials(self, inputs, J):
-        T, PR, on, eta, cp, dcp, pre, x, dx_dpre, dx_dT = self._parts(inputs)
+        T, PR, on, eta, cp, dcp, pre, x, dx_dpre, dx_dT = self._memo_state(inputs, self._parts)
         W = inputs["W"]
         dTt = T * x / eta
         J["Pt_out", "Pt_in"] = pre
