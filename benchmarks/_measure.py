@@ -114,7 +114,15 @@ def _cli(args: list[str], env_drop=("MPLBACKEND",)) -> float:
 
 
 def design(repeats: int = 3) -> dict:
-    return {"design": min(_cli(["design"]) for _ in range(repeats))}
+    """The design process as this environment runs it, and as a default Python runs it: this
+    machine's environment sets PYTHONDONTWRITEBYTECODE=1, so every process compiles the package's
+    ~270 modules again; a default Python caches their bytecode in ``__pycache__`` (git-ignored) at
+    the first run, which the second measure does once, untimed, before its repeats."""
+    res = {"design": min(_cli(["design"]) for _ in range(repeats))}
+    drop = ("MPLBACKEND", "PYTHONDONTWRITEBYTECODE")
+    _cli(["design"], env_drop=drop)  # writes the bytecode cache
+    res["design_cached"] = min(_cli(["design"], env_drop=drop) for _ in range(repeats))
+    return res
 
 
 def study(name: str, out: str) -> dict:

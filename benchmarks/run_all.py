@@ -36,6 +36,7 @@ MEASURES = (
     ("switching", "switching configuration", 0.60, 0.15),
     ("cold_s", "cold start (build + setup + first solve)", 1.76, None),
     ("design", "`quadrotor-eap design` whole process", 3.0, 1.5),
+    ("design_cached", "  the same with bytecode caching (a default Python; see _measure.design)", None, 1.5),
     ("engine_point", "warm off-design engine point", 0.057, 0.010),
     ("engine_point_nn20_per_point", "  per point of a 20-node vectorized solve", None, None),
     ("study_all", "`study all` incl. figures", 43.0, 15.0),
