@@ -45,6 +45,14 @@ class ConfigError(ValueError):
 _KINDS = ("positive", "nonnegative", "efficiency", "fraction", "real")
 
 
+def _check_field(kind: str, units: str | None) -> None:
+    """A field's kind is one of ``_KINDS`` and its units are OpenMDAO units (or None)."""
+    if kind not in _KINDS:
+        raise ValueError(f"unknown kind {kind!r}")
+    if units is not None and not valid_units(units):
+        raise ValueError(f"invalid units {units!r}")
+
+
 def q(
     default: float,
     units: str | None,
@@ -56,10 +64,7 @@ def q(
 ) -> Any:
     """A physical quantity field: ``default`` in ``units``, validated by ``kind`` and bounds
     (``lo``/``hi`` inclusive, in the field's units). ``source`` cites where the number comes from."""
-    if kind not in _KINDS:
-        raise ValueError(f"unknown kind {kind!r}")
-    if units is not None and not valid_units(units):
-        raise ValueError(f"invalid units {units!r}")
+    _check_field(kind, units)
     return field(default=float(default), metadata=dict(units=units, doc=doc, kind=kind, lo=lo, hi=hi, source=source))
 
 
@@ -74,8 +79,7 @@ def inherited(
 ) -> Any:
     """A quantity that, unset (``None``, the default), takes the value of the key ``path`` (same
     units): a per-item refinement of a common value that keeps that common key meaningful."""
-    if kind not in _KINDS:
-        raise ValueError(f"unknown kind {kind!r}")
+    _check_field(kind, units)
     md = dict(units=units, doc=doc + f" (unset: = {path})", kind=kind, lo=lo, hi=hi, source=source, inherits=path)
     return field(default=None, metadata=md)
 

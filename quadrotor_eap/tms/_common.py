@@ -8,6 +8,7 @@ so components and group initial guesses use the same code.
 from __future__ import annotations
 
 import math
+import operator
 
 import numpy as np
 import openmdao.api as om
@@ -94,36 +95,33 @@ def _reals(x):
     return None
 
 
-def any_le(x, bound) -> bool:
-    """``np.any(real(x) <= bound)`` (a NaN compares False, as in numpy)."""
+def _any(x, cmp, bound) -> bool:
+    """``np.any(cmp(real(x), bound))``: Python comparisons on a small array, numpy's otherwise (a NaN
+    compares False either way)."""
     v = _reals(x)
     if v is None:
-        return bool(np.any(np.real(x) <= bound))
-    return any(e <= bound for e in v)
+        return bool(np.any(cmp(np.real(x), bound)))
+    return any(cmp(e, bound) for e in v)
+
+
+def any_le(x, bound) -> bool:
+    """``np.any(real(x) <= bound)``."""
+    return _any(x, operator.le, bound)
 
 
 def any_lt(x, bound) -> bool:
     """``np.any(real(x) < bound)``."""
-    v = _reals(x)
-    if v is None:
-        return bool(np.any(np.real(x) < bound))
-    return any(e < bound for e in v)
+    return _any(x, operator.lt, bound)
 
 
 def any_gt(x, bound) -> bool:
     """``np.any(real(x) > bound)``."""
-    v = _reals(x)
-    if v is None:
-        return bool(np.any(np.real(x) > bound))
-    return any(e > bound for e in v)
+    return _any(x, operator.gt, bound)
 
 
 def any_ge(x, bound) -> bool:
     """``np.any(real(x) >= bound)``."""
-    v = _reals(x)
-    if v is None:
-        return bool(np.any(np.real(x) >= bound))
-    return any(e >= bound for e in v)
+    return _any(x, operator.ge, bound)
 
 
 def any_not_positive_finite(x) -> bool:
