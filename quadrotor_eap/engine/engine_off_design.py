@@ -7,7 +7,7 @@ import numpy as np
 import openmdao.api as om
 
 from ..config import Config
-from ..guess import inputs_unchanged
+from ..guess import SecantPredictor, external_values, inputs_unchanged
 from ..properties import gas
 from . import _setup
 from . import _thermo as th
@@ -98,6 +98,10 @@ def connect_design(model, design_path: str, off_design_path: str) -> None:
 #: a load fall (fraction of the design matched load) below which a warm solve starts from the last
 #: state instead of the design point (guess_nonlinear)
 WARM_FALL = 0.05
+
+#: a change of the matched load (fraction of the design matched load) below which a warm solve starts
+#: from the last state exactly, without a secant guess or prediction (guess_nonlinear)
+TINY_LOAD_CHANGE = 1e-4
 
 
 class EngineOffDesign(om.Group):
@@ -370,6 +374,8 @@ class EngineOffDesign(om.Group):
                 self.set_input_defaults(name, units=units, src_shape=(1,))
         self._npr_des = e.exhaust_pressure_ratio
         self._r_des = cmap  # the map's design R-line is read after setup (guess_nonlinear)
+        unknowns = ("Rline", "far", "exhaust_pressure_ratio") + (("gg_expansion", "N_gg") if free else ())
+        self._qe_guess_secant = SecantPredictor(unknowns, min_step=TINY_LOAD_CHANGE, max_step=WARM_FALL)
 
         newton = self.nonlinear_solver = om.NewtonSolver(
             solve_subsystems=True,
@@ -430,7 +436,20 @@ class EngineOffDesign(om.Group):
         From a part-load state below the solution, the first Newton step of the cycle can drive the
         turbine work under the compressor work (negative specific power); from the high-power side it
         does not.
+
+        When only the demanded power changed since the last two converged solves (every other
+        external input equal), and by between ``TINY_LOAD_CHANGE`` and ``WARM_FALL`` of the design
+        load, a node starts instead from the straight line through those two solutions
+        (:class:`~quadrotor_eap.guess.SecantPredictor`): its residual is then second order in the
+        change, and a warm point converges in one Newton iteration instead of two.
         """
+        secant = None if self.under_complex_step else self._qe_guess_secant
+        if secant is not None:
+            signature = external_values(self, inputs, exclude=("load.shaft_power",))
+            started = bool(np.all(np.real(outputs["far"]) >= FAR_BOUNDS[0]))
+            rnorm = np.linalg.norm(np.real(residuals.asarray()))
+            converged = started and rnorm <= 100.0 * self.nonlinear_solver.options["atol"]
+            secant.observe(signature, outputs, outputs["load_eff"], converged and signature is not None)
         if inputs_unchanged(self, inputs):  # converged state of the same inputs: keep it
             return
         T = np.real(inputs["inlet.T_amb"])
@@ -459,7 +478,9 @@ class EngineOffDesign(om.Group):
         # its (quadratically converging) step from a residual of the size of the change; the secant guess
         # can land inside atol with an error proportional to the change, which a central difference of
         # the system totals then sees (measured: d range/d h at h = 0.05 off by 3.4e-6 relative)
-        w = np.where(np.abs(L_new - L_prev) < 1e-4, 0.0, w)
+        w = np.where(np.abs(L_new - L_prev) < TINY_LOAD_CHANGE, 0.0, w)
+        # only the load changed since the last two converged solves: extrapolate through them
+        pred = None if secant is None else secant.predict(signature, L_new)
         bounds = {
             "Rline": RLINE_BOUNDS,
             "far": FAR_BOUNDS,
@@ -469,4 +490,7 @@ class EngineOffDesign(om.Group):
         }
         for name, d in des.items():
             u = np.real(outputs[name])
-            outputs[name] = np.clip(np.where(first, d, u + w * (d - u)), *bounds[name])
+            g = np.where(first, d, u + w * (d - u))
+            if pred is not None:
+                g = np.where(pred[0] & ~first, pred[1][name], g)
+            outputs[name] = np.clip(g, *bounds[name])
