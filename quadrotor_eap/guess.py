@@ -10,13 +10,27 @@ not make a converged group throw its state away."""
 
 from __future__ import annotations
 
-import numpy as np
+from collections import OrderedDict
 
-__all__ = ["inputs_unchanged", "external_values", "SecantPredictor", "forget", "UNCHANGED_RTOL", "NEAR_RTOL"]
+import numpy as np
+import openmdao.api as om
+
+__all__ = [
+    "inputs_unchanged",
+    "external_values",
+    "SecantPredictor",
+    "SolutionMemo",
+    "MemoNewtonSolver",
+    "forget",
+    "UNCHANGED_RTOL",
+    "NEAR_RTOL",
+    "MEMO_SIZE",
+]
 
 _ATTR = "_qe_guess_inputs"
 _MASK = "_qe_guess_mask"
 _SECANT = "_qe_guess_secant"
+_MEMO = "_qe_guess_memo"
 
 #: inputs that differ by at most this relative amount (element by element) count as unchanged
 UNCHANGED_RTOL = 1e-12
@@ -117,7 +131,8 @@ def inputs_unchanged(system, inputs, near: float | None = None) -> bool:
 
 def forget(problem_or_system) -> None:
     """Invalidate the recorded inputs of every system of a Problem's model, or of a system and its
-    subsystems (call after restoring a cold initial state)."""
+    subsystems (call after restoring a cold initial state): the secant predictors' histories go, and
+    every :class:`SolutionMemo` treats the next solve of its group as a cold one."""
     root = getattr(problem_or_system, "model", problem_or_system)
     for s in root.system_iter(recurse=True, include_self=True):
         if hasattr(s, _ATTR):
@@ -125,6 +140,9 @@ def forget(problem_or_system) -> None:
         predictor = getattr(s, _SECANT, None)
         if predictor is not None:
             predictor.reset()
+        memo = getattr(s, _MEMO, None)
+        if memo is not None:
+            memo.arm()
 
 
 class SecantPredictor:
@@ -197,3 +215,125 @@ class SecantPredictor:
             return None
         t = np.where(ok, step / np.where(ok, d, 1.0), 0.0)
         return ok, {n: u1[n] + t * (u1[n] - u2[n]) for n in self.names}
+
+
+#: solutions a :class:`SolutionMemo` keeps (least recently used dropped first)
+MEMO_SIZE = 64
+
+
+class SolutionMemo:
+    """The converged solutions of a Newton group's cold solves, by the group's external inputs.
+
+    A sweep that starts every case cold (``DesignRunner.reset``, then :func:`forget`) solves the same
+    sub-problem again whenever a group's inputs repeat: in the power-sensitivity study the motor loop
+    and battery loop designs, and the electrical sizing point, see the same inputs in 30 of its 33
+    cases (they are solved at the reference size, the same for every hybridization). The first solve
+    of a group after a cold reset is a function of its inputs alone; the memo keeps its converged
+    outputs (the whole output vector of the group, when the final residual norm is within the
+    Newton's ``atol``) and, at a later cold solve whose external inputs equal those of a kept one to
+    :data:`UNCHANGED_RTOL` (element by element), starts the Newton there. The Newton still runs: its
+    first residual evaluation confirms the solution (no iteration), or it iterates from there should
+    the inputs differ in the last digits. Warm solves (no :func:`forget` since the last solve) neither
+    use nor fill it, so a reused Problem's warm starts behave as before.
+
+    The group owns one instance (attribute ``_qe_guess_memo``), calls :meth:`attach` first in its
+    ``guess_nonlinear`` (the memo reads the group's vectors) and is solved by a
+    :class:`MemoNewtonSolver` holding the memo. At most ``size`` solutions are kept (default
+    :data:`MEMO_SIZE`, read when the memo is made; 0 keeps none).
+    """
+
+    def __init__(self, size: int | None = None):
+        self.size = int(MEMO_SIZE if size is None else size)
+        self._entries: OrderedDict = OrderedDict()  # key bytes -> (inputs, outputs)
+        self._vectors = None
+        self._armed = True  # the first solve after set-up is a cold one
+        self._restored = False
+        self.hits = 0
+        self.misses = 0
+
+    def arm(self) -> None:
+        """The next solve of the group starts from the cold state (see :func:`forget`)."""
+        self._armed = True
+
+    def attach(self, system, inputs, outputs, residuals) -> None:
+        """Keep the group's vectors (call first in its ``guess_nonlinear``; not under complex step)."""
+        if not system.under_complex_step:
+            self._vectors = (system, inputs, outputs, residuals)
+
+    def _find(self, key: np.ndarray):
+        hit = self._entries.get(key.tobytes())
+        if hit is not None:
+            return key.tobytes(), hit
+        for k, (ins, outs) in reversed(self._entries.items()):
+            if _same(ins, key):
+                return k, (ins, outs)
+        return None, None
+
+    def restore(self) -> bool:
+        """Before a cold solve: set the kept solution of equal inputs (True), or nothing (False).
+        The group's own ``inputs_unchanged`` record is set to these inputs, so its guess keeps them."""
+        self._restored = False
+        if not self._armed or self._vectors is None:
+            return False
+        system, inputs, outputs, _res = self._vectors
+        if system.under_complex_step:
+            return False
+        key = external_values(system, inputs)
+        if key is None:
+            return False
+        k, hit = self._find(key)
+        if hit is None:
+            self.misses += 1
+            return False
+        self._entries.move_to_end(k)
+        outputs.set_val(hit[1])
+        inputs_unchanged(system, inputs)  # record them: the group's guess keeps this state
+        self._restored = True
+        self.hits += 1
+        return True
+
+    def commit(self, atol: float) -> None:
+        """After a solve: keep its solution when it was a cold solve (not a restored one) whose final
+        residual norm is within ``atol``; the next solve is a warm one."""
+        armed, restored = self._armed, self._restored
+        self._armed = self._restored = False
+        if not armed or restored or self._vectors is None:
+            return
+        system, inputs, outputs, residuals = self._vectors
+        if system.under_complex_step:
+            return
+        key = external_values(system, inputs)
+        res = np.real(residuals.asarray())
+        if key is None or not np.all(np.isfinite(key)) or not np.linalg.norm(res) <= atol:
+            return
+        self._entries[key.tobytes()] = (key, np.array(np.real(outputs.asarray()), dtype=float, copy=True))
+        self._entries.move_to_end(key.tobytes())
+        while len(self._entries) > self.size:
+            self._entries.popitem(last=False)
+
+    def disarm(self) -> None:
+        """A solve that raised: nothing is kept, and the next solve is a warm one."""
+        self._armed = self._restored = False
+
+
+class MemoNewtonSolver(om.NewtonSolver):
+    """:class:`openmdao.api.NewtonSolver` of a group with a :class:`SolutionMemo` (``memo``): a cold
+    solve starts from a kept solution of equal inputs, and a converged cold solve is kept."""
+
+    def __init__(self, memo: SolutionMemo | None = None, **kwargs):
+        super().__init__(**kwargs)
+        self.memo = memo
+
+    def solve(self):
+        """Restore a kept solution when the memo has one, solve, and keep a new cold solution."""
+        memo = self.memo
+        if memo is None:
+            return super().solve()
+        memo.restore()
+        try:
+            result = super().solve()
+        except BaseException:
+            memo.disarm()
+            raise
+        memo.commit(self.options["atol"])
+        return result

@@ -16,7 +16,10 @@ mpi4py = pytest.importorskip("mpi4py")
 MPIEXEC = shutil.which("mpiexec", path=os.path.dirname(sys.executable) + os.pathsep + os.environ.get("PATH", ""))
 pytestmark = pytest.mark.skipif(MPIEXEC is None, reason="mpiexec not found")
 
-TIMING = {"solve_time_s"}  # wall-clock columns differ between runs by nature
+# wall-clock columns differ between runs by nature; the Newton iteration count is the work a case
+# took, and a rank's memo of cold sub-problem solutions (guess.SolutionMemo) saves work on the cases
+# whose sub-problems it has already solved, so it depends on which cases the rank ran before
+TIMING = {"solve_time_s", "newton_iterations"}
 
 
 def _rows(path):

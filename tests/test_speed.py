@@ -111,9 +111,10 @@ def test_sweeps_with_one_config_reuse_one_problem_and_give_a_fresh_problems_numb
     assert session.runner is not first
     for r, f in zip(reused, fresh):
         assert r["converged"] and f["converged"]
+        # equal to round-off: the reused Problem's memo of cold sub-problem solutions
+        # (guess.SolutionMemo) starts some groups from a kept solution of the same equations
         for k in ("range_nmi", "weight_tms_lbm", "weight_battery_lbm", "weight_fuel_lbm", "c_rate_max"):
-            assert r[k] == f[k], k
-        assert r["newton_iterations"] == f["newton_iterations"]
+            assert r[k] == pytest.approx(f[k], rel=1e-12), k
 
 
 def test_a_case_the_session_solved_is_not_solved_again(tmp_path):

@@ -109,10 +109,12 @@ def sweep_designs(
     The rows go to ``DIR/NAME.part.csv`` as they finish (flushed per case), so
     an interrupted sweep keeps its finished cases; ``resume`` runs only the missing ones (nothing at
     all when ``NAME.csv`` already holds these cases). After a complete run the part files are
-    removed. ``cold`` (default): every case starts from the default initial state, so a case's
-    result does not depend on its neighbours, on the case order or on the MPI rank that runs it (9 %
-    slower than warm starts); ``cold=False`` starts from the previous case's solution, with a cold
-    retry of a failed attempt. ``record``: also write the SQLite case file ``DIR/NAME.db``.
+    removed. ``cold`` (default): every case starts from the default initial state, and each Newton
+    group from a solution of equal inputs that an earlier cold case of the process kept
+    (:class:`~quadrotor_eap.guess.SolutionMemo`; the Newton confirms it), so a case's result does not
+    depend, beyond round-off (1e-12 relative, tests/test_mpi.py; measured 1e-13), on its neighbours,
+    on the case order or on the MPI rank that runs it; ``cold=False`` starts from the previous case's
+    solution, with a cold retry of a failed attempt. ``record``: also write the SQLite case file ``DIR/NAME.db``.
     ``session``: reuse its set-up Problem when it fits (see :class:`SweepSession`).
 
     Under ``mpiexec -n N`` (see :mod:`quadrotor_eap.parallel`) each rank runs the cases ``i % N ==
@@ -172,7 +174,7 @@ def _run_cases(idx, cases, rows, cfg, out, name, tag, rank, size, progress, resu
     """Run this rank's cases on one Problem (see :func:`sweep_designs`). In a serial cold sweep with a
     session, a case the session has already solved (same Config, same inputs) is not solved again:
     its row is reused with this sweep's labels (a cold case's numbers do not depend on what ran
-    before, see :class:`SweepSession`), and the case file records the cases solved."""
+    before beyond round-off, see :class:`SweepSession`), and the case file records the cases solved."""
     memo = session is not None and size == 1 and cold and not resume
     if memo:
         reused = [i for i in idx if session.solved_row(cfg, cases[i]) is not None]

@@ -4,6 +4,7 @@ import numpy as np
 import openmdao.api as om
 
 from ..config import Config
+from ..guess import MemoNewtonSolver, SolutionMemo
 from .battery import Battery
 from .breaker import Breaker
 from .cable import Cable
@@ -227,8 +228,20 @@ class ElectricalPerformance(om.Group):
         self.set_input_defaults("battery_energy_required", 0.0, units="kW*h")
         set_config_defaults(self, cfg, CONFIG_INPUTS)
 
-        newton = self.nonlinear_solver = om.NewtonSolver(
-            solve_subsystems=True, maxiter=20, iprint=-1, atol=1e-10, rtol=1e-14, err_on_non_converge=True
+        self._qe_guess_memo = SolutionMemo()
+        newton = self.nonlinear_solver = MemoNewtonSolver(
+            memo=self._qe_guess_memo,
+            solve_subsystems=True,
+            maxiter=20,
+            iprint=-1,
+            atol=1e-10,
+            rtol=1e-14,
+            err_on_non_converge=True,
         )
         newton.linesearch = om.BoundsEnforceLS(bound_enforcement="scalar", iprint=-1)
         self.linear_solver = om.DirectSolver()
+
+    def guess_nonlinear(self, inputs, outputs, residuals):
+        """No group-level guess (the bus computes its own); the memo of cold solutions reads the
+        group's vectors here (:class:`~quadrotor_eap.guess.SolutionMemo`)."""
+        self._qe_guess_memo.attach(self, inputs, outputs, residuals)

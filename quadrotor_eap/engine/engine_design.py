@@ -6,7 +6,7 @@ import numpy as np
 import openmdao.api as om
 
 from ..config import Config
-from ..guess import inputs_unchanged
+from ..guess import MemoNewtonSolver, SolutionMemo, inputs_unchanged
 from . import _setup
 from .combustor import Combustor
 from .compressor import Compressor
@@ -219,7 +219,9 @@ class EngineDesign(om.Group):
         self.set_input_defaults("shaft_power", val=cfg.value("power.climb_power", "hp"), units="hp")
         self.set_input_defaults("V", val=cfg.value("design.speed", "kn"), units="kn")
 
-        newton = self.nonlinear_solver = om.NewtonSolver(
+        self._qe_guess_memo = SolutionMemo()
+        newton = self.nonlinear_solver = MemoNewtonSolver(
+            memo=self._qe_guess_memo,
             solve_subsystems=True,
             maxiter=30,
             iprint=-1,
@@ -232,6 +234,7 @@ class EngineDesign(om.Group):
         self.linear_solver = om.DirectSolver()
 
     def guess_nonlinear(self, inputs, outputs, residuals):
+        self._qe_guess_memo.attach(self, inputs, outputs, residuals)
         if inputs_unchanged(self, inputs):  # converged state of the same inputs: keep it
             return
         # The size effect reads the air flow W before the shaft recomputes it (a feedback), so a

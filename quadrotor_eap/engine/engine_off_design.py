@@ -7,7 +7,7 @@ import numpy as np
 import openmdao.api as om
 
 from ..config import Config
-from ..guess import SecantPredictor, external_values, inputs_unchanged
+from ..guess import MemoNewtonSolver, SecantPredictor, SolutionMemo, external_values, inputs_unchanged
 from ..properties import gas
 from . import _setup
 from . import _thermo as th
@@ -377,7 +377,9 @@ class EngineOffDesign(om.Group):
         unknowns = ("Rline", "far", "exhaust_pressure_ratio") + (("gg_expansion", "N_gg") if free else ())
         self._qe_guess_secant = SecantPredictor(unknowns, min_step=TINY_LOAD_CHANGE, max_step=WARM_FALL)
 
-        newton = self.nonlinear_solver = om.NewtonSolver(
+        self._qe_guess_memo = SolutionMemo()
+        newton = self.nonlinear_solver = MemoNewtonSolver(
+            memo=self._qe_guess_memo,
             solve_subsystems=True,
             maxiter=40,
             iprint=-1,
@@ -443,6 +445,7 @@ class EngineOffDesign(om.Group):
         (:class:`~quadrotor_eap.guess.SecantPredictor`): its residual is then second order in the
         change, and a warm point converges in one Newton iteration instead of two.
         """
+        self._qe_guess_memo.attach(self, inputs, outputs, residuals)
         secant = None if self.under_complex_step else self._qe_guess_secant
         if secant is not None:
             signature = external_values(self, inputs, exclude=("load.shaft_power",))

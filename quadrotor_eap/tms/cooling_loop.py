@@ -49,7 +49,7 @@ from quadrotor_eap.properties import gas
 from quadrotor_eap.properties.air import AirProperties
 from quadrotor_eap.properties.coolant import CoolantProperties, coolant_enthalpy, coolant_props, coolant_temperature
 
-from ..guess import NEAR_RTOL, inputs_unchanged
+from ..guess import NEAR_RTOL, MemoNewtonSolver, SolutionMemo, inputs_unchanged
 from ._common import (
     BTU_S_PER_KW,
     CP_FT2_PER_BTU,
@@ -276,8 +276,15 @@ def _newton(group, maxiter=30):
     iteration so every explicit output (e.g. the nozzle pressure) is consistent with the unknowns
     before the step; the Armijo line search backs off an ``AnalysisError`` (e.g. a trial air flow
     that the nozzle cannot pass) and enforces the bounds."""
-    newton = group.nonlinear_solver = om.NewtonSolver(
-        solve_subsystems=True, maxiter=maxiter, iprint=-1, atol=1e-10, rtol=1e-15, err_on_non_converge=True
+    group._qe_guess_memo = SolutionMemo()  # the loop's cold solutions (guess.SolutionMemo)
+    newton = group.nonlinear_solver = MemoNewtonSolver(
+        memo=group._qe_guess_memo,
+        solve_subsystems=True,
+        maxiter=maxiter,
+        iprint=-1,
+        atol=1e-10,
+        rtol=1e-15,
+        err_on_non_converge=True,
     )
     newton.linesearch = om.ArmijoGoldsteinLS(bound_enforcement="scalar", iprint=-1, maxiter=8)
     group.linear_solver = om.DirectSolver()
@@ -436,6 +443,7 @@ class CoolingLoopDesign(LoopGroup):
     def guess_nonlinear(self, inputs, outputs, residuals):
         """Explicit sizing from the inputs: at the design point the map reads its design values, so
         this is the answer up to the air-side pressure and the pump-heat details."""
+        self._qe_guess_memo.attach(self, inputs, outputs, residuals)
         if inputs_unchanged(self, inputs):  # converged state of the same inputs: keep it
             return
         if self.under_complex_step:  # keep the converged complex iterate (complex-step totals)
@@ -520,6 +528,7 @@ class CoolingLoopOffDesign(LoopGroup):
         temperature from the design AU and Eq. 14 at that flow. Not applied when no external input
         moved by more than NEAR_RTOL (1 %) since the last call: inside the coupled thermal Newton
         the outer step has already moved this loop's state, which this estimate would throw away."""
+        self._qe_guess_memo.attach(self, inputs, outputs, residuals)
         if inputs_unchanged(self, inputs, near=NEAR_RTOL):  # (nearly) the same inputs: keep the state
             return
         if self.under_complex_step:  # keep the converged complex iterate (complex-step totals)

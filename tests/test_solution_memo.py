@@ -1,0 +1,133 @@
+"""guess.SolutionMemo / MemoNewtonSolver: a Newton group's cold solve of inputs it has solved cold
+before starts from the kept solution and takes no iteration; warm solves neither use nor fill the
+memo; other inputs, a failed solve or a full memo behave as without it; a sweep gives the numbers of
+a sweep without memo to 1e-12."""
+
+import numpy as np
+import openmdao.api as om
+import pytest
+
+from quadrotor_eap.app.runner import NewtonCounter
+from quadrotor_eap.config import Config
+from quadrotor_eap.engine import EngineDesign
+from quadrotor_eap.guess import MemoNewtonSolver, SolutionMemo, forget
+
+T_DES = 518.67 - 0.00356616 * 10000.0 + 27.0  # 10,000 ft, ISA + 27 degR (as tests/engine)
+P_DES = 14.696 * ((518.67 - 0.00356616 * 10000.0) / 518.67) ** 5.2559
+
+
+def _engine(power=607.0):
+    p = om.Problem(reports=False)
+    p.model.add_subsystem("eng", EngineDesign(config=Config()), promotes=["*"])
+    p.setup()
+    counter = NewtonCounter.attach(p)
+    p.final_setup()
+    cold = p.model.get_nonlinear_vectors()[1].asarray().copy()
+    p.set_val("T_amb", T_DES, units="degR")
+    p.set_val("P_amb", P_DES, units="psi")
+    p.set_val("V", 111.4, units="kn")
+    p.set_val("shaft_power", power, units="hp")
+    return p, counter, cold
+
+
+def _cold_run(p, counter, cold, power):
+    """Restore the default state (inputs set again afterwards, as the runner does), forget, solve."""
+    p.model.get_nonlinear_vectors()[1].set_val(cold)
+    forget(p)
+    p.set_val("T_amb", T_DES, units="degR")
+    p.set_val("P_amb", P_DES, units="psi")
+    p.set_val("V", 111.4, units="kn")
+    p.set_val("shaft_power", power, units="hp")
+    counter.reset()
+    p.run_model()
+    return counter.count, p.get_val("psfc")[0], p.get_val("W")[0]
+
+
+def test_a_repeated_cold_solve_takes_no_iteration_and_gives_the_same_solution():
+    p, counter, cold = _engine()
+    memo = p.model.eng._qe_guess_memo
+    assert isinstance(p.model.eng.nonlinear_solver, MemoNewtonSolver)
+    n1, psfc1, w1 = _cold_run(p, counter, cold, 607.0)
+    assert n1 >= 2 and (memo.hits, len(memo._entries)) == (0, 1)
+    n2, psfc2, w2 = _cold_run(p, counter, cold, 500.0)  # other inputs: solved, and kept too
+    assert n2 >= 2 and (memo.hits, memo.misses, len(memo._entries)) == (0, 1, 2)
+    n3, psfc3, w3 = _cold_run(p, counter, cold, 607.0)  # the first inputs again
+    assert n3 == 0 and memo.hits == 1
+    # the Newton's first pass re-evaluates the elements from the kept state (the size effect reads the
+    # air flow before the shaft recomputes it): the same solution to round-off
+    assert psfc3 == pytest.approx(psfc1, rel=1e-12) and w3 == pytest.approx(w1, rel=1e-12)
+    # a warm solve (no forget) neither uses nor fills the memo
+    p.set_val("shaft_power", 550.0, units="hp")
+    counter.reset()
+    p.run_model()
+    assert counter.count >= 1 and (memo.hits, memo.misses, len(memo._entries)) == (1, 1, 2)
+    # and its answer is the cold one of the same inputs
+    fresh, c2, cold2 = _engine()
+    _n, psfc_fresh, _w = _cold_run(fresh, c2, cold2, 550.0)
+    assert p.get_val("psfc")[0] == pytest.approx(psfc_fresh, rel=1e-12)
+
+
+def test_memo_keeps_at_most_its_size_and_a_failed_solve_keeps_nothing():
+    memo = SolutionMemo(size=2)
+
+    class _Sys:  # the attributes the memo reads of a group
+        under_complex_step = False
+        pathname = ""
+
+        def get_source(self, name):
+            return "ivc." + name
+
+    class _Vec(dict):
+        def asarray(self):
+            return np.concatenate([np.ravel(v) for v in self.values()])
+
+        def set_val(self, arr):
+            self["y"] = np.array(arr, dtype=float)
+
+    s, res = _Sys(), _Vec(r=np.zeros(1))
+    for x in (1.0, 2.0, 3.0):
+        ins, outs = _Vec(x=np.array([x])), _Vec(y=np.array([10.0 * x]))
+        memo.arm()
+        memo.attach(s, ins, outs, res)
+        assert not memo.restore()
+        memo.commit(atol=1e-10)
+    assert len(memo._entries) == 2  # the oldest (x = 1) dropped
+    outs = _Vec(y=np.array([0.0]))
+    memo.arm()
+    memo.attach(s, _Vec(x=np.array([3.0 * (1.0 + 1e-14)])), outs, res)  # equal to round-off
+    assert memo.restore() and outs["y"][0] == 30.0
+    memo.commit(atol=1e-10)
+    memo.arm()
+    memo.attach(s, _Vec(x=np.array([4.0])), _Vec(y=np.array([40.0])), _Vec(r=np.ones(1)))
+    assert not memo.restore()
+    memo.commit(atol=1e-10)  # residual above atol: not kept
+    memo.arm()
+    memo.attach(s, _Vec(x=np.array([5.0])), _Vec(y=np.array([50.0])), res)
+    memo.restore()
+    memo.disarm()  # the solve raised
+    memo.commit(atol=1e-10)
+    assert len(memo._entries) == 2 and not memo.restore()
+
+
+def test_a_sweep_with_memo_gives_the_numbers_without_it(tmp_path, monkeypatch):
+    """Six designs (two power scales x three hybridizations): the sub-problems solved at the reference
+    size repeat across the hybridizations. With memos that keep nothing (``MEMO_SIZE`` 0) every group
+    solves every case; both sweeps agree to 1e-12 on every number (measured 1e-14), and the memo
+    saves at least a fifth of the Newton iterations."""
+    from quadrotor_eap import guess
+    from quadrotor_eap.app.designs import Case, sweep_designs
+    from quadrotor_eap.configurations import hybrid
+
+    cfg = Config()
+    cases = [Case(hybrid(h, cfg), power_scale=s, label=f"{h} {s}") for s in (0.9, 1.1) for h in (0.2, 0.5, 0.8)]
+    rows = {"memo": sweep_designs(cases, tmp_path / "memo", "memo", cfg, progress=False, record=False)}
+    monkeypatch.setattr(guess, "MEMO_SIZE", 0)
+    rows["none"] = sweep_designs(cases, tmp_path / "none", "none", cfg, progress=False, record=False)
+    work = {tag: sum(int(r["newton_iterations"]) for r in rows[tag]) for tag in rows}
+    assert work["memo"] < 0.8 * work["none"], work
+    for a, b in zip(rows["memo"], rows["none"], strict=True):
+        assert a["converged"] and b["converged"]
+        for k, v in a.items():
+            if k in ("solve_time_s", "newton_iterations", "residual_norm") or not isinstance(v, float):
+                continue
+            assert v == pytest.approx(b[k], rel=1e-12, abs=1e-12), (a["label"], k)
