@@ -14,11 +14,13 @@ Structure (pyCycle-style design -> off-design connections, every one explicit)::
     engine_design             EngineDesign (TOC ISA+27), sized for its share      -> des_* ...
     engine                    EngineOffDesign (nodes)                             <- des_*
     electrical                ElectricalSystem: sizing (TOC) + mission nodes (ratings connected)
-    tms                       TMS: loops sized at TOC ISA+49 with the design-point heat loads,
-                              run off design at the nodes with the node heat loads (optional)
+    thermal                   CoupledThermal: tms (TMS: loops sized at TOC ISA+49 with the design-point
+                              heat loads, run off design at the nodes), tms_power (TMSPowerCounted:
+                              their pumps and fans as counted) and aux (AuxiliaryLoad: drawn from the
+                              battery, whose extra loss heats the battery loop), at the reference size
+    tms_flow, *_pump          the coolant flows and pump weights at the actual size
     tms_counted               TMSAccounting: the TMS weight and power the vehicle counts (1 and 1,
                               or 0 for the paper's "TMS neglected" ranges)
-    aux                       AuxiliaryLoad: TMS pumps and fans drawn from the battery
     drivetrain                Drivetrain: gearbox masses
     hardware                  sum of the hardware masses (gearboxes + engine + electrical + TMS)
     storage                   EnergyStorageBalance: cruise time so that fuel + battery fill the
@@ -53,20 +55,94 @@ from .electrical.auxiliary_load import AuxiliaryLoad
 from .electrical.size_scaling import ElectricalLoadShare, ExtensiveScale
 from .electrical.system import ElectricalSystem
 from .engine import EngineDesign, EngineOffDesign, connect_design
+from .guess import MemoNewtonSolver, SolutionMemo
 from .mission.c_rate import CRate
 from .mission.profile import MissionProfile, build_profile
 from .mission.range import Range
 from .mission.storage_balance import EnergyStorageBalance
-from .tms.accounting import TMSAccounting
+from .tms.accounting import TMSAccounting, TMSPowerCounted
 from .tms.coolant_pump import CoolantPump
 from .tms.tms import TMS
 from .vehicle.node_demand import NodeDemand
 from .vehicle.rotor_calibration import RotorCalibration
 
-__all__ = ["QuadrotorSystem", "set_architecture", "FAN_ON_NODES"]
+__all__ = ["QuadrotorSystem", "CoupledThermal", "set_architecture", "FAN_ON_NODES"]
 
 #: puller fan on at taxi and hover, off in climb, cruise and reserve (MODEL_NOTES sec. 3)
 FAN_ON_NODES = ("taxi", "hover")
+
+
+class CoupledThermal(om.Group):
+    """The cooling loops and the battery that powers their pumps and fans, solved together, at the
+    reference size (the full design power) throughout.
+
+    Subsystems: ``tms`` (:class:`~quadrotor_eap.tms.tms.TMS`), ``tms_power``
+    (:class:`~quadrotor_eap.tms.accounting.TMSPowerCounted`: the pumps and fans as counted), under
+    ``tms.cost_accounting = "full"`` the gate ``tms_on_demand`` (pumps and fans only where a loop
+    carries load), and ``aux`` (:class:`~quadrotor_eap.electrical.auxiliary_load.AuxiliaryLoad`).
+    The pumps' and fans' power is drawn from the battery, whose extra loss heats the battery loop,
+    whose pump and fan power depends on that heat: ``aux.battery_heat_total`` feeds
+    ``tms.battery_heat``. One Newton around the loops' own Newton solvers (``solve_subsystems``); no
+    line search at this level: every bounded unknown belongs to a loop or loop design whose own
+    Newton enforces its bounds, and backs off an AnalysisError, in the sub-solve after each outer
+    step (a BoundsEnforceLS here only cost two evaluations of the whole group per iteration, 14 % of
+    a warm solve's component evaluations). Its :class:`~quadrotor_eap.guess.SolutionMemo` keeps its
+    cold solutions: being at the reference size, the group sees the same inputs for every
+    hybridization of a power scale, and a sweep solves it once per power scale. The actual-size
+    accounting (pump weights at the actual flow, :class:`~quadrotor_eap.tms.accounting.TMSAccounting`)
+    follows it in the system.
+
+    Inputs: those of ``tms`` and ``aux`` (promoted with their subsystem names, e.g.
+    ``tms.T_amb``, ``aux.chain_power``), ``T_pump_in_<loop>_design`` (degR) and
+    ``tms_power_factor`` (-). Outputs: those of the subsystems (``tms.mass``, ``tms.power_draw``
+    (kW), ``aux.battery_heat_total`` (kW), ...).
+
+    Options
+    -------
+    num_nodes : int
+    config : Config
+    """
+
+    def initialize(self):
+        self.options.declare("num_nodes", default=1, types=int, lower=1)
+        self.options.declare("config", default=None, types=(Config, type(None)))
+
+    def setup(self):
+        from .tms.full_accounting import add_power_on_demand, is_full
+
+        nn = self.options["num_nodes"]
+        cfg = self.options["config"] or Config()
+        self.add_subsystem(
+            "tms", TMS(num_nodes=nn, config=cfg), promotes_inputs=["T_pump_in_motor_design", "T_pump_in_battery_design"]
+        )
+        self.add_subsystem(
+            "tms_power", TMSPowerCounted(num_nodes=nn), promotes_inputs=[("power_factor", "tms_power_factor")]
+        )
+        self.connect("tms.power_draw", "tms_power.power_draw_ref")
+        self.add_subsystem("aux", AuxiliaryLoad(num_nodes=nn))
+        if is_full(cfg):  # pumps and fans only where the loop carries load (full accounting)
+            gate_in, gate_out = add_power_on_demand(self, cfg, nn)
+            self.connect("tms_power.power_counted_ref", gate_in)
+            self.connect(gate_out, "aux.aux_power")
+        else:
+            self.connect("tms_power.power_counted_ref", "aux.aux_power")
+        self.connect("aux.battery_heat_total", "tms.battery_heat")
+        self._qe_guess_memo = SolutionMemo()
+        self.nonlinear_solver = MemoNewtonSolver(
+            memo=self._qe_guess_memo,
+            solve_subsystems=True,
+            maxiter=20,
+            atol=1e-10,
+            rtol=1e-12,
+            iprint=-1,
+            err_on_non_converge=True,
+        )
+        self.nonlinear_solver.linesearch = None
+        self.linear_solver = om.DirectSolver()
+
+    def guess_nonlinear(self, inputs, outputs, residuals):
+        """No guess of its own (the loops compute theirs); the memo reads the group's vectors here."""
+        self._qe_guess_memo.attach(self, inputs, outputs, residuals)
 
 
 class QuadrotorSystem(om.Group):
@@ -190,12 +266,11 @@ class QuadrotorSystem(om.Group):
         # ---- TMS: sized at TOC ISA+49 with the design-point losses, run at the nodes; its pumps and
         # fans are drawn from the battery, whose extra loss heats the battery loop: a coupled
         # subsystem ("thermal", promoted so the names stay tms.*, aux.*), solved by a Newton around
-        # the loops' own Newton solvers (reference size throughout) -------------------------------
+        # the loops' own Newton solvers. Everything in it is at the reference size, so its inputs are
+        # the same for every hybridization of a power scale (its memo of cold solutions then hits);
+        # the actual-size accounting (pump weights at the actual flow, TMSAccounting) follows it ---
         masses = ["drivetrain", "engine", "electrical"]
-        thermal = self.add_subsystem("thermal", om.Group(), promotes=["*"])
-        thermal.add_subsystem(
-            "tms", TMS(num_nodes=nn, config=cfg), promotes_inputs=["T_pump_in_motor_design", "T_pump_in_battery_design"]
-        )
+        self.add_subsystem("thermal", CoupledThermal(num_nodes=nn, config=cfg), promotes=["*"])
         self.connect("atm_design.T", "tms.T_amb_design", src_indices=[1])
         self.connect("atm_design.P", "tms.P_amb_design", src_indices=[1])
         self.connect("design_V", "tms.V_design")
@@ -208,30 +283,9 @@ class QuadrotorSystem(om.Group):
         self.connect("node_V", "tms.V")
         self.connect("fan_on", "tms.fan_on")
         loops = (("motor", float(cfg.value("power.n_rotors"))), ("battery", 1.0))
-        # the pump weight is not homogeneous in size: evaluate it at the actual coolant flow
-        thermal.add_subsystem("tms_flow", ExtensiveScale(quantities=tuple((f"W_{lp}", "lbm/s", 1) for lp, _ in loops)))
-        self.connect("electric_share.size_fraction", "tms_flow.size_fraction")
-        for lp, _n in loops:
-            thermal.connect(f"tms.{lp}_design.W_coolant", f"tms_flow.W_{lp}_ref")
-            thermal.add_subsystem(f"{lp}_pump", CoolantPump(num_nodes=1))
-            thermal.connect(f"tms_flow.W_{lp}", f"{lp}_pump.W")
-            thermal.connect(f"tms.{lp}_design.coolant_props.rho", f"{lp}_pump.rho")
-        thermal.add_subsystem(
-            "tms_counted",
-            TMSAccounting(num_nodes=nn, loops=loops),
-            promotes_inputs=[("weight_factor", "tms_weight_factor"), ("power_factor", "tms_power_factor")],
-        )
-        self.connect("electric_share.size_fraction", "tms_counted.size_fraction")
-        for lp, _n in loops:
-            thermal.connect(f"tms.{lp}_design.mass", f"tms_counted.{lp}_mass_ref")
-            thermal.connect(f"tms.{lp}_design.pump.mass", f"tms_counted.{lp}_pump_mass_ref")
-            thermal.connect(f"{lp}_pump.mass", f"tms_counted.{lp}_pump_mass")
-        thermal.connect("tms.power_draw", "tms_counted.power_draw_ref")
         ivc.add_output("tms_weight_factor", 1.0)
         ivc.add_output("tms_power_factor", 1.0)
         masses.append("tms")
-        # battery power and heat with the pumps and fans, at the reference size
-        thermal.add_subsystem("aux", AuxiliaryLoad(num_nodes=nn))
         # the electrical model already counts the battery loss (chemical power); the mission's
         # accounting efficiency is therefore 1, and the convention switch picks the source
         if cfg.mission.battery_efficiency_in_energy:
@@ -240,25 +294,28 @@ class QuadrotorSystem(om.Group):
         else:
             self.connect("electrical.battery_terminal_power", "aux.chain_power")
         self.connect("electrical.battery_heat", "aux.battery_heat")
-        if full_costs:  # pumps and fans only where the loop carries load (full accounting)
-            from .tms.full_accounting import add_power_on_demand
-
-            gate_in, gate_out = add_power_on_demand(thermal, cfg, nn)
-            thermal.connect("tms_counted.power_counted_ref", gate_in)
+        if full_costs:  # the gate of the pumps and fans (full accounting) reads the node load
             self.connect("electric_share.reference_load", "tms_on_demand.load")
-            thermal.connect(gate_out, "aux.aux_power")
-        else:
-            thermal.connect("tms_counted.power_counted_ref", "aux.aux_power")
-        thermal.connect("aux.battery_heat_total", "tms.battery_heat")
-        newton = thermal.nonlinear_solver = om.NewtonSolver(
-            solve_subsystems=True, maxiter=20, atol=1e-10, rtol=1e-12, iprint=-1, err_on_non_converge=True
+        # the TMS at the actual size: the pump weight is not homogeneous in size, so it is evaluated
+        # at the actual coolant flow; TMSAccounting sums what the vehicle carries and powers
+        self.add_subsystem("tms_flow", ExtensiveScale(quantities=tuple((f"W_{lp}", "lbm/s", 1) for lp, _ in loops)))
+        self.connect("electric_share.size_fraction", "tms_flow.size_fraction")
+        for lp, _n in loops:
+            self.connect(f"tms.{lp}_design.W_coolant", f"tms_flow.W_{lp}_ref")
+            self.add_subsystem(f"{lp}_pump", CoolantPump(num_nodes=1))
+            self.connect(f"tms_flow.W_{lp}", f"{lp}_pump.W")
+            self.connect(f"tms.{lp}_design.coolant_props.rho", f"{lp}_pump.rho")
+        self.add_subsystem(
+            "tms_counted",
+            TMSAccounting(num_nodes=nn, loops=loops),
+            promotes_inputs=[("weight_factor", "tms_weight_factor"), ("power_factor", "tms_power_factor")],
         )
-        # no line search at this level: every bounded unknown of the thermal group belongs to a loop or
-        # a loop design whose own Newton enforces its bounds (and backs off an AnalysisError) in the
-        # sub-solve that follows each outer step; BoundsEnforceLS here only cost two evaluations of the
-        # whole thermal group per iteration (14 % of all component evaluations of a warm solve)
-        newton.linesearch = None
-        thermal.linear_solver = om.DirectSolver()
+        self.connect("electric_share.size_fraction", "tms_counted.size_fraction")
+        for lp, _n in loops:
+            self.connect(f"tms.{lp}_design.mass", f"tms_counted.{lp}_mass_ref")
+            self.connect(f"tms.{lp}_design.pump.mass", f"tms_counted.{lp}_pump_mass_ref")
+            self.connect(f"{lp}_pump.mass", f"tms_counted.{lp}_pump_mass")
+        self.connect("tms.power_draw", "tms_counted.power_draw_ref")
         ivc.add_output("battery_accounting_efficiency", 1.0)
         self.connect("battery_accounting_efficiency", "storage.battery_accounting_efficiency")
         # extensive electrical quantities at the actual size

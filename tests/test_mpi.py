@@ -18,8 +18,9 @@ pytestmark = pytest.mark.skipif(MPIEXEC is None, reason="mpiexec not found")
 
 # wall-clock columns differ between runs by nature; the Newton iteration count is the work a case
 # took, and a rank's memo of cold sub-problem solutions (guess.SolutionMemo) saves work on the cases
-# whose sub-problems it has already solved, so it depends on which cases the rank ran before
-TIMING = {"solve_time_s", "newton_iterations"}
+# whose sub-problems it has already solved, so it (and the final residual norm, below every
+# tolerance either way) depends on which cases the rank ran before
+TIMING = {"solve_time_s", "newton_iterations", "residual_norm"}
 
 
 def _rows(path):
@@ -54,6 +55,9 @@ def test_parallel_csv_equals_serial(tmp_path):
                 assert math.isnan(vb), (ra["label"], k)
             else:
                 assert vb == pytest.approx(va, rel=1e-12, abs=1e-12), (ra["label"], k)
+    for row in a + b:  # the residual norms differ in the last digits, and are small in both runs
+        if row["converged"] == "True":
+            assert float(row["residual_norm"]) < 1e-8, row["label"]
     # the failing case (run by rank 1) is recorded as failed; every other rank's row is there
     assert [x["converged"] for x in b] == ["True", "False", "True", "True", "True"]
     assert b[1]["reason"]

@@ -19,11 +19,12 @@ from quadrotor_eap.app.cli import main
 STUDY = "hybridization"
 N_CASES = 11
 #: columns that legitimately differ between two runs of the same case: wall-clock timing, and the
-#: Newton iterations a case took (a process's memo of cold sub-problem solutions, guess.SolutionMemo,
-#: saves the iterations of sub-problems an earlier case of the same process solved). Every case
-#: starts from the default initial state or from a kept solution of the same equations, so the
-#: numbers agree to round-off; asserted to 1e-12 as the MPI CSV is (tests/test_mpi.py)
-RUN_DEPENDENT = {"solve_time_s", "newton_iterations"}
+#: Newton iterations a case took and its final residual norm (a process's memo of cold sub-problem
+#: solutions, guess.SolutionMemo, saves the iterations of sub-problems an earlier case of the same
+#: process solved, and the last iterate then differs in the last digits). Every case starts from the
+#: default initial state or from a kept solution of the same equations, so the numbers agree to
+#: round-off; asserted to 1e-12 as the MPI CSV is (tests/test_mpi.py)
+RUN_DEPENDENT = {"solve_time_s", "newton_iterations", "residual_norm"}
 
 
 def _rows(path):

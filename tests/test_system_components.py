@@ -182,6 +182,17 @@ def test_tms_accounting():
         _prob(TMSAccounting(num_nodes=1, loops=loops), weight_factor=2.0)
 
 
+def test_tms_power_counted():
+    """The reference-size power the chain supplies, as counted (the thermal group's feedback)."""
+    from quadrotor_eap.tms.accounting import TMSPowerCounted
+
+    p = _prob(TMSPowerCounted(num_nodes=3), power_draw_ref=[10.0, 0.2, 0.1], power_factor=0.5)
+    assert_near_equal(p.get_val("power_counted_ref"), [5.0, 0.1, 0.05], 1e-14)
+    _partials(p)
+    with pytest.raises(om.AnalysisError, match="power_factor must be in"):
+        _prob(TMSPowerCounted(num_nodes=1), power_factor=-0.1)
+
+
 def test_electrical_load_share_and_extensive_scale():
     from quadrotor_eap.electrical.size_scaling import ElectricalLoadShare, ExtensiveScale
 

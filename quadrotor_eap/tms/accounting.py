@@ -5,39 +5,48 @@ from __future__ import annotations
 import numpy as np
 import openmdao.api as om
 
-__all__ = ["TMSAccounting"]
+__all__ = ["TMSAccounting", "TMSPowerCounted"]
+
+
+def _check_factor(comp, name, v) -> None:
+    """An accounting factor must lie in [0, 1] (a clear error, not a silent extrapolation)."""
+    if not np.iscomplexobj(v) and not 0.0 <= v <= 1.0:
+        raise om.AnalysisError(f"{comp.msginfo}: {name} must be in [0, 1], got {v:g}")
 
 
 class TMSAccounting(om.ExplicitComponent):
     """TMS mass and power at the actual electrical size, and as counted by the vehicle.
 
-    The cooling loops are solved at the reference size (``quadrotor_eap.electrical.size_scaling``);
-    at the electrical size fraction ``s`` everything scales with ``s`` except the pump weight
-    (Eqs. 2-3: an offset plus a power law of the flow), which is evaluated at the actual flow
-    (``<loop>_pump_mass``, a CoolantPump at ``s`` times the reference flow) and exists only when the
-    loop does (``ind(s) = s / sqrt(s^2 + d^2)``, d = 1e-9: 1 for any real electrical system, 0 for
-    none)::
+        The cooling loops are solved at the reference size (``quadrotor_eap.electrical.size_scaling``);
+        at the electrical size fraction ``s`` everything scales with ``s`` except the pump weight
+        (Eqs. 2-3: an offset plus a power law of the flow), which is evaluated at the actual flow
+        (``<loop>_pump_mass``, a CoolantPump at ``s`` times the reference flow) and exists only when the
+        loop does (``ind(s) = s / sqrt(s^2 + d^2)``, d = 1e-9: 1 for any real electrical system, 0 for
+        none)::
 
-        mass        = sum_loops n * (s * (loop_mass_ref - pump_mass_ref) + ind(s) * pump_mass)
-        power_draw  = s * power_draw_ref
-        mass_counted  = weight_factor * mass,    power_counted = power_factor * power_draw
-        power_counted_ref = power_factor * power_draw_ref   (what the reference-size chain supplies)
+            mass        = sum_loops n * (s * (loop_mass_ref - pump_mass_ref) + ind(s) * pump_mass)
+            power_draw  = s * power_draw_ref
+            mass_counted  = weight_factor * mass,    power_counted = power_factor * power_draw
 
-    Both factors are 1 for the model as built. The paper's Sec. IV.B compares the all-electric range
-    with the TMS as modelled (32.5 nmi), with its weight neglected (33.7) and with the TMS neglected
-    entirely (33.8): weight_factor = 0, then also power_factor = 0. Inputs, not options, so the same
-    Problem runs all three.
+    (what the reference-size chain supplies, ``power_factor * power_draw_ref``, is
+    :class:`TMSPowerCounted`'s: the battery-heat feedback of the coupled thermal group needs it, and
+    this component's size-dependent outputs stay out of that group).
 
-    Inputs
-    ------
-    size_fraction : -;  <loop>_mass_ref, <loop>_pump_mass_ref, <loop>_pump_mass : lbm (one loop each);
-    power_draw_ref : (num_nodes,) kW (all loops);  weight_factor, power_factor : - in [0, 1]
-    Outputs
-    -------
-    mass, mass_counted : lbm;  power_draw, power_counted, power_counted_ref : (num_nodes,) kW
-    Options
-    -------
-    num_nodes : int;  loops : tuple of (loop name, number of identical loops)
+        Both factors are 1 for the model as built. The paper's Sec. IV.B compares the all-electric range
+        with the TMS as modelled (32.5 nmi), with its weight neglected (33.7) and with the TMS neglected
+        entirely (33.8): weight_factor = 0, then also power_factor = 0. Inputs, not options, so the same
+        Problem runs all three.
+
+        Inputs
+        ------
+        size_fraction : -;  <loop>_mass_ref, <loop>_pump_mass_ref, <loop>_pump_mass : lbm (one loop each);
+        power_draw_ref : (num_nodes,) kW (all loops);  weight_factor, power_factor : - in [0, 1]
+        Outputs
+        -------
+        mass, mass_counted : lbm;  power_draw, power_counted : (num_nodes,) kW
+        Options
+        -------
+        num_nodes : int;  loops : tuple of (loop name, number of identical loops)
     """
 
     _D = 1e-9
@@ -59,7 +68,6 @@ class TMSAccounting(om.ExplicitComponent):
         self.add_output("mass_counted", val=0.0, units="lbm")
         self.add_output("power_draw", val=np.zeros(nn), units="kW")
         self.add_output("power_counted", val=np.zeros(nn), units="kW")
-        self.add_output("power_counted_ref", val=np.zeros(nn), units="kW")
         ar = np.arange(nn)
         z = np.zeros(nn, dtype=int)
         mass_in = ["size_fraction"] + [
@@ -71,8 +79,6 @@ class TMSAccounting(om.ExplicitComponent):
             self.declare_partials(out, "power_draw_ref", rows=ar, cols=ar)
             self.declare_partials(out, "size_fraction", rows=ar, cols=z)
         self.declare_partials("power_counted", "power_factor", rows=ar, cols=z)
-        self.declare_partials("power_counted_ref", "power_draw_ref", rows=ar, cols=ar)
-        self.declare_partials("power_counted_ref", "power_factor", rows=ar, cols=z)
 
     def _ind(self, s):
         r = np.sqrt(s**2 + self._D**2)
@@ -80,9 +86,7 @@ class TMSAccounting(om.ExplicitComponent):
 
     def compute(self, inputs, outputs):
         for f in ("weight_factor", "power_factor"):
-            v = inputs[f][0]
-            if not np.iscomplexobj(v) and not 0.0 <= v <= 1.0:
-                raise om.AnalysisError(f"{self.msginfo}: {f} must be in [0, 1], got {v:g}")
+            _check_factor(self, f, inputs[f][0])
         s = inputs["size_fraction"]
         if not np.iscomplexobj(s) and s[0] < 0.0:
             raise om.AnalysisError(f"{self.msginfo}: size_fraction must be >= 0, got {s[0]:g}")
@@ -97,7 +101,6 @@ class TMSAccounting(om.ExplicitComponent):
         outputs["mass_counted"] = inputs["weight_factor"] * m
         outputs["power_draw"] = p
         outputs["power_counted"] = inputs["power_factor"] * p
-        outputs["power_counted_ref"] = inputs["power_factor"] * inputs["power_draw_ref"]
 
     def compute_partials(self, inputs, J):
         s, wf, pf = inputs["size_fraction"], inputs["weight_factor"], inputs["power_factor"]
@@ -120,5 +123,44 @@ class TMSAccounting(om.ExplicitComponent):
         J["power_counted", "power_draw_ref"] = np.broadcast_to(pf * s, pref.shape)
         J["power_counted", "size_fraction"] = pf * pref
         J["power_counted", "power_factor"] = s * pref
-        J["power_counted_ref", "power_draw_ref"] = np.broadcast_to(pf, pref.shape)
+
+
+class TMSPowerCounted(om.ExplicitComponent):
+    """The pump and fan power the reference-size electrical chain supplies, as the vehicle counts it::
+
+        power_counted_ref = power_factor * power_draw_ref
+
+    It feeds the battery-heat feedback of the coupled thermal group (``AuxiliaryLoad``), which is
+    solved at the reference size throughout; the actual-size accounting is :class:`TMSAccounting`.
+
+    Inputs
+    ------
+    power_draw_ref : (num_nodes,) kW (pumps + fans of all loops, reference size);  power_factor : - in [0, 1]
+    Outputs
+    -------
+    power_counted_ref : (num_nodes,) kW
+    Options
+    -------
+    num_nodes : int
+    """
+
+    def initialize(self):
+        self.options.declare("num_nodes", default=1, types=int, lower=1)
+
+    def setup(self):
+        nn = self.options["num_nodes"]
+        self.add_input("power_draw_ref", val=np.zeros(nn), units="kW")
+        self.add_input("power_factor", val=1.0)
+        self.add_output("power_counted_ref", val=np.zeros(nn), units="kW")
+        ar = np.arange(nn)
+        self.declare_partials("power_counted_ref", "power_draw_ref", rows=ar, cols=ar)
+        self.declare_partials("power_counted_ref", "power_factor", rows=ar, cols=np.zeros(nn, dtype=int))
+
+    def compute(self, inputs, outputs):
+        _check_factor(self, "power_factor", inputs["power_factor"][0])
+        outputs["power_counted_ref"] = inputs["power_factor"] * inputs["power_draw_ref"]
+
+    def compute_partials(self, inputs, J):
+        pref = inputs["power_draw_ref"]
+        J["power_counted_ref", "power_draw_ref"] = np.broadcast_to(inputs["power_factor"], pref.shape)
         J["power_counted_ref", "power_factor"] = pref
