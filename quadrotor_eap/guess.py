@@ -225,9 +225,10 @@ class SolutionMemo:
     """The converged solutions of a Newton group's cold solves, by the group's external inputs.
 
     A sweep that starts every case cold (``DesignRunner.reset``, then :func:`forget`) solves the same
-    sub-problem again whenever a group's inputs repeat: in the power-sensitivity study the motor loop
-    and battery loop designs, and the electrical sizing point, see the same inputs in 30 of its 33
-    cases (they are solved at the reference size, the same for every hybridization). The first solve
+    sub-problem again whenever a group's inputs repeat: in the power-sensitivity study the coupled
+    thermal group, the cooling-loop designs and loops and the electrical sizing point and nodes see
+    the same inputs in 27-30 of its 33 cases (they are solved at the reference size, the same for
+    every hybridization of a power scale). The first solve
     of a group after a cold reset is a function of its inputs alone; the memo keeps its converged
     outputs (the whole output vector of the group, when the final residual norm is within the
     Newton's ``atol``) and, at a later cold solve whose external inputs equal those of a kept one to

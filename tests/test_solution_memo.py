@@ -115,12 +115,16 @@ def test_a_sweep_with_memo_gives_the_numbers_without_it(tmp_path, monkeypatch):
     solves every case; both sweeps agree to 1e-12 on every number (measured 1e-14), and the memo
     saves at least a fifth of the Newton iterations."""
     from quadrotor_eap import guess
-    from quadrotor_eap.app.designs import Case, sweep_designs
+    from quadrotor_eap.app.designs import Case, SweepSession, sweep_designs
     from quadrotor_eap.configurations import hybrid
 
     cfg = Config()
     cases = [Case(hybrid(h, cfg), power_scale=s, label=f"{h} {s}") for s in (0.9, 1.1) for h in (0.2, 0.5, 0.8)]
-    rows = {"memo": sweep_designs(cases, tmp_path / "memo", "memo", cfg, progress=False, record=False)}
+    session = SweepSession()
+    rows = {"memo": sweep_designs(cases, tmp_path / "memo", "memo", cfg, progress=False, record=False, session=session)}
+    # the coupled thermal group (all at the reference size) is solved once per power scale
+    thermal = session.runner.problem.model.thermal._qe_guess_memo
+    assert (thermal.hits, len(thermal._entries)) == (4, 2)
     monkeypatch.setattr(guess, "MEMO_SIZE", 0)
     rows["none"] = sweep_designs(cases, tmp_path / "none", "none", cfg, progress=False, record=False)
     work = {tag: sum(int(r["newton_iterations"]) for r in rows[tag]) for tag in rows}

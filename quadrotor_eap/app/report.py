@@ -800,7 +800,9 @@ def block_optimization(o: Outputs) -> str:
 GUESSES = {
     "EngineDesign": "fuel-air ratio from the burner energy balance; air flow from the last specific power",
     "EngineOffDesign": "design pressure ratio and temperature-corrected fuel-air ratio, approached from the "
-    "high-power side",
+    "high-power side; warm, after a change of the demanded power only, the secant through the last two "
+    "solutions",
+    "CoupledThermal": "the loops' own",
     "ElectricalPerformance": "closed-form circuit root",
     "ElectricalSizing": "closed-form circuit root",
     "CoolingLoopDesign": "explicit effectiveness-NTU sizing",
@@ -814,6 +816,7 @@ def block_solvers(o: Outputs) -> str:
     """Every Newton solver of the integrated model, read from a set-up Problem (public API)."""
     import openmdao.api as om
 
+    from ..guess import MemoNewtonSolver
     from .runner import QuadrotorModel
 
     p = QuadrotorModel().problem()
@@ -829,16 +832,18 @@ def block_solvers(o: Outputs) -> str:
             nl.options["rtol"],
             type(ls).__name__ if ls is not None else "none",
             type(sys_.linear_solver).__name__,
+            "yes" if isinstance(nl, MemoNewtonSolver) else "no",
         )
         name = type(sys_).__name__ if type(sys_) is not om.Group else f"`{sys_.pathname}` (coupled thermal)"
         seen.setdefault(name, row + (0,))
         seen[name] = seen[name][:-1] + (seen[name][-1] + 1,)
     lines = [
-        "| group | instances | Newton maxiter | atol / rtol | line search | linear solver | initial guess |",
-        "| --- | ---: | ---: | --- | --- | --- | --- |",
+        "| group | instances | Newton maxiter | atol / rtol | line search | linear solver | cold solves "
+        "remembered | initial guess |",
+        "| --- | ---: | ---: | --- | --- | --- | :---: | --- |",
     ]
-    for name, (mi, at, rt, ls, lin, n) in seen.items():
-        lines.append(f"| {name} | {n} | {mi} | {at:g} / {rt:g} | {ls} | {lin} | {GUESSES.get(name, '')} |")
+    for name, (mi, at, rt, ls, lin, memo, n) in seen.items():
+        lines.append(f"| {name} | {n} | {mi} | {at:g} / {rt:g} | {ls} | {lin} | {memo} | {GUESSES.get(name, '')} |")
     return "\n".join(lines)
 
 
