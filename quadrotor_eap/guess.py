@@ -21,6 +21,7 @@ __all__ = [
     "SecantPredictor",
     "SolutionMemo",
     "MemoNewtonSolver",
+    "memo_newton",
     "forget",
     "UNCHANGED_RTOL",
     "NEAR_RTOL",
@@ -88,12 +89,12 @@ def external_values(system, inputs, exclude: tuple[str, ...] = ()) -> np.ndarray
     return np.array(np.real(inputs.asarray())[mask], dtype=float, copy=True)
 
 
-def _same(a, b) -> bool:
-    """Element-wise equality up to :data:`UNCHANGED_RTOL` (NaN never equal)."""
+def _same(a, b, rtol: float = UNCHANGED_RTOL) -> bool:
+    """Element-wise equality up to ``rtol`` relative (NaN never equal)."""
     if a is None or b is None or a.shape != b.shape:
         return False
     with np.errstate(invalid="ignore"):
-        return bool(np.all(np.abs(a - b) <= UNCHANGED_RTOL * np.maximum(np.abs(a), np.abs(b))))
+        return bool(np.all(np.abs(a - b) <= rtol * np.maximum(np.abs(a), np.abs(b))))
 
 
 def inputs_unchanged(system, inputs, near: float | None = None) -> bool:
@@ -120,8 +121,7 @@ def inputs_unchanged(system, inputs, near: float | None = None) -> bool:
         return False
     with np.errstate(invalid="ignore"):
         if near is None or starts is None or cur.size == 0:
-            tol = UNCHANGED_RTOL if near is None else near
-            return bool(np.all(np.abs(prev - cur) <= tol * np.maximum(np.abs(prev), np.abs(cur))))
+            return _same(prev, cur, UNCHANGED_RTOL if near is None else near)
         if not (np.all(np.isfinite(cur)) and np.all(np.isfinite(prev))):
             return False
         dv = np.maximum.reduceat(np.abs(prev - cur), starts)
@@ -338,3 +338,12 @@ class MemoNewtonSolver(om.NewtonSolver):
             raise
         memo.commit(self.options["atol"])
         return result
+
+
+def memo_newton(group, **options) -> MemoNewtonSolver:
+    """Give ``group`` a :class:`SolutionMemo` (attribute ``_qe_guess_memo``; its ``guess_nonlinear``
+    calls ``attach``) and a :class:`MemoNewtonSolver` holding it, with the NewtonSolver ``options``;
+    returns the solver (set as the group's nonlinear solver)."""
+    group._qe_guess_memo = SolutionMemo()
+    group.nonlinear_solver = MemoNewtonSolver(memo=group._qe_guess_memo, **options)
+    return group.nonlinear_solver

@@ -55,7 +55,7 @@ from .electrical.auxiliary_load import AuxiliaryLoad
 from .electrical.size_scaling import ElectricalLoadShare, ExtensiveScale
 from .electrical.system import ElectricalSystem
 from .engine import EngineDesign, EngineOffDesign, connect_design
-from .guess import MemoNewtonSolver, SolutionMemo
+from .guess import memo_newton
 from .mission.c_rate import CRate
 from .mission.profile import MissionProfile, build_profile
 from .mission.range import Range
@@ -127,9 +127,8 @@ class CoupledThermal(om.Group):
         else:
             self.connect("tms_power.power_counted_ref", "aux.aux_power")
         self.connect("aux.battery_heat_total", "tms.battery_heat")
-        self._qe_guess_memo = SolutionMemo()
-        self.nonlinear_solver = MemoNewtonSolver(
-            memo=self._qe_guess_memo,
+        memo_newton(
+            self,
             solve_subsystems=True,
             maxiter=20,
             atol=1e-10,

@@ -4,7 +4,7 @@ import numpy as np
 import openmdao.api as om
 
 from ..config import Config
-from ..guess import MemoNewtonSolver, SolutionMemo
+from ..guess import memo_newton
 from .battery import Battery
 from .breaker import Breaker
 from .cable import Cable
@@ -228,9 +228,8 @@ class ElectricalPerformance(om.Group):
         self.set_input_defaults("battery_energy_required", 0.0, units="kW*h")
         set_config_defaults(self, cfg, CONFIG_INPUTS)
 
-        self._qe_guess_memo = SolutionMemo()
-        newton = self.nonlinear_solver = MemoNewtonSolver(
-            memo=self._qe_guess_memo,
+        newton = memo_newton(
+            self,
             solve_subsystems=True,
             maxiter=20,
             iprint=-1,

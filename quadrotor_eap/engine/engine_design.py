@@ -6,7 +6,7 @@ import numpy as np
 import openmdao.api as om
 
 from ..config import Config
-from ..guess import MemoNewtonSolver, SolutionMemo, inputs_unchanged
+from ..guess import inputs_unchanged, memo_newton
 from . import _setup
 from .combustor import Combustor
 from .compressor import Compressor
@@ -219,9 +219,8 @@ class EngineDesign(om.Group):
         self.set_input_defaults("shaft_power", val=cfg.value("power.climb_power", "hp"), units="hp")
         self.set_input_defaults("V", val=cfg.value("design.speed", "kn"), units="kn")
 
-        self._qe_guess_memo = SolutionMemo()
-        newton = self.nonlinear_solver = MemoNewtonSolver(
-            memo=self._qe_guess_memo,
+        newton = memo_newton(
+            self,
             solve_subsystems=True,
             maxiter=30,
             iprint=-1,

@@ -7,7 +7,7 @@ import numpy as np
 import openmdao.api as om
 
 from ..config import Config
-from ..guess import MemoNewtonSolver, SecantPredictor, SolutionMemo, external_values, inputs_unchanged
+from ..guess import SecantPredictor, external_values, inputs_unchanged, memo_newton
 from ..properties import gas
 from . import _setup
 from . import _thermo as th
@@ -377,9 +377,8 @@ class EngineOffDesign(om.Group):
         unknowns = ("Rline", "far", "exhaust_pressure_ratio") + (("gg_expansion", "N_gg") if free else ())
         self._qe_guess_secant = SecantPredictor(unknowns, min_step=TINY_LOAD_CHANGE, max_step=WARM_FALL)
 
-        self._qe_guess_memo = SolutionMemo()
-        newton = self.nonlinear_solver = MemoNewtonSolver(
-            memo=self._qe_guess_memo,
+        newton = memo_newton(
+            self,
             solve_subsystems=True,
             maxiter=40,
             iprint=-1,

@@ -49,7 +49,7 @@ from quadrotor_eap.properties import gas
 from quadrotor_eap.properties.air import AirProperties
 from quadrotor_eap.properties.coolant import CoolantProperties, coolant_enthalpy, coolant_props, coolant_temperature
 
-from ..guess import NEAR_RTOL, MemoNewtonSolver, SolutionMemo, inputs_unchanged
+from ..guess import NEAR_RTOL, inputs_unchanged, memo_newton
 from ._common import (
     BTU_S_PER_KW,
     CP_FT2_PER_BTU,
@@ -276,9 +276,8 @@ def _newton(group, maxiter=30):
     iteration so every explicit output (e.g. the nozzle pressure) is consistent with the unknowns
     before the step; the Armijo line search backs off an ``AnalysisError`` (e.g. a trial air flow
     that the nozzle cannot pass) and enforces the bounds."""
-    group._qe_guess_memo = SolutionMemo()  # the loop's cold solutions (guess.SolutionMemo)
-    newton = group.nonlinear_solver = MemoNewtonSolver(
-        memo=group._qe_guess_memo,
+    newton = memo_newton(  # the loop's cold solutions are remembered (guess.SolutionMemo)
+        group,
         solve_subsystems=True,
         maxiter=maxiter,
         iprint=-1,
