@@ -135,3 +135,16 @@ def test_a_sweep_with_memo_gives_the_numbers_without_it(tmp_path, monkeypatch):
             if k in ("solve_time_s", "newton_iterations", "residual_norm") or not isinstance(v, float):
                 continue
             assert v == pytest.approx(b[k], rel=1e-12, abs=1e-12), (a["label"], k)
+
+
+def test_power_sensitivity_solves_its_thermal_group_six_times(tmp_path):
+    """The README's figure: the 33-design power-sensitivity sweep solves the coupled thermal group
+    6 times (cold solves kept), and starts the other 27 cases from a kept solution."""
+    from quadrotor_eap.app.designs import SweepSession
+    from quadrotor_eap.app.studies import study_power_sensitivity
+
+    session = SweepSession()
+    rows = study_power_sensitivity(tmp_path, Config(), progress=False, session=session)
+    assert len(rows) == 33 and all(r["converged"] for r in rows)
+    thermal = session.runner.problem.model.thermal._qe_guess_memo
+    assert (len(thermal._entries), thermal.hits) == (6, 27)
