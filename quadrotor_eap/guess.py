@@ -262,9 +262,10 @@ class SolutionMemo:
             self._vectors = (system, inputs, outputs, residuals)
 
     def _find(self, key: np.ndarray):
-        hit = self._entries.get(key.tobytes())
+        k = key.tobytes()
+        hit = self._entries.get(k)
         if hit is not None:
-            return key.tobytes(), hit
+            return k, hit
         for k, (ins, outs) in reversed(self._entries.items()):
             if _same(ins, key):
                 return k, (ins, outs)
@@ -307,8 +308,9 @@ class SolutionMemo:
         res = np.real(residuals.asarray())
         if key is None or not np.all(np.isfinite(key)) or not np.linalg.norm(res) <= atol:
             return
-        self._entries[key.tobytes()] = (key, np.array(np.real(outputs.asarray()), dtype=float, copy=True))
-        self._entries.move_to_end(key.tobytes())
+        k = key.tobytes()
+        self._entries[k] = (key, np.array(np.real(outputs.asarray()), dtype=float, copy=True))
+        self._entries.move_to_end(k)
         while len(self._entries) > self.size:
             self._entries.popitem(last=False)
 

@@ -834,7 +834,7 @@ def block_solvers(o: Outputs) -> str:
             type(sys_.linear_solver).__name__,
             "yes" if isinstance(nl, MemoNewtonSolver) else "no",
         )
-        name = type(sys_).__name__ if type(sys_) is not om.Group else f"`{sys_.pathname}` (coupled thermal)"
+        name = type(sys_).__name__
         seen.setdefault(name, row + (0,))
         seen[name] = seen[name][:-1] + (seen[name][-1] + 1,)
     lines = [
