@@ -5,7 +5,7 @@
 Measures, for the all-electric and the h = 0.5 hybrid, each in a fresh Problem:
 
 * ``first``: the first solve of a set-up Problem (default initial state; the closed design sized for
-  the design mission, 2 x 37.5 nmi, from the paper's gross weight);
+  the design mission, 2 x 37.5 nmi, from the paper's gross weight), median over N fresh Problems;
 * ``warm``: a re-solve after a small input change (battery specific energy +0.5 %: the closed design
   re-closes its gross weight, the fixed one re-fills its stores), median of N. Not like for like: the
   fixed design's change reaches only its stores (every sub-system's memo hits), while the closed
@@ -63,12 +63,15 @@ def _measure(closed: bool, name: str, repeats: int) -> dict:
     from quadrotor_eap.model import QuadrotorModel
 
     cfg = closed_config(Config()) if closed else Config()
-    m = QuadrotorModel(cfg)
-    m.problem()  # build and set up outside the timing
-    t = time.perf_counter()
-    r = m.run(name)
-    first = time.perf_counter() - t
-    assert r.converged, r.reason
+    tf = []
+    for _k in range(repeats):  # the first solve of a fresh Problem, median of N
+        m = QuadrotorModel(cfg)
+        m.problem()  # build and set up outside the timing
+        t = time.perf_counter()
+        r = m.run(name)
+        tf.append(time.perf_counter() - t)
+        assert r.converged, r.reason
+    first = statistics.median(tf)
     ts = []
     for k in range(repeats):
         e = 400.0 * (1.0 + 0.005 * (1 + k % 2))

@@ -20,6 +20,7 @@ __all__ = [
     "inputs_unchanged",
     "external_values",
     "SecantPredictor",
+    "LinePredictor",
     "SolutionMemo",
     "MemoNewtonSolver",
     "memo_newton",
@@ -29,6 +30,8 @@ __all__ = [
     "forget",
     "UNCHANGED_RTOL",
     "NEAR_RTOL",
+    "LINE_MAX_STEP",
+    "LINE_MAX_OFFSET",
     "MEMO_SIZE",
 ]
 
@@ -257,6 +260,65 @@ class SecantPredictor:
         return ok, {n: u1[n] + t * (u1[n] - u2[n]) for n in self.names}
 
 
+#: a :class:`LinePredictor` extrapolates at most this multiple of its history's step
+LINE_MAX_STEP = 1.0
+
+#: ... and only when the new change of the inputs lies within this fraction of the history's line
+LINE_MAX_OFFSET = 0.05
+
+
+class LinePredictor:
+    """First-order continuation of a Newton group's whole state along the line of its inputs.
+
+    When a group's external inputs ``x`` move along the straight line through those of its last two
+    converged solves, ``x = x1 + t (x1 - x2)`` (every element scaled by its size; off the line by at
+    most :data:`LINE_MAX_OFFSET` of the change, ``0 < t <= LINE_MAX_STEP``), the group starts from
+
+        u = u1 + t (u1 - u2),
+
+    so its first residual is second order in the change. The gross-weight closure (issue 30) is such
+    a sequence: each of its passes moves every group's inputs through the one gross weight, by
+    ratios ~1e-2 to 1e-5 of the pass before, and the groups' guesses from the inputs alone would
+    start each pass first order away. Any other change (a new case, a new sample) is off the line:
+    no prediction, the group's own guess applies. The state is set and the group's inputs recorded
+    (:func:`inputs_unchanged`) before its Newton starts, so its ``guess_nonlinear`` keeps it.
+    """
+
+    def __init__(self):
+        self.reset()
+
+    def reset(self) -> None:
+        """Forget the history (a cold start)."""
+        self._hist: list = []
+
+    def observe(self, x: np.ndarray | None, u: np.ndarray) -> None:
+        """Record a converged solve: external inputs ``x``, output vector ``u`` (copies kept)."""
+        if x is None:
+            return
+        if self._hist and _same(self._hist[-1][0], x):
+            self._hist[-1] = (x, u)  # the same inputs again: the newest solution of them
+            return
+        self._hist = [*self._hist[-1:], (x, u)]
+
+    def predict(self, x: np.ndarray | None) -> np.ndarray | None:
+        """The extrapolated output vector at inputs ``x``, or None (no history, off the line, too far)."""
+        if x is None or len(self._hist) < 2:
+            return None
+        (x2, u2), (x1, u1) = self._hist
+        if x.shape != x1.shape or u1.shape != u2.shape or not np.all(np.isfinite(x)):
+            return None
+        scale = np.maximum(np.abs(x1), np.abs(x2))
+        scale = np.where(scale > 0.0, scale, 1.0)
+        d, dx = (x1 - x2) / scale, (x - x1) / scale
+        dd = float(d @ d)
+        if dd == 0.0 or not np.any(dx):
+            return None
+        t = float(dx @ d) / dd
+        if not 0.0 < t <= LINE_MAX_STEP or np.linalg.norm(dx - t * d) > LINE_MAX_OFFSET * np.linalg.norm(dx):
+            return None
+        return u1 + t * (u1 - u2)
+
+
 #: solutions a :class:`SolutionMemo` keeps (least recently used dropped first)
 MEMO_SIZE = 64
 
@@ -275,7 +337,9 @@ class SolutionMemo:
     :data:`UNCHANGED_RTOL` (element by element), starts the Newton there. The Newton still runs: its
     first residual evaluation confirms the solution (no iteration), or it iterates from there should
     the inputs differ in the last digits. Warm solves (no :func:`forget` since the last solve) neither
-    use nor fill it, so a reused Problem's warm starts behave as before.
+    use nor fill it. Every converged solve, cold or warm, is also observed by the memo's
+    :class:`LinePredictor` (``line``; :meth:`predict` applies it, ``predicted`` counts its uses), which
+    :func:`forget` resets with the memo.
 
     The group owns one instance (:func:`memo_newton` gives it, :func:`memo_of` reads it), calls
     :meth:`attach` first in its
@@ -292,6 +356,8 @@ class SolutionMemo:
         self._restored = False
         self.hits = 0
         self.misses = 0
+        self.line = LinePredictor()  # warm solves: continuation along the inputs' line
+        self.predicted = 0
 
     def __len__(self) -> int:
         """The number of solutions kept."""
@@ -300,6 +366,7 @@ class SolutionMemo:
     def arm(self) -> None:
         """The next solve of the group starts from the cold state (see :func:`forget`)."""
         self._armed = True
+        self.line.reset()
 
     def attach(self, system, inputs, outputs, residuals) -> None:
         """Keep the group's vectors (call first in its ``guess_nonlinear``; not under complex step)."""
@@ -339,12 +406,29 @@ class SolutionMemo:
         self.hits += 1
         return True
 
+    def predict(self) -> bool:
+        """Before a warm solve: start from the :class:`LinePredictor`'s extrapolation (True), or
+        leave the state to the group's guess (False). The group's ``inputs_unchanged`` record is set
+        to the current inputs, so its guess keeps the predicted state."""
+        if self._vectors is None:
+            return False
+        system, inputs, outputs, _res = self._vectors
+        if system.under_complex_step:
+            return False
+        u = self.line.predict(external_values(system, inputs))
+        if u is None:
+            return False
+        outputs.set_val(u)
+        inputs_unchanged(system, inputs)
+        self.predicted += 1
+        return True
+
     def commit(self, atol: float) -> None:
         """After a solve: keep its solution when it was a cold solve (not a restored one) whose final
         residual norm is within ``atol``; the next solve is a warm one."""
         armed, restored = self._armed, self._restored
         self._armed = self._restored = False
-        if not armed or restored or self._vectors is None:
+        if self._vectors is None:
             return
         system, inputs, outputs, residuals = self._vectors
         if system.under_complex_step:
@@ -352,6 +436,9 @@ class SolutionMemo:
         key = external_values(system, inputs)
         res = np.real(residuals.asarray())
         if key is None or not np.all(np.isfinite(key)) or not np.linalg.norm(res) <= atol:
+            return
+        self.line.observe(key, np.array(np.real(outputs.asarray()), dtype=float, copy=True))
+        if not armed or restored:
             return
         k = key.tobytes()
         self._entries[k] = (key, np.array(np.real(outputs.asarray()), dtype=float, copy=True))
@@ -366,18 +453,22 @@ class SolutionMemo:
 
 class MemoNewtonSolver(om.NewtonSolver):
     """:class:`openmdao.api.NewtonSolver` of a group with a :class:`SolutionMemo` (``memo``): a cold
-    solve starts from a kept solution of equal inputs, and a converged cold solve is kept."""
+    solve starts from a kept solution of equal inputs, and a converged cold solve is kept; a warm
+    solve whose inputs continue the line of the last two converged ones starts from the
+    :class:`LinePredictor`'s extrapolation (:meth:`SolutionMemo.predict`)."""
 
     def __init__(self, memo: SolutionMemo | None = None, **kwargs):
         super().__init__(**kwargs)
         self.memo = memo
 
     def solve(self):
-        """Restore a kept solution when the memo has one, solve, and keep a new cold solution."""
+        """Restore a kept solution when the memo has one (else predict the state along the inputs'
+        line when it can), solve, and keep a new cold solution."""
         memo = self.memo
         if memo is None:
             return super().solve()
-        memo.restore()
+        if not memo.restore():
+            memo.predict()
         try:
             result = super().solve()
         except BaseException:

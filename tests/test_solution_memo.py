@@ -132,3 +132,43 @@ def test_a_sweep_with_memo_gives_the_numbers_without_it(tmp_path, monkeypatch):
             if k in ("solve_time_s", "newton_iterations", "residual_norm") or not isinstance(v, float):
                 continue
             assert v == pytest.approx(b[k], rel=1e-12, abs=1e-12), (a["label"], k)
+
+
+def test_line_predictor_extrapolates_along_the_inputs_line_only():
+    from quadrotor_eap.guess import LINE_MAX_STEP, LinePredictor
+
+    lp = LinePredictor()
+    x0, x1 = np.array([1.0, 2.0, 0.0]), np.array([1.1, 2.2, 0.0])
+    lp.observe(x0, np.array([10.0, -1.0]))
+    assert lp.predict(np.array([1.15, 2.3, 0.0])) is None  # one solution: no line yet
+    lp.observe(x1, np.array([11.0, -1.5]))
+    u = lp.predict(np.array([1.15, 2.3, 0.0]))  # half the history's step along it
+    np.testing.assert_allclose(u, [11.5, -1.75], rtol=1e-12)
+    assert lp.predict(np.array([1.15, 2.2, 0.0])) is None  # off the line (one input only)
+    assert lp.predict(np.array([1.1 + 0.1 * (LINE_MAX_STEP + 0.5), 2.2 + 0.2 * (LINE_MAX_STEP + 0.5), 0.0])) is None
+    assert lp.predict(np.array([1.05, 2.1, 0.0])) is None  # backwards
+    assert lp.predict(x1.copy()) is None  # unchanged inputs: the state is the solution already
+    lp.observe(x1.copy(), np.array([11.0, -1.5]))  # the same inputs again replace the newest entry
+    np.testing.assert_allclose(lp.predict(np.array([1.15, 2.3, 0.0])), [11.5, -1.75], rtol=1e-12)
+    lp.reset()
+    assert lp.predict(np.array([1.15, 2.3, 0.0])) is None
+
+
+def test_a_predicted_warm_solve_gives_the_cold_solution():
+    """Warm solves along a line of shaft powers: the third starts from the extrapolated state, and
+    converges to the answer of a cold solve of its inputs (Newton tolerance 1e-10 on residuals of
+    order 1: 1e-9 relative has the headroom)."""
+    p, counter, _cold = _engine(600.0)
+    memo = memo_of(p.model.eng)
+    for power in (600.0, 603.0, 606.0):
+        p.set_val("shaft_power", power, units="hp")
+        p.run_model()
+    assert memo.predicted == 1
+    fresh, c2, cold2 = _engine()
+    _n, psfc_cold, w_cold = _cold_run(fresh, c2, cold2, 606.0)
+    assert p.get_val("psfc")[0] == pytest.approx(psfc_cold, rel=1e-9)
+    assert p.get_val("W")[0] == pytest.approx(w_cold, rel=1e-9)
+    forget(p)  # a cold start forgets the line
+    p.set_val("shaft_power", 609.0, units="hp")
+    p.run_model()
+    assert memo.predicted == 1

@@ -3,7 +3,7 @@
 import numpy as np
 import openmdao.api as om
 
-from ..guess import inputs_unchanged
+from ..guess import NEAR_RTOL, inputs_unchanged
 from ._perunit import check_positive, safe_ratio, who
 
 
@@ -115,7 +115,11 @@ class DCBus(om.ImplicitComponent):
         residuals["current_fraction"] = u * inputs["load_voltage"] / inputs["rated_load_voltage"] - self._lam(inputs)[0]
 
     def guess_nonlinear(self, inputs, outputs, residuals):
-        if inputs_unchanged(self, inputs):  # converged state of the same inputs: keep it
+        # (nearly) the same inputs: keep the state. Within NEAR_RTOL the last solution (or the state
+        # a warm predictor set, guess.LinePredictor) is closer than the closed form, which leaves
+        # ~1e-1 of residual to the series drops the bus does not see (measured: a 0.5 % power change
+        # re-solved the electrical sizing point in 2 Newton iterations with it, 0 without)
+        if inputs_unchanged(self, inputs, near=NEAR_RTOL):
             return
         # The guess runs before the group's first pass, so ``load_power`` may still be the previous
         # case's (e.g. the h = 1 demand against an h = 0.2 rating): where the stale demand would
