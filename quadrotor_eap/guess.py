@@ -338,8 +338,8 @@ class SolutionMemo:
     first residual evaluation confirms the solution (no iteration), or it iterates from there should
     the inputs differ in the last digits. Warm solves (no :func:`forget` since the last solve) neither
     use nor fill it. Every converged solve, cold or warm, is also observed by the memo's
-    :class:`LinePredictor` (``line``; :meth:`predict` applies it, ``predicted`` counts its uses), which
-    :func:`forget` resets with the memo.
+    :class:`LinePredictor` (``line``, None for none; :meth:`predict` applies it, ``predicted`` counts
+    its uses), which :func:`forget` resets with the memo.
 
     The group owns one instance (:func:`memo_newton` gives it, :func:`memo_of` reads it), calls
     :meth:`attach` first in its
@@ -356,7 +356,7 @@ class SolutionMemo:
         self._restored = False
         self.hits = 0
         self.misses = 0
-        self.line = LinePredictor()  # warm solves: continuation along the inputs' line
+        self.line: LinePredictor | None = LinePredictor()  # warm continuation (None: none)
         self.predicted = 0
 
     def __len__(self) -> int:
@@ -366,7 +366,8 @@ class SolutionMemo:
     def arm(self) -> None:
         """The next solve of the group starts from the cold state (see :func:`forget`)."""
         self._armed = True
-        self.line.reset()
+        if self.line is not None:
+            self.line.reset()
 
     def attach(self, system, inputs, outputs, residuals) -> None:
         """Keep the group's vectors (call first in its ``guess_nonlinear``; not under complex step)."""
@@ -410,7 +411,7 @@ class SolutionMemo:
         """Before a warm solve: start from the :class:`LinePredictor`'s extrapolation (True), or
         leave the state to the group's guess (False). The group's ``inputs_unchanged`` record is set
         to the current inputs, so its guess keeps the predicted state."""
-        if self._vectors is None:
+        if self._vectors is None or self.line is None:
             return False
         system, inputs, outputs, _res = self._vectors
         if system.under_complex_step:
@@ -437,7 +438,8 @@ class SolutionMemo:
         res = np.real(residuals.asarray())
         if key is None or not np.all(np.isfinite(key)) or not np.linalg.norm(res) <= atol:
             return
-        self.line.observe(key, np.array(np.real(outputs.asarray()), dtype=float, copy=True))
+        if self.line is not None:
+            self.line.observe(key, np.array(np.real(outputs.asarray()), dtype=float, copy=True))
         if not armed or restored:
             return
         k = key.tobytes()

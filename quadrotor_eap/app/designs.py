@@ -16,6 +16,7 @@ import csv
 import math
 import sys
 import time
+from collections.abc import Hashable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -107,7 +108,7 @@ def sweep_designs(
     cold: bool = True,
     record: bool = True,
     session: SweepSession | None = None,
-    group: int = 1,
+    group: int | Sequence[Hashable] = 1,
 ) -> list[dict[str, Any]] | None:
     """Run ``cases`` on one reused Problem and write ``DIR/NAME.csv``; returns the rows in case order.
 
@@ -121,7 +122,8 @@ def sweep_designs(
     on the case order or on the MPI rank that runs it; ``cold=False`` starts from the previous case's
     solution, with a cold retry of a failed attempt. ``record``: also write the SQLite case file ``DIR/NAME.db``.
     ``session``: reuse its set-up Problem when it fits (see :class:`SweepSession`). ``group``: blocks
-    of that many consecutive cases run on one MPI rank (:func:`~quadrotor_eap.app.parallel.my_cases`).
+    of that many consecutive cases, or the cases of one key (a key per case), run on one MPI rank
+    (:func:`~quadrotor_eap.app.parallel.my_cases`).
 
     Under ``mpiexec -n N`` (see :mod:`quadrotor_eap.parallel`) each rank runs the blocks of ``group``
     cases ``(i // group) % N == rank`` on its own serial Problem (``MPI.COMM_SELF``), with its own ``.rank<r>`` part CSV and case

@@ -19,7 +19,7 @@ from ..config import Config
 from ..configurations import hybrid
 from .plotting import save_figure, subplots
 
-__all__ = ["grid_cases", "grid_study", "plot_grid"]
+__all__ = ["grid_cases", "grid_sharing", "grid_study", "plot_grid"]
 
 H = tuple(round(0.1 * i, 10) for i in range(11))
 SCALES = (0.9, 0.95, 1.0, 1.05, 1.1)
@@ -45,15 +45,22 @@ def grid_cases(cfg: Config, h=H, scales=SCALES, isa=ISA, especs=E_SPEC):
     return cases
 
 
+def grid_sharing(cases) -> list[tuple[float, float]]:
+    """The MPI sharing key of each grid case (:func:`~quadrotor_eap.app.parallel.my_cases`): its ISA
+    offset and power scale. Every hybridization and battery specific energy of one (ISA offset, power
+    scale) reads the same memoized reference-size electrical chain and cooling loops (the specific
+    energy reaches the stores only), so one rank runs them all; split by specific energy, both ranks
+    solved those sub-problems cold (the two ranks spent 1.56x the serial CPU on the grid)."""
+    return [(float(dict(c.extra)["node_delta_isa"][0]), float(c.power_scale)) for c in cases]
+
+
 def grid_study(out_dir, cfg: Config | None = None, progress: bool = True, resume: bool = False, **kw):
     """Run the grid sweep into ``out_dir`` (``grid.csv``, ``grid.db``) and draw its heat map; the rows (rank 0)."""
     from .designs import sweep_designs
 
     cfg = cfg or Config()
     cases = grid_cases(cfg, **kw)
-    # the hybridizations of one (ISA offset, specific energy, power scale) share the memoized
-    # reference-size chain and loops: one MPI rank runs them (parallel.my_cases)
-    rows = sweep_designs(cases, out_dir, "grid", cfg, progress, resume, group=len(kw.get("h", H)))
+    rows = sweep_designs(cases, out_dir, "grid", cfg, progress, resume, group=grid_sharing(cases))
     if rows is not None:  # rank 0 (or serial)
         for r, c in zip(rows, cases):
             ex = dict(c.extra)

@@ -5,7 +5,7 @@ distributes through OpenMDAO's parallel machinery, which a sweep of independent 
 need. Instead each rank builds its **own serial Problem on ``MPI.COMM_SELF``** and runs the cases
 in blocks of ``group`` consecutive cases, ``(i // group) % size == rank`` (round robin: neighbouring
 blocks cost about the same, so the load balances; a block keeps the cases that share memoized
-sub-solutions on one rank), records to its own case file ``DIR/NAME.rank<r>.db`` and writes its rows to its own part
+sub-solutions on one rank), or by the sweep's sharing keys (:func:`my_cases`), records to its own case file ``DIR/NAME.rank<r>.db`` and writes its rows to its own part
 CSV; rank 0 gathers every rank's rows (``comm.gather``) and writes the one ``DIR/NAME.csv``, in case
 order, identical to the serial file. A case that fails is a row with ``converged = False`` on its
 rank, never an exception, so no rank leaves the collective early and nothing hangs; a rank that dies
@@ -18,6 +18,7 @@ from PyPI). Without it, or under a single process, everything runs serially.
 from __future__ import annotations
 
 import os
+from collections.abc import Hashable, Sequence
 from typing import Any
 
 __all__ = ["world", "rank_size", "my_cases", "gather_rows", "is_root", "self_comm"]
@@ -55,13 +56,25 @@ def is_root() -> bool:
     return rank_size()[0] == 0
 
 
-def my_cases(n: int, group: int = 1) -> list[int]:
-    """Indices of the cases this rank runs: round robin over blocks of ``group`` consecutive cases
-    (``group = 1``: case by case). A sweep whose consecutive cases share memoized sub-solutions
-    (e.g. the configurations of one uncertainty sample: the same reference-size electrical chain
-    and cooling loops) passes their count, so they stay on one rank."""
+def my_cases(n: int, group: int | Sequence[Hashable] = 1) -> list[int]:
+    """Indices of the cases this rank runs.
+
+    ``group`` an int: round robin over blocks of that many consecutive cases (1: case by case). A
+    sweep whose consecutive cases share memoized sub-solutions (e.g. the configurations of one
+    uncertainty sample: the same reference-size electrical chain and cooling loops) passes their
+    count, so they stay on one rank. ``group`` a sequence of ``n`` keys: the cases of one key run on
+    one rank, the keys dealt round robin in order of first appearance (for cases that share
+    sub-solutions without being neighbours, e.g. the grid's specific energies of one ISA offset and
+    power scale)."""
     r, s = rank_size()
-    return [i for i in range(n) if (i // group) % s == r]
+    if isinstance(group, int):
+        return [i for i in range(n) if (i // group) % s == r]
+    if len(group) != n:
+        raise ValueError(f"my_cases: {len(group)} keys for {n} cases")
+    order: dict[Hashable, int] = {}
+    for k in group:
+        order.setdefault(k, len(order))
+    return [i for i in range(n) if order[group[i]] % s == r]
 
 
 def gather_rows(rows: dict[int, dict[str, Any]], n: int) -> tuple[list[dict[str, Any]] | None, list[int]]:

@@ -10,7 +10,7 @@ from quadrotor_eap.app.runner import NewtonCounter
 from quadrotor_eap.config import Config
 from quadrotor_eap.engine import EngineDesign, EngineOffDesign, connect_design
 from quadrotor_eap.engine.engine_off_design import TINY_LOAD_CHANGE, WARM_FALL
-from quadrotor_eap.guess import SecantPredictor, forget, secant_of, set_secant
+from quadrotor_eap.guess import SecantPredictor, forget, memo_of, secant_of, set_secant
 
 T_DES = 518.67 - 0.00356616 * 10000.0 + 27.0  # 10,000 ft, ISA + 27 degR (as test_engine_cycle)
 P_DES = 14.696 * ((518.67 - 0.00356616 * 10000.0) / 518.67) ** 5.2559
@@ -52,11 +52,13 @@ OUT = ("psfc", "fuel_flow", "far", "Rline", "eff_c", "choke_margin")
 
 def _warm_iterations(arch, predict=True, check_cold=False, nn=NN):
     """Newton iterations of each warm step 1..6 (each ~1 % change of the demanded powers), with or
-    without the predictor (a predictor that never predicts: ``max_step`` 0); optionally each warm
+    without the predictors (a secant predictor that never predicts: ``max_step`` 0, and no line
+    predictor, guess.LinePredictor, which continues such a sequence too); optionally each warm
     solution compared with the cold solve of the same powers (relative 1e-9)."""
     p, counter = _problem(arch, counter=True, nn=nn)
     if not predict:
         set_secant(p.model.off, SecantPredictor(("far",), min_step=1.0, max_step=0.0))
+        memo_of(p.model.off).line = None
     p.set_val("off.shaft_power", _powers(0, nn), units="hp")
     p.run_model()
     iters = []
