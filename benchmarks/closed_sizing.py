@@ -11,7 +11,10 @@ Measures, for the all-electric and the h = 0.5 hybrid, each in a fresh Problem:
   fixed design's change reaches only its stores (every sub-system's memo hits), while the closed
   design's gross weight moves every power, so each closure iteration re-solves every sub-system;
 * ``warm-powers``: the same closed re-solve against a fixed re-solve whose change moves every power
-  too (power scale +0.5 %): both re-solve the engine, the electrical chain and the TMS, median of N.
+  too (power scale +0.5 %): both re-solve the engine, the electrical chain and the TMS, median of N;
+* ``command``: the whole ``quadrotor-eap design --config NAME`` process, fixed against closed
+  (``--config-file`` with ``[mission] sizing = "closed"``): what a user waits for one design, imports
+  and set-up included, median of N interleaved pairs.
 
 and prints each time with the closed / fixed ratio (issue 30's target: within 2x) as a table and
 a JSON line. Solver statistics: the closure's outer iterations (each a warm solve of the system at a
@@ -93,6 +96,25 @@ def _measure(closed: bool, name: str, repeats: int) -> dict:
     return dict(first=first, warm=statistics.median(ts), **{"warm-powers": statistics.median(tp)})
 
 
+def _command(closed: bool, name: str) -> float:
+    """Wall time of the whole ``quadrotor-eap design --config NAME`` process (imports, set-up, one
+    solve and its report), fixed or with ``[mission] sizing = "closed"`` from a config file."""
+    import subprocess
+    import sys
+    import tempfile
+
+    with tempfile.TemporaryDirectory() as d:
+        cmd = [sys.executable, "-m", "quadrotor_eap", "design", "--config", name]
+        if closed:
+            path = os.path.join(d, "closed.toml")
+            with open(path, "w") as fh:
+                fh.write('[mission]\nsizing = "closed"\n')
+            cmd += ["--config-file", path]
+        t = time.perf_counter()
+        subprocess.run(cmd, check=True, capture_output=True, env=dict(os.environ, OPENMDAO_REPORTS="0"))
+        return time.perf_counter() - t
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--repeats", type=int, default=5)
@@ -101,10 +123,15 @@ def main(argv=None) -> int:
     for name in ("all-electric", "h=0.5"):
         fixed = _measure(False, name, args.repeats)
         closed = _measure(True, name, args.repeats)
+        cmd_t = {False: [], True: []}
+        for k in range(args.repeats):  # the command, fixed and closed interleaved
+            for c in (False, True) if k % 2 == 0 else (True, False):
+                cmd_t[c].append(_command(c, name))
+        fixed["command"], closed["command"] = statistics.median(cmd_t[False]), statistics.median(cmd_t[True])
         rows[name] = dict(fixed=fixed, closed=closed, ratio={k: closed[k] / fixed[k] for k in fixed})
     print(f"{'configuration':<14} {'measure':<11} {'fixed (s)':>10} {'closed (s)':>11} {'ratio':>7}  target")
     for name, r in rows.items():
-        for k in ("first", "warm", "warm-powers"):
+        for k in ("first", "warm", "warm-powers", "command"):
             print(f"{name:<14} {k:<11} {r['fixed'][k]:>10.3f} {r['closed'][k]:>11.3f} {r['ratio'][k]:>7.2f}  <= 2")
     print(json.dumps(rows))
     return 0

@@ -6,7 +6,7 @@ interleaved where two variants are compared, so their ratios see the same machin
     python benchmarks/uncertainty_scaling.py throughput [N ...]   (default N = 2 4 8: 192, 384, 768 designs)
     python benchmarks/uncertainty_scaling.py warm [BLOCKS]        (default 2 blocks: 2 x 96 designs per variant)
     python benchmarks/uncertainty_scaling.py closed [BLOCKS]      (default 1 block: 96 fixed + 96 closed designs)
-    python benchmarks/uncertainty_scaling.py mpi [N]              (default N = 4; needs the mpi extra)
+    python benchmarks/uncertainty_scaling.py mpi [N]              (default N = 8: 768 designs; needs the mpi extra)
     python benchmarks/uncertainty_scaling.py all                  (each of the above at its default)
 
 ``throughput`` runs the study's sweep in this process on one core (the shipped declaration, 14
@@ -17,6 +17,14 @@ alternating which goes first. ``closed`` runs a block's fixed-weight designs and
 (``--gross-weight``). ``mpi`` times the CLI end to end in subprocesses (imports and set-up included),
 serial and on two ranks. The machine these rows come from is shared: quote the load (printed) with
 every row.
+
+``mpi`` runs the study at a Saltelli base of 8 by default: each process pays ~5 s of imports, set-up and
+input discovery whatever the size, which at base 4 (384 designs, ~40 s serial) caps two ranks near
+1.5x; the default study (base 256) amortizes it further. Measured 2026-12-18 on a quiet machine
+(whole processes, paired A B A B medians): ``study uncertainty --base-samples 8`` 75.9 s serial,
+42.8 s on two ranks (1.77x; 10.1 designs/s serial all in, 9.0 per core on two ranks); ``study grid``
+28.0 s serial, 17.6 s on two ranks (1.63x; the two ranks' CPU 1.17x the serial, 1.56x before the grid's
+cases were dealt by sharing key, ``grid.grid_sharing``).
 """
 
 import dataclasses
@@ -149,7 +157,7 @@ def _time(cmd):
     return time.perf_counter() - t
 
 
-def mpi(n: int = 4) -> dict:
+def mpi(n: int = 8) -> dict:
     """The CLI end to end, serial and ``mpiexec -n 2`` (interleaved per study)."""
     py = sys.executable
     mpiexec = shutil.which("mpiexec", path=os.path.dirname(py) + os.pathsep + os.environ.get("PATH", ""))
