@@ -28,6 +28,8 @@ __all__ = [
     "secant_of",
     "set_secant",
     "forget",
+    "input_records",
+    "set_input_records",
     "UNCHANGED_RTOL",
     "NEAR_RTOL",
     "LINE_MAX_STEP",
@@ -177,6 +179,29 @@ def forget(problem_or_system) -> None:
             st[_SECANT].reset()
         if st.get(_MEMO) is not None:
             st[_MEMO].arm()
+
+
+def input_records(problem_or_system) -> dict:
+    """The inputs each system's guess recorded at its last call (:func:`inputs_unchanged`), copied: a
+    converged solve's records, to restore with its state (:func:`set_input_records`)."""
+    root = getattr(problem_or_system, "model", problem_or_system)
+    out = {}
+    for s in root.system_iter(recurse=True, include_self=True):
+        st = _STATE.get(s)
+        if st is not None and st.get(_ATTR) is not None:
+            out[s.pathname] = st[_ATTR].copy()
+    return out
+
+
+def set_input_records(problem_or_system, records: dict) -> None:
+    """Restore :func:`input_records` (after setting the state they were recorded with, following a
+    :func:`forget`): each group's guess then keeps that state where its inputs equal those of the
+    recorded solve (or are near them, for a guess with ``near``), instead of re-estimating it."""
+    root = getattr(problem_or_system, "model", problem_or_system)
+    for s in root.system_iter(recurse=True, include_self=True):
+        rec = records.get(s.pathname)
+        if rec is not None:
+            _state(s)[_ATTR] = rec.copy()
 
 
 class SecantPredictor:

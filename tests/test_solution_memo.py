@@ -172,3 +172,24 @@ def test_a_predicted_warm_solve_gives_the_cold_solution():
     p.set_val("shaft_power", 609.0, units="hp")
     p.run_model()
     assert memo.predicted == 1
+
+
+def test_input_records_survive_a_forget_when_restored():
+    """A converged solve's guess records, restored after a cold reset with its state (a warm start
+    from another case): the group's guess sees its inputs unchanged and keeps that state, so the
+    re-solve of the same inputs takes no Newton iteration; a forget alone drops the records."""
+    from quadrotor_eap.guess import input_records, set_input_records
+
+    p, counter, _cold = _engine(600.0)
+    p.run_model()
+    state = p.model.get_nonlinear_vectors()[1].asarray().copy()
+    recs = input_records(p)
+    assert "eng" in recs
+    forget(p)
+    assert "eng" not in input_records(p)
+    p.model.get_nonlinear_vectors()[1].set_val(state)
+    set_input_records(p, recs)
+    np.testing.assert_array_equal(input_records(p)["eng"], recs["eng"])
+    counter.reset()
+    p.run_model()
+    assert counter.count == 0

@@ -26,6 +26,7 @@ import openmdao.api as om
 
 from ..config import Config, ConfigError
 from ..configurations import Architecture
+from ..guess import input_records, set_input_records
 from ..inputs import check_input
 from ..system import QuadrotorSystem
 from . import parallel
@@ -267,8 +268,9 @@ def _run_cases(idx, cases, rows, cfg, out, name, tag, rank, size, progress, resu
 
 class _WarmStates:
     """The converged states a cold sweep's cases start from (:attr:`Case.warm_from`): kept after
-    their case converged, set after the cold reset of each case that names them (the guess state
-    forgotten, so every Newton group starts from that state or its memo), dropped after their last
+    their case converged with the groups' guess records (:func:`~quadrotor_eap.guess.input_records`),
+    set after the cold reset of each case that names them (so every Newton group starts from that
+    state or its memo, and a group whose inputs did not change keeps it), dropped after their last
     use. A case whose source did not converge, or ran on another rank or in an earlier run
     (``--resume``), starts cold."""
 
@@ -286,7 +288,8 @@ class _WarmStates:
     def keep(self, k: int) -> None:
         """Case ``k`` (of this rank's list) converged: keep its state if a later case starts there."""
         if self.uses.get(self.idx[k]):
-            self.states[self.idx[k]] = self.runner.problem.model.get_nonlinear_vectors()[1].asarray().copy()
+            model = self.runner.problem.model
+            self.states[self.idx[k]] = (model.get_nonlinear_vectors()[1].asarray().copy(), input_records(model))
 
     def start(self, k: int) -> None:
         """After the cold reset of case ``k``: set the state it starts from, if kept."""
@@ -294,9 +297,11 @@ class _WarmStates:
         self.warm.discard(k)
         if src is None:
             return
-        state = self.states.get(src)
-        if state is not None:
-            self.runner.problem.model.get_nonlinear_vectors()[1].set_val(state)
+        kept = self.states.get(src)
+        if kept is not None:
+            model = self.runner.problem.model
+            model.get_nonlinear_vectors()[1].set_val(kept[0])
+            set_input_records(model, kept[1])  # the groups' guesses keep it where their inputs allow
             self.warm.add(k)
         self.uses[src] -= 1
         if self.uses[src] == 0:
