@@ -10,6 +10,14 @@ import matplotlib.image as mpimg
 from quadrotor_eap.app.plotting import FIGURE_DPI, save_figure
 
 
+def _assert_saved_without_pyplot(code):
+    """Run ``code`` (it prints whether its file was saved and whether pyplot got imported) in a fresh
+    interpreter: saved, and no pyplot."""
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.split() == ["True", "False"]
+
+
 def test_a_bare_figure_is_saved_at_the_one_resolution_without_pyplot(tmp_path):
     """A ``matplotlib.figure.Figure`` (no pyplot, as vehicle sizing makes it) lands in a new folder with
     figsize x FIGURE_DPI pixels; saving it imports no pyplot (the user's backend stays as it is)."""
@@ -19,9 +27,7 @@ def test_a_bare_figure_is_saved_at_the_one_resolution_without_pyplot(tmp_path):
         f"p = save_figure(f, {str(tmp_path / 'new' / 'dir' / 'f.png')!r}); "
         "print(p.is_file(), 'matplotlib.pyplot' in sys.modules)"
     )
-    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
-    assert out.returncode == 0, out.stderr
-    assert out.stdout.split() == ["True", "False"]
+    _assert_saved_without_pyplot(code)
     h, w = mpimg.imread(tmp_path / "new" / "dir" / "f.png").shape[:2]
     assert (w, h) == (round(4.0 * FIGURE_DPI), round(2.5 * FIGURE_DPI))
 
@@ -50,6 +56,4 @@ def test_the_study_figures_leave_the_backend_and_pyplot_alone(tmp_path):
         f"p = plotting.save_figure(fig, {str(tmp_path / 'h.png')!r}); "
         "print(p.is_file(), 'matplotlib.pyplot' in sys.modules)"
     )
-    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
-    assert out.returncode == 0, out.stderr
-    assert out.stdout.split() == ["True", "False"]
+    _assert_saved_without_pyplot(code)
