@@ -359,10 +359,13 @@ class SolutionMemo:
     of a group after a cold reset is a function of its inputs alone; the memo keeps its converged
     outputs (the whole output vector of the group, when the final residual norm is within the
     Newton's ``atol``) and, at a later cold solve whose external inputs equal those of a kept one to
-    :data:`UNCHANGED_RTOL` (element by element), starts the Newton there. The Newton still runs: its
-    first residual evaluation confirms the solution (no iteration), or it iterates from there should
-    the inputs differ in the last digits. Warm solves (no :func:`forget` since the last solve) neither
-    use nor fill it. Every converged solve, cold or warm, is also observed by the memo's
+    :data:`UNCHANGED_RTOL` (element by element), sets it and skips the solve (:meth:`skip`): the kept
+    state is a converged solution of those inputs. Warm solves (no :func:`forget` since the last
+    solve) neither use nor fill it. A warm solve is skipped too when the group still holds the state
+    of its last converged solve and its external inputs are those of that solve (:meth:`settled`,
+    both to :data:`UNCHANGED_RTOL`): an outer Newton or Gauss-Seidel pass that calls the group again
+    with nothing changed would otherwise pay the Newton's first forward pass and residual evaluation
+    to learn it. ``skipped`` counts both. Every converged solve, cold or warm, is also observed by the memo's
     :class:`LinePredictor` (``line``, None for none; :meth:`predict` applies it, ``predicted`` counts
     its uses), which :func:`forget` resets with the memo.
 
@@ -383,6 +386,8 @@ class SolutionMemo:
         self.misses = 0
         self.line: LinePredictor | None = LinePredictor()  # warm continuation (None: none)
         self.predicted = 0
+        self._settled = None  # (external inputs, outputs) of the state the group holds, converged
+        self.skipped = 0
 
     def __len__(self) -> int:
         """The number of solutions kept."""
@@ -391,6 +396,7 @@ class SolutionMemo:
     def arm(self) -> None:
         """The next solve of the group starts from the cold state (see :func:`forget`)."""
         self._armed = True
+        self._settled = None
         if self.line is not None:
             self.line.reset()
 
@@ -429,8 +435,30 @@ class SolutionMemo:
         outputs.set_val(hit[1])
         inputs_unchanged(system, inputs)  # record them: the group's guess keeps this state
         self._restored = True
+        self._settled = (key, np.array(hit[1], dtype=float, copy=True))
         self.hits += 1
         return True
+
+    def settled(self) -> bool:
+        """Before a warm solve: True when the group holds the state of its last converged solve (or
+        of a restored one) and its external inputs equal that solve's, both element by element to
+        :data:`UNCHANGED_RTOL` (NaN never equal); the solve can then be skipped."""
+        s = self._settled
+        if s is None or self._armed or self._vectors is None:
+            return False
+        system, inputs, outputs, _res = self._vectors
+        if system.under_complex_step:
+            return False
+        return _same(external_values(system, inputs), s[0]) and _same(np.real(outputs.asarray()), s[1])
+
+    def skip(self) -> None:
+        """In place of a solve, after :meth:`restore` or :meth:`settled` returned True: the state held
+        is the converged one; the next solve is a warm one, and the line predictor sees the state as
+        the solution of these inputs."""
+        self._armed = self._restored = False
+        self.skipped += 1
+        if self.line is not None and self._settled is not None:
+            self.line.observe(self._settled[0], self._settled[1].copy())
 
     def predict(self) -> bool:
         """Before a warm solve: start from the :class:`LinePredictor`'s extrapolation (True), or
@@ -461,10 +489,12 @@ class SolutionMemo:
             return
         key = external_values(system, inputs)
         res = np.real(residuals.asarray())
+        self._settled = None
         if key is None or not np.all(np.isfinite(key)) or not np.linalg.norm(res) <= atol:
             return
+        self._settled = (key, np.array(np.real(outputs.asarray()), dtype=float, copy=True))
         if self.line is not None:
-            self.line.observe(key, np.array(np.real(outputs.asarray()), dtype=float, copy=True))
+            self.line.observe(key, self._settled[1].copy())
         if not armed or restored:
             return
         k = key.tobytes()
@@ -476,11 +506,13 @@ class SolutionMemo:
     def disarm(self) -> None:
         """A solve that raised: nothing is kept, and the next solve is a warm one."""
         self._armed = self._restored = False
+        self._settled = None
 
 
 class MemoNewtonSolver(om.NewtonSolver):
     """:class:`openmdao.api.NewtonSolver` of a group with a :class:`SolutionMemo` (``memo``): a cold
-    solve starts from a kept solution of equal inputs, and a converged cold solve is kept; a warm
+    solve of inputs equal to a kept solution's is that solution (no Newton pass), a warm solve with
+    nothing changed since the last converged one is skipped, and a converged cold solve is kept; a warm
     solve whose inputs continue the line of the last two converged ones starts from the
     :class:`LinePredictor`'s extrapolation (:meth:`SolutionMemo.predict`)."""
 
@@ -489,13 +521,16 @@ class MemoNewtonSolver(om.NewtonSolver):
         self.memo = memo
 
     def solve(self):
-        """Restore a kept solution when the memo has one (else predict the state along the inputs'
-        line when it can), solve, and keep a new cold solution."""
+        """Skip the solve when the group holds a converged solution of its inputs (a kept one
+        restored, or its last one unchanged); else predict the state along the inputs' line when it
+        can, solve, and keep a new cold solution."""
         memo = self.memo
         if memo is None:
             return super().solve()
-        if not memo.restore():
-            memo.predict()
+        if memo.settled() or memo.restore():
+            memo.skip()
+            return None
+        memo.predict()
         try:
             result = super().solve()
         except BaseException:

@@ -1,5 +1,5 @@
 """guess.SolutionMemo / MemoNewtonSolver: a Newton group's cold solve of inputs it has solved cold
-before starts from the kept solution and gives the same solution; warm solves neither use nor fill
+before is the kept solution (no Newton pass); warm solves neither use nor fill
 the memo; other inputs, a failed solve or a full memo behave as without it; a sweep gives the numbers
 of a sweep without memo to 1e-12. What the memo saves (hits, Newton iterations) is measured by
 ``benchmarks/solution_memo.py``, not asserted here."""
@@ -52,11 +52,10 @@ def test_a_repeated_cold_solve_gives_the_same_solution():
     assert n1 >= 2 and len(memo) == 1
     n2, psfc2, w2 = _cold_run(p, counter, cold, 500.0)  # other inputs: solved, and kept too
     assert n2 >= 2 and len(memo) == 2 and psfc2 != psfc1
-    n3, psfc3, w3 = _cold_run(p, counter, cold, 607.0)  # the first inputs again: restored
-    assert len(memo) == 2
-    # the Newton's first pass re-evaluates the elements from the kept state (the size effect reads the
-    # air flow before the shaft recomputes it): the same solution to round-off
-    assert psfc3 == pytest.approx(psfc1, rel=1e-12) and w3 == pytest.approx(w1, rel=1e-12)
+    skipped = memo.skipped
+    n3, psfc3, w3 = _cold_run(p, counter, cold, 607.0)  # the first inputs again: restored, not solved
+    assert len(memo) == 2 and n3 == 0 and memo.skipped == skipped + 1
+    assert psfc3 == psfc1 and w3 == w1  # the kept solution itself
     # a warm solve (no forget) neither uses nor fills the memo
     p.set_val("shaft_power", 550.0, units="hp")
     counter.reset()
@@ -193,3 +192,34 @@ def test_input_records_survive_a_forget_when_restored():
     counter.reset()
     p.run_model()
     assert counter.count == 0
+
+
+def test_a_settled_group_skips_its_solve_only_while_nothing_changed():
+    """A warm re-solve with the inputs and the state of the last converged solve is skipped (no
+    Newton pass, the state untouched); a state moved by someone else (an outer Newton step) or a
+    changed input is solved again, to the cold solution of its inputs."""
+    p, counter, cold = _engine(600.0)
+    memo = memo_of(p.model.eng)
+    p.run_model()
+    outputs = p.model.eng.get_nonlinear_vectors()[1]  # the group's own state (not the inputs)
+    state = outputs.asarray().copy()
+    skipped = memo.skipped
+    counter.reset()
+    p.run_model()  # nothing changed
+    assert counter.count == 0 and memo.skipped == skipped + 1
+    np.testing.assert_array_equal(outputs.asarray(), state)
+    outputs.set_val(state * (1.0 + 1e-6))  # the state moved: solved again, back to the solution
+    counter.reset()
+    p.run_model()
+    assert counter.count >= 1 and memo.skipped == skipped + 1
+    assert p.get_val("psfc")[0] == pytest.approx(state_psfc(p, cold, 600.0), rel=1e-9)
+    p.set_val("shaft_power", 601.0, units="hp")  # an input moved: solved
+    counter.reset()
+    p.run_model()
+    assert counter.count >= 1 and memo.skipped == skipped + 1
+
+
+def state_psfc(p, cold, power):
+    """The PSFC of a fresh Problem's cold solve at ``power``."""
+    fresh, c2, cold2 = _engine(power)
+    return _cold_run(fresh, c2, cold2, power)[1]

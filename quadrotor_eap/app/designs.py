@@ -118,7 +118,7 @@ def sweep_designs(
     all when ``NAME.csv`` already holds these cases). After a complete run the part files are
     removed. ``cold`` (default): every case starts from the default initial state, and each Newton
     group from a solution of equal inputs that an earlier cold case of the process kept
-    (:class:`~quadrotor_eap.guess.SolutionMemo`; the Newton confirms it), so a case's result does not
+    (:class:`~quadrotor_eap.guess.SolutionMemo`: that solution, no Newton pass), so a case's result does not
     depend, beyond round-off (1e-12 relative, tests/app/test_mpi.py; measured 1e-13), on its neighbours,
     on the case order or on the MPI rank that runs it; ``cold=False`` starts from the previous case's
     solution, with a cold retry of a failed attempt. ``record``: also write the SQLite case file ``DIR/NAME.db``.

@@ -384,6 +384,14 @@ def test_agreement_within_confidence_intervals_and_its_failures():
     assert not a["agrees"] and len(a["disagreements"]) == 2
 
 
+def test_the_sample_deviation_prints_as_its_decade():
+    from quadrotor_eap.app.uncertainty.readme import deviation_text
+
+    assert deviation_text(0.0) == "0"
+    assert deviation_text(1.9e-11) == deviation_text(9.9e-11) == "< 1e-10"
+    assert deviation_text(1e-10) == "< 1e-9"
+
+
 def test_the_readme_block_renders_the_committed_run_and_the_check():
     from quadrotor_eap.app import report
     from quadrotor_eap.app.uncertainty import agreement, uncertainty_block

@@ -34,6 +34,17 @@ MIN_BLOCKS_FOR_CI = 32
 SAMPLE_RTOL = 1e-6
 
 
+def deviation_text(x: float) -> str:
+    """The largest shared-sample deviation as the README prints it: "0", or below the next power of
+    ten ("< 1e-10" for 1.9e-11). Its digits are round-off, which a solve order (the memo of a rank's
+    earlier cases) or a package version moves; the decade is what the check says."""
+    if x == 0.0:
+        return "0"
+    if not math.isfinite(x):
+        return f"{x}"
+    return f"< 1e{math.floor(math.log10(x)) + 1}"
+
+
 def agreement(
     small: Mapping[str, Any],
     committed: Mapping[str, Any],
@@ -180,7 +191,7 @@ def uncertainty_block(committed: Mapping[str, Any], check: Mapping[str, Any] | N
             f"design's first): {'agrees' if check['agrees'] else 'does NOT agree'} with the committed run "
             f"({check['checked']} checks: the committed medians within its 5-95 % bands, the committed "
             f"probabilities within its Wilson 95 % intervals, the shared samples' outputs to {SAMPLE_RTOL:g} "
-            f"(largest deviation {check['sample_deviation_max']:.1e}); Sobol' intervals are compared from "
+            f"(largest deviation {deviation_text(check['sample_deviation_max'])}); Sobol' intervals are compared from "
             f"{MIN_BLOCKS_FOR_CI} blocks up){'' if check['agrees'] else ': ' + '; '.join(check['disagreements'][:5])}.",
         ]
     return "\n".join(L)
