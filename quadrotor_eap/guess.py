@@ -132,6 +132,24 @@ def _same(a, b, rtol: float = UNCHANGED_RTOL) -> bool:
         return bool(np.all(np.abs(a - b) <= rtol * np.maximum(np.abs(a), np.abs(b))))
 
 
+def _set_internal_inputs(system, inputs, kept: np.ndarray) -> bool:
+    """Set the inputs of ``system`` whose source lies inside it to ``kept``'s (a whole input vector
+    of a converged solve); False when the layout cannot be read (nothing set). A restored state
+    whose solve is skipped has no transfer inside the group, so its elements would otherwise be
+    linearized (a derivative, an optimizer's gradient) with the inputs of the state before."""
+    mask, _starts = _external_mask(system, inputs)
+    if mask is None:
+        return False
+    if mask.all():
+        return True
+    cur = np.array(np.real(inputs.asarray()), dtype=float, copy=True)
+    if cur.shape != kept.shape or not hasattr(inputs, "set_val"):
+        return False
+    cur[~mask] = kept[~mask]
+    inputs.set_val(cur)
+    return True
+
+
 def inputs_unchanged(system, inputs, near: float | None = None) -> bool:
     """True when every external input of ``system`` equals its value at the previous guess call, up
     to round-off (``UNCHANGED_RTOL`` relative, element by element; the outputs then hold that solve's
@@ -360,12 +378,12 @@ class SolutionMemo:
     outputs (the whole output vector of the group, when the final residual norm is within the
     Newton's ``atol``) and, at a later cold solve whose external inputs equal those of a kept one to
     :data:`UNCHANGED_RTOL` (element by element), sets it and skips the solve (:meth:`skip`): the kept
-    state is a converged solution of those inputs. Warm solves (no :func:`forget` since the last
-    solve) neither use nor fill it. A warm solve is skipped too when the group still holds the state
-    of its last converged solve and its external inputs are those of that solve (:meth:`settled`,
-    both to :data:`UNCHANGED_RTOL`): an outer Newton or Gauss-Seidel pass that calls the group again
-    with nothing changed would otherwise pay the Newton's first forward pass and residual evaluation
-    to learn it. ``skipped`` counts both. Every converged solve, cold or warm, is also observed by the memo's
+    state, with the inputs inside the group, is a converged solution of those inputs (``skipped``
+    counts these). Warm solves (no :func:`forget` since the last solve) neither use nor fill it; they
+    always run the Newton, even with nothing changed: skipping those too (measured: 7 % fewer
+    component evaluations in an uncertainty block) changed the optimizer's path in ``optimize
+    --problem min-fuel`` (2 -> 20 SLSQP iterations from h = 0.5, a second local optimum), a cause
+    not found yet. Every converged solve, cold or warm, is also observed by the memo's
     :class:`LinePredictor` (``line``, None for none; :meth:`predict` applies it, ``predicted`` counts
     its uses), which :func:`forget` resets with the memo.
 
@@ -378,7 +396,7 @@ class SolutionMemo:
 
     def __init__(self, size: int | None = None):
         self.size = int(MEMO_SIZE if size is None else size)
-        self._entries: OrderedDict = OrderedDict()  # key bytes -> (inputs, outputs)
+        self._entries: OrderedDict = OrderedDict()  # key bytes -> (external inputs, outputs, all inputs)
         self._vectors = None
         self._armed = True  # the first solve after set-up is a cold one
         self._restored = False
@@ -386,7 +404,7 @@ class SolutionMemo:
         self.misses = 0
         self.line: LinePredictor | None = LinePredictor()  # warm continuation (None: none)
         self.predicted = 0
-        self._settled = None  # (external inputs, outputs) of the state the group holds, converged
+        self._whole = None  # (external inputs, outputs) of a kept solution restored whole
         self.skipped = 0
 
     def __len__(self) -> int:
@@ -396,7 +414,7 @@ class SolutionMemo:
     def arm(self) -> None:
         """The next solve of the group starts from the cold state (see :func:`forget`)."""
         self._armed = True
-        self._settled = None
+        self._whole = None
         if self.line is not None:
             self.line.reset()
 
@@ -410,9 +428,9 @@ class SolutionMemo:
         hit = self._entries.get(k)
         if hit is not None:
             return k, hit
-        for k, (ins, outs) in reversed(self._entries.items()):
-            if _same(ins, key):
-                return k, (ins, outs)
+        for k, entry in reversed(self._entries.items()):
+            if _same(entry[0], key):
+                return k, entry
         return None, None
 
     def restore(self) -> bool:
@@ -433,32 +451,28 @@ class SolutionMemo:
             return False
         self._entries.move_to_end(k)
         outputs.set_val(hit[1])
+        whole = _set_internal_inputs(system, inputs, hit[2])
         inputs_unchanged(system, inputs)  # record them: the group's guess keeps this state
         self._restored = True
-        self._settled = (key, np.array(hit[1], dtype=float, copy=True))
+        # the state is the whole solution (skip the solve) only with the group's inputs inside it set
+        self._whole = (key, np.array(hit[1], dtype=float, copy=True)) if whole else None
         self.hits += 1
         return True
 
-    def settled(self) -> bool:
-        """Before a warm solve: True when the group holds the state of its last converged solve (or
-        of a restored one) and its external inputs equal that solve's, both element by element to
-        :data:`UNCHANGED_RTOL` (NaN never equal); the solve can then be skipped."""
-        s = self._settled
-        if s is None or self._armed or self._vectors is None:
-            return False
-        system, inputs, outputs, _res = self._vectors
-        if system.under_complex_step:
-            return False
-        return _same(external_values(system, inputs), s[0]) and _same(np.real(outputs.asarray()), s[1])
+    @property
+    def restored_whole(self) -> bool:
+        """After :meth:`restore` returned True: the kept state was set with the inputs inside the
+        group (else the Newton runs from it, as a confirmation)."""
+        return self._restored and self._whole is not None
 
     def skip(self) -> None:
-        """In place of a solve, after :meth:`restore` or :meth:`settled` returned True: the state held
-        is the converged one; the next solve is a warm one, and the line predictor sees the state as
-        the solution of these inputs."""
+        """In place of a solve, after :meth:`restore` set a whole kept solution (:attr:`restored_whole`):
+        the state held is the converged one; the next solve is a warm one, and the line predictor sees
+        the state as the solution of these inputs."""
         self._armed = self._restored = False
         self.skipped += 1
-        if self.line is not None and self._settled is not None:
-            self.line.observe(self._settled[0], self._settled[1].copy())
+        if self.line is not None and self._whole is not None:
+            self.line.observe(self._whole[0], self._whole[1].copy())
 
     def predict(self) -> bool:
         """Before a warm solve: start from the :class:`LinePredictor`'s extrapolation (True), or
@@ -489,16 +503,18 @@ class SolutionMemo:
             return
         key = external_values(system, inputs)
         res = np.real(residuals.asarray())
-        self._settled = None
         if key is None or not np.all(np.isfinite(key)) or not np.linalg.norm(res) <= atol:
             return
-        self._settled = (key, np.array(np.real(outputs.asarray()), dtype=float, copy=True))
         if self.line is not None:
-            self.line.observe(key, self._settled[1].copy())
+            self.line.observe(key, np.array(np.real(outputs.asarray()), dtype=float, copy=True))
         if not armed or restored:
             return
         k = key.tobytes()
-        self._entries[k] = (key, np.array(np.real(outputs.asarray()), dtype=float, copy=True))
+        self._entries[k] = (
+            key,
+            np.array(np.real(outputs.asarray()), dtype=float, copy=True),
+            np.array(np.real(inputs.asarray()), dtype=float, copy=True),
+        )
         self._entries.move_to_end(k)
         while len(self._entries) > self.size:
             self._entries.popitem(last=False)
@@ -506,14 +522,13 @@ class SolutionMemo:
     def disarm(self) -> None:
         """A solve that raised: nothing is kept, and the next solve is a warm one."""
         self._armed = self._restored = False
-        self._settled = None
+        self._whole = None
 
 
 class MemoNewtonSolver(om.NewtonSolver):
     """:class:`openmdao.api.NewtonSolver` of a group with a :class:`SolutionMemo` (``memo``): a cold
-    solve of inputs equal to a kept solution's is that solution (no Newton pass), a warm solve with
-    nothing changed since the last converged one is skipped, and a converged cold solve is kept; a warm
-    solve whose inputs continue the line of the last two converged ones starts from the
+    solve of inputs equal to a kept solution's is that solution (no Newton pass), and a converged cold
+    solve is kept; a warm solve whose inputs continue the line of the last two converged ones starts from the
     :class:`LinePredictor`'s extrapolation (:meth:`SolutionMemo.predict`)."""
 
     def __init__(self, memo: SolutionMemo | None = None, **kwargs):
@@ -521,16 +536,17 @@ class MemoNewtonSolver(om.NewtonSolver):
         self.memo = memo
 
     def solve(self):
-        """Skip the solve when the group holds a converged solution of its inputs (a kept one
-        restored, or its last one unchanged); else predict the state along the inputs' line when it
-        can, solve, and keep a new cold solution."""
+        """Skip the solve when a kept solution of equal inputs is restored whole; else predict the
+        state along the inputs' line when it can, solve, and keep a new cold solution."""
         memo = self.memo
         if memo is None:
             return super().solve()
-        if memo.settled() or memo.restore():
-            memo.skip()
-            return None
-        memo.predict()
+        if memo.restore():
+            if memo.restored_whole:
+                memo.skip()
+                return None
+        else:
+            memo.predict()
         try:
             result = super().solve()
         except BaseException:

@@ -194,32 +194,15 @@ def test_input_records_survive_a_forget_when_restored():
     assert counter.count == 0
 
 
-def test_a_settled_group_skips_its_solve_only_while_nothing_changed():
-    """A warm re-solve with the inputs and the state of the last converged solve is skipped (no
-    Newton pass, the state untouched); a state moved by someone else (an outer Newton step) or a
-    changed input is solved again, to the cold solution of its inputs."""
+def test_a_restored_solution_is_set_with_the_inputs_inside_the_group():
+    """A kept solution restored after a cold reset (its solve skipped) brings the group's internal
+    inputs with it: the elements are linearized at the kept state, not at the state before."""
     p, counter, cold = _engine(600.0)
-    memo = memo_of(p.model.eng)
     p.run_model()
-    outputs = p.model.eng.get_nonlinear_vectors()[1]  # the group's own state (not the inputs)
-    state = outputs.asarray().copy()
-    skipped = memo.skipped
-    counter.reset()
-    p.run_model()  # nothing changed
-    assert counter.count == 0 and memo.skipped == skipped + 1
-    np.testing.assert_array_equal(outputs.asarray(), state)
-    outputs.set_val(state * (1.0 + 1e-6))  # the state moved: solved again, back to the solution
-    counter.reset()
-    p.run_model()
-    assert counter.count >= 1 and memo.skipped == skipped + 1
-    assert p.get_val("psfc")[0] == pytest.approx(state_psfc(p, cold, 600.0), rel=1e-9)
-    p.set_val("shaft_power", 601.0, units="hp")  # an input moved: solved
-    counter.reset()
-    p.run_model()
-    assert counter.count >= 1 and memo.skipped == skipped + 1
-
-
-def state_psfc(p, cold, power):
-    """The PSFC of a fresh Problem's cold solve at ``power``."""
-    fresh, c2, cold2 = _engine(power)
-    return _cold_run(fresh, c2, cold2, power)[1]
+    ins = p.model.eng.get_nonlinear_vectors()[0]
+    kept = ins.asarray().copy()
+    _cold_run(p, counter, cold, 500.0)  # another solution in between
+    assert not np.allclose(ins.asarray(), kept)
+    n, _psfc, _w = _cold_run(p, counter, cold, 600.0)  # restored whole, not solved
+    assert n == 0
+    np.testing.assert_allclose(ins.asarray(), kept, rtol=1e-12)
