@@ -380,10 +380,12 @@ class SolutionMemo:
     :data:`UNCHANGED_RTOL` (element by element), sets it and skips the solve (:meth:`skip`): the kept
     state, with the inputs inside the group, is a converged solution of those inputs (``skipped``
     counts these). Warm solves (no :func:`forget` since the last solve) neither use nor fill it; they
-    always run the Newton, even with nothing changed: skipping those too (measured: 7 % fewer
-    component evaluations in an uncertainty block) changed the optimizer's path in ``optimize
-    --problem min-fuel`` (2 -> 20 SLSQP iterations from h = 0.5, a second local optimum), a cause
-    not found yet. Every converged solve, cold or warm, is also observed by the memo's
+    always run the Newton, even with nothing changed. Skipping those too saves 7 % more component
+    evaluations in an uncertainty block, but moves the totals in the last digits (1e-16 entries over
+    SLSQP's first iterations, measured), and ``optimize --problem min-fuel`` amplifies that into
+    another path (2 -> 20 iterations from h = 0.5, the battery-heavy start stopping at 129.75 lbm
+    instead of 57.12): a README block would change with no physics behind it. Every converged solve,
+    cold or warm, is also observed by the memo's
     :class:`LinePredictor` (``line``, None for none; :meth:`predict` applies it, ``predicted`` counts
     its uses), which :func:`forget` resets with the memo.
 
