@@ -24,7 +24,12 @@ input discovery whatever the size, which at base 4 (384 designs, ~40 s serial) c
 (whole processes, paired A B A B medians): ``study uncertainty --base-samples 8`` 75.9 s serial,
 42.8 s on two ranks (1.77x; 10.1 designs/s serial all in, 9.0 per core on two ranks); ``study grid``
 28.0 s serial, 17.6 s on two ranks (1.63x; the two ranks' CPU 1.17x the serial, 1.56x before the grid's
-cases were dealt by sharing key, ``grid.grid_sharing``).
+cases were dealt by sharing key, ``grid.grid_sharing``). After a kept solution restored whole skips
+its solve (``guess.SolutionMemo``), the same day: ``--base-samples 8`` 64.5 s serial, 38.1 s on two
+ranks (1.69x, one pair; 11.9 designs/s serial all in); ``study grid`` 19.5 s serial, 13.6 s on two
+ranks (1.43x, median of 4 pairs: the serial gained most, 264 cases a rank now take ~10 s, and the
+~3 s of imports, set-up and figures each process pays caps two ranks near 1.6x); ``warm``: 8.53
+Newton iterations per design against 10.74 all cold, 66 ms per design (15.1 designs/s on one core).
 """
 
 import dataclasses
