@@ -134,7 +134,7 @@ def _same(a, b, rtol: float = UNCHANGED_RTOL) -> bool:
 
 def _set_internal_inputs(system, inputs, kept: np.ndarray) -> bool:
     """Set the inputs of ``system`` whose source lies inside it to ``kept``'s (a whole input vector
-    of a converged solve); False when the layout cannot be read (nothing set). A restored state
+    of a converged solve of it); False when the layout cannot be read (nothing set). A restored state
     whose solve is skipped has no transfer inside the group, so its elements would otherwise be
     linearized (a derivative, an optimizer's gradient) with the inputs of the state before."""
     mask, _starts = _external_mask(system, inputs)
@@ -143,8 +143,6 @@ def _set_internal_inputs(system, inputs, kept: np.ndarray) -> bool:
     if mask.all():
         return True
     cur = np.array(np.real(inputs.asarray()), dtype=float, copy=True)
-    if cur.shape != kept.shape or not hasattr(inputs, "set_val"):
-        return False
     cur[~mask] = kept[~mask]
     inputs.set_val(cur)
     return True
@@ -377,8 +375,8 @@ class SolutionMemo:
     of a group after a cold reset is a function of its inputs alone; the memo keeps its converged
     outputs (the whole output vector of the group, when the final residual norm is within the
     Newton's ``atol``) and, at a later cold solve whose external inputs equal those of a kept one to
-    :data:`UNCHANGED_RTOL` (element by element), sets it and skips the solve (:meth:`skip`): the kept
-    state, with the inputs inside the group, is a converged solution of those inputs (``skipped``
+    :data:`UNCHANGED_RTOL` (element by element), sets it and skips the solve (:meth:`restore`): the
+    kept state, with the inputs inside the group, is a converged solution of those inputs (``hits``
     counts these). Warm solves (no :func:`forget` since the last solve) neither use nor fill it; they
     always run the Newton, even with nothing changed. Skipping those too saves 7 % more component
     evaluations in an uncertainty block, but moves the totals in the last digits (1e-16 entries over
@@ -401,13 +399,10 @@ class SolutionMemo:
         self._entries: OrderedDict = OrderedDict()  # key bytes -> (external inputs, outputs, all inputs)
         self._vectors = None
         self._armed = True  # the first solve after set-up is a cold one
-        self._restored = False
         self.hits = 0
         self.misses = 0
         self.line: LinePredictor | None = LinePredictor()  # warm continuation (None: none)
         self.predicted = 0
-        self._whole = None  # (external inputs, outputs) of a kept solution restored whole
-        self.skipped = 0
 
     def __len__(self) -> int:
         """The number of solutions kept."""
@@ -416,7 +411,6 @@ class SolutionMemo:
     def arm(self) -> None:
         """The next solve of the group starts from the cold state (see :func:`forget`)."""
         self._armed = True
-        self._whole = None
         if self.line is not None:
             self.line.reset()
 
@@ -436,9 +430,10 @@ class SolutionMemo:
         return None, None
 
     def restore(self) -> bool:
-        """Before a cold solve: set the kept solution of equal inputs (True), or nothing (False).
-        The group's own ``inputs_unchanged`` record is set to these inputs, so its guess keeps them."""
-        self._restored = False
+        """Before a cold solve: set the kept solution of equal inputs, with the inputs inside the
+        group, and return True: the solve is skipped, the next one is a warm one, and the line
+        predictor sees the state as the solution of these inputs. Else nothing is set (False). The
+        group's own ``inputs_unchanged`` record is set to these inputs, so its guess keeps them."""
         if not self._armed or self._vectors is None:
             return False
         system, inputs, outputs, _res = self._vectors
@@ -448,33 +443,17 @@ class SolutionMemo:
         if key is None:
             return False
         k, hit = self._find(key)
-        if hit is None:
+        if hit is None or not _set_internal_inputs(system, inputs, hit[2]):
             self.misses += 1
             return False
         self._entries.move_to_end(k)
         outputs.set_val(hit[1])
-        whole = _set_internal_inputs(system, inputs, hit[2])
         inputs_unchanged(system, inputs)  # record them: the group's guess keeps this state
-        self._restored = True
-        # the state is the whole solution (skip the solve) only with the group's inputs inside it set
-        self._whole = (key, np.array(hit[1], dtype=float, copy=True)) if whole else None
+        self._armed = False
         self.hits += 1
+        if self.line is not None:
+            self.line.observe(key, hit[1])  # the kept arrays are never written in place
         return True
-
-    @property
-    def restored_whole(self) -> bool:
-        """After :meth:`restore` returned True: the kept state was set with the inputs inside the
-        group (else the Newton runs from it, as a confirmation)."""
-        return self._restored and self._whole is not None
-
-    def skip(self) -> None:
-        """In place of a solve, after :meth:`restore` set a whole kept solution (:attr:`restored_whole`):
-        the state held is the converged one; the next solve is a warm one, and the line predictor sees
-        the state as the solution of these inputs."""
-        self._armed = self._restored = False
-        self.skipped += 1
-        if self.line is not None and self._whole is not None:
-            self.line.observe(self._whole[0], self._whole[1].copy())
 
     def predict(self) -> bool:
         """Before a warm solve: start from the :class:`LinePredictor`'s extrapolation (True), or
@@ -496,8 +475,7 @@ class SolutionMemo:
     def commit(self, atol: float) -> None:
         """After a solve: keep its solution when it was a cold solve (not a restored one) whose final
         residual norm is within ``atol``; the next solve is a warm one."""
-        armed, restored = self._armed, self._restored
-        self._armed = self._restored = False
+        armed, self._armed = self._armed, False
         if self._vectors is None:
             return
         system, inputs, outputs, residuals = self._vectors
@@ -507,24 +485,20 @@ class SolutionMemo:
         res = np.real(residuals.asarray())
         if key is None or not np.all(np.isfinite(key)) or not np.linalg.norm(res) <= atol:
             return
+        u = np.array(np.real(outputs.asarray()), dtype=float, copy=True)
         if self.line is not None:
-            self.line.observe(key, np.array(np.real(outputs.asarray()), dtype=float, copy=True))
-        if not armed or restored:
+            self.line.observe(key, u)
+        if not armed:
             return
         k = key.tobytes()
-        self._entries[k] = (
-            key,
-            np.array(np.real(outputs.asarray()), dtype=float, copy=True),
-            np.array(np.real(inputs.asarray()), dtype=float, copy=True),
-        )
+        self._entries[k] = (key, u, np.array(np.real(inputs.asarray()), dtype=float, copy=True))
         self._entries.move_to_end(k)
         while len(self._entries) > self.size:
             self._entries.popitem(last=False)
 
     def disarm(self) -> None:
         """A solve that raised: nothing is kept, and the next solve is a warm one."""
-        self._armed = self._restored = False
-        self._whole = None
+        self._armed = False
 
 
 class MemoNewtonSolver(om.NewtonSolver):
@@ -544,11 +518,8 @@ class MemoNewtonSolver(om.NewtonSolver):
         if memo is None:
             return super().solve()
         if memo.restore():
-            if memo.restored_whole:
-                memo.skip()
-                return None
-        else:
-            memo.predict()
+            return None
+        memo.predict()
         try:
             result = super().solve()
         except BaseException:

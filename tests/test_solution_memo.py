@@ -52,9 +52,9 @@ def test_a_repeated_cold_solve_gives_the_same_solution():
     assert n1 >= 2 and len(memo) == 1
     n2, psfc2, w2 = _cold_run(p, counter, cold, 500.0)  # other inputs: solved, and kept too
     assert n2 >= 2 and len(memo) == 2 and psfc2 != psfc1
-    skipped = memo.skipped
+    hits = memo.hits
     n3, psfc3, w3 = _cold_run(p, counter, cold, 607.0)  # the first inputs again: restored, not solved
-    assert len(memo) == 2 and n3 == 0 and memo.skipped == skipped + 1
+    assert len(memo) == 2 and n3 == 0 and memo.hits == hits + 1
     assert psfc3 == psfc1 and w3 == w1  # the kept solution itself
     # a warm solve (no forget) neither uses nor fills the memo
     p.set_val("shaft_power", 550.0, units="hp")

@@ -73,8 +73,11 @@ def test_the_process_entry_point_exits_with_the_code_and_writes_the_json(tmp_pat
         text=True,
         env=env,
         timeout=300,
+        cwd=tmp_path,
     )
     assert r.returncode == 0, r.stderr
+    # no OpenMDAO automatic reports or output folders (``<name>_out/reports``): every Problem reports=False
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["r.json"]
     data = json.loads(out.read_text())
     assert data["converged"] is True and data["range_nmi"] > 0.0
     assert f"wrote {out}" in r.stdout

@@ -416,12 +416,12 @@ def build_parser() -> argparse.ArgumentParser:
 def main(argv: list[str] | None = None) -> int:
     """Run the command line; returns the exit code (0 ok, 1 a design did not converge, 2 bad input,
     130 interrupted)."""
-    # The command line's own process settings, made when it runs (importing this module changes
-    # nothing): no OpenMDAO automatic reports, and the Agg backend before OpenMDAO is imported (its
-    # driver module asks matplotlib for a backend at import, which with none chosen imports pyplot,
-    # ~1 s; the CLI only writes PNG files). A user's own MPLBACKEND / OPENMDAO_REPORTS is kept.
+    # The command line's own process setting, made when it runs (importing this module changes
+    # nothing): the Agg backend before OpenMDAO is imported (its driver module asks matplotlib for a
+    # backend at import, which with none chosen imports pyplot, ~1 s; the CLI only writes PNG files).
+    # A user's own MPLBACKEND is kept. OpenMDAO's automatic reports need no setting: every Problem of
+    # the package is made with reports=False.
     os.environ.setdefault("MPLBACKEND", "Agg")
-    os.environ.setdefault("OPENMDAO_REPORTS", "0")
     # Python's cyclic garbage collector pauses while the parser is built and, for `design`, for the
     # whole command: its start-up creates ~200,000 long-lived objects (~1,500 modules, the model's
     # 143 components and their metadata) that every full collection traverses again, ~0.2 s of the
